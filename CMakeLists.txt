@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(periship VERSION 0.1 LANGUAGES C CXX)
+
+# Release by default: the bond loop is the cost, and a Debug build is ~20x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PERISHIP_NATIVE "Compile for this machine's CPU (-march=native): lets the bond loop use AVX2/FMA" ON)
+option(PERISHIP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PERISHIP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Dependencies: Debian 12 packages only (see README). Nothing is downloaded.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+# Bullet's double-precision build; the default 'bullet' module is single precision and mixing
+# the two breaks the ABI silently. Found now so the ship issue adds no build surgery.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+# -fno-math-errno lets sqrt vectorise in the bond loop; not -ffast-math, which would let the
+# compiler assume no NaN and defeat the run guard.
+set(PERISHIP_FLAGS -Wall -Wextra -fno-math-errno)
+if(PERISHIP_NATIVE)
+  list(APPEND PERISHIP_FLAGS -march=native)
+endif()
+
+file(GLOB_RECURSE PERISHIP_CORE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/peri/*.cpp ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+add_library(periship_core STATIC ${PERISHIP_CORE_SOURCES})
+target_include_directories(periship_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_INCLUDE_DIRS})
+target_compile_options(periship_core PUBLIC ${PERISHIP_FLAGS})
+target_link_libraries(periship_core PUBLIC OpenMP::OpenMP_CXX yaml-cpp ${HDF5_C_LIBRARIES}
+                      Eigen3::Eigen PkgConfig::BULLET)
+
+file(GLOB_RECURSE PERISHIP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+add_executable(periship ${PERISHIP_APP_SOURCES})
+target_link_libraries(periship PRIVATE periship_core)
+
+if(PERISHIP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PERISHIP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

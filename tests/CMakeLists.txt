@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# One test program per source folder (tests mirror src/).
+foreach(area peri scene io app)
+  file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(area_sources)
+    add_executable(test_${area} ${area_sources})
+    target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(test_${area} PRIVATE periship_core GTest::gtest_main)
+    target_compile_definitions(test_${area} PRIVATE
+      PERISHIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PERISHIP_BINARY="$<TARGET_FILE:periship>")
+    add_dependencies(test_${area} periship)
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
