@@ -1,0 +1,33 @@
+#pragma once
+// Adaptive dynamic relaxation (Kilic & Madenci 2010, Theor. Appl. Fract. Mech. 53:194) for the
+// static solution of eq 1: fictitious diagonal density and a damping coefficient chosen each
+// iteration from Rayleigh's quotient of a local diagonal stiffness.
+#include <cstdint>
+#include <vector>
+
+#include "peri/boundary.hpp"
+#include "peri/solid.hpp"
+
+namespace periship::peri {
+
+struct AdrOptions {
+  std::int64_t max_iterations = 200000;
+  // Converged when |residual force| <= tolerance * |applied body force| (L2 over free DOFs).
+  double tolerance = 1e-6;
+  // Fictitious density lambda_i = safety * 1/4 dt^2 sum_j k_ij / |xi_ij| (ibid., eq 23 with the
+  // stiffness matrix bounded by the bond stiffness sums); dt = 1.
+  double density_safety = 1.0;
+};
+
+struct AdrResult {
+  std::int64_t iterations = 0;
+  double residual_ratio = 0.0;  // |residual| / |applied|
+  bool converged = false;
+};
+
+// Solves for the static displacement under the body forces at full ramp and the fixed and
+// prescribed-displacement constraints at time `t_load`. Bonds do not break during relaxation.
+AdrResult relax(Solid& solid, const std::vector<BoundaryCondition>& bcs, double t_load,
+                const AdrOptions& options);
+
+}  // namespace periship::peri

@@ -1,0 +1,65 @@
+#pragma once
+// The bond loop: the heart of the cost (DESIGN.md). Each point gathers the forces of its own
+// bonds, so no two threads write one point and the sum order never depends on the thread
+// count. The inner loop is branch-free over flat arrays so that `omp simd` vectorises it.
+#include <cmath>
+#include <cstdint>
+
+#include "peri/bonds.hpp"
+#include "peri/particles.hpp"
+
+namespace periship::peri {
+
+// Overwrites p.fx/fy/fz with the bond force density on every point (eq 1, first term).
+// With Fracture, a bond whose stretch leaves [-s0c, s0t] gets stiffness 0 for ever (eq 8).
+// Returns nothing; the number of bond updates is bonds.size().
+template <bool Fracture, class Law>
+void compute_bond_forces(const Law& law, Particles& p, Bonds& b) {
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict z = p.z.data();
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict fz = p.fz.data();
+  const std::int64_t* __restrict offset = b.offset.data();
+  const std::int32_t* __restrict nbr = b.neighbour.data();
+  const double* __restrict length = b.length.data();
+  double* __restrict stiffness = b.stiffness.data();
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double xi = x[i], yi = y[i], zi = z[i];
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+#pragma omp simd reduction(+ : sx, sy, sz)
+    for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const std::int32_t j = nbr[k];
+      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double s = (r - length[k]) / length[k];  // eq 5
+      double kb = stiffness[k];
+      if constexpr (Fracture) {
+        // A masked store: only breaking bonds are written, so intact ones cost no write traffic.
+        const bool broken = law.breaks(s);
+        if (broken) stiffness[k] = 0.0;
+        kb = broken ? 0.0 : kb;
+      }
+      const double f = law.force(s, kb) / r;  // along the unit deformed bond (dx, dy, dz) / r
+      sx += f * dx;
+      sy += f * dy;
+      sz += f * dz;
+    }
+    fx[i] = sx;
+    fy[i] = sy;
+    fz[i] = sz;
+  }
+}
+
+template <class Law>
+void compute_bond_forces(const Law& law, Particles& p, Bonds& b, bool fracture) {
+  if (fracture)
+    compute_bond_forces<true>(law, p, b);
+  else
+    compute_bond_forces<false>(law, p, b);
+}
+
+}  // namespace periship::peri

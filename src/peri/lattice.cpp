@@ -1,0 +1,91 @@
+#include "peri/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace periship::peri {
+namespace {
+
+// Number of lattice cells covering [lo, hi]: cells of side dx starting at lo. A tolerance of
+// 1e-9 cells stops 0.07/0.005 = 13.999999 from losing a layer to round-off.
+long cells_along(double lo, double hi, double dx) {
+  return std::max(0L, static_cast<long>(std::floor((hi - lo) / dx + 1e-9)));
+}
+
+// Visits the centres of the lattice cells of spacing dx that tile the bounding box.
+template <class Visit>
+void for_each_cell_centre(const Vec3& lo, const Vec3& hi, double dx, Visit visit) {
+  const long nx = cells_along(lo[0], hi[0], dx), ny = cells_along(lo[1], hi[1], dx),
+             nz = cells_along(lo[2], hi[2], dx);
+  for (long k = 0; k < nz; ++k)
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i)
+        visit(lo[0] + (i + 0.5) * dx, lo[1] + (j + 0.5) * dx, lo[2] + (k + 0.5) * dx);
+}
+
+void require_positive_spacing(double dx) {
+  if (!(dx > 0.0) || !std::isfinite(dx)) throw std::invalid_argument("lattice spacing must be > 0");
+}
+
+}  // namespace
+
+std::size_t fill_box(Particles& p, const Box& box, double dx, std::int32_t body_id) {
+  require_positive_spacing(dx);
+  const std::size_t before = p.size();
+  for_each_cell_centre(box.min, box.max, dx,
+                       [&](double x, double y, double z) { p.add(x, y, z, dx, body_id); });
+  return p.size() - before;
+}
+
+std::size_t fill_cylinder(Particles& p, const Cylinder& c, double dx, std::int32_t body_id) {
+  require_positive_spacing(dx);
+  const std::size_t before = p.size();
+  const Vec3 lo{c.cx - c.radius, c.cy - c.radius, c.z_min};
+  const Vec3 hi{c.cx + c.radius, c.cy + c.radius, c.z_max};
+  for_each_cell_centre(lo, hi, dx, [&](double x, double y, double z) {
+    const double rx = x - c.cx, ry = y - c.cy;
+    if (rx * rx + ry * ry <= c.radius * c.radius) p.add(x, y, z, dx, body_id);
+  });
+  return p.size() - before;
+}
+
+bool polygon_contains(const std::vector<std::array<double, 2>>& v, double px, double py) {
+  bool inside = false;
+  const std::size_t n = v.size();
+  for (std::size_t a = 0, b = n - 1; a < n; b = a++) {
+    const double xa = v[a][0], ya = v[a][1], xb = v[b][0], yb = v[b][1];
+    // On-edge test: collinear and within the segment's bounding box.
+    const double cross = (xb - xa) * (py - ya) - (yb - ya) * (px - xa);
+    const double scale = std::abs(xb - xa) + std::abs(yb - ya);
+    if (std::abs(cross) <= 1e-12 * scale * scale && px >= std::min(xa, xb) - 1e-12 &&
+        px <= std::max(xa, xb) + 1e-12 && py >= std::min(ya, yb) - 1e-12 &&
+        py <= std::max(ya, yb) + 1e-12)
+      return true;
+    if ((ya > py) != (yb > py) && px < xa + (py - ya) * (xb - xa) / (yb - ya)) inside = !inside;
+  }
+  return inside;
+}
+
+std::size_t fill_extruded_polygon(Particles& p, const ExtrudedPolygon& poly, double dx,
+                                  std::int32_t body_id) {
+  require_positive_spacing(dx);
+  if (poly.vertices.size() < 3) throw std::invalid_argument("polygon needs at least 3 vertices");
+  Vec3 lo{poly.vertices[0][0], poly.vertices[0][1], poly.z_min};
+  Vec3 hi{lo[0], lo[1], poly.z_max};
+  for (const auto& v : poly.vertices) {
+    lo[0] = std::min(lo[0], v[0]); lo[1] = std::min(lo[1], v[1]);
+    hi[0] = std::max(hi[0], v[0]); hi[1] = std::max(hi[1], v[1]);
+  }
+  // Snap the bounding box to the global lattice (multiples of dx) so neighbouring polygons
+  // filled separately share one lattice and never place two points in one cell.
+  lo[0] = std::floor(lo[0] / dx) * dx; lo[1] = std::floor(lo[1] / dx) * dx;
+  hi[0] = std::ceil(hi[0] / dx) * dx; hi[1] = std::ceil(hi[1] / dx) * dx;
+  const std::size_t before = p.size();
+  for_each_cell_centre(lo, hi, dx, [&](double x, double y, double z) {
+    if (polygon_contains(poly.vertices, x, y)) p.add(x, y, z, dx, body_id);
+  });
+  return p.size() - before;
+}
+
+}  // namespace periship::peri

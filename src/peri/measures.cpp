@@ -1,0 +1,81 @@
+#include "peri/measures.hpp"
+
+#include <cmath>
+
+namespace periship::peri {
+namespace {
+double current_stretch(const Particles& p, std::size_t i, std::size_t j, double length) {
+  const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+  return (std::sqrt(dx * dx + dy * dy + dz * dz) - length) / length;
+}
+}  // namespace
+
+std::vector<double> damage(const Particles& p, const Bonds& b, const FamilyOptions& f) {
+  const std::size_t n = p.size();
+  std::vector<double> phi(n, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double all = 0.0, intact = 0.0;
+    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+      const std::size_t j = b.neighbour[k];
+      const double delta = std::max(horizon_of(p, i, f), horizon_of(p, j, f));
+      const double h = 0.5 * (p.spacing[i] + p.spacing[j]);
+      const double beta = f.partial_volume ? partial_volume_fraction(b.length[k], delta, h) : 1.0;
+      const double v = p.volume[j] * beta;
+      all += v;
+      if (b.intact(k)) intact += v;
+    }
+    phi[i] = all > 0.0 ? 1.0 - intact / all : 0.0;
+  }
+  return phi;
+}
+
+double elastic_energy(const Particles& p, const Bonds& b, const PmbLaw& law) {
+  const std::size_t n = p.size();
+  double total = 0.0;
+  // Fixed-order reduction per point, then a serial sum: same result for any thread count.
+  std::vector<double> per_point(n, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double w = 0.0;
+    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+      if (!b.intact(k)) continue;
+      const double s = current_stretch(p, i, b.neighbour[k], b.length[k]);
+      w += law.energy(s, b.stiffness[k], b.length[k]);
+    }
+    per_point[i] = 0.5 * w * p.volume[i];
+  }
+  for (const double w : per_point) total += w;
+  return total;
+}
+
+double kinetic_energy(const Particles& p, double density) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * density * p.volume[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+  return e;
+}
+
+std::array<double, 3> momentum(const Particles& p, double density) {
+  std::array<double, 3> m{0, 0, 0};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double mass = density * p.volume[i];
+    m[0] += mass * p.vx[i];
+    m[1] += mass * p.vy[i];
+    m[2] += mass * p.vz[i];
+  }
+  return m;
+}
+
+std::size_t intact_bond_count(const Bonds& b) {
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < b.size(); ++k) count += b.intact(k) ? 1 : 0;
+  return count;
+}
+
+double broken_bond_fraction(const Bonds& b, std::size_t initial_bonds) {
+  if (initial_bonds == 0) return 0.0;
+  return 1.0 - static_cast<double>(intact_bond_count(b)) / static_cast<double>(initial_bonds);
+}
+
+}  // namespace periship::peri

@@ -1,0 +1,27 @@
+#pragma once
+// Derived per-point and whole-body measures: damage (eq 9), energies, momentum.
+#include <array>
+#include <vector>
+
+#include "peri/bonds.hpp"
+#include "peri/particles.hpp"
+#include "peri/pmb_law.hpp"
+
+namespace periship::peri {
+
+// phi_i = 1 - (intact neighbour volume) / (all neighbour volume), eq 9. The volume of a bond
+// is V_j beta, recomputed from the reference geometry because the stiffness of a broken bond
+// is 0.
+std::vector<double> damage(const Particles& p, const Bonds& b, const FamilyOptions& f);
+
+// Elastic energy of the bonds, J: sum_i V_i * 1/2 * sum_j w_ij.
+double elastic_energy(const Particles& p, const Bonds& b, const PmbLaw& law);
+// Kinetic energy, J.
+double kinetic_energy(const Particles& p, double density);
+// Linear momentum, kg m/s.
+std::array<double, 3> momentum(const Particles& p, double density);
+// Fraction of the initial bonds that are broken.
+double broken_bond_fraction(const Bonds& b, std::size_t initial_bonds);
+std::size_t intact_bond_count(const Bonds& b);
+
+}  // namespace periship::peri

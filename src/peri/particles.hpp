@@ -1,0 +1,43 @@
+#pragma once
+// Material points of the peridynamic solid, stored as struct-of-arrays so the bond loop reads
+// contiguous coordinates and vectorises (DESIGN.md, "Habits": CabanaPD Particles).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace periship::peri {
+
+struct Particles {
+  // Reference (undeformed) positions, m.
+  std::vector<double> x0, y0, z0;
+  // Current positions, m. The bond stretch is computed from these directly (eq 5).
+  std::vector<double> x, y, z;
+  // Velocities, m/s.
+  std::vector<double> vx, vy, vz;
+  // Force density on each point, N/m^3 (bond forces + body forces), so that rho * a = f (eq 1).
+  std::vector<double> fx, fy, fz;
+  // Volume of each point, m^3, and its lattice spacing, m (the point "size" of eq 16).
+  std::vector<double> volume, spacing;
+  // Which body (lattice fill) a point belongs to; bonds never join two bodies.
+  std::vector<std::int32_t> body;
+
+  std::size_t size() const { return x.size(); }
+
+  void add(double px, double py, double pz, double dx, std::int32_t body_id) {
+    x0.push_back(px); y0.push_back(py); z0.push_back(pz);
+    x.push_back(px); y.push_back(py); z.push_back(pz);
+    vx.push_back(0.0); vy.push_back(0.0); vz.push_back(0.0);
+    fx.push_back(0.0); fy.push_back(0.0); fz.push_back(0.0);
+    volume.push_back(dx * dx * dx);
+    spacing.push_back(dx);
+    body.push_back(body_id);
+  }
+
+  void reserve(std::size_t n) {
+    for (auto* v : {&x0, &y0, &z0, &x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz, &volume, &spacing})
+      v->reserve(n);
+    body.reserve(n);
+  }
+};
+
+}  // namespace periship::peri

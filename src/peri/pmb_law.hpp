@@ -1,0 +1,28 @@
+#pragma once
+// Prototype micro-elastic brittle law (Silling & Askari 2005; paper eqs 6-8) with separate
+// critical stretches in tension and compression. A small value type called through templates
+// in the bond loop, never through a virtual call.
+#include <limits>
+
+namespace periship::peri {
+
+struct PmbLaw {
+  double s0_tension = 0.000625;     // paper: s0b, bending/tension critical stretch
+  double s0_compression = 0.003133;  // paper: s0c; a bond breaks below -s0c
+  // Force density per unit neighbour volume along the deformed bond, given the bond's
+  // stiffness k = c V_j beta G (eq 7: g(s) = c s).
+  double force(double s, double k) const { return k * s; }
+  // Micropotential of the bond per unit volume of its owner (w = c s^2 |xi| / 2), so that the
+  // strain-energy density is W_i = 1/2 sum_j w_ij.
+  double energy(double s, double k, double length) const { return 0.5 * k * s * s * length; }
+  // eq 8 with two limits; branch-free so the loop vectorises.
+  bool breaks(double s) const { return (s > s0_tension) | (s < -s0_compression); }
+};
+
+// The paper's compression test breaks bonds by compression alone (section 3).
+inline PmbLaw compression_only(PmbLaw law) {
+  law.s0_tension = std::numeric_limits<double>::infinity();
+  return law;
+}
+
+}  // namespace periship::peri

@@ -1,0 +1,31 @@
+#pragma once
+// A peridynamic solid: its points, their bonds, the material and the modelling options.
+#include <cstddef>
+
+#include "peri/bond_forces.hpp"
+#include "peri/bonds.hpp"
+#include "peri/material.hpp"
+#include "peri/particles.hpp"
+
+namespace periship::peri {
+
+struct Solid {
+  Particles points;
+  Bonds bonds;
+  Material material;
+  FamilyOptions family;
+  StiffnessOptions stiffness;
+  bool fracture = true;  // false: elastic bonds that never break (no test in the loop)
+  std::size_t initial_bonds = 0;
+
+  // Builds families and stiffnesses for the points already filled in.
+  void build_bonds() {
+    bonds = find_families(points, family);
+    apply_material(points, family, material, stiffness, bonds);
+    initial_bonds = bonds.size();
+  }
+  // Bond force density on every point (overwrites the force arrays).
+  void compute_bond_forces() { peri::compute_bond_forces(material.law, points, bonds, fracture); }
+};
+
+}  // namespace periship::peri

@@ -1,0 +1,55 @@
+#include "peri/verlet.hpp"
+
+namespace periship::peri {
+
+VerletIntegrator::VerletIntegrator(Solid& solid, const std::vector<BoundaryCondition>& bcs)
+    : solid_(solid), bcs_(bcs), reactions_(bcs.size(), Vec3{0, 0, 0}) {}
+
+void VerletIntegrator::start(double t) {
+  t_ = t;
+  constrain_positions(solid_.points, bcs_, t_);
+  constrain_velocities(solid_.points, bcs_, t_);
+  evaluate_forces();
+}
+
+void VerletIntegrator::evaluate_forces() {
+  solid_.compute_bond_forces();
+  for (std::size_t c = 0; c < bcs_.size(); ++c)
+    reactions_[c] = region_force(solid_.points, bcs_[c].points);
+  add_body_forces(solid_.points, bcs_, t_);
+}
+
+namespace {
+void half_kick(Particles& p, double dt, double density) {
+  const double h = 0.5 * dt / density;
+  const std::size_t n = p.size();
+#pragma omp parallel for simd schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p.vx[i] += h * p.fx[i];
+    p.vy[i] += h * p.fy[i];
+    p.vz[i] += h * p.fz[i];
+  }
+}
+void drift(Particles& p, double dt) {
+  const std::size_t n = p.size();
+#pragma omp parallel for simd schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p.x[i] += dt * p.vx[i];
+    p.y[i] += dt * p.vy[i];
+    p.z[i] += dt * p.vz[i];
+  }
+}
+}  // namespace
+
+void VerletIntegrator::step(double dt) {
+  Particles& p = solid_.points;
+  half_kick(p, dt, solid_.material.density);
+  drift(p, dt);
+  t_ += dt;
+  constrain_positions(p, bcs_, t_);
+  evaluate_forces();
+  half_kick(p, dt, solid_.material.density);
+  constrain_velocities(p, bcs_, t_);
+}
+
+}  // namespace periship::peri

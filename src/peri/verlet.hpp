@@ -1,0 +1,32 @@
+#pragma once
+// Velocity-Verlet explicit integration of eq 1 (second order, symplectic for elastic bonds).
+#include <functional>
+#include <vector>
+
+#include "peri/boundary.hpp"
+#include "peri/solid.hpp"
+
+namespace periship::peri {
+
+class VerletIntegrator {
+ public:
+  VerletIntegrator(Solid& solid, const std::vector<BoundaryCondition>& bcs);
+
+  // Forces at the start (t = 0); call once before the first step.
+  void start(double t);
+  // One step of dt: half kick, drift, constraints, forces at t + dt, half kick.
+  void step(double dt);
+  double time() const { return t_; }
+  // Reaction force of each constrained region after the last force evaluation, N: the force the
+  // rest of the body exerts on the region (sum of V_i f_i of bond forces only).
+  const std::vector<Vec3>& reactions() const { return reactions_; }
+
+ private:
+  void evaluate_forces();
+  Solid& solid_;
+  const std::vector<BoundaryCondition>& bcs_;
+  std::vector<Vec3> reactions_;
+  double t_ = 0.0;
+};
+
+}  // namespace periship::peri
