@@ -21,8 +21,9 @@ std::vector<std::int32_t> points_in_box(const Particles& p, const Box& box) {
 }
 
 double ramp_factor(double t, double T) {
+  if (T <= 0.0) return 1.0;  // no ramp: a step, on from t = 0
   if (t <= 0.0) return 0.0;
-  if (T <= 0.0 || t >= T) return 1.0;
+  if (t >= T) return 1.0;
   return 0.5 * (1.0 - std::cos(std::numbers::pi * t / T));
 }
 

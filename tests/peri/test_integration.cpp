@@ -1,0 +1,129 @@
+// Time integration: energy conservation at second order, thread-count independence, ADR.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "peri/adr.hpp"
+#include "peri/lattice.hpp"
+#include "peri/measures.hpp"
+#include "peri/stable_time_step.hpp"
+#include "peri/verlet.hpp"
+#include "tolerance.hpp"
+
+using namespace periship::peri;
+
+namespace {
+
+// A free elastic block given a smooth velocity field: it vibrates with no failure.
+Solid vibrating_block(bool fracture) {
+  Solid s;
+  s.fracture = fracture;
+  fill_box(s.points, Box{{0, 0, 0}, {0.04, 0.04, 0.08}}, 0.005, 0);
+  s.build_bonds();
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    s.points.vz[i] = 0.05 * std::sin(std::numbers::pi * s.points.z0[i] / 0.08);
+  return s;
+}
+
+// Largest relative deviation of the total energy over a fixed simulated time.
+double max_energy_error(double dt_fraction) {
+  Solid s = vibrating_block(false);
+  const std::vector<BoundaryCondition> none;
+  const double dt = dt_fraction * stable_time_step(s.points, s.bonds, s.material.density);
+  const double t_end = 2e-4;
+  VerletIntegrator verlet(s, none);
+  verlet.start(0.0);
+  const double e0 = kinetic_energy(s.points, s.material.density) + elastic_energy(s.points, s.bonds, s.material.law);
+  double worst = 0.0;
+  const int steps = static_cast<int>(std::round(t_end / dt));
+  for (int n = 0; n < steps; ++n) {
+    verlet.step(t_end / steps);
+    const double e = kinetic_energy(s.points, s.material.density) + elastic_energy(s.points, s.bonds, s.material.law);
+    worst = std::max(worst, std::abs(e - e0) / e0);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(Verlet, EnergyErrorSmallAndSecondOrderInTimeStep) {
+  // Velocity Verlet's energy error is O(dt^2): halving dt divides it by 4 (tolerance 3.2-4.8).
+  const double coarse = max_energy_error(0.8), fine = max_energy_error(0.4);
+  EXPECT_LT(coarse, 1e-2);
+  EXPECT_NEAR(coarse / fine, 4.0, 0.8) << coarse << " " << fine;
+}
+
+TEST(Verlet, MomentumOfFreeBodyConserved) {
+  Solid s = vibrating_block(true);
+  for (auto& v : s.points.vx) v += 0.1;  // plus a drift in x
+  const std::vector<BoundaryCondition> none;
+  const auto p0 = momentum(s.points, s.material.density);
+  VerletIntegrator verlet(s, none);
+  verlet.start(0.0);
+  const double dt = 0.8 * stable_time_step(s.points, s.bonds, s.material.density);
+  for (int n = 0; n < 200; ++n) verlet.step(dt);
+  const auto p1 = momentum(s.points, s.material.density);
+  const double scale = std::abs(p0[0]);
+  for (int d = 0; d < 3; ++d) EXPECT_LT(std::abs(p1[d] - p0[d]), 1e-12 * scale) << d;
+}
+
+TEST(Verlet, BitwiseIdenticalForOneAndTwoThreads) {
+  // A bar pulled apart until bonds break: positions after 300 steps bit for bit equal.
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Solid s;
+    fill_box(s.points, Box{{0, 0, 0}, {0.03, 0.03, 0.1}}, 0.005, 0);
+    s.build_bonds();
+    std::vector<BoundaryCondition> bcs(2);
+    bcs[0].kind = ConditionKind::Fixed;
+    bcs[0].points = points_in_box(s.points, Box{{0, 0, 0}, {0.03, 0.03, 0.015}});
+    bcs[1].kind = ConditionKind::Velocity;
+    bcs[1].value = {0, 0, 2.0};
+    bcs[1].points = points_in_box(s.points, Box{{0, 0, 0.085}, {0.03, 0.03, 0.1}});
+    VerletIntegrator verlet(s, bcs);
+    verlet.start(0.0);
+    const double dt = 0.8 * stable_time_step(s.points, s.bonds, s.material.density);
+    for (int n = 0; n < 300; ++n) verlet.step(dt);
+    return s;
+  };
+  const Solid one = run(1), two = run(2);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_LT(intact_bond_count(one.bonds), one.initial_bonds);  // fracture happened
+  EXPECT_EQ(one.points.x, two.points.x);
+  EXPECT_EQ(one.points.z, two.points.z);
+  EXPECT_EQ(one.points.vz, two.points.vz);
+  EXPECT_EQ(one.bonds.stiffness, two.bonds.stiffness);
+}
+
+TEST(Adr, ElasticBarUnderEndLoadMatchesHookesLaw) {
+  // Bar 20 x 20 x 100 mm fixed (3 layers beyond z = 0) and loaded by a body force in the last
+  // layer: away from both ends u_z(z) = F z / (E A). Tolerance 5 % (issue 2; the PD boundary
+  // layers soften the ends, see README).
+  Solid s;
+  s.fracture = false;
+  const double dx = 0.005, a = 0.02, len = 0.1, F = 500.0;
+  fill_box(s.points, Box{{0, 0, -3 * dx}, {a, a, len}}, dx, 0);
+  s.build_bonds();
+  std::vector<BoundaryCondition> bcs(2);
+  bcs[0].kind = ConditionKind::Fixed;
+  bcs[0].points = points_in_box(s.points, Box{{0, 0, -3 * dx}, {a, a, 0}});
+  bcs[1].kind = ConditionKind::BodyForce;
+  bcs[1].points = points_in_box(s.points, Box{{0, 0, len - dx}, {a, a, len}});
+  const double layer_volume = static_cast<double>(bcs[1].points.size()) * dx * dx * dx;
+  bcs[1].value = {0, 0, F / layer_volume};
+  AdrOptions o;
+  o.tolerance = 1e-6;
+  const AdrResult r = relax(s, bcs, 0.0, o);
+  ASSERT_TRUE(r.converged) << r.iterations << " " << r.residual_ratio;
+  const double E = s.material.youngs_modulus;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const bool centre_line = std::abs(s.points.x0[i] - 0.0125) < 1e-9 && std::abs(s.points.y0[i] - 0.0125) < 1e-9;
+    if (!centre_line || s.points.z0[i] < 0.3 * len || s.points.z0[i] > 0.7 * len) continue;
+    const double exact = F * s.points.z0[i] / (E * a * a);
+    worst = std::max(worst, std::abs((s.points.z[i] - s.points.z0[i]) / exact - 1.0));
+  }
+  EXPECT_LT(worst, 0.05);
+}
