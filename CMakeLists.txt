@@ -40,9 +40,13 @@ target_compile_options(periship_core PUBLIC ${PERISHIP_FLAGS})
 target_link_libraries(periship_core PUBLIC OpenMP::OpenMP_CXX yaml-cpp ${HDF5_C_LIBRARIES}
                       Eigen3::Eigen PkgConfig::BULLET)
 
+# The command line's logic is a library too, so the tests can drive a run without a process.
 file(GLOB_RECURSE PERISHIP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
-add_executable(periship ${PERISHIP_APP_SOURCES})
-target_link_libraries(periship PRIVATE periship_core)
+list(REMOVE_ITEM PERISHIP_APP_SOURCES ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
+add_library(periship_app STATIC ${PERISHIP_APP_SOURCES})
+target_link_libraries(periship_app PUBLIC periship_core)
+add_executable(periship src/app/main.cpp)
+target_link_libraries(periship PRIVATE periship_app)
 
 if(PERISHIP_BUILD_TESTS)
   enable_testing()

@@ -6,7 +6,7 @@ foreach(area peri scene io app)
   if(area_sources)
     add_executable(test_${area} ${area_sources})
     target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(test_${area} PRIVATE periship_core GTest::gtest_main)
+    target_link_libraries(test_${area} PRIVATE periship_app GTest::gtest_main)
     target_compile_definitions(test_${area} PRIVATE
       PERISHIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PERISHIP_BINARY="$<TARGET_FILE:periship>")
     add_dependencies(test_${area} periship)

@@ -1,0 +1,146 @@
+#include "app/analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "peri/measures.hpp"
+
+namespace periship::app {
+
+using scene::AnalysisKind;
+
+LoadAnalysis::LoadAnalysis(const scene::Scene& sc, const Model& m) : spec_(sc.analysis) {
+  if (spec_.kind == AnalysisKind::Compression || spec_.kind == AnalysisKind::Bending)
+    condition_ = condition_on(m.conditions, spec_.region);
+  bottom_ = *std::min_element(m.solid.points.z0.begin(), m.solid.points.z0.end());
+}
+
+double LoadAnalysis::load(const std::vector<peri::Vec3>& reactions) const {
+  return condition_ < 0 ? 0.0 : std::abs(reactions[condition_][spec_.axis]);
+}
+
+double LoadAnalysis::mean_displacement(const Model& m) const {
+  if (condition_ < 0) return 0.0;
+  const auto& p = m.solid.points;
+  const double* x = spec_.axis == 0 ? p.x.data() : spec_.axis == 1 ? p.y.data() : p.z.data();
+  const double* x0 = spec_.axis == 0 ? p.x0.data() : spec_.axis == 1 ? p.y0.data() : p.z0.data();
+  double sum = 0.0;
+  for (const auto i : m.conditions[condition_].points) sum += x[i] - x0[i];
+  return std::abs(sum / static_cast<double>(m.conditions[condition_].points.size()));
+}
+
+std::vector<std::string> LoadAnalysis::columns() const {
+  switch (spec_.kind) {
+    case AnalysisKind::Compression: return {"load_N", "displacement_m", "strain", "stress_Pa"};
+    case AnalysisKind::Bending: return {"load_N", "displacement_m", "bending_stress_Pa"};
+    default: return {};
+  }
+}
+
+std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri::Vec3>& reactions, double t) {
+  if (condition_ < 0) return {};
+  const double P = load(reactions), u = mean_displacement(m);
+  last_load_ = P;
+  if (P > peak_load_) {
+    peak_load_ = P;
+    peak_time_ = t;
+    peak_displacement_ = u;
+    min_load_after_peak_ = P;
+    const double elastic = peri::elastic_energy(m.solid.points, m.solid.bonds, m.solid.material.law);
+    const double kinetic = peri::kinetic_energy(m.solid.points, m.solid.material.density);
+    peak_kinetic_ratio_ = elastic > 0.0 ? kinetic / elastic : 0.0;
+  }
+  min_load_after_peak_ = std::min(min_load_after_peak_, P);
+  if (spec_.kind == AnalysisKind::Bending && first_damage_time_ < 0.0) {
+    // Height of the first broken bonds above the beam's bottom, as a fraction of its depth.
+    const auto& b = m.solid.bonds;
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < m.solid.points.size(); ++i)
+      for (auto k = b.offset[i]; k < b.offset[i + 1]; ++k)
+        if (!b.intact(k)) { sum += m.solid.points.z0[i]; ++count; }
+    if (count > 0) {
+      first_damage_time_ = t;
+      first_damage_height_ = (sum / static_cast<double>(count) - bottom_) / spec_.height;
+    }
+  }
+  if (spec_.kind == AnalysisKind::Compression)
+    return {P, u, u / spec_.gauge_length, P / spec_.area};
+  return {P, u, 3.0 * P * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height)};
+}
+
+bool LoadAnalysis::finished(double stop_after_drop) const {
+  return stop_after_drop > 0.0 && peak_load_ > 0.0 && last_load_ < stop_after_drop * peak_load_;
+}
+
+void LoadAnalysis::summarise(io::Json& s) const {
+  if (condition_ < 0) return;
+  s["peak_load_N"] = peak_load_;
+  s["peak_time_s"] = peak_time_;
+  s["kinetic_to_strain_energy_at_peak"] = peak_kinetic_ratio_;
+  s["min_load_after_peak_N"] = min_load_after_peak_;
+  if (spec_.kind == AnalysisKind::Compression) {
+    s["strength_Pa"] = peak_load_ / spec_.area;  // eq 10
+    s["strain_at_peak"] = peak_displacement_ / spec_.gauge_length;
+    s["apparent_modulus_Pa"] = peak_displacement_ > 0.0 ? peak_load_ / spec_.area / (peak_displacement_ / spec_.gauge_length) : 0.0;
+  } else {
+    s["strength_Pa"] = 3.0 * peak_load_ * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height);  // eq 11
+    s["load_drop_after_peak"] = peak_load_ > 0.0 ? 1.0 - min_load_after_peak_ / peak_load_ : 0.0;
+    s["first_damage_time_s"] = first_damage_time_;
+    s["first_damage_height_fraction"] = first_damage_height_;
+  }
+}
+
+CentreLine centre_line_check(const scene::Scene& sc, const Model& m) {
+  const auto& a = sc.analysis;
+  const auto& p = m.solid.points;
+  double axis[3], length = 0.0;
+  for (int d = 0; d < 3; ++d) { axis[d] = a.line_end[d] - a.line_start[d]; length += axis[d] * axis[d]; }
+  length = std::sqrt(length);
+  for (double& c : axis) c /= length;
+  // The lattice may have no point on the line itself: take the points nearest to it and
+  // average them per position along the line.
+  std::vector<double> dist(p.size()), along(p.size());
+  double nearest = INFINITY;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r[3] = {p.x0[i] - a.line_start[0], p.y0[i] - a.line_start[1], p.z0[i] - a.line_start[2]};
+    along[i] = r[0] * axis[0] + r[1] * axis[1] + r[2] * axis[2];
+    double off2 = 0.0;
+    for (int d = 0; d < 3; ++d) off2 += std::pow(r[d] - along[i] * axis[d], 2);
+    dist[i] = std::sqrt(off2);
+    if (along[i] >= -1e-12 && along[i] <= length + 1e-12) nearest = std::min(nearest, dist[i]);
+  }
+  std::map<long, std::pair<double, int>> rows;  // key: position in units of 1e-9 m
+  const int comp = a.kind == AnalysisKind::Cantilever ? a.deflection_axis : -1;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (dist[i] > nearest * (1 + 1e-9) + 1e-12 || along[i] < -1e-12 || along[i] > length + 1e-12) continue;
+    double u;
+    if (comp < 0) {
+      u = (p.x[i] - p.x0[i]) * axis[0] + (p.y[i] - p.y0[i]) * axis[1] + (p.z[i] - p.z0[i]) * axis[2];
+    } else {
+      u = comp == 0 ? p.x[i] - p.x0[i] : comp == 1 ? p.y[i] - p.y0[i] : p.z[i] - p.z0[i];
+    }
+    auto& row = rows[std::lround(along[i] * 1e9)];
+    row.first += u;
+    row.second += 1;
+  }
+  CentreLine out;
+  const double E = sc.material.youngs_modulus;
+  const double inertia = a.width * std::pow(a.height, 3) / 12.0;
+  for (const auto& [key, row] : rows) {
+    const double s = static_cast<double>(key) * 1e-9;
+    const double exact = a.kind == AnalysisKind::Cantilever
+                             ? a.force * s * s * (3.0 * length - s) / (6.0 * E * inertia)  // Euler-Bernoulli
+                             : a.force * s / (E * a.area);                                 // Hooke
+    const double computed = row.first / row.second;
+    out.position.push_back(s);
+    out.computed.push_back(computed);
+    out.exact.push_back(exact);
+    if (s >= a.exclude_ends && s <= length - a.exclude_ends && exact != 0.0)
+      out.max_rel_error = std::max(out.max_rel_error, std::abs(computed / exact - 1.0));
+  }
+  return out;
+}
+
+}  // namespace periship::app

@@ -1,0 +1,23 @@
+#include "app/check_case.hpp"
+
+#include <iostream>
+
+#include "app/model.hpp"
+#include "app/resolved_case.hpp"
+#include "scene/input_error.hpp"
+
+namespace periship::app {
+
+int check_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  try {
+    const scene::Scene sc = scene::read_scene(file, overrides);
+    const Model m = build_model(sc);  // regions that hold no point are input errors too
+    std::cout << resolved_case_yaml(sc, &m);
+    return 0;
+  } catch (const scene::InputError& e) {
+    std::cerr << "periship: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace periship::app

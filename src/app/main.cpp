@@ -1,0 +1,73 @@
+// periship command line.
+//   periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite]
+//   periship check CASE.yaml [--set key.path=value ...]
+// Exit codes: 0 done, 2 bad input (the message names the file, line and key), 1 other failure.
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/check_case.hpp"
+#include "app/run_case.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage:\n"
+    "  periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite] [--quiet]\n"
+    "  periship check CASE.yaml [--set key.path=value ...]\n";
+
+int usage_error(const std::string& message) {
+  std::cerr << "periship: " << message << "\n" << kUsage;
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  if (command != "run" && command != "check") return usage_error("unknown command '" + command + "'");
+  periship::app::RunOptions o;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* flag) -> const std::string* {
+      if (i + 1 >= args.size()) return nullptr;
+      (void)flag;
+      return &args[++i];
+    };
+    if (a == "--out") {
+      const auto* v = value("--out");
+      if (!v) return usage_error("--out needs a folder");
+      o.out_dir = *v;
+    } else if (a == "--set") {
+      const auto* v = value("--set");
+      if (!v) return usage_error("--set needs key.path=value");
+      o.overrides.push_back(*v);
+    } else if (a == "--threads") {
+      const auto* v = value("--threads");
+      char* end = nullptr;
+      const long n = v ? std::strtol(v->c_str(), &end, 10) : 0;
+      if (!v || *end != '\0' || n < 1 || n > 1024) return usage_error("--threads needs a whole number >= 1");
+      o.threads = static_cast<int>(n);
+    } else if (a == "--overwrite") {
+      o.overwrite = true;
+    } else if (a == "--quiet") {
+      o.progress = false;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage_error("unknown option '" + a + "'");
+    } else if (o.case_file.empty()) {
+      o.case_file = a;
+    } else {
+      return usage_error("more than one case file given ('" + a + "')");
+    }
+  }
+  if (o.case_file.empty()) return usage_error("no case file given");
+  if (command == "check") return periship::app::check_case(o.case_file, o.overrides);
+  if (o.out_dir.empty()) return usage_error("run needs --out DIR");
+  return periship::app::run_case(o);
+}

@@ -1,0 +1,72 @@
+#include "app/model.hpp"
+
+#include <cmath>
+
+#include "peri/stable_time_step.hpp"
+#include "scene/input_error.hpp"
+
+namespace periship::app {
+namespace {
+
+scene::InputError scene_error(const scene::Scene& s, const std::string& key, const std::string& msg) {
+  return scene::InputError(s.file.string(), 0, key, msg);
+}
+
+}  // namespace
+
+Model build_model(const scene::Scene& sc) {
+  Model m;
+  peri::Solid& solid = m.solid;
+  solid.material = sc.material;
+  solid.family = sc.family;
+  solid.stiffness = sc.stiffness;
+  solid.fracture = sc.failure != scene::Failure::None;
+  if (sc.failure == scene::Failure::CompressionOnly) solid.material.law = peri::compression_only(sc.material.law);
+  for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
+    const auto& body = sc.bodies[b];
+    const auto id = static_cast<std::int32_t>(b);
+    std::size_t added = 0;
+    switch (body.shape) {
+      case scene::Shape::Box: added = peri::fill_box(solid.points, body.box, body.spacing, id); break;
+      case scene::Shape::Cylinder: added = peri::fill_cylinder(solid.points, body.cylinder, body.spacing, id); break;
+      case scene::Shape::Polygon: added = peri::fill_extruded_polygon(solid.points, body.polygon, body.spacing, id); break;
+    }
+    if (added == 0)
+      throw scene_error(sc, "bodies[" + std::to_string(b) + "]", "the body holds no lattice point; make it larger or the spacing smaller");
+  }
+  solid.build_bonds();
+  for (std::size_t c = 0; c < sc.conditions.size(); ++c) {
+    const auto& cs = sc.conditions[c];
+    peri::BoundaryCondition bc;
+    bc.kind = cs.kind;
+    bc.region = cs.region;
+    bc.components = cs.components;
+    bc.ramp_time = cs.ramp_time;
+    for (const auto& r : sc.regions)
+      if (r.name == cs.region) bc.points = peri::points_in_box(solid.points, r.box);
+    if (bc.points.empty())
+      throw scene_error(sc, "conditions[" + std::to_string(c) + "].region", "region '" + cs.region + "' holds no point");
+    switch (cs.kind) {
+      case peri::ConditionKind::Fixed: break;
+      case peri::ConditionKind::Velocity: bc.value = cs.velocity; break;
+      case peri::ConditionKind::BodyForce: {
+        double volume = 0.0;
+        for (const auto i : bc.points) volume += solid.points.volume[i];
+        for (int d = 0; d < 3; ++d) bc.value[d] = cs.force[d] / volume + cs.force_density[d];
+        break;
+      }
+    }
+    m.conditions.push_back(std::move(bc));
+  }
+  m.stable_time_step = peri::stable_time_step(solid.points, solid.bonds, solid.material.density);
+  m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
+  return m;
+}
+
+int condition_on(const std::vector<peri::BoundaryCondition>& conditions, const std::string& region) {
+  for (std::size_t c = 0; c < conditions.size(); ++c)
+    if (conditions[c].region == region) return static_cast<int>(c);
+  return -1;
+}
+
+}  // namespace periship::app

@@ -1,0 +1,36 @@
+#pragma once
+// A one-line progress report on stderr (simulated time, steps per second, time left), shown
+// only once a run has lasted a few seconds and then at most every two seconds.
+#include <chrono>
+#include <cstdio>
+
+namespace periship::app {
+
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled), start_(Clock::now()), last_(start_) {}
+  void update(long step, long total_steps, double sim_time) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    const double since_start = seconds(now - start_);
+    if (since_start < 3.0 || seconds(now - last_) < 2.0) return;
+    last_ = now;
+    shown_ = true;
+    const double rate = step / since_start;
+    const double left = rate > 0 ? (total_steps - step) / rate : 0.0;
+    std::fprintf(stderr, "\r  t = %.4g s  step %ld/%ld  %.0f steps/s  ~%.0f s left   ", sim_time, step,
+                 total_steps, rate, left);
+    std::fflush(stderr);
+  }
+  void done() {
+    if (shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+  bool enabled_, shown_ = false;
+  Clock::time_point start_, last_;
+};
+
+}  // namespace periship::app

@@ -1,0 +1,123 @@
+#include "app/resolved_case.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include "peri/material.hpp"
+
+namespace periship::app {
+namespace {
+
+void vec(YAML::Emitter& e, const char* key, const peri::Vec3& v) {
+  e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq;
+}
+std::string components(const std::array<bool, 3>& c) {
+  std::string s;
+  for (int d = 0; d < 3; ++d)
+    if (c[d]) s += static_cast<char>('x' + d);
+  return s;
+}
+
+}  // namespace
+
+std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::Comment("resolved case: SI units, defaults filled in; derived values are for information");
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << sc.name;
+  e << YAML::Key << "material" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "youngs_modulus" << YAML::Value << sc.material.youngs_modulus
+    << YAML::Key << "density" << YAML::Value << sc.material.density
+    << YAML::Key << "critical_stretch_tension" << YAML::Value << sc.material.law.s0_tension
+    << YAML::Key << "critical_stretch_compression" << YAML::Value << sc.material.law.s0_compression
+    << YAML::Key << "failure" << YAML::Value << std::string(scene::to_string(sc.failure))
+    << YAML::EndMap;
+  e << YAML::Key << "discretisation" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "horizon_factor" << YAML::Value << sc.family.horizon_factor
+    << YAML::Key << "partial_volume" << YAML::Value << sc.family.partial_volume
+    << YAML::Key << "surface_correction" << YAML::Value << sc.stiffness.surface_correction << YAML::EndMap;
+  e << YAML::Key << "bodies" << YAML::Value << YAML::BeginSeq;
+  for (const auto& b : sc.bodies) {
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << b.name
+      << YAML::Key << "shape" << YAML::Value << std::string(scene::to_string(b.shape))
+      << YAML::Key << "spacing" << YAML::Value << b.spacing;
+    switch (b.shape) {
+      case scene::Shape::Box: vec(e, "min", b.box.min); vec(e, "max", b.box.max); break;
+      case scene::Shape::Cylinder:
+        vec(e, "centre", {b.cylinder.cx, b.cylinder.cy, b.cylinder.z_min});
+        e << YAML::Key << "radius" << YAML::Value << b.cylinder.radius
+          << YAML::Key << "length" << YAML::Value << b.cylinder.z_max - b.cylinder.z_min;
+        break;
+      case scene::Shape::Polygon: {
+        e << YAML::Key << "vertices_x" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (const auto& v : b.polygon.vertices) e << v[0];
+        e << YAML::EndSeq << YAML::Key << "vertices_y" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (const auto& v : b.polygon.vertices) e << v[1];
+        e << YAML::EndSeq << YAML::Key << "z_min" << YAML::Value << b.polygon.z_min
+          << YAML::Key << "z_max" << YAML::Value << b.polygon.z_max;
+        break;
+      }
+    }
+    const double delta = sc.family.horizon_factor * b.spacing;
+    e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap
+      << YAML::Key << "horizon" << YAML::Value << delta
+      << YAML::Key << "micromodulus" << YAML::Value << peri::micromodulus(sc.material, delta) << YAML::EndMap;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "regions" << YAML::Value << YAML::BeginSeq;
+  for (const auto& r : sc.regions) {
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << r.name;
+    vec(e, "min", r.box.min);
+    vec(e, "max", r.box.max);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::Key << "conditions" << YAML::Value << YAML::BeginSeq;
+  for (const auto& c : sc.conditions) {
+    e << YAML::BeginMap << YAML::Key << "region" << YAML::Value << c.region
+      << YAML::Key << "kind" << YAML::Value << std::string(scene::to_string(c.kind))
+      << YAML::Key << "components" << YAML::Value << components(c.components)
+      << YAML::Key << "ramp_time" << YAML::Value << c.ramp_time;
+    if (c.kind == peri::ConditionKind::Velocity) vec(e, "velocity", c.velocity);
+    if (c.kind == peri::ConditionKind::BodyForce) { vec(e, "force", c.force); vec(e, "force_density", c.force_density); }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  const auto& s = sc.solver;
+  e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "method" << YAML::Value << std::string(scene::to_string(s.method))
+    << YAML::Key << "safety_factor" << YAML::Value << s.safety_factor
+    << YAML::Key << "time_step" << YAML::Value << s.time_step
+    << YAML::Key << "end_time" << YAML::Value << s.end_time
+    << YAML::Key << "steps" << YAML::Value << s.max_steps
+    << YAML::Key << "stop_after_drop" << YAML::Value << s.stop_after_drop
+    << YAML::Key << "adr_max_iterations" << YAML::Value << s.adr_max_iterations
+    << YAML::Key << "adr_tolerance" << YAML::Value << s.adr_tolerance << YAML::EndMap;
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "history_every" << YAML::Value << sc.output.history_every
+    << YAML::Key << "snapshots" << YAML::Value << sc.output.snapshots << YAML::EndMap;
+  const auto& a = sc.analysis;
+  e << YAML::Key << "analysis" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "kind" << YAML::Value << std::string(scene::to_string(a.kind));
+  if (a.kind != scene::AnalysisKind::None) {
+    e << YAML::Key << "region" << YAML::Value << a.region << YAML::Key << "axis" << YAML::Value << std::string(1, static_cast<char>('x' + a.axis))
+      << YAML::Key << "area" << YAML::Value << a.area << YAML::Key << "gauge_length" << YAML::Value << a.gauge_length
+      << YAML::Key << "span" << YAML::Value << a.span << YAML::Key << "width" << YAML::Value << a.width
+      << YAML::Key << "height" << YAML::Value << a.height << YAML::Key << "force" << YAML::Value << a.force;
+    vec(e, "line_start", a.line_start);
+    vec(e, "line_end", a.line_end);
+    e << YAML::Key << "exclude_ends" << YAML::Value << a.exclude_ends;
+  }
+  e << YAML::EndMap;
+  if (m) {
+    e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap
+      << YAML::Key << "points" << YAML::Value << m->solid.points.size()
+      << YAML::Key << "directed_bonds" << YAML::Value << m->solid.bonds.size()
+      << YAML::Key << "stable_time_step" << YAML::Value << m->stable_time_step
+      << YAML::Key << "time_step" << YAML::Value << m->time_step << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace periship::app

@@ -1,0 +1,257 @@
+#include "io/results_file.hpp"
+
+#include "io/h5_handle.hpp"
+#include "io/h5_write.hpp"
+#include "io/xdmf_writer.hpp"
+
+#include <array>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+namespace periship::io {
+
+namespace {
+
+// One chunk per block write: a million appends cost ~1000 HDF5 writes per column, and each
+// write fills exactly one chunk.
+constexpr hsize_t kHistoryChunk = 1024;
+
+// Names become HDF5 link names; '/' would silently create nested groups.
+void check_name(const std::string& name, const char* what) {
+  if (name.empty() || name == "." || name.find('/') != std::string::npos)
+    throw std::invalid_argument(std::string("ResultsFile: invalid ") + what + " name '" + name +
+                                "' (must be non-empty and contain no '/')");
+}
+
+struct HistoryTable {
+  std::vector<H5Handle> columns;              // one extendable dataset per column
+  std::vector<std::vector<double>> pending;   // rows not yet written, per column
+  hsize_t written = 0;                        // rows already in the file
+};
+
+}  // namespace
+
+struct ResultsFile::Impl {
+  std::filesystem::path path;
+  H5Handle file;
+  std::map<std::string, HistoryTable> tables;
+  std::vector<SnapshotInfo> snapshots;
+  std::map<std::size_t, std::string> connectivity;  // point count -> /xdmf index dataset
+
+  void write_pending(HistoryTable& t) {
+    const hsize_t n = t.pending.front().size();
+    if (n == 0) return;
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+      const hid_t dset = t.columns[c].get();
+      const hsize_t new_size = t.written + n;
+      h5_check(H5Dset_extent(dset, &new_size), "H5Dset_extent (history)", path);
+      const H5Handle fspace = h5_own(H5Dget_space(dset), H5Sclose, "H5Dget_space (history)", path);
+      const hsize_t start = t.written;
+      h5_check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, &start, nullptr, &n, nullptr),
+               "H5Sselect_hyperslab (history)", path);
+      const H5Handle mspace =
+          h5_own(H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate_simple (history)", path);
+      h5_check(H5Dwrite(dset, H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT,
+                        t.pending[c].data()),
+               "H5Dwrite (history)", path);
+      t.pending[c].clear();
+    }
+    t.written += n;
+  }
+
+  // The Xdmf3 reader needs explicit Polyvertex connectivity 0..N-1; written once per point count.
+  const std::string& connectivity_for(std::size_t n) {
+    auto it = connectivity.find(n);
+    if (it != connectivity.end()) return it->second;
+    const std::string name = "polyvertex_" + std::to_string(n);
+    const H5Handle group = open_or_create_group(file.get(), "xdmf", path);
+    std::vector<std::int64_t> index(n);
+    std::iota(index.begin(), index.end(), std::int64_t{0});
+    const std::array<hsize_t, 1> dims{n};
+    write_dataset(group.get(), name, H5T_NATIVE_INT64, dims, index.data(), path);
+    return connectivity.emplace(n, "/xdmf/" + name).first->second;
+  }
+};
+
+ResultsFile::ResultsFile(const std::filesystem::path& h5_path)
+    : path_(h5_path), impl_(std::make_unique<Impl>()) {
+  // Errors become exceptions with messages; HDF5's own stack dump on stderr would only confuse.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  impl_->path = h5_path;
+  if (std::filesystem::exists(h5_path))
+    throw std::runtime_error("results file '" + h5_path.string() +
+                             "' already exists; refusing to overwrite it (choose another --out)");
+  impl_->file = h5_own(H5Fcreate(h5_path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
+                       H5Fclose, "H5Fcreate", h5_path);
+}
+
+ResultsFile::~ResultsFile() {
+  try {
+    close();
+  } catch (const std::exception& e) {
+    std::cerr << "periship: warning: closing '" << path_.string() << "' failed: " << e.what() << '\n';
+  } catch (...) {
+    std::cerr << "periship: warning: closing '" << path_.string() << "' failed\n";
+  }
+}
+
+ResultsFile::ResultsFile(ResultsFile&&) noexcept = default;
+
+ResultsFile& ResultsFile::operator=(ResultsFile&& other) noexcept {
+  if (this != &other) {
+    ResultsFile old(std::move(*this));  // its destructor closes the file this one held
+    path_ = std::move(other.path_);
+    impl_ = std::move(other.impl_);
+  }
+  return *this;
+}
+
+ResultsFile::Impl& ResultsFile::impl() {
+  if (!impl_) throw std::logic_error("ResultsFile '" + path_.string() + "' used after close()");
+  return *impl_;
+}
+
+void ResultsFile::define_history(const std::string& table, const std::vector<std::string>& columns) {
+  Impl& m = impl();
+  check_name(table, "history table");
+  if (columns.empty())
+    throw std::invalid_argument("ResultsFile: history table '" + table + "' has no columns");
+  if (m.tables.count(table))
+    throw std::invalid_argument("ResultsFile: history table '" + table + "' defined twice");
+  for (const auto& c : columns) check_name(c, "history column");
+
+  const H5Handle history = open_or_create_group(m.file.get(), "history", m.path);
+  const H5Handle group = open_or_create_group(history.get(), table, m.path);
+  write_attribute(group.get(), "columns", columns, m.path);
+
+  const hsize_t initial = 0, unlimited = H5S_UNLIMITED;
+  const H5Handle space = h5_own(H5Screate_simple(1, &initial, &unlimited), H5Sclose,
+                                "H5Screate_simple (history)", m.path);
+  const H5Handle dcpl = h5_own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "H5Pcreate", m.path);
+  h5_check(H5Pset_chunk(dcpl.get(), 1, &kHistoryChunk), "H5Pset_chunk", m.path);
+
+  HistoryTable t;
+  for (const auto& c : columns) {
+    t.columns.push_back(h5_own(H5Dcreate2(group.get(), c.c_str(), H5T_NATIVE_DOUBLE, space.get(),
+                                          H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                               H5Dclose, "H5Dcreate2 /history/" + table + "/" + c, m.path));
+    t.pending.emplace_back().reserve(kHistoryChunk);
+  }
+  m.tables.emplace(table, std::move(t));
+}
+
+void ResultsFile::append_history(const std::string& table, std::span<const double> row) {
+  Impl& m = impl();
+  const auto it = m.tables.find(table);
+  if (it == m.tables.end())
+    throw std::invalid_argument("ResultsFile: history table '" + table + "' was never defined");
+  HistoryTable& t = it->second;
+  if (row.size() != t.columns.size())
+    throw std::invalid_argument("ResultsFile: history table '" + table + "' has " +
+                                std::to_string(t.columns.size()) + " columns, row has " +
+                                std::to_string(row.size()) + " values");
+  for (std::size_t c = 0; c < row.size(); ++c) t.pending[c].push_back(row[c]);
+  if (t.pending.front().size() >= kHistoryChunk) m.write_pending(t);
+}
+
+void ResultsFile::write_point_field_static(const std::string& name, std::span<const int> values) {
+  Impl& m = impl();
+  check_name(name, "point field");
+  const H5Handle points = open_or_create_group(m.file.get(), "points", m.path);
+  if (h5_exists(points.get(), name, m.path))
+    throw std::invalid_argument("ResultsFile: point field '/points/" + name + "' written twice");
+  const std::array<hsize_t, 1> dims{values.size()};
+  write_dataset(points.get(), name, H5T_NATIVE_INT, dims, values.data(), m.path);
+}
+
+void ResultsFile::write_snapshot(double time, std::int64_t step, const SnapshotFields& f) {
+  Impl& m = impl();
+  const std::size_t n = f.x.size();
+  for (const auto& s : {f.y, f.z, f.ux, f.uy, f.uz, f.damage})
+    if (s.size() != n)
+      throw std::invalid_argument("ResultsFile: snapshot fields differ in length (x has " +
+                                  std::to_string(n) + ", another has " + std::to_string(s.size()) + ")");
+
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu", m.snapshots.size());
+  const H5Handle snaps = open_or_create_group(m.file.get(), "snapshots", m.path);
+  const H5Handle group = h5_own(H5Gcreate2(snaps.get(), name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                                H5Gclose, std::string("H5Gcreate2 /snapshots/") + name, m.path);
+  write_attribute(group.get(), "time", time, m.path);
+  write_attribute(group.get(), "step", step, m.path);
+
+  // Interleave to N x 3 row-major, the layout XDMF's XYZ geometry and vector attributes expect.
+  std::vector<double> buf(3 * n);
+  const auto interleave = [&](std::span<const double> a, std::span<const double> b,
+                              std::span<const double> c) {
+    for (std::size_t i = 0; i < n; ++i) {
+      buf[3 * i] = a[i];
+      buf[3 * i + 1] = b[i];
+      buf[3 * i + 2] = c[i];
+    }
+  };
+  const std::array<hsize_t, 2> dims3{n, 3};
+  const std::array<hsize_t, 1> dims1{n};
+  interleave(f.x, f.y, f.z);
+  write_dataset(group.get(), "position", H5T_NATIVE_DOUBLE, dims3, buf.data(), m.path);
+  interleave(f.ux, f.uy, f.uz);
+  write_dataset(group.get(), "displacement", H5T_NATIVE_DOUBLE, dims3, buf.data(), m.path);
+  write_dataset(group.get(), "damage", H5T_NATIVE_DOUBLE, dims1, f.damage.data(), m.path);
+
+  const std::string connectivity = n > 0 ? m.connectivity_for(n) : std::string();
+  m.snapshots.push_back({std::string("/snapshots/") + name, time, n, connectivity});
+  flush();
+  std::filesystem::path xdmf = m.path;
+  write_xdmf_for_snapshots(xdmf.replace_extension(".xdmf"), m.path.filename().string(), m.snapshots);
+}
+
+void ResultsFile::set_attribute(const std::string& name, double value) {
+  Impl& m = impl();
+  check_name(name, "attribute");
+  write_attribute(m.file.get(), name, value, m.path);
+}
+
+void ResultsFile::set_attribute(const std::string& name, const std::string& value) {
+  Impl& m = impl();
+  check_name(name, "attribute");
+  write_attribute(m.file.get(), name, value, m.path);
+}
+
+void ResultsFile::flush() {
+  Impl& m = impl();
+  for (auto& [name, t] : m.tables) m.write_pending(t);
+  h5_check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), "H5Fflush", m.path);
+}
+
+void ResultsFile::close() {
+  if (!impl_) return;
+  // Take ownership first: whatever fails below, the handles are released and close() is done.
+  std::unique_ptr<Impl> m = std::move(impl_);
+  std::exception_ptr first_error;
+  try {
+    for (auto& [name, t] : m->tables) m->write_pending(t);
+  } catch (...) {
+    first_error = std::current_exception();
+  }
+  m->tables.clear();  // closes the datasets before the file
+  if (H5Fclose(m->file.release()) < 0 && !first_error) {
+    try {
+      throw_h5_error("H5Fclose", m->path);
+    } catch (...) {
+      first_error = std::current_exception();
+    }
+  }
+  try {  // the .xdmf is still useful if only the last history block was lost
+    std::filesystem::path xdmf = m->path;
+    write_xdmf_for_snapshots(xdmf.replace_extension(".xdmf"), m->path.filename().string(), m->snapshots);
+  } catch (...) {
+    if (!first_error) first_error = std::current_exception();
+  }
+  if (first_error) std::rethrow_exception(first_error);
+}
+
+}  // namespace periship::io

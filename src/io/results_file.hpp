@@ -1,0 +1,65 @@
+#pragma once
+// DIR/results.h5: time histories under /history/<table>/<column>, per-point constants under
+// /points, particle snapshots under /snapshots/NNNNNN, and results.xdmf beside it for ParaView.
+// The HDF5 details live in the .cpp (pimpl), so including this header does not pull in hdf5.h.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace periship::io {
+
+// One snapshot's point data as struct-of-arrays; every span has the same length N.
+struct SnapshotFields {
+  std::span<const double> x, y, z, ux, uy, uz, damage;
+};
+
+// Call order: construct, define_history (per table), then any mix of append_history /
+// write_point_field_static / write_snapshot / set_attribute / flush, then close() or destruction.
+// HDF5 failures throw std::runtime_error naming the operation and the file; bad arguments
+// (unknown table, wrong sizes, names with '/') throw std::invalid_argument.
+class ResultsFile {
+ public:
+  // Creates the file; throws if it already exists (never overwrites a run) or cannot be created.
+  explicit ResultsFile(const std::filesystem::path& h5_path);
+  // Same as close(), but errors are reported on stderr instead of thrown.
+  ~ResultsFile();
+  ResultsFile(ResultsFile&&) noexcept;
+  ResultsFile& operator=(ResultsFile&&) noexcept;  // closes the file this one held first
+  ResultsFile(const ResultsFile&) = delete;
+  ResultsFile& operator=(const ResultsFile&) = delete;
+
+  // Group /history/<table> with one extendable, chunked 1-D double dataset per column, empty,
+  // plus a "columns" attribute recording the column order.
+  void define_history(const std::string& table, const std::vector<std::string>& columns);
+  // One value per column, buffered in memory and written in blocks (one chunk at a time).
+  void append_history(const std::string& table, std::span<const double> row);
+  // /points/<name> (e.g. body id), written once.
+  void write_point_field_static(const std::string& name, std::span<const int> values);
+  // /snapshots/NNNNNN (running index) with attributes time and step and datasets position
+  // (N x 3), displacement (N x 3), damage (N); then flush() and rewrite results.xdmf, so the
+  // snapshots so far stay viewable even if the run is killed.
+  void write_snapshot(double time, std::int64_t step, const SnapshotFields& f);
+  // Attributes on the root group; an existing attribute of that name is replaced.
+  void set_attribute(const std::string& name, double value);
+  void set_attribute(const std::string& name, const std::string& value);
+  // Writes the buffered history rows and flushes HDF5 to disk: after it returns the file is
+  // readable up to this point even if the process dies without running destructors.
+  void flush();
+  // Flushes, closes the file and writes results.xdmf (same stem as the .h5). Idempotent; any
+  // other call after close() throws std::logic_error.
+  void close();
+
+  const std::filesystem::path& path() const noexcept { return path_; }
+
+ private:
+  struct Impl;
+  Impl& impl();
+  std::filesystem::path path_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace periship::io

@@ -1,0 +1,263 @@
+// Case file -> Scene. Every key is read here with its unit and range; finish() rejects the rest.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "scene/case_reader.hpp"
+#include "scene/scene.hpp"
+
+namespace periship::scene {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <class Enum>
+Enum pick(Section& s, const std::string& key, Enum fallback, const std::vector<std::pair<std::string, Enum>>& options) {
+  std::vector<std::string> names;
+  for (const auto& o : options) names.push_back(o.first);
+  std::string def;
+  for (const auto& o : options)
+    if (o.second == fallback) def = o.first;
+  const std::string chosen = s.choice(key, def, names);
+  for (const auto& o : options)
+    if (o.first == chosen) return o.second;
+  return fallback;
+}
+
+peri::Box read_box(Section& s, const std::string& what) {
+  peri::Box b{s.required_vector3("min", Dimension::Length), s.required_vector3("max", Dimension::Length)};
+  for (int d = 0; d < 3; ++d)
+    if (!(b.max[d] > b.min[d])) throw s.error("max", what + ": max must exceed min in every coordinate");
+  return b;
+}
+
+void read_material(Section root, Scene& sc) {
+  Section m = root.child("material");
+  auto& mat = sc.material;
+  mat.youngs_modulus = m.quantity("youngs_modulus", Dimension::Pressure, 1.8e9, Range::positive());
+  mat.density = m.quantity("density", Dimension::Density, 900.0, Range::positive());
+  mat.law.s0_tension = m.quantity("critical_stretch_tension", Dimension::Dimensionless, 0.000625, Range::positive());
+  mat.law.s0_compression = m.quantity("critical_stretch_compression", Dimension::Dimensionless, 0.003133, Range::positive());
+  sc.failure = pick(m, "failure", Failure::Both,
+                    {{"both", Failure::Both}, {"compression_only", Failure::CompressionOnly}, {"none", Failure::None}});
+  m.finish();
+}
+
+void read_discretisation(Section root, Scene& sc) {
+  Section d = root.child("discretisation");
+  sc.family.horizon_factor = d.quantity("horizon_factor", Dimension::Dimensionless, 3.015, Range::between(1.0, 6.0));
+  sc.family.partial_volume = d.flag("partial_volume", true);
+  sc.stiffness.surface_correction = d.flag("surface_correction", true);
+  d.finish();
+}
+
+BodySpec read_body(Section b) {
+  BodySpec body;
+  body.name = b.text("name", "");
+  body.spacing = b.required_quantity("spacing", Dimension::Length, Range::positive());
+  body.shape = pick(b, "shape", Shape::Box,
+                    {{"box", Shape::Box}, {"cylinder", Shape::Cylinder}, {"polygon", Shape::Polygon}});
+  switch (body.shape) {
+    case Shape::Box:
+      body.box = read_box(b, "box");
+      for (int d = 0; d < 3; ++d)
+        if (body.box.max[d] - body.box.min[d] < body.spacing * (1 - 1e-9))
+          throw b.error("spacing", "the box is thinner than one lattice spacing; make spacing smaller");
+      break;
+    case Shape::Cylinder: {
+      const auto c = b.required_vector3("centre", Dimension::Length);
+      body.cylinder = {c[0], c[1], b.required_quantity("radius", Dimension::Length, Range::positive()),
+                       c[2], c[2] + b.required_quantity("length", Dimension::Length, Range::positive())};
+      break;
+    }
+    case Shape::Polygon: {
+      const auto xs = b.quantity_list("vertices_x", Dimension::Length);
+      const auto ys = b.quantity_list("vertices_y", Dimension::Length);
+      if (xs.size() < 3 || xs.size() != ys.size())
+        throw b.error("vertices_x", "a polygon needs vertices_x and vertices_y of equal length >= 3");
+      for (std::size_t i = 0; i < xs.size(); ++i) body.polygon.vertices.push_back({xs[i], ys[i]});
+      body.polygon.z_min = b.required_quantity("z_min", Dimension::Length);
+      body.polygon.z_max = b.required_quantity("z_max", Dimension::Length);
+      if (!(body.polygon.z_max > body.polygon.z_min)) throw b.error("z_max", "z_max must exceed z_min");
+      break;
+    }
+  }
+  b.finish();
+  return body;
+}
+
+std::array<bool, 3> read_components(Section& c) {
+  if (!c.has("components")) return {true, true, true};
+  std::string text = c.text("components", "xyz");
+  std::array<bool, 3> on{false, false, false};
+  for (const char ch : text) {
+    if (ch == 'x') on[0] = true;
+    else if (ch == 'y') on[1] = true;
+    else if (ch == 'z') on[2] = true;
+    else throw c.error("components", "use letters of 'xyz', e.g. z or xy");
+  }
+  return on;
+}
+
+ConditionSpec read_condition(Section c, const std::vector<RegionSpec>& regions) {
+  ConditionSpec cs;
+  cs.region = c.text("region", "");
+  if (std::none_of(regions.begin(), regions.end(), [&](const RegionSpec& r) { return r.name == cs.region; })) {
+    std::string names;
+    for (const auto& r : regions) names += (names.empty() ? "" : ", ") + r.name;
+    throw c.error("region", "no region named '" + cs.region + "' (regions: " + names + ")");
+  }
+  cs.kind = pick(c, "kind", peri::ConditionKind::Fixed,
+                 {{"fixed", peri::ConditionKind::Fixed}, {"velocity", peri::ConditionKind::Velocity},
+                  {"body_force", peri::ConditionKind::BodyForce}});
+  cs.components = read_components(c);
+  cs.ramp_time = c.quantity("ramp_time", Dimension::Time, 0.0, Range::non_negative());
+  switch (cs.kind) {
+    case peri::ConditionKind::Fixed:
+      break;
+    case peri::ConditionKind::Velocity:
+      cs.velocity = c.required_vector3("velocity", Dimension::Velocity);
+      break;
+    case peri::ConditionKind::BodyForce:
+      cs.force = c.vector3("force", Dimension::Force, {0, 0, 0});
+      cs.force_density = c.vector3("force_density", Dimension::ForceDensity, {0, 0, 0});
+      break;
+  }
+  c.finish();
+  return cs;
+}
+
+void read_solver(Section root, Scene& sc) {
+  Section s = root.child("solver");
+  auto& sv = sc.solver;
+  sv.method = pick(s, "method", Method::Verlet, {{"verlet", Method::Verlet}, {"adr", Method::Adr}});
+  sv.safety_factor = s.quantity("safety_factor", Dimension::Dimensionless, 0.8, {0.0, 1.0, false, true});
+  sv.time_step = s.quantity("time_step", Dimension::Time, 0.0, Range::non_negative());
+  sv.end_time = s.quantity("end_time", Dimension::Time, 0.0, Range::non_negative());
+  sv.max_steps = s.integer("steps", 0, 0, std::int64_t{1} << 40);
+  sv.stop_after_drop = s.quantity("stop_after_drop", Dimension::Dimensionless, 0.0, Range::between(0.0, 1.0));
+  sv.adr_max_iterations = s.integer("adr_max_iterations", 200000, 1, std::int64_t{1} << 40);
+  sv.adr_tolerance = s.quantity("adr_tolerance", Dimension::Dimensionless, 1e-6, Range::positive());
+  if (sv.method == Method::Verlet && sv.end_time == 0.0 && sv.max_steps == 0)
+    throw s.error("end_time", "a verlet run needs end_time or steps");
+  s.finish();
+}
+
+void read_output(Section root, Scene& sc) {
+  Section o = root.child("output");
+  sc.output.history_every = o.integer("history_every", 10, 1, std::int64_t{1} << 40);
+  sc.output.snapshots = o.integer("snapshots", 5, 0, 100000);
+  o.finish();
+}
+
+void read_analysis(Section root, Scene& sc) {
+  Section a = root.child("analysis");
+  auto& an = sc.analysis;
+  an.kind = pick(a, "kind", AnalysisKind::None,
+                 {{"none", AnalysisKind::None}, {"compression", AnalysisKind::Compression},
+                  {"bending", AnalysisKind::Bending}, {"bar_tension", AnalysisKind::BarTension},
+                  {"cantilever", AnalysisKind::Cantilever}});
+  auto need_region = [&] {
+    an.region = a.text("region", "");
+    if (std::none_of(sc.regions.begin(), sc.regions.end(), [&](const RegionSpec& r) { return r.name == an.region; }))
+      throw a.error("region", "no region named '" + an.region + "'");
+  };
+  const std::string axis = a.choice("axis", "z", {"x", "y", "z"});
+  an.axis = axis[0] - 'x';
+  switch (an.kind) {
+    case AnalysisKind::None:
+      break;
+    case AnalysisKind::Compression:
+      need_region();
+      an.area = a.required_quantity("area", Dimension::Area, Range::positive());
+      an.gauge_length = a.required_quantity("gauge_length", Dimension::Length, Range::positive());
+      break;
+    case AnalysisKind::Bending:
+      need_region();
+      an.span = a.required_quantity("span", Dimension::Length, Range::positive());
+      an.width = a.required_quantity("width", Dimension::Length, Range::positive());
+      an.height = a.required_quantity("height", Dimension::Length, Range::positive());
+      break;
+    case AnalysisKind::Cantilever:
+      an.width = a.required_quantity("width", Dimension::Length, Range::positive());
+      an.height = a.required_quantity("height", Dimension::Length, Range::positive());
+      an.deflection_axis = a.choice("deflection_axis", "z", {"x", "y", "z"})[0] - 'x';
+      [[fallthrough]];
+    case AnalysisKind::BarTension:
+      an.area = a.quantity("area", Dimension::Area, 0.0, Range::non_negative());
+      an.force = a.required_quantity("force", Dimension::Force);
+      an.line_start = a.required_vector3("line_start", Dimension::Length);
+      an.line_end = a.required_vector3("line_end", Dimension::Length);
+      an.exclude_ends = a.quantity("exclude_ends", Dimension::Length, 0.0, Range::non_negative());
+      if (an.kind == AnalysisKind::BarTension && an.area <= 0.0)
+        throw a.error("area", "bar_tension needs the cross-section area");
+      break;
+  }
+  a.finish();
+}
+
+Scene build(Section root, const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) root.apply_override(o);
+  Scene sc;
+  sc.file = root.file();
+  sc.name = root.text("name", "case");
+  root.text("description", "");
+  read_material(root, sc);
+  read_discretisation(root, sc);
+  auto bodies = root.children("bodies");
+  if (bodies.empty()) throw root.error("bodies", "a case needs at least one body");
+  for (auto& b : bodies) sc.bodies.push_back(read_body(b));
+  for (auto& r : root.children("regions")) {
+    RegionSpec rs;
+    rs.name = r.text("name", "");
+    if (rs.name.empty()) throw r.error("name", "a region needs a name");
+    for (const auto& other : sc.regions)
+      if (other.name == rs.name) throw r.error("name", "two regions are named '" + rs.name + "'");
+    rs.box = read_box(r, "region");
+    r.finish();
+    sc.regions.push_back(rs);
+  }
+  for (auto& c : root.children("conditions")) sc.conditions.push_back(read_condition(c, sc.regions));
+  read_solver(root, sc);
+  read_output(root, sc);
+  read_analysis(root, sc);
+  root.finish();
+  return sc;
+}
+
+}  // namespace
+
+Scene read_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  return build(Section::load_file(file), overrides);
+}
+Scene read_scene_string(const std::string& yaml, const std::string& pseudo_file,
+                        const std::vector<std::string>& overrides) {
+  return build(Section::load_string(yaml, pseudo_file), overrides);
+}
+
+std::string_view to_string(Shape s) {
+  switch (s) { case Shape::Box: return "box"; case Shape::Cylinder: return "cylinder"; case Shape::Polygon: return "polygon"; }
+  return "?";
+}
+std::string_view to_string(Failure f) {
+  switch (f) { case Failure::Both: return "both"; case Failure::CompressionOnly: return "compression_only"; case Failure::None: return "none"; }
+  return "?";
+}
+std::string_view to_string(Method m) { return m == Method::Verlet ? "verlet" : "adr"; }
+std::string_view to_string(AnalysisKind k) {
+  switch (k) {
+    case AnalysisKind::None: return "none"; case AnalysisKind::Compression: return "compression";
+    case AnalysisKind::Bending: return "bending"; case AnalysisKind::BarTension: return "bar_tension";
+    case AnalysisKind::Cantilever: return "cantilever";
+  }
+  return "?";
+}
+std::string_view to_string(peri::ConditionKind k) {
+  switch (k) {
+    case peri::ConditionKind::Fixed: return "fixed"; case peri::ConditionKind::Velocity: return "velocity";
+    case peri::ConditionKind::BodyForce: return "body_force";
+  }
+  return "?";
+}
+
+}  // namespace periship::scene

@@ -1,0 +1,104 @@
+#pragma once
+// A validated case: plain structs with defaults, filled from a case file by read_scene().
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "peri/boundary.hpp"
+#include "peri/lattice.hpp"
+#include "peri/material.hpp"
+
+namespace periship::scene {
+
+using peri::Vec3;
+
+enum class Shape { Box, Cylinder, Polygon };
+enum class Failure { Both, CompressionOnly, None };
+enum class Method { Verlet, Adr };
+enum class AnalysisKind { None, Compression, Bending, BarTension, Cantilever };
+
+struct BodySpec {
+  std::string name;
+  Shape shape = Shape::Box;
+  peri::Box box{};
+  peri::Cylinder cylinder{};
+  peri::ExtrudedPolygon polygon{};
+  double spacing = 0.0;  // lattice spacing dx, m
+};
+
+struct RegionSpec {
+  std::string name;
+  peri::Box box{};
+};
+
+struct ConditionSpec {
+  std::string region;
+  peri::ConditionKind kind = peri::ConditionKind::Fixed;
+  std::array<bool, 3> components{true, true, true};
+  Vec3 velocity{0, 0, 0};       // m/s (kind velocity)
+  Vec3 force{0, 0, 0};          // total force over the region, N (kind body_force)
+  Vec3 force_density{0, 0, 0};  // N/m^3 (kind body_force; added to force / region volume)
+  double ramp_time = 0.0;       // s
+};
+
+struct SolverSpec {
+  Method method = Method::Verlet;
+  double safety_factor = 0.8;  // times the Silling-Askari stable step
+  double time_step = 0.0;      // s; 0: automatic
+  double end_time = 0.0;       // s (verlet)
+  std::int64_t max_steps = 0;  // 0: from end_time
+  // Stop once the load has fallen below this fraction of its peak after the peak (0: never).
+  double stop_after_drop = 0.0;
+  std::int64_t adr_max_iterations = 200000;
+  double adr_tolerance = 1e-6;
+};
+
+struct OutputSpec {
+  std::int64_t history_every = 10;  // steps between history rows
+  std::int64_t snapshots = 5;       // snapshots over the run (first and last included)
+};
+
+struct AnalysisSpec {
+  AnalysisKind kind = AnalysisKind::None;
+  std::string region;              // the loaded region whose reaction is the load
+  int axis = 2;                    // load axis (0 x, 1 y, 2 z)
+  double area = 0.0;               // compression: loaded cross-section a^2, m^2
+  double gauge_length = 0.0;       // compression: specimen length for the strain, m
+  double span = 0.0, width = 0.0, height = 0.0;  // bending (eq 11), cantilever length = span
+  double force = 0.0;              // bar/cantilever: applied end load, N
+  Vec3 line_start{0, 0, 0};        // bar/cantilever: centre line from the fixed end ...
+  Vec3 line_end{0, 0, 0};          // ... to the loaded end
+  double exclude_ends = 0.0;       // bar/cantilever: length left out at each end, m
+  int deflection_axis = 2;         // cantilever: direction of the load and deflection
+};
+
+struct Scene {
+  std::filesystem::path file;
+  std::string name;
+  peri::Material material;
+  Failure failure = Failure::Both;
+  peri::FamilyOptions family;
+  peri::StiffnessOptions stiffness;
+  std::vector<BodySpec> bodies;
+  std::vector<RegionSpec> regions;
+  std::vector<ConditionSpec> conditions;
+  SolverSpec solver;
+  OutputSpec output;
+  AnalysisSpec analysis;
+};
+
+// Reads and validates a case file, with command-line overrides ("key.path=value") applied
+// first. Throws scene::InputError naming the file, line and key.
+Scene read_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+Scene read_scene_string(const std::string& yaml, const std::string& pseudo_file,
+                        const std::vector<std::string>& overrides);
+
+std::string_view to_string(Shape);
+std::string_view to_string(Failure);
+std::string_view to_string(Method);
+std::string_view to_string(AnalysisKind);
+std::string_view to_string(peri::ConditionKind);
+
+}  // namespace periship::scene
