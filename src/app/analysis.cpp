@@ -55,14 +55,16 @@ std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri:
   if (spec_.kind == AnalysisKind::Bending && first_damage_time_ < 0.0) {
     // Height of the first broken bonds above the beam's bottom, as a fraction of its depth.
     const auto& b = m.solid.bonds;
-    double sum = 0.0;
+    double sum_x = 0.0, sum_z = 0.0;
     std::size_t count = 0;
     for (std::size_t i = 0; i < m.solid.points.size(); ++i)
       for (auto k = b.offset[i]; k < b.offset[i + 1]; ++k)
-        if (!b.intact(k)) { sum += m.solid.points.z0[i]; ++count; }
+        if (!b.intact(k)) { sum_x += m.solid.points.x0[i]; sum_z += m.solid.points.z0[i]; ++count; }
     if (count > 0) {
       first_damage_time_ = t;
-      first_damage_height_ = (sum / static_cast<double>(count) - bottom_) / spec_.height;
+      first_damage_load_ = P;
+      first_damage_x_ = sum_x / static_cast<double>(count);
+      first_damage_height_ = (sum_z / static_cast<double>(count) - bottom_) / spec_.height;
     }
   }
   if (spec_.kind == AnalysisKind::Compression)
@@ -88,7 +90,9 @@ void LoadAnalysis::summarise(io::Json& s) const {
     s["strength_Pa"] = 3.0 * peak_load_ * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height);  // eq 11
     s["load_drop_after_peak"] = peak_load_ > 0.0 ? 1.0 - min_load_after_peak_ / peak_load_ : 0.0;
     s["first_damage_time_s"] = first_damage_time_;
-    s["first_damage_height_fraction"] = first_damage_height_;
+    s["first_damage_height_fraction"] = first_damage_height_;  // 0: bottom (tension), 1: top
+    s["first_damage_x_m"] = first_damage_x_;
+    s["first_damage_stress_Pa"] = 3.0 * first_damage_load_ * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height);
   }
 }
 

@@ -28,7 +28,8 @@ class LoadAnalysis {
   int condition_ = -1;
   double peak_load_ = 0.0, peak_time_ = 0.0, peak_displacement_ = 0.0, last_load_ = 0.0;
   double peak_kinetic_ratio_ = 0.0, min_load_after_peak_ = 0.0;
-  double first_damage_time_ = -1.0, first_damage_height_ = 0.0;  // bending: where it starts
+  // Bending: when, where and at what load the first bonds broke.
+  double first_damage_time_ = -1.0, first_damage_height_ = 0.0, first_damage_x_ = 0.0, first_damage_load_ = 0.0;
   double bottom_ = 0.0;
 };
 

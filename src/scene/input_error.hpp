@@ -28,11 +28,12 @@ class InputError : public std::runtime_error {
   // "FILE:LINE: key 'KEY': MESSAGE", the compiler-style form editors can jump to.
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
+    // append() rather than operator+: GCC 12 raises a false -Wrestrict on "x" + string.
     std::string out = file;
-    if (line > 0) out += ":" + std::to_string(line);
-    out += ": ";
-    if (!key.empty()) out += "key '" + key + "': ";
-    return out + message;
+    if (line > 0) out.append(":").append(std::to_string(line));
+    out.append(": ");
+    if (!key.empty()) out.append("key '").append(key).append("': ");
+    return out.append(message);
   }
 
  private:
