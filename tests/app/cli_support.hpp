@@ -1,0 +1,36 @@
+#pragma once
+// Runs the periship binary as a user would and captures its exit code and output.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+
+namespace periship::test {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+inline Outcome run_periship(const std::string& args) {
+  const std::string cmd = std::string(PERISHIP_BINARY) + " " + args + " 2>&1";
+  Outcome o;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return o;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) o.output += buf.data();
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("periship_test_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+inline std::string source_path(const std::string& rel) { return std::string(PERISHIP_SOURCE_DIR) + "/" + rel; }
+
+}  // namespace periship::test

@@ -1,0 +1,52 @@
+// Small versions of the calibration cases, checked against the paper's figures and the
+// analytic solutions with the tolerances.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "app/model.hpp"
+#include "app/run_case.hpp"
+#include "cli_support.hpp"
+#include "tolerance.hpp"
+
+using namespace periship::test;
+
+namespace {
+// Reads one number from summary.json (flat keys only: enough for these figures).
+double summary_value(const std::filesystem::path& dir, const std::string& key) {
+  std::ifstream in(dir / "summary.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const auto at = text.find("\"" + key + "\":");
+  if (at == std::string::npos) return NAN;
+  return std::stod(text.substr(at + key.size() + 3));
+}
+double run_and_read(const std::string& name, const std::string& case_file, const std::string& sets,
+                    const std::string& key, std::filesystem::path* dir_out = nullptr) {
+  const auto dir = fresh_dir(name);
+  const Outcome o = run_periship("run " + source_path(case_file) + " --out " + dir.string() + " --quiet " + sets);
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  if (dir_out) *dir_out = dir;
+  return summary_value(dir, key);
+}
+}  // namespace
+
+TEST(Calibration, CompressionStrengthWithin10PercentOfPaper) {
+  // The indenter at 0.2 m/s instead of 0.02 (10x fewer steps); quasi-static all the same:
+  // kinetic energy under 1 % of the strain energy at the peak (measured 0.3 %).
+  std::filesystem::path dir;
+  const double strength = run_and_read("compression", "cases/calibration/compression.yaml",
+                                       "--set conditions[1].velocity=[0,0,-0.2] --set conditions[1].ramp_time=0.5ms",
+                                       "strength_Pa", &dir);
+  EXPECT_TRUE(near_rel(strength, 5.6e6, 0.10));
+  EXPECT_LT(summary_value(dir, "kinetic_to_strain_energy_at_peak"), 0.01);
+  // Elastic slope before failure: the corrected PD solid is E stiff (5 %: the loaders' and
+  // the free surfaces' nonlocal boundary layers).
+  EXPECT_TRUE(near_rel(summary_value(dir, "apparent_modulus_Pa"), 1.8e9, 0.05));
+}
+
+TEST(Calibration, TensionAdrMatchesElasticBar) {
+  EXPECT_LT(run_and_read("tension", "cases/calibration/tension_adr.yaml", "", "max_rel_error"), 0.05);
+}

@@ -1,0 +1,39 @@
+#!/usr/bin/python3
+"""Draws the centre-line displacement of a quasi-static (ADR) run against the analytic
+solution (paper Figs 9 and 10).
+
+usage: /usr/bin/python3 tools/plot_centre_line.py OUT_DIR   -> OUT_DIR/centre_line.png
+"""
+import json
+import sys
+from pathlib import Path
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(out_dir: Path) -> None:
+    summary = json.loads((out_dir / "summary.json").read_text())
+    with h5py.File(out_dir / "results.h5", "r") as f:
+        g = f["history/centre_line"]
+        x, pd, exact = g["position_m"][:], g["computed_m"][:], g["exact_m"][:]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=120)
+    ax.plot(x * 1e3, exact * 1e6, "k-", lw=1.2, label="analytic")
+    ax.plot(x * 1e3, pd * 1e6, "o", ms=3.5, label="periship (ADR)")
+    ax.set_xlabel("position along the centre line (mm)")
+    ax.set_ylabel("displacement (um)")
+    ax.set_title(f"{summary['case']}: max relative error {100 * summary['max_rel_error']:.2f} % away from the ends")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out_dir / "centre_line.png")
+    print(out_dir / "centre_line.png")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        raise SystemExit(__doc__)
+    main(Path(sys.argv[1]))
