@@ -82,6 +82,7 @@ BodySpec read_body(Section b) {
       break;
     }
   }
+  b.has_child("derived");  // written by the resolved case for information; ignored on input
   b.finish();
   return body;
 }
@@ -221,6 +222,7 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
   read_solver(root, sc);
   read_output(root, sc);
   read_analysis(root, sc);
+  root.has_child("derived");  // as above: a resolved case reads back as the same case
   root.finish();
   return sc;
 }
