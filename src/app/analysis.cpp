@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 
-#include "peri/measures.hpp"
 
 namespace periship::app {
 
@@ -38,7 +37,8 @@ std::vector<std::string> LoadAnalysis::columns() const {
   }
 }
 
-std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri::Vec3>& reactions, double t) {
+std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri::Vec3>& reactions, double t,
+                                         double kinetic, double elastic) {
   if (condition_ < 0) return {};
   const double P = load(reactions), u = mean_displacement(m);
   last_load_ = P;
@@ -47,8 +47,6 @@ std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri:
     peak_time_ = t;
     peak_displacement_ = u;
     min_load_after_peak_ = P;
-    const double elastic = peri::elastic_energy(m.solid.points, m.solid.bonds, m.solid.material.law);
-    const double kinetic = peri::kinetic_energy(m.solid.points, m.solid.material.density);
     peak_kinetic_ratio_ = elastic > 0.0 ? kinetic / elastic : 0.0;
   }
   min_load_after_peak_ = std::min(min_load_after_peak_, P);

@@ -16,7 +16,9 @@ class LoadAnalysis {
   LoadAnalysis(const scene::Scene& scene, const Model& model);
   // History columns this analysis adds to every row, and their values now.
   std::vector<std::string> columns() const;
-  std::vector<double> sample(const Model& model, const std::vector<peri::Vec3>& reactions, double t);
+  // kinetic and elastic are the energies now, J (the run samples them for its history anyway).
+  std::vector<double> sample(const Model& model, const std::vector<peri::Vec3>& reactions, double t,
+                             double kinetic, double elastic);
   // Whether the load has dropped enough after its peak to end the run (solver.stop_after_drop).
   bool finished(double stop_after_drop) const;
   void summarise(io::Json& summary) const;

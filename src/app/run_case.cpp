@@ -97,9 +97,11 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     for (std::size_t c = 0; c < m.conditions.size(); ++c)
       if (m.conditions[c].kind != peri::ConditionKind::BodyForce)
         for (int d = 0; d < 3; ++d) row.push_back(verlet.reactions()[c][d]);
-    for (const double v : analysis.sample(m, verlet.reactions(), verlet.time())) row.push_back(v);
-    row.push_back(peri::kinetic_energy(m.solid.points, m.solid.material.density));
-    row.push_back(peri::elastic_energy(m.solid.points, m.solid.bonds, m.solid.material.law));
+    const double kinetic = peri::kinetic_energy(m.solid.points, m.solid.material.density);
+    const double elastic = peri::elastic_energy(m.solid.points, m.solid.bonds, m.solid.material.law);
+    for (const double v : analysis.sample(m, verlet.reactions(), verlet.time(), kinetic, elastic)) row.push_back(v);
+    row.push_back(kinetic);
+    row.push_back(elastic);
     row.push_back(peri::broken_bond_fraction(m.solid.bonds, m.solid.initial_bonds));
     out.append_history("loads", row);
   };

@@ -15,9 +15,7 @@ std::vector<double> fictitious_density(const Solid& s, double safety) {
   const std::size_t n = s.points.size();
   std::vector<double> lambda(n, 1.0);
   for (std::size_t i = 0; i < n; ++i) {
-    double sum = 0.0;
-    for (std::int64_t k = s.bonds.offset[i]; k < s.bonds.offset[i + 1]; ++k)
-      sum += s.bonds.stiffness[k] / s.bonds.length[k];
+    const double sum = stiffness_over_length_sum(s.bonds, i);
     if (sum > 0.0) lambda[i] = safety * 0.25 * sum;
   }
   return lambda;

@@ -23,9 +23,7 @@ bool try_add_bond(const Particles& p, std::size_t i, std::size_t j, const Family
   const double delta = pair_horizon(p, i, j, o);
   if (r > delta) return false;
   if (r == 0.0) throw std::invalid_argument("two material points share one position");
-  // The mean spacing keeps the partial volume symmetric for points of different spacing.
-  const double h = 0.5 * (p.spacing[i] + p.spacing[j]);
-  const double beta = o.partial_volume ? partial_volume_fraction(r, delta, h) : 1.0;
+  const double beta = bond_volume_fraction(p, i, j, r, o);
   // Force density on i uses V_j, so the force in newtons, V_i V_j c s beta, is the same from
   // both ends (action = reaction) even when volumes differ.
   b.neighbour.push_back(static_cast<std::int32_t>(j));

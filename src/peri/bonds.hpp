@@ -44,6 +44,23 @@ inline double partial_volume_fraction(double r, double delta, double dx) {
   return f > 0.0 ? f : 0.0;
 }
 
+// Volume fraction beta of the bond i -> j at reference distance r: the pair's horizon is the
+// larger of the two, the spacing their mean (symmetric for points of different spacing).
+inline double bond_volume_fraction(const Particles& p, std::size_t i, std::size_t j, double r,
+                                   const FamilyOptions& o) {
+  if (!o.partial_volume) return 1.0;
+  const double delta = horizon_of(p, i, o) > horizon_of(p, j, o) ? horizon_of(p, i, o) : horizon_of(p, j, o);
+  return partial_volume_fraction(r, delta, 0.5 * (p.spacing[i] + p.spacing[j]));
+}
+
+// Sum over the bonds of point i of k / |xi|: the stiffness bound of both the stable time step
+// and ADR's fictitious density.
+inline double stiffness_over_length_sum(const Bonds& b, std::size_t i) {
+  double sum = 0.0;
+  for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) sum += b.stiffness[k] / b.length[k];
+  return sum;
+}
+
 // All pairs (i, j), i != j, of the same body with |x_j - x_i| <= delta of the pair (the larger
 // of the two points' horizons, so the relation is symmetric). Cell list with side >= delta.
 // Bonds are listed per point in ascending neighbour index. Stiffness holds V_j * beta only.

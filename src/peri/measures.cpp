@@ -18,10 +18,7 @@ std::vector<double> damage(const Particles& p, const Bonds& b, const FamilyOptio
     double all = 0.0, intact = 0.0;
     for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
       const std::size_t j = b.neighbour[k];
-      const double delta = std::max(horizon_of(p, i, f), horizon_of(p, j, f));
-      const double h = 0.5 * (p.spacing[i] + p.spacing[j]);
-      const double beta = f.partial_volume ? partial_volume_fraction(b.length[k], delta, h) : 1.0;
-      const double v = p.volume[j] * beta;
+      const double v = p.volume[j] * bond_volume_fraction(p, i, j, b.length[k], f);
       all += v;
       if (b.intact(k)) intact += v;
     }

@@ -8,9 +8,7 @@ namespace periship::peri {
 double stable_time_step(const Particles& p, const Bonds& b, double density) {
   double dt = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    double sum = 0.0;
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k)
-      sum += b.stiffness[k] / b.length[k];
+    const double sum = stiffness_over_length_sum(b, i);
     if (sum > 0.0) dt = std::min(dt, std::sqrt(2.0 * density / sum));
   }
   return dt;

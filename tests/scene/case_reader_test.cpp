@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scene/error_of.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,15 +16,6 @@ namespace {
 
 Section load(const std::string& yaml) { return Section::load_string(yaml, "case.yaml"); }
 
-// what() of the InputError that fn throws, or a marker that makes the comparison fail.
-std::string error_of(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
 
 TEST(InputErrorFormat, FileLineKeyMessage) {
   const InputError e("case.yaml", 12, "solver.dt", "must be > 0");

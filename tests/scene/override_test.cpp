@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scene/error_of.hpp"
+
 #include <functional>
 #include <string>
 
@@ -19,14 +21,6 @@ const char* const kCase =
 
 Section load() { return Section::load_string(kCase, "case.yaml"); }
 
-std::string error_of(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
 
 TEST(Override, ReplacesExistingValues) {
   Section root = load();
