@@ -20,12 +20,18 @@ def main(out_dir: Path) -> None:
     with h5py.File(out_dir / "results.h5", "r") as f:
         g = f["history/centre_line"]
         x, pd, exact = g["position_m"][:], g["computed_m"][:], g["exact_m"][:]
+        timoshenko = g["exact_timoshenko_m"][:] if "exact_timoshenko_m" in g else None
     fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=120)
-    ax.plot(x * 1e3, exact * 1e6, "k-", lw=1.2, label="analytic")
+    ax.plot(x * 1e3, exact * 1e6, "k-", lw=1.2, label="Euler-Bernoulli" if timoshenko is not None else "analytic")
+    if timoshenko is not None:
+        ax.plot(x * 1e3, timoshenko * 1e6, "k--", lw=1.0, label="Timoshenko (with shear)")
     ax.plot(x * 1e3, pd * 1e6, "o", ms=3.5, label="periship (ADR)")
     ax.set_xlabel("position along the centre line (mm)")
     ax.set_ylabel("displacement (um)")
-    ax.set_title(f"{summary['case']}: max relative error {100 * summary['max_rel_error']:.2f} % away from the ends")
+    title = f"{summary['case']}: max rel. error {100 * summary['max_rel_error']:.2f} % away from the ends"
+    if "max_rel_error_timoshenko" in summary:
+        title += f"\n({100 * summary['max_rel_error_timoshenko']:.2f} % against Timoshenko)"
+    ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()

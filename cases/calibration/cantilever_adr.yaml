@@ -2,7 +2,10 @@
 # relaxation: the bending beam's section, 75 x 75 mm, 700 mm long, 5 mm spacing, clamped by
 # three fixed point layers beyond x = 0 and loaded by F = 5 N (downwards) spread over its last
 # point layer. Figure: the centre-line deflection against Euler-Bernoulli,
-# w(x) = F x^2 (3L - x) / (6 E I), I = b h^3 / 12; max_rel_error away from both ends.
+# w(x) = F x^2 (3L - x) / (6 E I), I = b h^3 / 12; max_rel_error away from both ends, where
+# "away" leaves out one beam depth plus one horizon (90 mm) at each end: Saint-Venant's end
+# zone of the clamp and of the spread load. The beam is stocky (L/h = 9.3), so summary.json
+# also gives max_rel_error_timoshenko against the deflection with shear (Cowper's kappa).
 #   periship run cases/calibration/cantilever_adr.yaml --out out/cantilever
 #   /usr/bin/python3 tools/plot_centre_line.py out/cantilever
 name: cantilever_adr
@@ -43,4 +46,4 @@ analysis:
   deflection_axis: z
   line_start: [0 mm, 37.5 mm, 37.5 mm]
   line_end: [700 mm, 37.5 mm, 37.5 mm]
-  exclude_ends: 70 mm
+  exclude_ends: 90 mm

@@ -37,20 +37,21 @@ std::vector<std::string> LoadAnalysis::columns() const {
   }
 }
 
-std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri::Vec3>& reactions, double t,
-                                         double kinetic, double elastic) {
+std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri::Vec3>& reactions,
+                                         const Measures& now) {
   if (condition_ < 0) return {};
-  const double P = load(reactions), u = mean_displacement(m);
+  const double t = now.time, P = load(reactions), u = mean_displacement(m);
   last_load_ = P;
+  broken_fraction_ = now.broken_fraction;
   if (P > peak_load_) {
     peak_load_ = P;
     peak_time_ = t;
     peak_displacement_ = u;
     min_load_after_peak_ = P;
-    peak_kinetic_ratio_ = elastic > 0.0 ? kinetic / elastic : 0.0;
+    peak_kinetic_ratio_ = now.elastic > 0.0 ? now.kinetic / now.elastic : 0.0;
   }
   min_load_after_peak_ = std::min(min_load_after_peak_, P);
-  if (spec_.kind == AnalysisKind::Bending && first_damage_time_ < 0.0) {
+  if (spec_.kind == AnalysisKind::Bending && first_damage_time_ < 0.0 && now.broken_fraction > 0.0) {
     // Height of the first broken bonds above the beam's bottom, as a fraction of its depth.
     const auto& b = m.solid.bonds;
     double sum_x = 0.0, sum_z = 0.0;
@@ -58,12 +59,10 @@ std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri:
     for (std::size_t i = 0; i < m.solid.points.size(); ++i)
       for (auto k = b.offset[i]; k < b.offset[i + 1]; ++k)
         if (!b.intact(k)) { sum_x += m.solid.points.x0[i]; sum_z += m.solid.points.z0[i]; ++count; }
-    if (count > 0) {
-      first_damage_time_ = t;
-      first_damage_load_ = P;
-      first_damage_x_ = sum_x / static_cast<double>(count);
-      first_damage_height_ = (sum_z / static_cast<double>(count) - bottom_) / spec_.height;
-    }
+    first_damage_time_ = t;
+    first_damage_load_ = P;
+    first_damage_x_ = sum_x / static_cast<double>(count);
+    first_damage_height_ = (sum_z / static_cast<double>(count) - bottom_) / spec_.height;
   }
   if (spec_.kind == AnalysisKind::Compression)
     return {P, u, u / spec_.gauge_length, P / spec_.area};
@@ -71,7 +70,8 @@ std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri:
 }
 
 bool LoadAnalysis::finished(double stop_after_drop) const {
-  return stop_after_drop > 0.0 && peak_load_ > 0.0 && last_load_ < stop_after_drop * peak_load_;
+  return stop_after_drop > 0.0 && broken_fraction_ > 0.0 && peak_load_ > 0.0 &&
+         last_load_ < stop_after_drop * peak_load_;
 }
 
 void LoadAnalysis::summarise(io::Json& s) const {
@@ -130,17 +130,27 @@ CentreLine centre_line_check(const scene::Scene& sc, const Model& m) {
   CentreLine out;
   const double E = sc.material.youngs_modulus;
   const double inertia = a.width * std::pow(a.height, 3) / 12.0;
+  // Shear stiffness kappa G A with nu = 1/4 (fixed by bond-based PD) and Cowper's (1966)
+  // coefficient for a rectangle, kappa = 10 (1 + nu) / (12 + 11 nu).
+  const double nu = peri::Material::poisson_ratio;
+  const double shear_stiffness = 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu) * E / (2.0 * (1.0 + nu)) * a.width * a.height;
+  const bool cantilever = a.kind == AnalysisKind::Cantilever;
+  auto inside = [&](double s) { return s >= a.exclude_ends && s <= length - a.exclude_ends; };
   for (const auto& [key, row] : rows) {
     const double s = static_cast<double>(key) * 1e-9;
-    const double exact = a.kind == AnalysisKind::Cantilever
-                             ? a.force * s * s * (3.0 * length - s) / (6.0 * E * inertia)  // Euler-Bernoulli
-                             : a.force * s / (E * a.area);                                 // Hooke
+    const double exact = cantilever ? a.force * s * s * (3.0 * length - s) / (6.0 * E * inertia)  // Euler-Bernoulli
+                                    : a.force * s / (E * a.area);                                 // Hooke
     const double computed = row.first / row.second;
     out.position.push_back(s);
     out.computed.push_back(computed);
     out.exact.push_back(exact);
-    if (s >= a.exclude_ends && s <= length - a.exclude_ends && exact != 0.0)
-      out.max_rel_error = std::max(out.max_rel_error, std::abs(computed / exact - 1.0));
+    if (inside(s) && exact != 0.0) out.max_rel_error = std::max(out.max_rel_error, std::abs(computed / exact - 1.0));
+    if (cantilever) {
+      const double timoshenko = exact + a.force * s / shear_stiffness;
+      out.exact_timoshenko.push_back(timoshenko);
+      if (inside(s) && timoshenko != 0.0)
+        out.max_rel_error_timoshenko = std::max(out.max_rel_error_timoshenko, std::abs(computed / timoshenko - 1.0));
+    }
   }
   return out;
 }

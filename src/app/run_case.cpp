@@ -97,12 +97,13 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     for (std::size_t c = 0; c < m.conditions.size(); ++c)
       if (m.conditions[c].kind != peri::ConditionKind::BodyForce)
         for (int d = 0; d < 3; ++d) row.push_back(verlet.reactions()[c][d]);
-    const double kinetic = peri::kinetic_energy(m.solid.points, m.solid.material.density);
-    const double elastic = peri::elastic_energy(m.solid.points, m.solid.bonds, m.solid.material.law);
-    for (const double v : analysis.sample(m, verlet.reactions(), verlet.time(), kinetic, elastic)) row.push_back(v);
-    row.push_back(kinetic);
-    row.push_back(elastic);
-    row.push_back(peri::broken_bond_fraction(m.solid.bonds, m.solid.initial_bonds));
+    const LoadAnalysis::Measures now{verlet.time(), peri::kinetic_energy(m.solid.points, m.solid.material.density),
+                                     peri::elastic_energy(m.solid.points, m.solid.bonds, m.solid.material.law),
+                                     peri::broken_bond_fraction(m.solid.bonds, m.solid.initial_bonds)};
+    for (const double v : analysis.sample(m, verlet.reactions(), now)) row.push_back(v);
+    row.push_back(now.kinetic);
+    row.push_back(now.elastic);
+    row.push_back(now.broken_fraction);
     out.append_history("loads", row);
   };
   record();
@@ -136,10 +137,17 @@ void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& s
   summary["adr_residual_ratio"] = r.residual_ratio;
   if (sc.analysis.kind == scene::AnalysisKind::BarTension || sc.analysis.kind == scene::AnalysisKind::Cantilever) {
     const CentreLine line = centre_line_check(sc, m);
-    out.define_history("centre_line", {"position_m", "computed_m", "exact_m"});
-    for (std::size_t i = 0; i < line.position.size(); ++i)
-      out.append_history("centre_line", std::vector<double>{line.position[i], line.computed[i], line.exact[i]});
+    const bool shear = !line.exact_timoshenko.empty();
+    std::vector<std::string> columns{"position_m", "computed_m", "exact_m"};
+    if (shear) columns.push_back("exact_timoshenko_m");
+    out.define_history("centre_line", columns);
+    for (std::size_t i = 0; i < line.position.size(); ++i) {
+      std::vector<double> row{line.position[i], line.computed[i], line.exact[i]};
+      if (shear) row.push_back(line.exact_timoshenko[i]);
+      out.append_history("centre_line", row);
+    }
     summary["max_rel_error"] = line.max_rel_error;
+    if (shear) summary["max_rel_error_timoshenko"] = line.max_rel_error_timoshenko;
   }
   if (sc.output.snapshots > 0) write_snapshot(out, m, 0.0, r.iterations);
 }
