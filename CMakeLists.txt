@@ -24,9 +24,10 @@ find_package(PkgConfig REQUIRED)
 # the two breaks the ABI silently. Found now so the ship issue adds no build surgery.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
-# -fno-math-errno lets sqrt vectorise in the bond loop; not -ffast-math, which would let the
-# compiler assume no NaN and defeat the run guard.
-set(PERISHIP_FLAGS -Wall -Wextra -fno-math-errno)
+# -fno-math-errno lets sqrt vectorise in the bond loop; -fno-trapping-math lets it convert the
+# single-precision stiffness to double under the fracture select (no FP traps are used). Not
+# -ffast-math, which would let the compiler assume no NaN and defeat the run guard.
+set(PERISHIP_FLAGS -Wall -Wextra -fno-math-errno -fno-trapping-math)
 if(PERISHIP_NATIVE)
   list(APPEND PERISHIP_FLAGS -march=native)
 endif()

@@ -4,11 +4,25 @@
 // count. The inner loop is branch-free over flat arrays so that `omp simd` vectorises it.
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "peri/bonds.hpp"
 #include "peri/particles.hpp"
 
 namespace periship::peri {
+
+// Sets the stiffness of the bonds of point i that the law breaks to 0, with the same
+// arithmetic as the bond loop, so exactly the bonds it left out of its sum break (eq 8).
+// Out of line: breaking is rare, and inlined it would cost the hot loop registers.
+template <class Law>
+[[gnu::noinline]] void break_bonds_of_point(const Law& law, const Particles& p, Bonds& b, std::int64_t i) {
+  for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+    const std::int32_t j = b.neighbour[k];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (law.breaks((r - b.length[k]) / b.length[k])) b.stiffness[k] = 0;
+  }
+}
 
 // Overwrites p.fx/fy/fz with the bond force density on every point (eq 1, first term).
 // With Fracture, a bond whose stretch leaves [-s0c, s0t] gets stiffness 0 for ever (eq 8).
@@ -25,12 +39,14 @@ void compute_bond_forces(const Law& law, Particles& p, Bonds& b) {
   const std::int64_t* __restrict offset = b.offset.data();
   const std::int32_t* __restrict nbr = b.neighbour.data();
   const double* __restrict length = b.length.data();
-  double* __restrict stiffness = b.stiffness.data();
+  const BondStiffness* __restrict stiffness = b.stiffness.data();
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], zi = z[i];
     double sx = 0.0, sy = 0.0, sz = 0.0;
-#pragma omp simd reduction(+ : sx, sy, sz)
+    // Largest excess of a stretch over its limit among the point's bonds: > 0 if one broke.
+    double worst = -std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(+ : sx, sy, sz) reduction(max : worst)
     for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
       const std::int32_t j = nbr[k];
       const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
@@ -38,15 +54,19 @@ void compute_bond_forces(const Law& law, Particles& p, Bonds& b) {
       const double s = (r - length[k]) / length[k];  // eq 5
       double kb = stiffness[k];
       if constexpr (Fracture) {
-        // A masked store: only breaking bonds are written, so intact ones cost no write traffic.
-        const bool broken = law.breaks(s);
-        if (broken) stiffness[k] = 0.0;
-        kb = broken ? 0.0 : kb;
+        // No store here: a breaking bond only drops out of this sum. The loop streams its
+        // arrays read-only; the rare points with a breaking bond are written after it.
+        const double over = law.excess(s);
+        kb = over > 0.0 ? 0.0 : kb;
+        worst = over > worst ? over : worst;
       }
       const double f = law.force(s, kb) / r;  // along the unit deformed bond (dx, dy, dz) / r
       sx += f * dx;
       sy += f * dy;
       sz += f * dz;
+    }
+    if constexpr (Fracture) {
+      if (worst > 0.0) break_bonds_of_point(law, p, b, i);
     }
     fx[i] = sx;
     fy[i] = sy;

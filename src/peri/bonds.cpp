@@ -28,7 +28,7 @@ bool try_add_bond(const Particles& p, std::size_t i, std::size_t j, const Family
   // both ends (action = reaction) even when volumes differ.
   b.neighbour.push_back(static_cast<std::int32_t>(j));
   b.length.push_back(r);
-  b.stiffness.push_back(p.volume[j] * beta);
+  b.stiffness.push_back(static_cast<BondStiffness>(p.volume[j] * beta));
   return true;
 }
 

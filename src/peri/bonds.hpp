@@ -9,6 +9,13 @@
 
 namespace periship::peri {
 
+// Storage type of a bond's stiffness. Single precision: the bond loop is bound by memory
+// bandwidth, and 16 bytes a bond instead of 20 lets two threads scale (1.95x against 1.55x,
+// README "Speed"). A relative rounding of 6e-8 in a material constant is far below the
+// model's error; the two halves of a bond still hold the same value (one body has one point
+// volume), so action = reaction stays exact. Lengths and all arithmetic stay double.
+using BondStiffness = float;
+
 struct Bonds {
   std::vector<std::int64_t> offset;    // size n + 1
   std::vector<std::int32_t> neighbour;  // j of directed bond k (i -> j)
@@ -18,7 +25,7 @@ struct Bonds {
   // fraction (Silling & Askari 2005) and the surface correction (Madenci & Oterkus 2014).
   // find_families leaves only V_j * beta here; apply_material (material.hpp) multiplies in c G.
   // Set to 0 when the bond breaks, which removes its force with no branch in the loop (eq 8).
-  std::vector<double> stiffness;
+  std::vector<BondStiffness> stiffness;
 
   std::size_t points() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::size_t size() const { return neighbour.size(); }

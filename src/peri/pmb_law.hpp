@@ -15,8 +15,13 @@ struct PmbLaw {
   // Micropotential of the bond per unit volume of its owner (w = c s^2 |xi| / 2), so that the
   // strain-energy density is W_i = 1/2 sum_j w_ij.
   double energy(double s, double k, double length) const { return 0.5 * k * s * s * length; }
-  // eq 8 with two limits; branch-free so the loop vectorises.
-  bool breaks(double s) const { return (s > s0_tension) | (s < -s0_compression); }
+  // How far the stretch lies past the nearer limit: > 0 exactly when the bond breaks (eq 8
+  // with two limits). One max and one compare, so the loop stays free of branches.
+  double excess(double s) const {
+    const double over_tension = s - s0_tension, over_compression = -s0_compression - s;
+    return over_tension > over_compression ? over_tension : over_compression;
+  }
+  bool breaks(double s) const { return excess(s) > 0.0; }
 };
 
 // The paper's compression test breaks bonds by compression alone (section 3).

@@ -80,7 +80,7 @@ TEST(Family, PartialVolumeLatticeSumIs089OfContinuum) {
     double hand = 0.0;
     for (const auto& s : shells)
       hand += s[1] * s[0] * (partial ? partial_volume_fraction(s[0], 3.015, 1.0) : 1.0);
-    EXPECT_NEAR(sum, hand, 1e-9 * hand);
+    EXPECT_NEAR(sum, hand, 1e-7 * hand);  // stiffness is stored in single precision (6e-8)
     EXPECT_NEAR(sum / continuum, partial ? 0.89 : 1.10, 0.005);
   }
 }
