@@ -125,12 +125,15 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   analysis.summarise(summary);
 }
 
-void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary) {
+void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on) {
   peri::AdrOptions o;
   o.max_iterations = sc.solver.adr_max_iterations;
   o.tolerance = sc.solver.adr_tolerance;
+  Progress progress(progress_on);
+  o.progress = [&](std::int64_t it, double residual) { progress.update_relaxation(static_cast<long>(it), residual, o.tolerance); };
   Timer timer;
   const peri::AdrResult r = peri::relax(m.solid, m.conditions, 0.0, o);
+  progress.done();
   const double wall = timer.seconds();
   common_summary(summary, sc, m, r.iterations, 0.0, wall, static_cast<double>(m.solid.bonds.size()) * static_cast<double>(r.iterations));
   summary["adr_converged"] = r.converged;
@@ -182,7 +185,7 @@ int run_case(const RunOptions& o) {
       if (sc.solver.method == scene::Method::Verlet)
         run_verlet(sc, m, out, summary, o.progress);
       else
-        run_adr(sc, m, out, summary);
+        run_adr(sc, m, out, summary, o.progress);
       out.close();
     }
     io::write_text_file_atomically(o.out_dir / "summary.json", summary.dump(2) + "\n");

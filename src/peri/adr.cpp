@@ -46,12 +46,16 @@ AdrResult relax(Solid& s, const std::vector<BoundaryCondition>& bcs, double t_lo
   constrain_positions(p, bcs, t_load);
   for (int d = 0; d < 3; ++d) std::fill(v[d], v[d] + n, 0.0);
   std::vector<double> f_old(3 * n, 0.0);
+  // Per-point shares of the three sums below, added up serially in point order so the result
+  // does not depend on the thread count.
+  std::vector<double> share_res2(n), share_num(n), share_den(n);
   AdrResult result;
   double damping = 0.0;
   for (std::int64_t it = 0; it < o.max_iterations; ++it) {
     residual_forces(s, bcs, t_load);
-    double res2 = 0.0, num = 0.0, den = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      double res2 = 0.0, num = 0.0, den = 0.0;
       for (int d = 0; d < 3; ++d) {
         if (fixed[3 * i + d]) continue;
         const double fi = f[d][i];
@@ -61,14 +65,26 @@ AdrResult relax(Solid& s, const std::vector<BoundaryCondition>& bcs, double t_lo
         if (it > 0 && v[d][i] != 0.0) num += -u * (fi - f_old[3 * i + d]) / (lambda[i] * v[d][i]) * u;
         den += u * u;
       }
+      share_res2[i] = res2;
+      share_num[i] = num;
+      share_den[i] = den;
+    }
+    double res2 = 0.0, num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      res2 += share_res2[i];
+      num += share_num[i];
+      den += share_den[i];
+    }
     result.iterations = it;
     result.residual_ratio = applied > 0.0 ? std::sqrt(res2) / applied : std::sqrt(res2);
+    if (o.progress && it % 200 == 0) o.progress(it, result.residual_ratio);
     if (result.residual_ratio <= o.tolerance && it > 0) {
       result.converged = true;
       break;
     }
     // Damping c = 2 sqrt(u K u / u u) (eq 26), kept below 2 so (2 - c) stays positive.
     damping = (den > 0.0 && num > 0.0) ? std::min(2.0 * std::sqrt(num / den), 1.99) : 0.0;
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < 3; ++d) {
         if (fixed[3 * i + d]) continue;

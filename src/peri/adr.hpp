@@ -3,6 +3,7 @@
 // static solution of eq 1: fictitious diagonal density and a damping coefficient chosen each
 // iteration from Rayleigh's quotient of a local diagonal stiffness.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "peri/boundary.hpp"
@@ -17,6 +18,8 @@ struct AdrOptions {
   // Fictitious density lambda_i = safety * 1/4 dt^2 sum_j k_ij / |xi_ij| (ibid., eq 23 with the
   // stiffness matrix bounded by the bond stiffness sums); dt = 1.
   double density_safety = 1.0;
+  // Called every 200 iterations with the iteration and |residual| / |applied| (may be empty).
+  std::function<void(std::int64_t, double)> progress;
 };
 
 struct AdrResult {

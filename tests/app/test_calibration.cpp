@@ -66,7 +66,7 @@ TEST(Calibration, BendingBreaksAtTheBottomAndDropsBrittly) {
 }
 
 TEST(Calibration, CantileverAdrMatchesTimoshenkoAwayFromTheEnds) {
-  // The case itself (about 3.5 minutes: ADR needs ~25,000 iterations on a 140-point beam).
+  // The case itself (about 2 minutes: ADR needs ~28,000 iterations on a 140-point beam).
   // Against Timoshenko (bending + shear) the error away from the ends (one depth plus one
   // horizon left out) is under the issue's 5 % (measured 4.87 %). Against Euler-Bernoulli,
   // which the issue names, it is 9.6 %: the beam is stocky (L/h = 9.3) and shear adds up to
