@@ -97,27 +97,37 @@ TEST(Verlet, BitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(one.bonds.stiffness, two.bonds.stiffness);
 }
 
+namespace {
+// Bar 20 x 20 x 100 mm fixed (3 layers beyond z = 0) and loaded by F in its last layer.
+struct LoadedBar {
+  Solid solid;
+  std::vector<BoundaryCondition> bcs;
+  static constexpr double dx = 0.005, a = 0.02, len = 0.1, F = 500.0;
+  LoadedBar() {
+    solid.fracture = false;
+    fill_box(solid.points, Box{{0, 0, -3 * dx}, {a, a, len}}, dx, 0);
+    solid.build_bonds();
+    bcs.resize(2);
+    bcs[0].kind = ConditionKind::Fixed;
+    bcs[0].points = points_in_box(solid.points, Box{{0, 0, -3 * dx}, {a, a, 0}});
+    bcs[1].kind = ConditionKind::BodyForce;
+    bcs[1].points = points_in_box(solid.points, Box{{0, 0, len - dx}, {a, a, len}});
+    const double layer_volume = static_cast<double>(bcs[1].points.size()) * dx * dx * dx;
+    bcs[1].value = {0, 0, F / layer_volume};
+  }
+};
+}  // namespace
+
 TEST(Adr, ElasticBarUnderEndLoadMatchesHookesLaw) {
-  // Bar 20 x 20 x 100 mm fixed (3 layers beyond z = 0) and loaded by a body force in the last
-  // layer: away from both ends u_z(z) = F z / (E A). Tolerance 5 % (issue 2; the PD boundary
+  // Away from both ends u_z(z) = F z / (E A). Tolerance 5 % (issue 2; the PD boundary
   // layers soften the ends, see README).
-  Solid s;
-  s.fracture = false;
-  const double dx = 0.005, a = 0.02, len = 0.1, F = 500.0;
-  fill_box(s.points, Box{{0, 0, -3 * dx}, {a, a, len}}, dx, 0);
-  s.build_bonds();
-  std::vector<BoundaryCondition> bcs(2);
-  bcs[0].kind = ConditionKind::Fixed;
-  bcs[0].points = points_in_box(s.points, Box{{0, 0, -3 * dx}, {a, a, 0}});
-  bcs[1].kind = ConditionKind::BodyForce;
-  bcs[1].points = points_in_box(s.points, Box{{0, 0, len - dx}, {a, a, len}});
-  const double layer_volume = static_cast<double>(bcs[1].points.size()) * dx * dx * dx;
-  bcs[1].value = {0, 0, F / layer_volume};
+  LoadedBar bar;
+  Solid& s = bar.solid;
   AdrOptions o;
   o.tolerance = 1e-6;
-  const AdrResult r = relax(s, bcs, 0.0, o);
+  const AdrResult r = relax(s, bar.bcs, 0.0, o);
   ASSERT_TRUE(r.converged) << r.iterations << " " << r.residual_ratio;
-  const double E = s.material.youngs_modulus;
+  const double E = s.material.youngs_modulus, F = LoadedBar::F, a = LoadedBar::a, len = LoadedBar::len;
   double worst = 0.0;
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     const bool centre_line = std::abs(s.points.x0[i] - 0.0125) < 1e-9 && std::abs(s.points.y0[i] - 0.0125) < 1e-9;
@@ -126,4 +136,17 @@ TEST(Adr, ElasticBarUnderEndLoadMatchesHookesLaw) {
     worst = std::max(worst, std::abs((s.points.z[i] - s.points.z0[i]) / exact - 1.0));
   }
   EXPECT_LT(worst, 0.05);
+}
+
+TEST(Adr, BitwiseIdenticalForOneAndTwoThreads) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    LoadedBar bar;
+    const AdrResult r = relax(bar.solid, bar.bcs, 0.0, AdrOptions{});
+    EXPECT_TRUE(r.converged);
+    return bar.solid.points.z;
+  };
+  const auto one = run(1), two = run(2);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(one, two);
 }
