@@ -44,7 +44,9 @@ void compute_bond_forces(const Law& law, Particles& p, Bonds& b) {
   for (std::int64_t i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], zi = z[i];
     double sx = 0.0, sy = 0.0, sz = 0.0;
-    // Largest excess of a stretch over its limit among the point's bonds: > 0 if one broke.
+    // Largest excess of a stretch over its limit among the point's intact bonds: > 0 if one
+    // breaks now. Bonds broken earlier are left out, or a cracked point would be rescanned
+    // every step.
     double worst = -std::numeric_limits<double>::infinity();
 #pragma omp simd reduction(+ : sx, sy, sz) reduction(max : worst)
     for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
@@ -57,8 +59,9 @@ void compute_bond_forces(const Law& law, Particles& p, Bonds& b) {
         // No store here: a breaking bond only drops out of this sum. The loop streams its
         // arrays read-only; the rare points with a breaking bond are written after it.
         const double over = law.excess(s);
+        const double live_over = kb != 0.0 ? over : -std::numeric_limits<double>::infinity();
         kb = over > 0.0 ? 0.0 : kb;
-        worst = over > worst ? over : worst;
+        worst = live_over > worst ? live_over : worst;
       }
       const double f = law.force(s, kb) / r;  // along the unit deformed bond (dx, dy, dz) / r
       sx += f * dx;
