@@ -34,7 +34,8 @@ endif()
 
 file(GLOB_RECURSE PERISHIP_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/peri/*.cpp ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+     ${CMAKE_SOURCE_DIR}/src/io/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/ship/*.cpp ${CMAKE_SOURCE_DIR}/src/coupling/*.cpp)
 add_library(periship_core STATIC ${PERISHIP_CORE_SOURCES})
 target_include_directories(periship_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_INCLUDE_DIRS})
 target_compile_options(periship_core PUBLIC ${PERISHIP_FLAGS})

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test program per source folder (tests mirror src/).
-foreach(area peri scene io app)
+foreach(area peri scene io ship coupling app)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(area_sources)
     add_executable(test_${area} ${area_sources})
