@@ -23,6 +23,7 @@ find_package(PkgConfig REQUIRED)
 # Bullet's double-precision build; the default 'bullet' module is single precision and mixing
 # the two breaks the ABI silently. Found now so the ship issue adds no build surgery.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(CGAL REQUIRED)
 
 # -fno-math-errno lets sqrt vectorise in the bond loop; -fno-trapping-math lets it convert the
 # single-precision stiffness to double under the fracture select (no FP traps are used). Not
@@ -36,11 +37,20 @@ file(GLOB_RECURSE PERISHIP_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/peri/*.cpp ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
      ${CMAKE_SOURCE_DIR}/src/io/*.cpp
      ${CMAKE_SOURCE_DIR}/src/ship/*.cpp ${CMAKE_SOURCE_DIR}/src/coupling/*.cpp)
+# The Voronoi cells (and the polygon helpers they use) are the one CGAL user, built apart:
+# CGAL's interface adds -frounding-math, which must not reach the bond loop.
+set(PERISHIP_VORONOI_SOURCES ${CMAKE_SOURCE_DIR}/src/peri/voronoi_cells.cpp ${CMAKE_SOURCE_DIR}/src/peri/polygon2.cpp)
+list(REMOVE_ITEM PERISHIP_CORE_SOURCES ${PERISHIP_VORONOI_SOURCES})
+add_library(periship_voronoi STATIC ${PERISHIP_VORONOI_SOURCES})
+target_include_directories(periship_voronoi PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(periship_voronoi PRIVATE -Wall -Wextra)
+target_link_libraries(periship_voronoi PRIVATE CGAL::CGAL)
+
 add_library(periship_core STATIC ${PERISHIP_CORE_SOURCES})
 target_include_directories(periship_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_INCLUDE_DIRS})
 target_compile_options(periship_core PUBLIC ${PERISHIP_FLAGS})
 target_link_libraries(periship_core PUBLIC OpenMP::OpenMP_CXX yaml-cpp ${HDF5_C_LIBRARIES}
-                      Eigen3::Eigen PkgConfig::BULLET)
+                      Eigen3::Eigen PkgConfig::BULLET periship_voronoi)
 
 # The command line's logic is a library too, so the tests can drive a run without a process.
 file(GLOB_RECURSE PERISHIP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)

@@ -17,6 +17,7 @@ void VerletIntegrator::evaluate_forces() {
   for (std::size_t c = 0; c < bcs_.size(); ++c)
     reactions_[c] = region_force(solid_.points, bcs_[c].points);
   add_body_forces(solid_.points, bcs_, t_);
+  for (const auto& stage : stages_) stage(solid_.points, t_);
 }
 
 namespace {

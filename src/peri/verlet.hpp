@@ -12,6 +12,11 @@ class VerletIntegrator {
  public:
   VerletIntegrator(Solid& solid, const std::vector<BoundaryCondition>& bcs);
 
+  // An extra force stage (e.g. the water), run after the bond forces at every evaluation; it
+  // adds force densities at time t. Stages the scene does not call for are never added.
+  using ForceStage = std::function<void(Particles&, double t)>;
+  void add_force_stage(ForceStage stage) { stages_.push_back(std::move(stage)); }
+
   // Forces at the start (t = 0); call once before the first step.
   void start(double t);
   // One step of dt: half kick, drift, constraints, forces at t + dt, half kick.
@@ -26,6 +31,7 @@ class VerletIntegrator {
   Solid& solid_;
   const std::vector<BoundaryCondition>& bcs_;
   std::vector<Vec3> reactions_;
+  std::vector<ForceStage> stages_;
   double t_ = 0.0;
 };
 

@@ -1,0 +1,138 @@
+#include "coupling/water.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace periship::coupling {
+namespace {
+
+// Calls f.template operator()<G, B, D>() with the run-time switches as template arguments, so a
+// switched-off effect is compiled out of the point loop rather than tested per point.
+template <class F>
+void with_effects(bool g, bool b, bool d, F&& f) {
+  const int key = (g ? 4 : 0) | (b ? 2 : 0) | (d ? 1 : 0);
+  switch (key) {
+    case 0: f.template operator()<false, false, false>(); break;
+    case 1: f.template operator()<false, false, true>(); break;
+    case 2: f.template operator()<false, true, false>(); break;
+    case 3: f.template operator()<false, true, true>(); break;
+    case 4: f.template operator()<true, false, false>(); break;
+    case 5: f.template operator()<true, false, true>(); break;
+    case 6: f.template operator()<true, true, false>(); break;
+    default: f.template operator()<true, true, true>(); break;
+  }
+}
+
+struct Face {
+  int axis;
+  int sign;
+};
+constexpr Face kFaces[6] = {{0, -1}, {0, 1}, {1, -1}, {1, 1}, {2, -1}, {2, 1}};
+
+}  // namespace
+
+WaterForces::WaterForces(const peri::Particles& p, const peri::Bonds& b, const WaterSpec& spec, double ice_density)
+    : spec_(spec), ice_density_(ice_density) {
+  if (!spec_.drag) return;
+  const std::size_t n = p.size();
+  face_bond_.assign(n, {kNoFace, kNoFace, kNoFace, kNoFace, kNoFace, kNoFace});
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = p.spacing[i];
+    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(b.neighbour[k]);
+      const double xi[3] = {p.x0[j] - p.x0[i], p.y0[j] - p.y0[i], p.z0[j] - p.z0[i]};
+      for (int f = 0; f < 6; ++f) {
+        const int a = kFaces[f].axis;
+        const bool along = std::abs(xi[a] - kFaces[f].sign * dx) < 1e-6 * dx &&
+                           std::abs(xi[(a + 1) % 3]) < 1e-6 * dx && std::abs(xi[(a + 2) % 3]) < 1e-6 * dx;
+        const std::int64_t local = k - b.offset[i];
+        if (along && local < kNoFace) face_bond_[i][f] = static_cast<std::uint16_t>(local);
+      }
+    }
+  }
+}
+
+template <bool Gravity, bool Buoyancy, bool Drag>
+void WaterForces::add(peri::Particles& p, const peri::Bonds& b) const {
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const double g = spec_.gravity_accel, rho_w = spec_.density, level = spec_.level;
+  const double weight = ice_density_ * g;
+  const double form = 0.25 * rho_w * spec_.form_drag_coefficient;
+  const double skin = rho_w * spec_.skin_drag_velocity;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double d = p.spacing[i];
+    const double lw = immersed_length(p.z[i], d, level);
+    double f[3] = {0.0, 0.0, 0.0};
+    if constexpr (Gravity) f[2] -= weight;                 // eq 14
+    if constexpr (Buoyancy) f[2] += rho_w * g * lw / d;    // eqs 15-16
+    if constexpr (Drag) {
+      if (lw > 0.0) {
+        const double u[3] = {p.vx[i] - spec_.current[0], p.vy[i] - spec_.current[1], p.vz[i] - spec_.current[2]};
+        const std::int64_t first = b.offset[i];
+        const auto& faces = face_bond_[static_cast<std::size_t>(i)];
+        auto exposed = [&](int face) { return faces[face] == kNoFace || b.stiffness[first + faces[face]] == 0; };
+        double force[3] = {0.0, 0.0, 0.0};
+        // Side faces are wet over l_w; the lower face once the point touches water; the upper
+        // face only when the point is fully under.
+        const double area[6] = {d * lw, d * lw, d * lw, d * lw, d * d, lw >= d ? d * d : 0.0};
+        for (int face = 0; face < 6; ++face) {
+          if (area[face] == 0.0 || !exposed(face)) continue;
+          const int a = kFaces[face].axis;
+          force[a] -= form * area[face] * std::abs(u[a]) * u[a];
+        }
+        if (exposed(4)) {
+          force[0] -= skin * d * d * u[0];
+          force[1] -= skin * d * d * u[1];
+        }
+        const double inv_volume = 1.0 / p.volume[i];
+        for (int a = 0; a < 3; ++a) f[a] += force[a] * inv_volume;
+      }
+    }
+    p.fx[i] += f[0];
+    p.fy[i] += f[1];
+    p.fz[i] += f[2];
+  }
+}
+
+void WaterForces::add_forces(peri::Particles& p, const peri::Bonds& b) const {
+  with_effects(spec_.gravity, spec_.buoyancy, spec_.drag, [&]<bool G, bool B, bool D>() { add<G, B, D>(p, b); });
+}
+
+Vec3 WaterForces::net_force(const peri::Particles& p, const peri::Bonds& b) const {
+  // The same kernel on zeroed force arrays, so the figure is exactly what add_forces applies.
+  peri::Particles copy = p;
+  std::fill(copy.fx.begin(), copy.fx.end(), 0.0);
+  std::fill(copy.fy.begin(), copy.fy.end(), 0.0);
+  std::fill(copy.fz.begin(), copy.fz.end(), 0.0);
+  add_forces(copy, b);
+  Vec3 sum{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    sum[0] += copy.volume[i] * copy.fx[i];
+    sum[1] += copy.volume[i] * copy.fy[i];
+    sum[2] += copy.volume[i] * copy.fz[i];
+  }
+  return sum;
+}
+
+double WaterForces::potential_energy(const peri::Particles& p) const {
+  const double g = spec_.gravity_accel, level = spec_.level;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double d = p.spacing[i], z = p.z[i];
+    double u = 0.0;
+    if (spec_.gravity) u += ice_density_ * g * z;
+    if (spec_.buoyancy) {
+      // Lambda(z) = integral_z^inf l_w dz': 0 above, e^2/2 across (e = immersed length), then
+      // linear below, so that -dU/dz is the buoyancy of eq 16.
+      const double top = level + 0.5 * d - z;  // immersed length before clamping
+      const double lambda = top <= 0.0 ? 0.0 : (top <= d ? 0.5 * top * top : 0.5 * d * d + d * (top - d));
+      u += spec_.density * g / d * lambda;
+    }
+    sum += p.volume[i] * u;
+  }
+  return sum;
+}
+
+}  // namespace periship::coupling

@@ -1,0 +1,175 @@
+// Rubble fields: Voronoi cells against a brute-force reference, realised statistics against
+// the targets, determinism, the paper's field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "peri/lattice.hpp"
+#include "peri/rubble_field.hpp"
+#include "peri/voronoi_cells.hpp"
+#include "tolerance.hpp"
+
+using namespace periship::peri;
+using periship::test::near_rel;
+
+namespace {
+
+std::vector<Point2> scattered(int n, const Rect2& r, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(r.x_min, r.x_max), uy(r.y_min, r.y_max);
+  std::vector<Point2> s(static_cast<std::size_t>(n));
+  for (auto& p : s) p = {ux(rng), uy(rng)};
+  return s;
+}
+
+RubbleSpec paper_like(double concentration, std::uint64_t seed) {
+  RubbleSpec s;  // 50 m x 40 m channel, h = 0.5 m, dx = 0.25 m, A = 30 m^2
+  s.concentration = concentration;
+  s.seed = seed;
+  return s;
+}
+
+struct Built {
+  Particles points;
+  RubbleField field;
+  RubbleStatistics stats;
+};
+Built build(const RubbleSpec& s) {
+  Built b;
+  b.field = generate_rubble(s);
+  fill_rubble(b.points, s, b.field, 0);
+  b.stats = measure_rubble(b.points, 0, b.field.sites.size(), s);
+  return b;
+}
+
+double coefficient_of_variation(const RubbleStatistics& st) { return st.std_area / st.mean_area; }
+
+}  // namespace
+
+TEST(VoronoiCells, CgalCellsEqualTheBruteForceCellsAndTileTheChannel) {
+  const Rect2 r{-3, 2, 47, 32};
+  const auto seeds = scattered(300, r, 7);
+  const auto fast = clipped_voronoi_cells(seeds, r);
+  const auto slow = clipped_voronoi_cells_brute_force(seeds, r);
+  ASSERT_EQ(fast.size(), seeds.size());
+  double total = 0.0;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    ASSERT_FALSE(fast[i].empty());
+    // Same cell up to round-off in the clipping order (1e-9 of the area).
+    EXPECT_TRUE(near_rel(signed_area(fast[i]), signed_area(slow[i]), 1e-9)) << "cell " << i;
+    EXPECT_GT(signed_area(fast[i]), 0.0) << "counter-clockwise";
+    total += signed_area(fast[i]);
+  }
+  EXPECT_TRUE(near_rel(total, 50.0 * 30.0, 1e-9));  // the cells partition the rectangle
+}
+
+TEST(VoronoiCells, EveryProbeLiesInTheCellOfItsNearestSeed) {
+  const Rect2 r{0, 0, 20, 10};
+  const auto seeds = scattered(60, r, 3);
+  const auto cells = clipped_voronoi_cells(seeds, r);
+  for (const auto& q : scattered(2000, r, 11)) {
+    std::size_t nearest = 0;
+    double best = 1e300;
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      const double d = std::hypot(q[0] - seeds[i][0], q[1] - seeds[i][1]);
+      if (d < best) { best = d; nearest = i; }
+    }
+    EXPECT_TRUE(polygon_contains(cells[nearest], q[0], q[1])) << q[0] << ", " << q[1];
+  }
+}
+
+TEST(VoronoiCells, TwoSeedsSplitAtTheirBisector) {
+  const auto cells = clipped_voronoi_cells({{1, 1}, {3, 1}}, Rect2{0, 0, 4, 2});
+  EXPECT_TRUE(near_rel(signed_area(cells[0]), 4.0, 1e-12));
+  EXPECT_TRUE(near_rel(centroid(cells[1])[0], 3.0, 1e-12));
+}
+
+// The statistics: concentration within +-0.02 of the target and mean area within
+// +-10 %, from the points, for three seeds and three concentrations (every field >= 26 floes).
+TEST(RubbleField, RealisedConcentrationAndMeanAreaMeetTheTargets) {
+  for (const double c : {0.4, 0.6, 0.8})
+    for (const std::uint64_t seed : {1u, 2u, 3u}) {
+      const RubbleSpec s = paper_like(c, seed);
+      const Built b = build(s);
+      SCOPED_TRACE("C = " + std::to_string(c) + ", seed " + std::to_string(seed));
+      EXPECT_GE(b.stats.floes, 20u);
+      EXPECT_NEAR(b.stats.concentration, c, 0.02);
+      EXPECT_TRUE(near_rel(b.stats.mean_area, s.mean_floe_area, 0.10));
+      EXPECT_GT(b.stats.min_gap, s.contact_radius);  // floes start apart
+    }
+}
+
+TEST(RubbleField, SameSeedSameFieldOtherSeedOtherField) {
+  const Built a = build(paper_like(0.6, 5)), b = build(paper_like(0.6, 5)), c = build(paper_like(0.6, 6));
+  ASSERT_EQ(a.points.size(), b.points.size());
+  EXPECT_EQ(a.points.x, b.points.x);
+  EXPECT_EQ(a.points.y, b.points.y);
+  EXPECT_EQ(a.points.body, b.points.body);
+  EXPECT_NE(a.points.x, c.points.x);
+}
+
+// Paper section 4.1: C = 0.8, A = 30 m^2, h = 0.5 m, dx = 0.25 m gives 51,200 points, i.e.
+// 1600 m^2 of ice: a 50 m x 40 m channel. The realised count may miss by the lattice's
+// granularity only (0.5 %).
+TEST(RubbleField, ThePapersFieldHasAbout51200Points) {
+  const Built b = build(paper_like(0.8, 1));
+  EXPECT_TRUE(near_rel(static_cast<double>(b.points.size()), 51200.0, 0.005)) << b.points.size();
+  EXPECT_EQ(b.field.layers, 2);
+}
+
+TEST(RubbleField, FloesStartAtTheGivenBottomWithWholeLayers) {
+  RubbleSpec s = paper_like(0.6, 2);
+  s.spacing = 0.125;  // h / 4
+  s.bottom = -0.4390243902;
+  const Built b = build(s);
+  double lo = 1e300, hi = -1e300;
+  for (const double z : b.points.z) { lo = std::min(lo, z); hi = std::max(hi, z); }
+  EXPECT_TRUE(near_rel(lo - 0.5 * s.spacing, s.bottom, 1e-12));
+  EXPECT_TRUE(near_rel(hi + 0.5 * s.spacing, s.bottom + s.thickness, 1e-12));
+  EXPECT_EQ(b.field.layers, 4);
+}
+
+// A Poisson-Voronoi tessellation has a cell-area coefficient of variation of about 0.53
+// (variance 0.280, Ferenc & Neda 2007); Lloyd relaxation makes the cells nearly equal.
+TEST(RubbleField, LloydRelaxationMakesTheFieldRegular) {
+  RubbleSpec s;
+  s.channel = {0, 0, 200, 100};
+  s.concentration = 0.7;
+  s.spacing = 0.5;
+  s.thickness = 0.5;
+  const Built random = build(s);
+  s.pattern = SeedPattern::Lloyd;
+  s.lloyd_iterations = 20;
+  const Built lloyd = build(s);
+  EXPECT_GE(random.stats.floes, 400u);
+  EXPECT_NEAR(coefficient_of_variation(random.stats), 0.53, 0.08);  // sampling error of ~470 cells
+  EXPECT_LT(coefficient_of_variation(lloyd.stats), 0.25);  // 0.19 measured
+  EXPECT_NEAR(lloyd.stats.concentration, 0.7, 0.02);
+  EXPECT_TRUE(near_rel(lloyd.stats.mean_area, 30.0, 0.10));
+}
+
+TEST(RubbleField, MinimumFloeAreaHoldsAndTheTargetsStillMeet) {
+  RubbleSpec s = paper_like(0.8, 4);
+  s.min_floe_area = 12.0;
+  const Built b = build(s);
+  EXPECT_GE(b.stats.min_area, 12.0);
+  EXPECT_NEAR(b.stats.concentration, 0.8, 0.02);
+  EXPECT_TRUE(near_rel(b.stats.mean_area, 30.0, 0.10));
+  const Built plain = build(paper_like(0.8, 4));
+  EXPECT_LT(plain.stats.min_area, 12.0) << "the option must matter for this seed";
+}
+
+TEST(RubbleField, AnUnreachableConcentrationIsAClearError) {
+  RubbleSpec s = paper_like(1.0, 1);
+  s.contact_radius = 1.0 * s.spacing;  // neighbouring floes must leave a row of sites free
+  try {
+    generate_rubble(s);
+    FAIL() << "expected a RubbleError";
+  } catch (const RubbleError& e) {
+    EXPECT_EQ(e.key(), "concentration");
+    EXPECT_NE(std::string(e.what()).find("cannot be reached"), std::string::npos) << e.what();
+  }
+  s.contact_radius = 0.9 * s.spacing;  // a full cover is possible on the lattice
+  EXPECT_NEAR(build(s).stats.concentration, 1.0, 0.02);
+}
