@@ -12,6 +12,14 @@ scene::InputError scene_error(const scene::Scene& s, const std::string& key, con
   return scene::InputError(s.file.string(), 0, key, msg);
 }
 
+// An error at a key of body b, located where the key was written (the file line or --set).
+scene::InputError body_error(const scene::Scene& s, std::size_t b, const std::string& key, const std::string& msg) {
+  const auto& origins = s.bodies[b].key_origins;
+  const auto it = origins.find(key);
+  const std::string file = it != origins.end() ? it->second.file : s.file.string();
+  return scene::InputError(file, it != origins.end() ? it->second.line : 0, "bodies[" + std::to_string(b) + "]." + key, msg);
+}
+
 }  // namespace
 
 Model build_model(const scene::Scene& sc) {
@@ -22,19 +30,37 @@ Model build_model(const scene::Scene& sc) {
   solid.stiffness = sc.stiffness;
   solid.fracture = sc.failure != scene::Failure::None;
   if (sc.failure == scene::Failure::CompressionOnly) solid.material.law = peri::compression_only(sc.material.law);
+  std::int32_t next_id = 0;  // body ids: one per plain body, one per floe of a rubble body
   for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
     const auto& body = sc.bodies[b];
-    const auto id = static_cast<std::int32_t>(b);
+    const std::int32_t id = next_id++;
     std::size_t added = 0;
     switch (body.shape) {
       case scene::Shape::Box: added = peri::fill_box(solid.points, body.box, body.spacing, id); break;
       case scene::Shape::Cylinder: added = peri::fill_cylinder(solid.points, body.cylinder, body.spacing, id); break;
       case scene::Shape::Polygon: added = peri::fill_extruded_polygon(solid.points, body.polygon, body.spacing, id); break;
+      case scene::Shape::Rubble: {
+        RubbleRecord r{b, id, body.rubble, {}, {}};
+        // Floes start floating at their equilibrium draft h rho_i / rho_w (paper section 4.2).
+        const coupling::WaterSpec water = sc.water.value_or(coupling::WaterSpec{});
+        r.spec.bottom = water.level - r.spec.thickness * sc.material.density / water.density;
+        try {
+          r.field = peri::generate_rubble(r.spec);
+        } catch (const peri::RubbleError& e) {
+          throw body_error(sc, b, e.key(), e.what());
+        }
+        added = peri::fill_rubble(solid.points, r.spec, r.field, id);
+        next_id = id + static_cast<std::int32_t>(r.field.sites.size());
+        m.rubble.push_back(std::move(r));
+        break;
+      }
     }
     if (added == 0)
-      throw scene_error(sc, "bodies[" + std::to_string(b) + "]", "the body holds no lattice point; make it larger or the spacing smaller");
+      throw body_error(sc, b, "spacing", "the body holds no lattice point; make it larger or the spacing smaller");
   }
   solid.build_bonds();
+  for (auto& r : m.rubble) r.stats = peri::measure_rubble(solid.points, r.first_body, r.field.sites.size(), r.spec);
+  if (sc.water) m.water.emplace(solid.points, solid.bonds, *sc.water, solid.material.density);
   for (std::size_t c = 0; c < sc.conditions.size(); ++c) {
     const auto& cs = sc.conditions[c];
     peri::BoundaryCondition bc;

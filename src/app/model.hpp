@@ -1,23 +1,38 @@
 #pragma once
 // Scene -> the objects a run works on: the solid with its bonds and the boundary conditions.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "coupling/water.hpp"
 #include "peri/boundary.hpp"
+#include "peri/rubble_field.hpp"
 #include "peri/solid.hpp"
 #include "scene/scene.hpp"
 
 namespace periship::app {
 
+// A rubble body of the scene as built: floes first_body .. first_body + floes - 1.
+struct RubbleRecord {
+  std::size_t scene_body = 0;   // index into Scene::bodies
+  std::int32_t first_body = 0;  // body id of its first floe
+  peri::RubbleSpec spec;        // as used (lower face set from the water)
+  peri::RubbleField field;
+  peri::RubbleStatistics stats;  // measured from the points
+};
+
 struct Model {
   peri::Solid solid;
+  std::vector<RubbleRecord> rubble;
+  std::optional<coupling::WaterForces> water;  // built only when the scene has water
   std::vector<peri::BoundaryCondition> conditions;
   double stable_time_step = 0.0;  // Silling-Askari bound, s
   double time_step = 0.0;         // used, s
 };
 
-// Fills the bodies, finds the families, applies the material, selects the regions. Throws
-// scene::InputError for a body with no points or a region that holds no point.
+// Fills the bodies (a rubble body adds one body id per floe), finds the families, applies the
+// material, selects the regions, sets up the water. Throws scene::InputError for a body with no
+// points, a rubble field that cannot be built, or a region that holds no point.
 Model build_model(const scene::Scene& scene);
 
 // Index of the condition acting on the named region (first match), or -1.

@@ -17,6 +17,49 @@ std::string components(const std::array<bool, 3>& c) {
   return s;
 }
 
+void rubble_keys(YAML::Emitter& e, const peri::RubbleSpec& r) {
+  e << YAML::Key << "channel" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "x_min" << YAML::Value << r.channel.x_min << YAML::Key << "y_min" << YAML::Value << r.channel.y_min
+    << YAML::Key << "length" << YAML::Value << r.channel.x_max - r.channel.x_min
+    << YAML::Key << "width" << YAML::Value << r.channel.y_max - r.channel.y_min << YAML::EndMap
+    << YAML::Key << "thickness" << YAML::Value << r.thickness
+    << YAML::Key << "concentration" << YAML::Value << r.concentration
+    << YAML::Key << "mean_floe_area" << YAML::Value << r.mean_floe_area
+    << YAML::Key << "min_floe_area" << YAML::Value << r.min_floe_area
+    << YAML::Key << "pattern" << YAML::Value << (r.pattern == peri::SeedPattern::Lloyd ? "lloyd" : "random")
+    << YAML::Key << "lloyd_iterations" << YAML::Value << r.lloyd_iterations
+    << YAML::Key << "seed" << YAML::Value << r.seed
+    << YAML::Key << "contact_radius" << YAML::Value << r.contact_radius;
+}
+
+// The field as realised, measured from the points (issue 3: written with the resolved case).
+void rubble_derived(YAML::Emitter& e, const RubbleRecord& r) {
+  const auto& st = r.stats;
+  e << YAML::Key << "floes" << YAML::Value << st.floes
+    << YAML::Key << "realised_concentration" << YAML::Value << st.concentration
+    << YAML::Key << "realised_mean_floe_area" << YAML::Value << st.mean_area
+    << YAML::Key << "floe_area_std" << YAML::Value << st.std_area
+    << YAML::Key << "floe_area_min" << YAML::Value << st.min_area
+    << YAML::Key << "floe_area_max" << YAML::Value << st.max_area
+    << YAML::Key << "min_gap_between_floes" << YAML::Value << st.min_gap
+    << YAML::Key << "shrink_factor" << YAML::Value << r.field.shrink_factor
+    << YAML::Key << "lower_face_z" << YAML::Value << r.spec.bottom
+    << YAML::Key << "layers" << YAML::Value << r.field.layers;
+}
+
+void water_section(YAML::Emitter& e, const coupling::WaterSpec& w) {
+  e << YAML::Key << "water" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "gravity" << YAML::Value << w.gravity
+    << YAML::Key << "buoyancy" << YAML::Value << w.buoyancy
+    << YAML::Key << "drag" << YAML::Value << w.drag
+    << YAML::Key << "level" << YAML::Value << w.level
+    << YAML::Key << "density" << YAML::Value << w.density
+    << YAML::Key << "gravity_acceleration" << YAML::Value << w.gravity_accel;
+  vec(e, "current", w.current);
+  e << YAML::Key << "form_drag_coefficient" << YAML::Value << w.form_drag_coefficient
+    << YAML::Key << "skin_drag_velocity" << YAML::Value << w.skin_drag_velocity << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
@@ -57,14 +100,20 @@ std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
           << YAML::Key << "z_max" << YAML::Value << b.polygon.z_max;
         break;
       }
+      case scene::Shape::Rubble: rubble_keys(e, b.rubble); break;
     }
     const double delta = sc.family.horizon_factor * b.spacing;
     e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap
       << YAML::Key << "horizon" << YAML::Value << delta
-      << YAML::Key << "micromodulus" << YAML::Value << peri::micromodulus(sc.material, delta) << YAML::EndMap;
+      << YAML::Key << "micromodulus" << YAML::Value << peri::micromodulus(sc.material, delta);
+    if (m)
+      for (const auto& r : m->rubble)
+        if (&sc.bodies[r.scene_body] == &b) rubble_derived(e, r);
+    e << YAML::EndMap;
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
+  if (sc.water) water_section(e, *sc.water);
   e << YAML::Key << "regions" << YAML::Value << YAML::BeginSeq;
   for (const auto& r : sc.regions) {
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << r.name;

@@ -10,6 +10,7 @@
 #include "app/model.hpp"
 #include "app/progress.hpp"
 #include "app/resolved_case.hpp"
+#include "app/rubble_report.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_file.hpp"
 #include "peri/adr.hpp"
@@ -44,6 +45,7 @@ std::vector<std::string> history_columns(const Model& m, const LoadAnalysis& ana
   for (const auto& c : analysis.columns()) cols.push_back(c);
   cols.push_back("kinetic_J");
   cols.push_back("elastic_J");
+  if (m.water) cols.push_back("water_potential_J");
   cols.push_back("broken_bond_fraction");
   return cols;
 }
@@ -73,6 +75,7 @@ void common_summary(io::Json& s, const scene::Scene& sc, const Model& m, std::in
   io::Json ledger = io::Json::object();
   ledger["kinetic_J"] = peri::kinetic_energy(m.solid.points, m.solid.material.density);
   ledger["elastic_J"] = peri::elastic_energy(m.solid.points, m.solid.bonds, m.solid.material.law);
+  if (m.water) ledger["water_potential_J"] = m.water->potential_energy(m.solid.points);
   const auto p = peri::momentum(m.solid.points, m.solid.material.density);
   io::Json mom = io::Json::array();
   for (const double c : p) mom.push_back(c);
@@ -84,6 +87,8 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   LoadAnalysis analysis(sc, m);
   out.define_history("loads", history_columns(m, analysis));
   peri::VerletIntegrator verlet(m.solid, m.conditions);
+  if (m.water && m.water->any())
+    verlet.add_force_stage([&m](peri::Particles& p, double) { m.water->add_forces(p, m.solid.bonds); });
   verlet.start(0.0);
   const double dt = m.time_step;
   const std::int64_t steps = sc.solver.max_steps > 0 ? sc.solver.max_steps
@@ -103,6 +108,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     for (const double v : analysis.sample(m, verlet.reactions(), now)) row.push_back(v);
     row.push_back(now.kinetic);
     row.push_back(now.elastic);
+    if (m.water) row.push_back(m.water->potential_energy(m.solid.points));
     row.push_back(now.broken_fraction);
     out.append_history("loads", row);
   };
@@ -123,6 +129,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   if (sc.output.snapshots > 0) write_snapshot(out, m, verlet.time(), step);
   common_summary(summary, sc, m, step, verlet.time(), wall, static_cast<double>(m.solid.bonds.size()) * static_cast<double>(step));
   analysis.summarise(summary);
+  write_rubble_summary(summary, sc, m);
 }
 
 void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on) {

@@ -51,12 +51,41 @@ void read_discretisation(Section root, Scene& sc) {
   d.finish();
 }
 
+// A rubble field (paper section 4.1); see peri/rubble_field.hpp for the meaning of each key.
+peri::RubbleSpec read_rubble(Section& b, double spacing) {
+  peri::RubbleSpec r;
+  r.spacing = spacing;
+  Section ch = b.child("channel");
+  r.channel.x_min = ch.quantity("x_min", Dimension::Length, 0.0);
+  r.channel.y_min = ch.quantity("y_min", Dimension::Length, 0.0);
+  r.channel.x_max = r.channel.x_min + ch.required_quantity("length", Dimension::Length, Range::positive());
+  r.channel.y_max = r.channel.y_min + ch.required_quantity("width", Dimension::Length, Range::positive());
+  ch.finish();
+  r.thickness = b.required_quantity("thickness", Dimension::Length, Range::positive());
+  const double layers = r.thickness / spacing;
+  if (std::abs(layers - std::round(layers)) > 1e-6 || std::round(layers) < 1)
+    throw b.error("thickness", "the thickness must be a whole number of spacings (" + std::to_string(layers) +
+                                   " now); change thickness or spacing");
+  r.concentration = b.required_quantity("concentration", Dimension::Dimensionless, {0.0, 1.0, false, true});
+  r.mean_floe_area = b.required_quantity("mean_floe_area", Dimension::Area, Range::positive());
+  r.min_floe_area = b.quantity("min_floe_area", Dimension::Area, 0.0, Range::non_negative());
+  r.pattern = pick(b, "pattern", peri::SeedPattern::Random,
+                   {{"random", peri::SeedPattern::Random}, {"lloyd", peri::SeedPattern::Lloyd}});
+  r.lloyd_iterations = static_cast<int>(b.integer("lloyd_iterations", 5, 0, 1000));
+  r.seed = static_cast<std::uint64_t>(b.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  // The ice-ice contact distance: 0.9 of the spacing, the short-range force distance of
+  // Parks et al. 2008 (LAMMPS peri), so lattice neighbours of two floes are not in contact.
+  r.contact_radius = b.quantity("contact_radius", Dimension::Length, 0.9 * spacing, Range::positive());
+  return r;
+}
+
 BodySpec read_body(Section b) {
   BodySpec body;
   body.name = b.text("name", "");
   body.spacing = b.required_quantity("spacing", Dimension::Length, Range::positive());
   body.shape = pick(b, "shape", Shape::Box,
-                    {{"box", Shape::Box}, {"cylinder", Shape::Cylinder}, {"polygon", Shape::Polygon}});
+                    {{"box", Shape::Box}, {"cylinder", Shape::Cylinder}, {"polygon", Shape::Polygon},
+                     {"rubble", Shape::Rubble}});
   switch (body.shape) {
     case Shape::Box:
       body.box = read_box(b, "box");
@@ -81,6 +110,15 @@ BodySpec read_body(Section b) {
       if (!(body.polygon.z_max > body.polygon.z_min)) throw b.error("z_max", "z_max must exceed z_min");
       break;
     }
+    case Shape::Rubble:
+      body.rubble = read_rubble(b, body.spacing);
+      break;
+  }
+  for (const char* key : {"spacing", "shape", "channel", "thickness", "concentration", "mean_floe_area",
+                          "min_floe_area", "contact_radius"})
+  {
+    const InputError at = b.error(key, "");
+    body.key_origins[key] = {at.file(), at.line()};
   }
   b.has_child("derived");  // written by the resolved case for information; ignored on input
   b.finish();
@@ -126,6 +164,23 @@ ConditionSpec read_condition(Section c, const std::vector<RegionSpec>& regions) 
   }
   c.finish();
   return cs;
+}
+
+void read_water(Section root, Scene& sc) {
+  if (!root.has_child("water")) return;
+  Section w = root.child("water");
+  coupling::WaterSpec s;
+  s.gravity = w.flag("gravity", true);
+  s.buoyancy = w.flag("buoyancy", true);
+  s.drag = w.flag("drag", true);
+  s.level = w.quantity("level", Dimension::Length, 0.0);
+  s.density = w.quantity("density", Dimension::Density, 1025.0, Range::positive());
+  s.gravity_accel = w.quantity("gravity_acceleration", Dimension::Acceleration, 9.81, Range::positive());
+  s.current = w.vector3("current", Dimension::Velocity, {0.0, 0.0, 0.0});
+  s.form_drag_coefficient = w.quantity("form_drag_coefficient", Dimension::Dimensionless, 1.0, Range::non_negative());
+  s.skin_drag_velocity = w.quantity("skin_drag_velocity", Dimension::Velocity, 5.5e-3, Range::non_negative());
+  w.finish();
+  sc.water = s;
 }
 
 void read_solver(Section root, Scene& sc) {
@@ -208,6 +263,7 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
   auto bodies = root.children("bodies");
   if (bodies.empty()) throw root.error("bodies", "a case needs at least one body");
   for (auto& b : bodies) sc.bodies.push_back(read_body(b));
+  read_water(root, sc);
   for (auto& r : root.children("regions")) {
     RegionSpec rs;
     rs.name = r.text("name", "");
@@ -220,6 +276,8 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
   }
   for (auto& c : root.children("conditions")) sc.conditions.push_back(read_condition(c, sc.regions));
   read_solver(root, sc);
+  if (sc.water && sc.solver.method != Method::Verlet)
+    throw root.error("water", "the water's drag needs real dynamics: use solver.method verlet");
   read_output(root, sc);
   read_analysis(root, sc);
   root.has_child("derived");  // as above: a resolved case reads back as the same case
@@ -238,7 +296,10 @@ Scene read_scene_string(const std::string& yaml, const std::string& pseudo_file,
 }
 
 std::string_view to_string(Shape s) {
-  switch (s) { case Shape::Box: return "box"; case Shape::Cylinder: return "cylinder"; case Shape::Polygon: return "polygon"; }
+  switch (s) {
+    case Shape::Box: return "box"; case Shape::Cylinder: return "cylinder"; case Shape::Polygon: return "polygon";
+    case Shape::Rubble: return "rubble";
+  }
   return "?";
 }
 std::string_view to_string(Failure f) {

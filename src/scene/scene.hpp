@@ -3,18 +3,22 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "coupling/water.hpp"
 #include "peri/boundary.hpp"
 #include "peri/lattice.hpp"
 #include "peri/material.hpp"
+#include "peri/rubble_field.hpp"
 
 namespace periship::scene {
 
 using peri::Vec3;
 
-enum class Shape { Box, Cylinder, Polygon };
+enum class Shape { Box, Cylinder, Polygon, Rubble };
 enum class Failure { Both, CompressionOnly, None };
 enum class Method { Verlet, Adr };
 enum class AnalysisKind { None, Compression, Bending, BarTension, Cantilever };
@@ -25,7 +29,16 @@ struct BodySpec {
   peri::Box box{};
   peri::Cylinder cylinder{};
   peri::ExtrudedPolygon polygon{};
+  // A field of floes, one body each; its lower face is set at build from the water (draft).
+  peri::RubbleSpec rubble{};
   double spacing = 0.0;  // lattice spacing dx, m
+  // Where the keys whose trouble shows only when the body is built (e.g. "concentration" of a
+  // rubble field) were written: file (or "--set ...") and line, so that error can name them.
+  struct Origin {
+    std::string file;
+    int line = 0;
+  };
+  std::map<std::string, Origin> key_origins;
 };
 
 struct RegionSpec {
@@ -82,6 +95,8 @@ struct Scene {
   peri::FamilyOptions family;
   peri::StiffnessOptions stiffness;
   std::vector<BodySpec> bodies;
+  // Gravity, buoyancy and drag on every ice point; absent (no `water:` section): no water.
+  std::optional<coupling::WaterSpec> water;
   std::vector<RegionSpec> regions;
   std::vector<ConditionSpec> conditions;
   SolverSpec solver;

@@ -1,0 +1,58 @@
+// A rubble case through the command line: the realised field in summary.json and the resolved
+// case, and clear errors for fields that cannot be built.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+
+#include "cli_support.hpp"
+#include "tolerance.hpp"
+
+using namespace periship::test;
+namespace fs = std::filesystem;
+
+TEST(RubbleCase, TheSmallFieldMeetsItsTargetsAndReportsThem) {
+  const auto out = fresh_dir("small_field");
+  const Outcome o = run_periship("run " + source_path("cases/rubble/small_field.yaml") + " --out " + out.string() + " --quiet");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  // yaml-cpp reads JSON: summary.json is a YAML flow document.
+  const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
+  const YAML::Node r = s["rubble"][0];
+  EXPECT_GE(r["floes"].as<int>(), 20);  // 0.6 x 320 m^2 / 8 m^2 = 24 floes
+  EXPECT_NEAR(r["concentration"].as<double>(), 0.6, 0.02);
+  EXPECT_TRUE(near_rel(r["mean_floe_area_m2"].as<double>(), 8.0, 0.10));
+  EXPECT_GE(r["floe_area_distribution"]["min_m2"].as<double>(), 2.0);  // min_floe_area
+  EXPECT_EQ(r["points"].as<std::size_t>(), s["points"].as<std::size_t>());
+  EXPECT_GT(r["min_gap_between_floes_m"].as<double>(), r["contact_radius_m"].as<double>());
+  // Floating at the equilibrium draft from the start: the heave momentum stays small against
+  // the floes' weight times the run time (a released field would gain ~ M g t).
+  const double mass = 900.0 * 0.6 * 320.0 * 0.5, t = s["sim_time_s"].as<double>();
+  EXPECT_LT(std::abs(s["ledger"]["momentum_kg_m_per_s"][2].as<double>()), 1e-3 * mass * 9.81 * t);
+
+  const YAML::Node resolved = YAML::LoadFile((out / "case.resolved.yaml").string());
+  const YAML::Node derived = resolved["bodies"][0]["derived"];
+  EXPECT_EQ(derived["realised_concentration"].as<double>(), r["concentration"].as<double>());
+  EXPECT_EQ(derived["floes"].as<int>(), r["floes"].as<int>());
+  EXPECT_TRUE(near_rel(derived["lower_face_z"].as<double>(), -0.5 * 900.0 / 1025.0, 1e-12));
+  // The resolved case is a valid case that builds the same field.
+  const Outcome again = run_periship("check " + (out / "case.resolved.yaml").string());
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+}
+
+TEST(RubbleCase, AnUnreachableConcentrationNamesTheKeyAndLine) {
+  const auto out = fresh_dir("rubble_unreachable");
+  const Outcome o = run_periship("run " + source_path("cases/rubble/small_field.yaml") + " --out " + out.string() +
+                                 " --set bodies[0].concentration=1 --set bodies[0].contact_radius=0.3");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("key 'bodies[0].concentration'"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("cannot be reached"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written for bad input";
+}
+
+TEST(RubbleCase, AThicknessThatIsNotWholeLayersIsRejectedAtItsLine) {
+  const auto file = source_path("cases/rubble/small_field.yaml");
+  const Outcome o = run_periship("check " + file + " --set bodies[0].thickness=0.6");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("key 'bodies[0].thickness'"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("whole number of spacings"), std::string::npos) << o.output;
+}
