@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "tolerance.hpp"
@@ -72,6 +73,8 @@ TEST(Water, AReleasedFloeSettlesAtTheEquilibriumDraftAndItsHeaveDecays) {
   for (const int layers : {2, 4}) {
     const HeaveRecord r = heave(layers, true, 12.0);
     SCOPED_TRACE("layers " + std::to_string(layers));
+    std::printf("[measured] layers %d: draft error %.2e, late amplitude %.5f m vs decay law %.5f m\n", layers,
+                -r.mean_bottom_late / draft - 1, r.amplitude_late, 0.04 / (1 + kappa * 0.04 * r.late_time));
     EXPECT_TRUE(near_rel(-r.mean_bottom_late, draft, 0.02));
     // 5 %: the cycle-averaged decay law is approximate while a changes within a cycle.
     EXPECT_TRUE(near_rel(r.amplitude_late, 0.04 / (1 + kappa * 0.04 * r.late_time), 0.05));
@@ -90,6 +93,8 @@ TEST(Water, WithoutDragTheHeaveKeepsItsEnergyToSecondOrder) {
   const double heave_energy = 0.5 * 1025 * 9.81 * 1.0 * 0.04 * 0.04;
   EXPECT_LT(coarse.worst_energy_error, 1e-4 * heave_energy);
   const double order = std::log2(coarse.worst_energy_error / fine.worst_energy_error);
+  std::printf("[measured] heave energy error %.3e J (dt) and %.3e J (dt/2): order %.2f; amplitude %.5f -> %.5f m\n",
+              coarse.worst_energy_error, fine.worst_energy_error, order, coarse.amplitude_early, coarse.amplitude_late);
   EXPECT_NEAR(order, 2.0, 0.3) << coarse.worst_energy_error << " vs " << fine.worst_energy_error;
 }
 
@@ -128,6 +133,7 @@ TEST(Water, APushedFloeSlowsDownAsItsDragLawPredicts) {
     const double e = std::exp(-alpha * t);
     const double exact = alpha * v0 * e / (alpha + beta * v0 * (1 - e));
     // 1 %: the floe is not quite rigid and pitches slightly under the drag on its lower face.
+    std::printf("[measured] pushed floe t = %.0f s: v = %.6f m/s, closed form %.6f m/s\n", t, f.mean(f.solid.points.vx), exact);
     EXPECT_TRUE(near_rel(f.mean(f.solid.points.vx), exact, 0.01)) << "t = " << t;
   }
 }
@@ -143,4 +149,21 @@ TEST(Water, ASwitchedOffEffectIsAbsent) {
   spec.buoyancy = true;
   FloatingFloe g(2, -1.0, spec);  // fully under: buoyancy rho_w g V
   EXPECT_TRUE(near_rel(g.water->net_force(g.solid.points, g.solid.bonds)[2], 1025 * 9.81 * 0.5, 1e-12));
+}
+
+// Drag acts on the velocity relative to the current: a floe at rest in a current of 0.3 m/s
+// along y is carried off, its lag w = c - v obeying the law of the pushed floe above.
+TEST(Water, ACurrentCarriesAFloeAlongAsTheDragLawPredicts) {
+  auto spec = still_water(true);
+  spec.current = {0.0, 0.3, 0.0};
+  const double draft = equilibrium_draft(spec), c = 0.3;
+  FloatingFloe f(2, -draft, spec);
+  const double m = f.mass();
+  const double alpha = spec.density * spec.skin_drag_velocity * FloatingFloe::kSide * FloatingFloe::kSide / m;
+  const double beta = 2 * 0.25 * spec.density * spec.form_drag_coefficient * FloatingFloe::kSide * draft / m;
+  f.run_for(4.0);
+  const double e = std::exp(-alpha * 4.0);
+  const double lag = alpha * c * e / (alpha + beta * c * (1 - e));
+  EXPECT_TRUE(near_rel(f.mean(f.solid.points.vy), c - lag, 0.01));
+  EXPECT_NEAR(f.mean(f.solid.points.vx), 0.0, 1e-12);  // nothing pushes it across the current
 }
