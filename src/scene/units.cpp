@@ -48,6 +48,7 @@ constexpr std::array kUnits{
     Unit{"\u00b5s", D::Time, 1, 1e6, false},
     Unit{"m/s", D::Velocity, 1, 1, true},
     Unit{"mm/s", D::Velocity, 1, 1e3, true},
+    Unit{"cm/s", D::Velocity, 1, 1e2, true},
     Unit{"km/h", D::Velocity, 1000, 3600, true},
     Unit{"kn", D::Velocity, 1852, 3600, true},  // international knot: 1852 m per hour
     Unit{"m/s^2", D::Acceleration, 1, 1, true},
