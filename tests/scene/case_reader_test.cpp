@@ -44,10 +44,10 @@ TEST(CaseReader, UnitErrorsNameFileLineAndKey) {
   Section ship = load("name: test\nship:\n  speed: 3 mps\n  mass: 7 kg\n").child("ship");
   EXPECT_EQ(error_of([&] { ship.quantity("speed", Dimension::Velocity, 0); }),
             "case.yaml:3: key 'ship.speed': unknown unit \"mps\"; accepted for a velocity: "
-            "m/s, mm/s, km/h, kn");
+            "m/s, mm/s, cm/s, km/h, kn");
   EXPECT_EQ(error_of([&] { ship.quantity("mass", Dimension::Velocity, 0); }),
             "case.yaml:4: key 'ship.mass': \"7 kg\" has unit \"kg\", which is a mass; expected "
-            "a velocity (accepted units: m/s, mm/s, km/h, kn)");
+            "a velocity (accepted units: m/s, mm/s, cm/s, km/h, kn)");
 }
 
 TEST(CaseReader, RequiredQuantityMissing) {

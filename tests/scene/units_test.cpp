@@ -85,7 +85,7 @@ TEST(Units, NotANumberMessages) {
 TEST(Units, WrongDimensionMessage) {
   EXPECT_EQ(unit_error("7 kg", Dimension::Velocity),
             "\"7 kg\" has unit \"kg\", which is a mass; expected a velocity "
-            "(accepted units: m/s, mm/s, km/h, kn)");
+            "(accepted units: m/s, mm/s, cm/s, km/h, kn)");
   EXPECT_EQ(unit_error("2 m^2", Dimension::Acceleration),
             "\"2 m^2\" has unit \"m^2\", which is an area; expected an acceleration "
             "(accepted units: m/s^2)");
@@ -96,7 +96,7 @@ TEST(Units, WrongDimensionMessage) {
 
 TEST(Units, UnknownUnitMessage) {
   EXPECT_EQ(unit_error("3 mps", Dimension::Velocity),
-            "unknown unit \"mps\"; accepted for a velocity: m/s, mm/s, km/h, kn");
+            "unknown unit \"mps\"; accepted for a velocity: m/s, mm/s, cm/s, km/h, kn");
   // Capitalisation slips get a suggestion.
   EXPECT_EQ(unit_error("2 Mpa", Dimension::Pressure),
             "unknown unit \"Mpa\"; accepted for a pressure: Pa, kPa, MPa, GPa "
