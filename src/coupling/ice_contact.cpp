@@ -1,0 +1,128 @@
+#include "coupling/ice_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "peri/cell_list.hpp"
+
+namespace periship::coupling {
+namespace {
+
+// Whether i and j share an intact bond (i's neighbours are sorted ascending).
+bool intact_bond(const peri::Bonds& b, std::size_t i, std::int32_t j) {
+  const auto first = b.neighbour.begin() + b.offset[i], last = b.neighbour.begin() + b.offset[i + 1];
+  const auto it = std::lower_bound(first, last, j);
+  return it != last && *it == j && b.stiffness[static_cast<std::size_t>(it - b.neighbour.begin())] != 0;
+}
+
+}  // namespace
+
+IceContact::IceContact(const ContactOptions& o, double micromodulus, double max_compressive_stretch)
+    : options_(o), c_sh_(o.stiffness_factor * micromodulus) {
+  const double room = 1.0 - max_compressive_stretch - o.distance_factor;
+  if (!(o.skin_factor > 0.0) || o.skin_factor > room)
+    throw std::invalid_argument("contact skin " + std::to_string(o.skin_factor) +
+                                " dx must be positive and at most 1 - s0c - distance factor = " + std::to_string(room) +
+                                " dx, or a pair whose bond breaks could touch before the list is rebuilt");
+}
+
+void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
+                                 std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other) {
+  const std::size_t n = p.size();
+  offset.assign(n + 1, 0);
+  other.clear();
+  if (n == 0) return;
+  const double max_dx = *std::max_element(p.spacing.begin(), p.spacing.end());
+  const peri::CellList cells(p.x, p.y, p.z, reach_factor * max_dx);
+  std::vector<std::int32_t> mine;
+  for (std::size_t i = 0; i < n; ++i) {
+    mine.clear();
+    cells.for_each_candidate(p.x[i], p.y[i], p.z[i], [&](std::int32_t j) {
+      if (static_cast<std::size_t>(j) == i) return;
+      const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
+      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+      if (dx * dx + dy * dy + dz * dz >= reach * reach) return;
+      if (p.body[i] == p.body[j] && intact_bond(b, i, j)) return;
+      mine.push_back(j);
+    });
+    std::sort(mine.begin(), mine.end());
+    other.insert(other.end(), mine.begin(), mine.end());
+    offset[i + 1] = static_cast<std::int64_t>(other.size());
+  }
+}
+
+void IceContact::rebuild(const peri::Particles& p, const peri::Bonds& b) {
+  candidate_pairs(p, b, options_.distance_factor + options_.skin_factor, offset_, other_);
+  x_built_ = p.x;
+  y_built_ = p.y;
+  z_built_ = p.z;
+  ++rebuilds_;
+}
+
+bool IceContact::needs_rebuild(const peri::Particles& p) const {
+  if (x_built_.size() != p.size()) return true;
+  const double limit = 0.5 * options_.skin_factor * *std::min_element(p.spacing.begin(), p.spacing.end());
+  const double limit2 = limit * limit;
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  int far = 0;
+#pragma omp parallel for reduction(| : far) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double dx = p.x[i] - x_built_[i], dy = p.y[i] - y_built_[i], dz = p.z[i] - z_built_[i];
+    far |= dx * dx + dy * dy + dz * dz > limit2;
+  }
+  return far != 0;
+}
+
+void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b) {
+  if (needs_rebuild(p)) rebuild(p, b);
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const double factor = options_.distance_factor;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    for (std::int64_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+      const std::int32_t j = other_[k];
+      const double d = factor * 0.5 * (p.spacing[i] + p.spacing[j]);
+      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= d * d || r2 == 0.0) continue;
+      const double r = std::sqrt(r2);
+      // Repulsive: along -e_ij, magnitude c_sh (1 - r/d) V_j; divided by r to scale (dx, dy, dz).
+      const double f = -c_sh_ * (1.0 - r / d) * p.volume[j] / r;
+      sx += f * dx;
+      sy += f * dy;
+      sz += f * dz;
+    }
+    p.fx[i] += sx;
+    p.fy[i] += sy;
+    p.fz[i] += sz;
+  }
+}
+
+double IceContact::potential_energy(const peri::Particles& p) const {
+  double u = 0.0;
+  for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
+    for (std::int64_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(other_[k]);
+      if (j <= i) continue;
+      const double d = options_.distance_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
+      const double r = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]);
+      if (r < d) u += 0.5 * c_sh_ * p.volume[i] * p.volume[j] * d * (1.0 - r / d) * (1.0 - r / d);
+    }
+  return u;
+}
+
+std::size_t IceContact::pairs_in_contact(const peri::Particles& p) const {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
+    for (std::int64_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(other_[k]);
+      const double d = options_.distance_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
+      if (j > i && std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]) < d) ++count;
+    }
+  return count;
+}
+
+}  // namespace periship::coupling

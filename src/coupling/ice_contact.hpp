@@ -1,0 +1,64 @@
+#pragma once
+// Ice-ice contact: a short-range repulsion between points that share no intact bond (points
+// of different floes, or of one floe once the bonds between them broke), so floes push, slide
+// over and pile up on each other (Silling 2000; paper eq 23 with the sign made repulsive).
+//
+// Force density on point i from point j at distance r < d (the contact distance):
+//   f_i = -c_sh (1 - r / d) V_j e_ij,   e_ij = (y_j - y_i) / r,
+// c_sh in N/m^6 like the micromodulus c, so c_sh (1 - r/d) V_j is a force density (N/m^3),
+// the same form as a bond's c s V_j. Its potential is U = 1/2 c_sh V_i V_j d (1 - r/d)^2.
+//
+// Candidates (pairs within d + skin) come from a cell list rebuilt only when a point has moved
+// more than half the skin since the last build, so no pair closes more than the skin unseen.
+// Pairs with an intact bond at a build are left out; one whose bond breaks later joins at the
+// next build. That is safe while the skin is below the least gap such a pair still has to
+// close: an intact bond (length >= dx) is longer than dx (1 - s0c), i.e. dx (1 - s0c - 0.9)
+// = 0.097 dx beyond the contact distance; the default skin is 0.09 dx (checked at set-up).
+#include <cstdint>
+#include <vector>
+
+#include "peri/bonds.hpp"
+#include "peri/particles.hpp"
+
+namespace periship::coupling {
+
+struct ContactOptions {
+  // Contact distance d as a fraction of the pair's mean spacing: 0.9, the short-range distance
+  // of Parks et al. 2008 (LAMMPS pair peri), so lattice neighbours dx apart do not touch.
+  double distance_factor = 0.9;
+  double stiffness_factor = 5.0;  // c_sh = 5 c (Madenci & Oterkus 2014; the paper, eq 23)
+  // Skin as a fraction of dx; must stay below (1 - s0c) - distance_factor (see above).
+  double skin_factor = 0.09;
+};
+
+class IceContact {
+ public:
+  // micromodulus: c of the ice (N/m^6); c_sh = stiffness_factor * c.
+  IceContact(const ContactOptions& options, double micromodulus, double max_compressive_stretch);
+
+  // Adds the contact force densities to p.fx/fy/fz; rebuilds the pair list when needed.
+  void add_forces(peri::Particles& p, const peri::Bonds& b);
+  // Contact potential energy, J, of the current list.
+  double potential_energy(const peri::Particles& p) const;
+  // Pairs (i < j) within the contact distance now, from the current list.
+  std::size_t pairs_in_contact(const peri::Particles& p) const;
+  std::int64_t rebuilds() const { return rebuilds_; }
+
+  // All pairs i != j within `reach` that share no intact bond, per point in ascending j: the
+  // list's content (public so the tests can compare it with a brute-force search).
+  static void candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
+                              std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other);
+
+ private:
+  void rebuild(const peri::Particles& p, const peri::Bonds& b);
+  bool needs_rebuild(const peri::Particles& p) const;
+
+  ContactOptions options_;
+  double c_sh_;
+  std::vector<std::int64_t> offset_;   // CSR, each pair stored from both ends (a gather)
+  std::vector<std::int32_t> other_;
+  std::vector<double> x_built_, y_built_, z_built_;  // positions at the last build
+  std::int64_t rebuilds_ = 0;
+};
+
+}  // namespace periship::coupling

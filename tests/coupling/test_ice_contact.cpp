@@ -1,0 +1,177 @@
+// Ice-ice contact: the pair list against a brute-force search, the pair force against its
+// formula, and a head-on collision of two floes against the conservation laws.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "coupling/ice_contact.hpp"
+#include "peri/lattice.hpp"
+#include "peri/material.hpp"
+#include "peri/measures.hpp"
+#include "peri/stable_time_step.hpp"
+#include "peri/verlet.hpp"
+#include "tolerance.hpp"
+
+using namespace periship;
+using periship::test::near_rel;
+
+namespace {
+
+double micromodulus_of(const peri::Solid& s, double dx) {
+  return peri::micromodulus(s.material, s.family.horizon_factor * dx);
+}
+
+// Two floes of 4 x 4 x 2 points (dx = 0.25 m) a gap `gap` apart along x, soft (E = 18 MPa: the
+// contact law scales with c, so the test keeps its meaning at a 10x larger step).
+peri::Solid two_floes(double gap) {
+  peri::Solid s;
+  s.material.youngs_modulus = 1.8e7;
+  s.fracture = false;
+  peri::fill_box(s.points, peri::Box{{0, 0, 0}, {1, 1, 0.5}}, 0.25, 0);
+  peri::fill_box(s.points, peri::Box{{1 + gap, 0, 0}, {2 + gap, 1, 0.5}}, 0.25, 1);
+  s.build_bonds();
+  return s;
+}
+
+struct Sums {
+  double px = 0, py = 0, pz = 0, scale = 0;
+};
+Sums momentum_of(const peri::Solid& s) {
+  Sums m;
+  const auto& p = s.points;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double mass = s.material.density * p.volume[i];
+    m.px += mass * p.vx[i];
+    m.py += mass * p.vy[i];
+    m.pz += mass * p.vz[i];
+    m.scale += mass * std::abs(p.vx[i]);
+  }
+  return m;
+}
+
+struct Collision {
+  double worst_momentum = 0.0;  // max |P(t) - P(0)| / sum |m v|
+  double worst_energy = 0.0;    // max |E(t) - E(0)| / E(0)
+  double least_distance = 1e9;  // between points of the two floes, m
+  double va_end = 0, vb_end = 0;
+  std::int64_t rebuilds = 0;
+};
+
+Collision collide(double dt_fraction) {
+  peri::Solid s = two_floes(0.30);
+  for (std::size_t i = 0; i < s.points.size(); ++i) s.points.vx[i] = s.points.body[i] == 0 ? 0.5 : -0.5;
+  coupling::IceContact contact({}, micromodulus_of(s, 0.25), s.material.law.s0_compression);
+  const std::vector<peri::BoundaryCondition> none;
+  peri::VerletIntegrator verlet(s, none);
+  verlet.add_force_stage([&](peri::Particles& p, double) { contact.add_forces(p, s.bonds); });
+  verlet.start(0.0);
+  const double dt = dt_fraction * peri::stable_time_step(s.points, s.bonds, s.material.density);
+  auto energy = [&] {
+    return peri::kinetic_energy(s.points, s.material.density) + peri::elastic_energy(s.points, s.bonds, s.material.law) +
+           contact.potential_energy(s.points);
+  };
+  const Sums p0 = momentum_of(s);
+  const double e0 = energy();
+  Collision c;
+  const long steps = static_cast<long>(std::ceil(1.2 / dt));  // closing 0.3 m at 1 m/s, contact, apart
+  for (long n = 0; n < steps; ++n) {
+    verlet.step(dt);
+    const Sums p = momentum_of(s);
+    c.worst_momentum = std::max(c.worst_momentum, std::hypot(p.px - p0.px, p.py - p0.py, p.pz - p0.pz) / p0.scale);
+    if (n % 10 == 0) {
+      c.worst_energy = std::max(c.worst_energy, std::abs(energy() - e0) / e0);
+      for (std::size_t i = 0; i < s.points.size(); ++i)
+        for (std::size_t j = 0; j < s.points.size(); ++j)
+          if (s.points.body[i] == 0 && s.points.body[j] == 1)
+            c.least_distance = std::min(c.least_distance, std::hypot(s.points.x[j] - s.points.x[i], s.points.y[j] - s.points.y[i],
+                                                                     s.points.z[j] - s.points.z[i]));
+    }
+  }
+  double va = 0, vb = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) (s.points.body[i] == 0 ? va : vb) += s.points.vx[i] / 32.0;
+  c.va_end = va;
+  c.vb_end = vb;
+  c.rebuilds = contact.rebuilds();
+  return c;
+}
+
+}  // namespace
+
+TEST(IceContact, PairListEqualsBruteForceAndSkipsIntactBonds) {
+  peri::Solid s = two_floes(0.2);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jiggle(-0.06, 0.06);
+  for (std::size_t i = 0; i < s.points.size(); ++i) { s.points.x[i] += jiggle(rng); s.points.y[i] += jiggle(rng); }
+  // Break the bonds of point 5 within its floe: its lattice neighbours become candidates.
+  for (std::int64_t k = s.bonds.offset[5]; k < s.bonds.offset[6]; ++k) {
+    s.bonds.stiffness[k] = 0;
+    const auto j = static_cast<std::size_t>(s.bonds.neighbour[k]);
+    for (std::int64_t q = s.bonds.offset[j]; q < s.bonds.offset[j + 1]; ++q)
+      if (s.bonds.neighbour[q] == 5) s.bonds.stiffness[q] = 0;
+  }
+  const double reach_factor = 1.3;
+  std::vector<std::int64_t> offset;
+  std::vector<std::int32_t> other;
+  coupling::IceContact::candidate_pairs(s.points, s.bonds, reach_factor, offset, other);
+  std::size_t expected_total = 0, with_five = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    std::vector<std::int32_t> brute;
+    for (std::size_t j = 0; j < s.points.size(); ++j) {
+      if (j == i) continue;
+      const double r = std::hypot(s.points.x[j] - s.points.x[i], s.points.y[j] - s.points.y[i], s.points.z[j] - s.points.z[i]);
+      bool bonded = false;
+      for (std::int64_t k = s.bonds.offset[i]; k < s.bonds.offset[i + 1]; ++k)
+        bonded = bonded || (s.bonds.neighbour[k] == static_cast<std::int32_t>(j) && s.bonds.stiffness[k] != 0);
+      if (r < reach_factor * 0.25 && !bonded) brute.push_back(static_cast<std::int32_t>(j));
+    }
+    const std::vector<std::int32_t> listed(other.begin() + offset[i], other.begin() + offset[i + 1]);
+    EXPECT_EQ(listed, brute) << "point " << i;
+    expected_total += brute.size();
+    if (i == 5) with_five = brute.size();
+  }
+  EXPECT_EQ(other.size(), expected_total);
+  EXPECT_GT(with_five, 0u) << "the broken point must have candidates";
+}
+
+TEST(IceContact, PairForceIsRepulsiveEqualAndOppositeAndMatchesItsFormula) {
+  peri::Solid s;
+  s.points.add(0.0, 0.0, 0.0, 0.25, 0);
+  s.points.add(0.06, 0.08, 0.0, 0.25, 1);  // r = 0.1 m, d = 0.225 m
+  s.build_bonds();
+  const double c = 1e12;
+  coupling::IceContact contact({}, c, 0.003);
+  contact.add_forces(s.points, s.bonds);
+  const double v = 0.25 * 0.25 * 0.25, d = 0.225, r = 0.1;
+  const double magnitude = 5 * c * (1 - r / d) * v;  // force density, N/m^3
+  EXPECT_TRUE(near_rel(s.points.fx[0], -magnitude * 0.6, 1e-14));
+  EXPECT_TRUE(near_rel(s.points.fy[0], -magnitude * 0.8, 1e-14));
+  EXPECT_EQ(s.points.fx[1], -s.points.fx[0]);
+  EXPECT_EQ(s.points.fy[1], -s.points.fy[0]);
+  EXPECT_TRUE(near_rel(contact.potential_energy(s.points), 0.5 * 5 * c * v * v * d * (1 - r / d) * (1 - r / d), 1e-14));
+  EXPECT_EQ(contact.pairs_in_contact(s.points), 1u);
+}
+
+TEST(IceContact, ASkinTooWideForTheBreakingStretchIsRefused) {
+  coupling::ContactOptions o;
+  o.skin_factor = 0.12;
+  EXPECT_THROW(coupling::IceContact(o, 1.0, 0.003133), std::invalid_argument);
+}
+
+// The test 4: two floes head-on conserve momentum, separate, and do not pass through
+// each other; without fracture or damping the energy is conserved within 1 %. (The order of
+// the energy error is not clean here: the force has a kink at r = d, and over 0.2, 0.1, 0.05 of
+// the stable step the error fell 4.4x then 2.3x.)
+TEST(IceContact, TwoFloesCollidingHeadOnConserveMomentumAndEnergyAndSeparate) {
+  const Collision coarse = collide(0.5);
+  std::printf("[measured] head-on: momentum %.2e, energy %.2e at 0.5 dt_stable; least distance %.4f m, "
+              "v after %.4f / %.4f m/s, %lld list builds\n",
+              coarse.worst_momentum, coarse.worst_energy, coarse.least_distance, coarse.va_end, coarse.vb_end,
+              static_cast<long long>(coarse.rebuilds));
+  EXPECT_LT(coarse.worst_momentum, 1e-10);
+  EXPECT_LT(coarse.worst_energy, 0.01);
+  EXPECT_LT(coarse.va_end, 0.0);  // they bounced and move apart
+  EXPECT_GT(coarse.vb_end, 0.0);
+  EXPECT_GT(coarse.least_distance, 0.3 * 0.225);  // deep in the repulsion, never through
+}
