@@ -1,5 +1,6 @@
 #include "app/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "peri/stable_time_step.hpp"
@@ -84,7 +85,17 @@ Model build_model(const scene::Scene& sc) {
     }
     m.conditions.push_back(std::move(bc));
   }
-  m.stable_time_step = peri::stable_time_step(solid.points, solid.bonds, solid.material.density);
+  if (sc.contact.ice_ice) {
+    // c of the finest body (the stiffest contact) when bodies differ in spacing.
+    double finest = sc.bodies.front().spacing;
+    for (const auto& b : sc.bodies) finest = std::min(finest, b.spacing);
+    const double delta = sc.family.horizon_factor * finest;
+    m.ice_contact.emplace(sc.contact.ice, peri::micromodulus(solid.material, delta), solid.material.law.s0_compression);
+  }
+  // With contact, the stable step also budgets the contact springs a point may hold.
+  m.stable_time_step = m.ice_contact ? peri::stable_time_step(solid.points, solid.bonds, solid.material.density,
+                                                              [&](std::size_t i) { return m.ice_contact->stiffness_budget(solid.points, i); })
+                                     : peri::stable_time_step(solid.points, solid.bonds, solid.material.density);
   m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
   return m;
 }

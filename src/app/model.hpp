@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/ice_contact.hpp"
 #include "coupling/water.hpp"
 #include "peri/boundary.hpp"
 #include "peri/rubble_field.hpp"
@@ -25,6 +26,7 @@ struct Model {
   peri::Solid solid;
   std::vector<RubbleRecord> rubble;
   std::optional<coupling::WaterForces> water;  // built only when the scene has water
+  std::optional<coupling::IceContact> ice_contact;  // built only when the scene asks for it
   std::vector<peri::BoundaryCondition> conditions;
   double stable_time_step = 0.0;  // Silling-Askari bound, s
   double time_step = 0.0;         // used, s

@@ -114,6 +114,11 @@ std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
   }
   e << YAML::EndSeq;
   if (sc.water) water_section(e, *sc.water);
+  e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "ice_ice" << YAML::Value << sc.contact.ice_ice
+    << YAML::Key << "ice_distance_factor" << YAML::Value << sc.contact.ice.distance_factor
+    << YAML::Key << "ice_stiffness_factor" << YAML::Value << sc.contact.ice.stiffness_factor
+    << YAML::Key << "ice_skin_factor" << YAML::Value << sc.contact.ice.skin_factor << YAML::EndMap;
   e << YAML::Key << "regions" << YAML::Value << YAML::BeginSeq;
   for (const auto& r : sc.regions) {
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << r.name;

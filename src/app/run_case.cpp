@@ -46,6 +46,7 @@ std::vector<std::string> history_columns(const Model& m, const LoadAnalysis& ana
   cols.push_back("kinetic_J");
   cols.push_back("elastic_J");
   if (m.water) cols.push_back("water_potential_J");
+  if (m.ice_contact) cols.push_back("contact_J");
   cols.push_back("broken_bond_fraction");
   return cols;
 }
@@ -76,6 +77,11 @@ void common_summary(io::Json& s, const scene::Scene& sc, const Model& m, std::in
   ledger["kinetic_J"] = peri::kinetic_energy(m.solid.points, m.solid.material.density);
   ledger["elastic_J"] = peri::elastic_energy(m.solid.points, m.solid.bonds, m.solid.material.law);
   if (m.water) ledger["water_potential_J"] = m.water->potential_energy(m.solid.points);
+  if (m.ice_contact) {
+    ledger["contact_J"] = m.ice_contact->potential_energy(m.solid.points);
+    s["ice_contact_pairs"] = m.ice_contact->pairs_in_contact(m.solid.points);
+    s["ice_contact_list_builds"] = m.ice_contact->rebuilds();
+  }
   const auto p = peri::momentum(m.solid.points, m.solid.material.density);
   io::Json mom = io::Json::array();
   for (const double c : p) mom.push_back(c);
@@ -87,6 +93,9 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   LoadAnalysis analysis(sc, m);
   out.define_history("loads", history_columns(m, analysis));
   peri::VerletIntegrator verlet(m.solid, m.conditions);
+  // The force stages after the bond forces; those the scene does not call for are not added.
+  if (m.ice_contact)
+    verlet.add_force_stage([&m](peri::Particles& p, double) { m.ice_contact->add_forces(p, m.solid.bonds); });
   if (m.water && m.water->any())
     verlet.add_force_stage([&m](peri::Particles& p, double) { m.water->add_forces(p, m.solid.bonds); });
   verlet.start(0.0);
@@ -109,6 +118,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     row.push_back(now.kinetic);
     row.push_back(now.elastic);
     if (m.water) row.push_back(m.water->potential_energy(m.solid.points));
+    if (m.ice_contact) row.push_back(m.ice_contact->potential_energy(m.solid.points));
     row.push_back(now.broken_fraction);
     out.append_history("loads", row);
   };

@@ -44,6 +44,13 @@ class IceContact {
   std::size_t pairs_in_contact(const peri::Particles& p) const;
   std::int64_t rebuilds() const { return rebuilds_; }
 
+  // Stiffness (N/m^4, as in the stable-step sum) that contacts can add to point i: a budget
+  // of kContactsPerPoint springs c_sh V / d, the six faces of a lattice cell pressed at once.
+  static constexpr double kContactsPerPoint = 6.0;
+  double stiffness_budget(const peri::Particles& p, std::size_t i) const {
+    return kContactsPerPoint * c_sh_ * p.volume[i] / (options_.distance_factor * p.spacing[i]);
+  }
+
   // All pairs i != j within `reach` that share no intact bond, per point in ascending j: the
   // list's content (public so the tests can compare it with a brute-force search).
   static void candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,

@@ -73,9 +73,9 @@ peri::RubbleSpec read_rubble(Section& b, double spacing) {
                    {{"random", peri::SeedPattern::Random}, {"lloyd", peri::SeedPattern::Lloyd}});
   r.lloyd_iterations = static_cast<int>(b.integer("lloyd_iterations", 5, 0, 1000));
   r.seed = static_cast<std::uint64_t>(b.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
-  // The ice-ice contact distance: 0.9 of the spacing, the short-range force distance of
-  // Parks et al. 2008 (LAMMPS peri), so lattice neighbours of two floes are not in contact.
-  r.contact_radius = b.quantity("contact_radius", Dimension::Length, 0.9 * spacing, Range::positive());
+  // Absent: the ice-ice contact distance, contact.ice_distance_factor x spacing (set by
+  // read_contact), so the floes start out of contact.
+  r.contact_radius = b.quantity("contact_radius", Dimension::Length, 0.0, Range::positive());
   return r;
 }
 
@@ -183,6 +183,24 @@ void read_water(Section root, Scene& sc) {
   sc.water = s;
 }
 
+void read_contact(Section root, Scene& sc) {
+  Section c = root.child("contact");
+  const bool many = sc.bodies.size() > 1 ||
+                    std::any_of(sc.bodies.begin(), sc.bodies.end(), [](const BodySpec& b) { return b.shape == Shape::Rubble; });
+  auto& ct = sc.contact;
+  ct.ice_ice = c.flag("ice_ice", many);
+  ct.ice.distance_factor = c.quantity("ice_distance_factor", Dimension::Dimensionless, 0.9, {0.0, 2.0, false, true});
+  ct.ice.stiffness_factor = c.quantity("ice_stiffness_factor", Dimension::Dimensionless, 5.0, Range::positive());
+  const double room = 1.0 - sc.material.law.s0_compression - ct.ice.distance_factor;
+  ct.ice.skin_factor = c.quantity("ice_skin_factor", Dimension::Dimensionless, std::min(0.09, 0.9 * room), Range::positive());
+  if (ct.ice_ice && ct.ice.skin_factor > room)
+    throw c.error("ice_skin_factor", "the skin must stay below 1 - s0c - ice_distance_factor = " + std::to_string(room) +
+                                         ", or a pair whose bond breaks could touch before the contact list is rebuilt");
+  c.finish();
+  for (auto& b : sc.bodies)
+    if (b.shape == Shape::Rubble && b.rubble.contact_radius == 0.0) b.rubble.contact_radius = ct.ice.distance_factor * b.spacing;
+}
+
 void read_solver(Section root, Scene& sc) {
   Section s = root.child("solver");
   auto& sv = sc.solver;
@@ -264,6 +282,7 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
   if (bodies.empty()) throw root.error("bodies", "a case needs at least one body");
   for (auto& b : bodies) sc.bodies.push_back(read_body(b));
   read_water(root, sc);
+  read_contact(root, sc);
   for (auto& r : root.children("regions")) {
     RegionSpec rs;
     rs.name = r.text("name", "");
@@ -278,6 +297,8 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
   read_solver(root, sc);
   if (sc.water && sc.solver.method != Method::Verlet)
     throw root.error("water", "the water's drag needs real dynamics: use solver.method verlet");
+  if (sc.contact.ice_ice && sc.solver.method != Method::Verlet)
+    throw root.error("contact", "ice-ice contact runs with solver.method verlet; set contact.ice_ice: false for adr");
   read_output(root, sc);
   read_analysis(root, sc);
   root.has_child("derived");  // as above: a resolved case reads back as the same case

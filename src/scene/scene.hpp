@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/ice_contact.hpp"
 #include "coupling/water.hpp"
 #include "peri/boundary.hpp"
 #include "peri/lattice.hpp"
@@ -56,6 +57,13 @@ struct ConditionSpec {
   double ramp_time = 0.0;       // s
 };
 
+struct ContactSpec {
+  // Ice-ice contact between points without an intact bond. Default: on when the case has
+  // more than one body (a rubble field is many), off for a single body.
+  bool ice_ice = false;
+  coupling::ContactOptions ice;
+};
+
 struct SolverSpec {
   Method method = Method::Verlet;
   double safety_factor = 0.8;  // times the Silling-Askari stable step
@@ -97,6 +105,7 @@ struct Scene {
   std::vector<BodySpec> bodies;
   // Gravity, buoyancy and drag on every ice point; absent (no `water:` section): no water.
   std::optional<coupling::WaterSpec> water;
+  ContactSpec contact;
   std::vector<RegionSpec> regions;
   std::vector<ConditionSpec> conditions;
   SolverSpec solver;
