@@ -192,7 +192,7 @@ void read_contact(Section root, Scene& sc) {
   ct.ice.distance_factor = c.quantity("ice_distance_factor", Dimension::Dimensionless, 0.9, {0.0, 2.0, false, true});
   ct.ice.stiffness_factor = c.quantity("ice_stiffness_factor", Dimension::Dimensionless, 5.0, Range::positive());
   const double room = 1.0 - sc.material.law.s0_compression - ct.ice.distance_factor;
-  ct.ice.skin_factor = c.quantity("ice_skin_factor", Dimension::Dimensionless, std::min(0.09, 0.9 * room), Range::positive());
+  ct.ice.skin_factor = c.quantity("ice_skin_factor", Dimension::Dimensionless, std::min(0.09, 0.95 * room), Range::positive());
   if (ct.ice_ice && ct.ice.skin_factor > room)
     throw c.error("ice_skin_factor", "the skin must stay below 1 - s0c - ice_distance_factor = " + std::to_string(room) +
                                          ", or a pair whose bond breaks could touch before the contact list is rebuilt");

@@ -78,3 +78,23 @@ TEST(RubbleBody, BadValuesNameTheirKeyAndLine) {
 
 }  // namespace
 }  // namespace periship::scene
+
+namespace periship::scene {
+namespace {
+
+TEST(ContactSection, OnForRubbleOffForOneBodyAndValidated) {
+  const Scene sc = read();
+  EXPECT_TRUE(sc.contact.ice_ice);  // a rubble field is many floes
+  EXPECT_EQ(sc.contact.ice.distance_factor, 0.9);
+  EXPECT_EQ(sc.contact.ice.stiffness_factor, 5.0);
+  EXPECT_EQ(sc.contact.ice.skin_factor, 0.09);
+  EXPECT_DOUBLE_EQ(sc.bodies[0].rubble.contact_radius, 0.9 * 0.25);  // floes start out of contact
+  EXPECT_FALSE(read({"contact.ice_ice=false"}).contact.ice_ice);
+  EXPECT_DOUBLE_EQ(read({"contact.ice_distance_factor=0.8"}).bodies[0].rubble.contact_radius, 0.8 * 0.25);
+  EXPECT_NE(error_of([] { read({"contact.ice_skin_factor=0.2"}); }).find("key 'contact.ice_skin_factor'"), std::string::npos);
+  const char* one_box = "bodies:\n  - {shape: box, min: [0, 0, 0], max: [1, 1, 1], spacing: 0.25}\nsolver: {steps: 1}\n";
+  EXPECT_FALSE(read_scene_string(one_box, "box.yaml", {}).contact.ice_ice);
+}
+
+}  // namespace
+}  // namespace periship::scene
