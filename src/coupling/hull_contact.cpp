@@ -1,0 +1,150 @@
+#include "coupling/hull_contact.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace periship::coupling {
+
+using ship::Vec3;
+
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  // Ericson 2005, section 5.1.5: find the Voronoi region of p (vertex, edge or face).
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  // Inside the face: the paper's case, u >= 0, v >= 0, u + v <= 1 (eqs 19-22).
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptions& o, double micromodulus,
+                         double spacing, double density)
+    : mesh_(body_mesh), options_(o), c_sh_(o.stiffness_factor * micromodulus), radius_(o.radius_factor * spacing),
+      density_(density) {
+  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) face_normal_.push_back(mesh_.area_vector(t).normalized());
+  auto [lo, hi] = ship::bounds(mesh_);
+  lo.array() -= radius_;
+  hi.array() += radius_;
+  // Cells about one mean edge long (at least two contact radii), at most ~2 million of them.
+  cell_ = std::max(2.0 * radius_, ship::mean_edge_length(mesh_));
+  const Vec3 size = hi - lo;
+  while ((std::ceil(size.x() / cell_) * std::ceil(size.y() / cell_) * std::ceil(size.z() / cell_)) > 2e6) cell_ *= 1.25;
+  for (int d = 0; d < 3; ++d) dims_[d] = std::max(1L, static_cast<long>(std::ceil(size[d] / cell_)));
+  grid_min_ = lo;
+  const std::size_t cells = static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]);
+  std::vector<std::vector<std::int32_t>> bins(cells);
+  auto coord = [&](double v, int d) { return std::clamp(static_cast<long>(std::floor((v - grid_min_[d]) / cell_)), 0L, dims_[d] - 1); };
+  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
+    Vec3 tlo = mesh_.vertices[mesh_.triangles[t][0]], thi = tlo;
+    for (const int v : mesh_.triangles[t]) { tlo = tlo.cwiseMin(mesh_.vertices[v]); thi = thi.cwiseMax(mesh_.vertices[v]); }
+    tlo.array() -= radius_;
+    thi.array() += radius_;
+    for (long k = coord(tlo.z(), 2); k <= coord(thi.z(), 2); ++k)
+      for (long j = coord(tlo.y(), 1); j <= coord(thi.y(), 1); ++j)
+        for (long i = coord(tlo.x(), 0); i <= coord(thi.x(), 0); ++i)
+          bins[static_cast<std::size_t>((k * dims_[1] + j) * dims_[0] + i)].push_back(static_cast<std::int32_t>(t));
+  }
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t c = 0; c < cells; ++c) {
+    cell_start_[c + 1] = cell_start_[c] + static_cast<std::int64_t>(bins[c].size());
+    max_per_cell_ = std::max(max_per_cell_, bins[c].size());
+  }
+  cell_triangles_.reserve(static_cast<std::size_t>(cell_start_.back()));
+  for (const auto& b : bins) cell_triangles_.insert(cell_triangles_.end(), b.begin(), b.end());
+}
+
+bool HullContact::nearest(const Vec3& q, Hit& hit) const {
+  long idx[3];
+  for (int d = 0; d < 3; ++d) {
+    const double u = (q[d] - grid_min_[d]) / cell_;
+    if (u < 0.0 || u >= static_cast<double>(dims_[d])) return false;  // outside the grown hull box
+    idx[d] = static_cast<long>(u);
+  }
+  const std::size_t cell = static_cast<std::size_t>((idx[2] * dims_[1] + idx[1]) * dims_[0] + idx[0]);
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 best_point = Vec3::Zero();
+  std::int32_t best_t = -1;
+  for (std::int64_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
+    const std::int32_t t = cell_triangles_[s];
+    const auto& tri = mesh_.triangles[t];
+    const Vec3 c = closest_point_on_triangle(q, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]]);
+    const double d2 = (q - c).squaredNorm();
+    if (d2 < best) { best = d2; best_point = c; best_t = t; }
+  }
+  if (best_t < 0) return false;
+  const Vec3 away = q - best_point;
+  const double r = std::sqrt(best);
+  const bool inside = away.dot(face_normal_[best_t]) < 0.0;
+  hit.distance = inside ? -r : r;
+  hit.normal = (inside || r < 1e-12 * cell_) ? face_normal_[best_t] : Vec3(away / r);
+  return hit.distance < radius_;
+}
+
+HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& pose, const Vec3& velocity,
+                                          const Vec3& angular_velocity) {
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const Eigen::Matrix3d to_body = pose.rotation.transpose();
+  const double mu = options_.friction, zeta = options_.damping_ratio;
+  // Contacts found by each thread over its static chunk, concatenated in thread order: the
+  // list is in point order whatever the thread count, and so is the sum below.
+  struct Contact {
+    std::int64_t i;
+    Vec3 force;   // on the ice point, N
+    double energy, penetration;
+  };
+  std::vector<std::vector<Contact>> found(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+  {
+    auto& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      const Vec3 world(p.x[i], p.y[i], p.z[i]);
+      Hit hit;
+      if (!nearest(to_body * (world - pose.translation), hit)) continue;
+      const Vec3 normal = pose.rotation * hit.normal;
+      const double volume = p.volume[i];
+      const double overlap = 1.0 - hit.distance / radius_;
+      Vec3 f = c_sh_ * overlap * volume * normal;  // force density, N/m^3 (eq 23, repulsive)
+      const Vec3 u = Vec3(p.vx[i], p.vy[i], p.vz[i]) - (velocity + angular_velocity.cross(world - pose.translation));
+      const double un = u.dot(normal);
+      if (zeta > 0.0) f -= 2.0 * zeta * std::sqrt(density_ * c_sh_ * volume / radius_) * un * normal;
+      if (mu > 0.0) {
+        const Vec3 ut = u - un * normal;
+        const double fn = std::max(0.0, f.dot(normal));
+        f -= mu * fn / std::max(ut.norm(), 1e-3) * ut;
+      }
+      p.fx[i] += f.x();
+      p.fy[i] += f.y();
+      p.fz[i] += f.z();
+      mine.push_back({i, volume * f, 0.5 * c_sh_ * volume * volume * radius_ * overlap * overlap, radius_ - hit.distance});
+    }
+  }
+  HullContactResult r;
+  for (const auto& list : found)
+    for (const Contact& c : list) {
+      const Vec3 at(p.x[c.i], p.y[c.i], p.z[c.i]);
+      r.on_ship.force -= c.force;
+      r.on_ship.torque -= (at - pose.translation).cross(c.force);
+      r.potential_energy += c.energy;
+      r.max_penetration = std::max(r.max_penetration, c.penetration);
+      ++r.points_in_contact;
+    }
+  return r;
+}
+
+}  // namespace periship::coupling

@@ -1,0 +1,83 @@
+#pragma once
+// Ship-ice contact: hull triangles against ice points (paper section 4.3, eqs 17-23).
+//
+// The paper's two-stage judgement (distance to the triangle's plane under the contact radius,
+// eqs 17-18, then the projection inside the triangle, eqs 19-22) is the face case of the
+// closest point on a triangle. Here every point takes its closest point on the whole hull
+// (faces, edges and vertices, Ericson 2005, Real-Time Collision Detection 5.1.5), so a point
+// sliding across an edge feels no jump and cannot slip between two triangles.
+//
+// With s the point's signed distance to the hull (negative inside) and n the direction away
+// from the hull (from the closest point, or the face normal once inside), the force density on
+// the ice point for s < r_sh is eq 23 made repulsive and dimensionally consistent, the hull
+// acting as a mirror point of the same volume V_i:
+//   f = c_sh (1 - s / r_sh) V_i n        (N/m^3; c_sh = 5 c, r_sh = dx / 2 by default)
+// plus optional normal damping -2 zeta sqrt(rho k) u_n, k = c_sh V_i / r_sh, and Coulomb
+// friction -mu |f_n| u_t / max(|u_t|, 1 mm/s) against the sliding velocity u_t relative to the
+// hull. The ship takes minus the sum of V_i f (eq 24), as a wrench about its centre of mass.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "peri/particles.hpp"
+#include "ship/hull_mesh.hpp"
+#include "ship/hydrostatics.hpp"
+
+namespace periship::coupling {
+
+struct HullContactOptions {
+  double stiffness_factor = 5.0;  // c_sh / c (paper, after Madenci & Oterkus 2014)
+  double radius_factor = 0.5;     // r_sh / dx
+  double friction = 0.0;          // Coulomb mu along the hull (0 in the paper)
+  double damping_ratio = 0.0;     // zeta of the normal contact spring (0: none)
+};
+
+// Closest point on triangle (a, b, c) to p (Ericson's Voronoi-region walk).
+ship::Vec3 closest_point_on_triangle(const ship::Vec3& p, const ship::Vec3& a, const ship::Vec3& b, const ship::Vec3& c);
+
+struct HullContactResult {
+  ship::Wrench on_ship;            // force on the hull and its torque about the centre of mass, world
+  std::size_t points_in_contact = 0;
+  double potential_energy = 0.0;   // J, sum of 1/2 c_sh V_i^2 r_sh (1 - s/r_sh)^2
+  double max_penetration = 0.0;    // largest r_sh - s over the contacts, m
+};
+
+class HullContact {
+ public:
+  // body_mesh: the hull in the ship's body frame (origin at the centre of mass).
+  // micromodulus: c of the ice; spacing: the ice lattice spacing dx; density: rho_i.
+  HullContact(const ship::HullMesh& body_mesh, const HullContactOptions& options, double micromodulus, double spacing,
+              double density);
+
+  // Adds the contact force densities to p.fx/fy/fz for the hull at body pose `pose` moving at
+  // `velocity` (centre of mass) and `angular_velocity` (world). Returns the reaction on the ship.
+  // The sum runs over the contacts in point order, so it is the same for any thread count.
+  HullContactResult add_forces(peri::Particles& p, const ship::Pose& pose, const ship::Vec3& velocity,
+                               const ship::Vec3& angular_velocity);
+
+  double contact_radius() const { return radius_; }
+  double stiffness() const { return c_sh_; }
+  std::size_t triangles_per_cell_max() const { return max_per_cell_; }
+
+ private:
+  struct Hit {
+    double distance = 0.0;  // signed: negative inside the hull
+    ship::Vec3 normal = ship::Vec3::Zero();
+  };
+  bool nearest(const ship::Vec3& q, Hit& hit) const;  // q in the body frame
+
+  ship::HullMesh mesh_;
+  std::vector<ship::Vec3> face_normal_;
+  HullContactOptions options_;
+  double c_sh_, radius_, density_;
+  // Triangles binned in the body frame: a uniform grid over the hull's bounds grown by the
+  // contact radius; a triangle sits in every cell its grown box touches.
+  ship::Vec3 grid_min_ = ship::Vec3::Zero();
+  double cell_ = 1.0;
+  std::array<long, 3> dims_{1, 1, 1};
+  std::vector<std::int64_t> cell_start_;
+  std::vector<std::int32_t> cell_triangles_;
+  std::size_t max_per_cell_ = 0;
+};
+
+}  // namespace periship::coupling

@@ -1,0 +1,149 @@
+// Ship-ice contact geometry and forces: closest points against brute force, no jump across
+// edges, the force law of eq 23 (repulsive), equal and opposite wrench, thread independence.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <random>
+
+#include "coupling/hull_contact.hpp"
+#include "tolerance.hpp"
+
+using namespace periship;
+using periship::test::near_rel;
+using ship::Vec3;
+
+namespace {
+
+// A closed box [0, a] x [0, b] x [0, c], outward counter-clockwise triangles.
+ship::HullMesh box_mesh(double a, double b, double c) {
+  ship::HullMesh m;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) m.vertices.emplace_back(i * a, j * b, k * c);
+  auto quad = [&](int p, int q, int r, int s) { m.triangles.push_back({p, q, r}); m.triangles.push_back({p, r, s}); };
+  quad(0, 2, 3, 1);  // z = 0, normal -z
+  quad(4, 5, 7, 6);  // z = c, normal +z
+  quad(0, 1, 5, 4);  // y = 0, normal -y
+  quad(2, 6, 7, 3);  // y = b, normal +y
+  quad(0, 4, 6, 2);  // x = 0, normal -x
+  quad(1, 3, 7, 5);  // x = a, normal +x
+  return m;
+}
+
+constexpr double kC = 1e12, kDx = 0.25, kRho = 900.0;
+
+peri::Particles one_point(const Vec3& at) {
+  peri::Particles p;
+  p.add(at.x(), at.y(), at.z(), kDx, 0);
+  return p;
+}
+
+}  // namespace
+
+TEST(HullContact, ClosestPointOnATriangleMatchesADenseSearch) {
+  const Vec3 a(0, 0, 0), b(1, 0.1, 0), c(0.3, 0.9, 0.2);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 2.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 p(u(rng), u(rng), u(rng));
+    const double exact = (p - coupling::closest_point_on_triangle(p, a, b, c)).norm();
+    double brute = 1e9;
+    const int n = 400;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) brute = std::min(brute, (p - (a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n))).norm());
+    EXPECT_LE(exact, brute + 1e-12);
+    EXPECT_NEAR(exact, brute, 3e-3);  // the grid's resolution
+  }
+}
+
+// Eq 23, repulsive: a point at distance s above the top face gets c_sh (1 - s/r_sh) V along +z.
+TEST(HullContact, TheForceFollowsTheShortRangeLawAndTheShipTakesTheReaction) {
+  coupling::HullContact contact(box_mesh(4, 2, 1), {}, kC, kDx, kRho);
+  const double r = contact.contact_radius(), v = kDx * kDx * kDx;
+  EXPECT_EQ(r, 0.125);
+  for (const double s : {0.1, 0.05, -0.02}) {
+    peri::Particles p = one_point(Vec3(1.3, 0.7, 1.0 + s));
+    const ship::Pose pose;  // body frame = world
+    const auto res = contact.add_forces(p, pose, Vec3::Zero(), Vec3::Zero());
+    EXPECT_EQ(res.points_in_contact, 1u);
+    EXPECT_TRUE(near_rel(p.fz[0], 5 * kC * (1 - s / r) * v, 1e-12)) << "s = " << s;
+    EXPECT_NEAR(p.fx[0], 0.0, 1e-9 * std::abs(p.fz[0]));
+    EXPECT_TRUE(near_rel(res.on_ship.force.z(), -v * p.fz[0], 1e-14));
+    // Torque about the centre of mass (the origin here) of the reaction at the point.
+    EXPECT_TRUE(near_rel(res.on_ship.torque.x(), 0.7 * res.on_ship.force.z(), 1e-12));
+    EXPECT_TRUE(near_rel(res.on_ship.torque.y(), -1.3 * res.on_ship.force.z(), 1e-12));
+  }
+  peri::Particles far = one_point(Vec3(1.3, 0.7, 1.2));
+  EXPECT_EQ(contact.add_forces(far, ship::Pose{}, Vec3::Zero(), Vec3::Zero()).points_in_contact, 0u);
+  EXPECT_EQ(far.fz[0], 0.0);
+}
+
+// A point gliding over the top face across the diagonal between its two triangles, and round
+// the box's convex edge at a constant distance, feels a force of constant size: no jump.
+TEST(HullContact, NoJumpAcrossTriangleEdgesOrRoundAConvexEdge) {
+  coupling::HullContact contact(box_mesh(4, 2, 1), {}, kC, kDx, kRho);
+  const double s = 0.06;
+  double reference = 0.0;
+  for (int k = 0; k <= 100; ++k) {  // along y at x = 1: crosses the diagonal of the top face
+    peri::Particles p = one_point(Vec3(1.0, 0.02 * k, 1.0 + s));
+    contact.add_forces(p, ship::Pose{}, Vec3::Zero(), Vec3::Zero());
+    if (k == 0) reference = p.fz[0];
+    EXPECT_TRUE(near_rel(std::hypot(p.fx[0], p.fy[0], p.fz[0]), reference, 1e-12)) << k;
+  }
+  for (int k = 0; k <= 90; ++k) {  // an arc of radius s about the edge x = 4, z = 1
+    const double th = k * M_PI / 180.0;
+    peri::Particles p = one_point(Vec3(4.0 + s * std::sin(th), 1.0, 1.0 + s * std::cos(th)));
+    contact.add_forces(p, ship::Pose{}, Vec3::Zero(), Vec3::Zero());
+    EXPECT_TRUE(near_rel(std::hypot(p.fx[0], p.fy[0], p.fz[0]), reference, 1e-9)) << k;
+    EXPECT_NEAR(p.fx[0] * std::cos(th) - p.fz[0] * std::sin(th), 0.0, 1e-6 * reference);  // radial from the edge
+  }
+}
+
+// The binned search finds the same contacts as testing every triangle, for a moved and turned
+// hull; the reaction is minus the sum of the point forces; results do not depend on threads.
+TEST(HullContact, BinnedSearchEqualsAllTrianglesAndIsThreadIndependent) {
+  const ship::HullMesh mesh = box_mesh(4, 2, 1);
+  coupling::HullContact contact(mesh, {}, kC, kDx, kRho);
+  ship::Pose pose;
+  pose.rotation = Eigen::AngleAxisd(0.3, Vec3(0.2, 0.3, 1.0).normalized()).toRotationMatrix();
+  pose.translation = Vec3(10, -3, 0.5);
+  // Points in a shell about the surface: outside within 2 r_sh, or inside within r_sh; each
+  // is in contact by the all-triangles reference when outside within r_sh or inside.
+  peri::Particles p;
+  std::vector<bool> expected;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> ux(-0.3, 4.3), uy(-0.3, 2.3), uz(-0.3, 1.3);
+  const double r = contact.contact_radius();
+  while (p.size() < 5000) {
+    const Vec3 q(ux(rng), uy(rng), uz(rng));
+    const bool inside = q.x() > 0 && q.x() < 4 && q.y() > 0 && q.y() < 2 && q.z() > 0 && q.z() < 1;
+    double best = 1e9;
+    for (const auto& t : mesh.triangles)
+      best = std::min(best, (q - coupling::closest_point_on_triangle(q, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]])).norm());
+    if (inside ? best > r : best > 2 * r) continue;
+    const Vec3 w = pose.apply(q);
+    p.add(w.x(), w.y(), w.z(), kDx, 0);
+    expected.push_back(inside || best < r);
+  }
+  omp_set_num_threads(1);
+  peri::Particles one = p;
+  const auto r1 = contact.add_forces(one, pose, Vec3(1, 0, 0), Vec3(0, 0, 0.1));
+  omp_set_num_threads(2);
+  peri::Particles two = p;
+  const auto r2 = contact.add_forces(two, pose, Vec3(1, 0, 0), Vec3(0, 0, 0.1));
+  std::size_t expected_count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool touched = one.fx[i] != 0.0 || one.fy[i] != 0.0 || one.fz[i] != 0.0;
+    EXPECT_EQ(touched, expected[i]) << "point " << i;
+    expected_count += expected[i];
+  }
+  EXPECT_EQ(r1.points_in_contact, expected_count);
+  EXPECT_GT(expected_count, 1000u);
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) sum += p.volume[i] * Vec3(one.fx[i], one.fy[i], one.fz[i]);
+  EXPECT_LT((sum + r1.on_ship.force).norm(), 1e-12 * sum.norm());
+  EXPECT_EQ(one.fx, two.fx);
+  EXPECT_EQ(r1.on_ship.force, r2.on_ship.force);
+  EXPECT_EQ(r1.on_ship.torque, r2.on_ship.torque);
+}
