@@ -205,8 +205,9 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
   root.text("description", "");
   read_material(root, sc);
   read_discretisation(root, sc);
+  read_ship(root, sc);
   auto bodies = root.children("bodies");
-  if (bodies.empty()) throw root.error("bodies", "a case needs at least one body");
+  if (bodies.empty() && !sc.ship) throw root.error("bodies", "a case needs at least one body (or a ship)");
   for (auto& b : bodies) sc.bodies.push_back(read_body(b));
   for (auto& r : root.children("regions")) {
     RegionSpec rs;

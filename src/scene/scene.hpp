@@ -3,12 +3,14 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "peri/boundary.hpp"
 #include "peri/lattice.hpp"
 #include "peri/material.hpp"
+#include "scene/ship_scene.hpp"
 
 namespace periship::scene {
 
@@ -87,6 +89,7 @@ struct Scene {
   SolverSpec solver;
   OutputSpec output;
   AnalysisSpec analysis;
+  std::optional<ShipSpec> ship;  // the `ship:` section (read_ship.cpp)
 };
 
 // Reads and validates a case file, with command-line overrides ("key.path=value") applied

@@ -1,0 +1,116 @@
+#include "ship/build_ship.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ship/mesh_validation.hpp"
+#include "ship/parametric_hull.hpp"
+#include "ship/wigley_hull.hpp"
+
+namespace periship::ship {
+namespace {
+
+// x extent of the hull below z = level (vertices below and edge crossings).
+double waterline_length(const HullMesh& m, double level) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& t : m.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const Vec3& a = m.vertices[t[e]];
+      const Vec3& b = m.vertices[t[(e + 1) % 3]];
+      if (a.z() <= level) { lo = std::min(lo, a.x()); hi = std::max(hi, a.x()); }
+      if ((a.z() < level) != (b.z() < level)) {
+        const double x = a.x() + (b.x() - a.x()) * (level - a.z()) / (b.z() - a.z());
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    }
+  return hi > lo ? hi - lo : 0.0;
+}
+
+}  // namespace
+
+HullMesh hull_mesh(const scene::HullSpec& h) {
+  using scene::HullKind;
+  switch (h.kind) {
+    case HullKind::Container:
+    case HullKind::ContainerBow: {
+      ContainerHullParams p = ContainerHullParams::table1(h.length, h.triangle_size);
+      p.breadth = h.breadth;
+      p.depth = h.depth;
+      if (h.kind == HullKind::ContainerBow) p.bow_length = std::max(h.bow_length, p.entrance_fraction * p.length);
+      return container_hull(p);
+    }
+    case HullKind::Wigley:
+      break;  // needs the draft: see derive_ship
+    case HullKind::File:
+      return *h.file_mesh;
+  }
+  return {};
+}
+
+ShipDerived derive_ship(const scene::ShipSpec& s) {
+  ShipDerived d;
+  if (s.hull.kind == scene::HullKind::Wigley)
+    d.hull = wigley_hull({s.hull.length, s.hull.breadth, s.draft, s.hull.depth, s.hull.triangle_size});
+  else
+    d.hull = hull_mesh(s.hull);
+  validate_mesh(d.hull, std::string(scene::to_string(s.hull.kind)) + " hull");
+  d.triangles = d.hull.triangles.size();
+  Pose level;
+  level.translation = Vec3(0, 0, -s.draft);  // keel at -T: the design waterline at z = 0
+  d.design = hydrostatics(d.hull, level);
+  d.design.centre_of_buoyancy.z() += s.draft;  // back to the hull frame (above the keel)
+  d.design.waterplane_centroid.z() += s.draft;
+  d.mass = s.water_density * d.design.volume;
+  const SolidProperties solid = solid_properties(d.hull);
+  d.centre_of_mass = Vec3(d.design.centre_of_buoyancy.x(), 0.0, s.kg ? *s.kg : solid.centroid.z());
+  if (s.gyration_radii) {
+    for (int a = 0; a < 3; ++a) d.inertia[a] = d.mass * (*s.gyration_radii)[a] * (*s.gyration_radii)[a];
+  } else {
+    // Uniform solid of mass m, moved from its centroid to the centre of mass (parallel axes).
+    const Vec3 r = d.centre_of_mass - solid.centroid;
+    const Eigen::Matrix3d I = solid.inertia * (d.mass / solid.volume) +
+                              d.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    d.inertia = I.diagonal();
+  }
+  d.waterline_length = waterline_length(d.hull, s.draft);
+  const auto box = bounds(d.hull);
+  const double lpp = s.hull.kind == scene::HullKind::File ? d.waterline_length : s.hull.length;
+  d.block_coefficient = d.design.volume / (lpp * (box[1].y() - box[0].y()) * s.draft);
+  const double k = s.water_density * s.gravity * d.design.waterplane_area;
+  d.heave_damping = 2.0 * s.heave_damping_ratio * std::sqrt(k * d.mass * (1.0 + s.added_mass_heave));
+  return d;
+}
+
+ShipBodyConfig body_config(const scene::ShipSpec& s, const ShipDerived& d) {
+  ShipBodyConfig c;
+  c.hull = d.hull;
+  c.mass = d.mass;
+  c.centre_of_mass = d.centre_of_mass;
+  c.inertia = d.inertia;
+  c.hull_origin = Vec3(0, 0, -s.draft + s.initial_heave);
+  c.dofs = s.dofs;
+  c.kinematic = s.mode == MotionMode::PrescribedSpeed;
+  c.hydrostatics = s.dofs == Dofs::All;
+  c.water_density = s.water_density;
+  c.gravity = s.gravity;
+  c.added_mass_surge = s.added_mass_surge * d.mass;
+  c.added_mass_heave = s.added_mass_heave * d.mass;
+  c.heave_damping = d.heave_damping;
+  return c;
+}
+
+MotionConfig motion_config(const scene::ShipSpec& s, const ShipDerived& d) {
+  MotionConfig m;
+  m.mode = s.mode;
+  m.speed = s.speed;
+  m.ramp_time = s.ramp_time;
+  m.thrust = s.thrust;
+  m.resistance = s.resistance;
+  m.resistance.water_density = s.water_density;
+  if (!s.wetted_area_given) m.resistance.wetted_area = d.design.wetted_area;
+  m.resistance.length = d.waterline_length;
+  return m;
+}
+
+}  // namespace periship::ship

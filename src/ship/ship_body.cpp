@@ -1,0 +1,156 @@
+#include "ship/ship_body.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <stdexcept>
+
+namespace periship::ship {
+namespace {
+
+btVector3 bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
+Vec3 eig(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+// Holds the target of a kinematic body; Bullet reads it once per step (saveKinematicState).
+struct TargetMotionState : btMotionState {
+  btTransform target;
+  explicit TargetMotionState(const btTransform& t) : target(t) {}
+  void getWorldTransform(btTransform& out) const override { out = target; }
+  void setWorldTransform(const btTransform&) override {}  // only called for dynamic bodies
+};
+
+}  // namespace
+
+struct ShipBody::Impl {
+  ShipBodyConfig cfg;
+  HullMesh body_mesh;
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  btEmptyShape shape;  // no Bullet contacts: ship-ice contact is the coupling's
+  std::unique_ptr<TargetMotionState> motion;
+  std::unique_ptr<btRigidBody> body;
+  Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+  Wrench last_external;
+  Hydrostatics last_hydro;
+  double time = 0.0;
+
+  explicit Impl(const ShipBodyConfig& c) : cfg(c), body_mesh(c.hull) {
+    if (!(c.mass > 0)) throw std::invalid_argument("ship body: the mass must be positive");
+    for (Vec3& v : body_mesh.vertices) v -= c.centre_of_mass;
+    world.setGravity(btVector3(0, 0, -c.gravity));  // Bullet's default is -10 along y
+    btTransform start;
+    start.setIdentity();
+    start.setOrigin(bt(c.hull_origin + c.centre_of_mass));
+    motion = std::make_unique<TargetMotionState>(start);
+    const double m = c.kinematic ? 0.0 : c.mass;  // Bullet: kinematic bodies have zero mass
+    btRigidBody::btRigidBodyConstructionInfo info(m, motion.get(), &shape, c.kinematic ? btVector3(0, 0, 0) : bt(c.inertia));
+    info.m_linearDamping = 0.0;
+    info.m_angularDamping = 0.0;
+    info.m_friction = 0.0;
+    body = std::make_unique<btRigidBody>(info);
+    if (c.kinematic) body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    switch (c.dofs) {
+      case Dofs::Surge: body->setLinearFactor(btVector3(1, 0, 0)); body->setAngularFactor(btVector3(0, 0, 0)); break;
+      case Dofs::SurgeSwayYaw: body->setLinearFactor(btVector3(1, 1, 0)); body->setAngularFactor(btVector3(0, 0, 1)); break;
+      case Dofs::All: break;
+    }
+    world.addRigidBody(body.get());
+  }
+  ~Impl() { world.removeRigidBody(body.get()); }
+
+  Pose pose() const {
+    const btTransform& t = body->getWorldTransform();
+    Pose p;
+    const btMatrix3x3& b = t.getBasis();
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) p.rotation(r, k) = b[r][k];
+    p.translation = eig(t.getOrigin());
+    return p;
+  }
+};
+
+ShipBody::ShipBody(const ShipBodyConfig& c) : impl_(std::make_unique<Impl>(c)) {}
+ShipBody::~ShipBody() = default;
+ShipBody::ShipBody(ShipBody&&) noexcept = default;
+ShipBody& ShipBody::operator=(ShipBody&&) noexcept = default;
+
+void ShipBody::apply_external_wrench(const Vec3& f, const Vec3& t) {
+  impl_->force += f;
+  impl_->torque += t;
+}
+
+void ShipBody::apply_force_at(const Vec3& f, const Vec3& p) {
+  impl_->force += f;
+  impl_->torque += (p - pose().translation).cross(f);
+}
+
+void ShipBody::set_kinematic_pose(const Pose& p) {
+  if (!impl_->cfg.kinematic) throw std::logic_error("set_kinematic_pose on a dynamic ship body");
+  btMatrix3x3 b;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) b[r][k] = p.rotation(r, k);
+  impl_->motion->target = btTransform(b, bt(p.translation));
+}
+
+void ShipBody::step(double dt) {
+  Impl& s = *impl_;
+  const ShipBodyConfig& c = s.cfg;
+  s.last_external = {s.force, s.torque};
+  if (!c.kinematic) {
+    Vec3 f = s.force, t = s.torque;
+    const Pose p = pose();
+    if (c.hydrostatics) {
+      s.last_hydro = hydrostatics(s.body_mesh, p, c.water_level);
+      const Wrench b = buoyancy_wrench(s.last_hydro, c.water_density, c.gravity, p.translation);
+      f += b.force;
+      t += b.torque;
+    }
+    f.z() -= c.heave_damping * linear_velocity().z();
+    if (c.added_mass_surge != 0.0 || c.added_mass_heave != 0.0) {
+      const Vec3 weight(0, 0, -c.mass * c.gravity);
+      const Vec3 scale(c.mass / (c.mass + c.added_mass_surge), 1.0, c.mass / (c.mass + c.added_mass_heave));
+      f = p.rotation * scale.asDiagonal() * p.rotation.transpose() * (f + weight) - weight;
+    }
+    s.body->applyCentralForce(bt(f));
+    s.body->applyTorque(bt(t));
+  }
+  s.world.stepSimulation(dt, 0);  // maxSubSteps = 0: exactly one step of dt
+  s.force.setZero();
+  s.torque.setZero();
+  s.time += dt;
+}
+
+Pose ShipBody::pose() const { return impl_->pose(); }
+
+Pose ShipBody::hull_pose() const {
+  Pose p = pose();
+  p.translation -= p.rotation * impl_->cfg.centre_of_mass;
+  return p;
+}
+
+Vec3 ShipBody::linear_velocity() const { return eig(impl_->body->getLinearVelocity()); }
+Vec3 ShipBody::angular_velocity() const { return eig(impl_->body->getAngularVelocity()); }
+Vec3 ShipBody::velocity_at(const Vec3& p) const {
+  return linear_velocity() + angular_velocity().cross(p - pose().translation);
+}
+
+std::vector<std::array<Vec3, 3>> ShipBody::hull_triangles_world() const {
+  const Pose p = pose();
+  const HullMesh& m = impl_->body_mesh;
+  std::vector<std::array<Vec3, 3>> out;
+  out.reserve(m.triangles.size());
+  for (const auto& t : m.triangles) out.push_back({p.apply(m.vertices[t[0]]), p.apply(m.vertices[t[1]]), p.apply(m.vertices[t[2]])});
+  return out;
+}
+
+const HullMesh& ShipBody::body_mesh() const { return impl_->body_mesh; }
+double ShipBody::time() const { return impl_->time; }
+double ShipBody::mass() const { return impl_->cfg.mass; }
+const ShipBodyConfig& ShipBody::config() const { return impl_->cfg; }
+const Hydrostatics& ShipBody::last_hydrostatics() const { return impl_->last_hydro; }
+Wrench ShipBody::last_external_wrench() const { return impl_->last_external; }
+
+}  // namespace periship::ship

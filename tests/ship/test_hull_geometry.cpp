@@ -1,0 +1,149 @@
+// Hull meshes: closed and outward (validate_mesh), the Wigley hull against its closed-form
+// hydrostatics, and the container hull against Table 1 of the paper.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ship/hydrostatics.hpp"
+#include "ship/mesh_validation.hpp"
+#include "ship/parametric_hull.hpp"
+#include "ship/wigley_hull.hpp"
+#include "tolerance.hpp"
+
+using namespace periship::ship;
+using periship::test::near_rel;
+
+namespace {
+Hydrostatics level_at(const HullMesh& m, double draft) {
+  Pose p;
+  p.translation = Vec3(0, 0, -draft);
+  return hydrostatics(m, p);
+}
+}  // namespace
+
+TEST(WigleyHull, VolumeAndKbMatchClosedForm) {
+  // L = 1, B = 0.1, T = 0.0625 (the classic Wigley proportions), 5 mm triangles.
+  const WigleyParams p{1.0, 0.1, 0.0625, 0.09375, 0.005};
+  const HullMesh m = wigley_hull(p);
+  ASSERT_NO_THROW(validate_mesh(m, "wigley"));
+  const Hydrostatics h = level_at(m, p.draft);
+  const double V = 4.0 / 9.0 * p.length * p.breadth * p.draft;
+  const double kb = h.centre_of_buoyancy.z() + p.draft;
+  RecordProperty("volume_rel_error", std::to_string(h.volume / V - 1));
+  RecordProperty("kb_rel_error", std::to_string(kb / (0.625 * p.draft) - 1));
+  std::printf("Wigley: V error %.3e, KB error %.3e, Vx/Vz-1 %.2e, Vy/Vz-1 %.2e, Awp error %.3e\n", h.volume / V - 1,
+              kb / (0.625 * p.draft) - 1, h.volume_by_axis.x() / h.volume - 1, h.volume_by_axis.y() / h.volume - 1,
+              h.waterplane_area / (2.0 / 3.0 * p.length * p.breadth) - 1);
+  EXPECT_TRUE(near_rel(h.volume, V, 0.005));               // issue: 0.5 %
+  EXPECT_TRUE(near_rel(kb, 0.625 * p.draft, 0.005));       // KB = 5/8 T
+  // The same volume from each coordinate direction, within 0.1 %.
+  EXPECT_TRUE(near_rel(h.volume_by_axis.x(), h.volume, 0.001));
+  EXPECT_TRUE(near_rel(h.volume_by_axis.y(), h.volume, 0.001));
+  // Waterplane A = 2/3 L B, exact on this mesh up to the chords of the parabola: 0.5 %.
+  EXPECT_TRUE(near_rel(h.waterplane_area, 2.0 / 3.0 * p.length * p.breadth, 0.005));
+  // Transverse second moment of the waterplane: I_T = (2/3) int y^3 dx = 4 B^3 L / 105.
+  EXPECT_TRUE(near_rel(h.waterplane_ixx, 4.0 * std::pow(p.breadth, 3) * p.length / 105.0, 0.01));
+  EXPECT_NEAR(h.centre_of_buoyancy.x(), 0.0, 1e-9);  // fore-aft symmetric
+}
+
+TEST(WigleyHull, ErrorFallsWithTriangleSize) {
+  // Piecewise-linear surface: the volume error is second order in the triangle size.
+  const WigleyParams coarse{1.0, 0.1, 0.0625, 0.09375, 0.02}, fine{1.0, 0.1, 0.0625, 0.09375, 0.01};
+  const double V = 4.0 / 9.0 * 0.1 * 0.0625;
+  const double e1 = std::abs(level_at(wigley_hull(coarse), 0.0625).volume / V - 1);
+  const double e2 = std::abs(level_at(wigley_hull(fine), 0.0625).volume / V - 1);
+  std::printf("Wigley volume error: %.3e at 20 mm, %.3e at 10 mm (ratio %.2f)\n", e1, e2, e1 / e2);
+  EXPECT_GT(e1 / e2, 3.0);  // 4 for second order; 3 leaves room for the mixed station/level count
+}
+
+TEST(WigleyHull, PartialDraftMatchesClosedForm) {
+  const WigleyParams p{1.0, 0.1, 0.0625, 0.09375, 0.005};
+  const HullMesh m = wigley_hull(p);
+  const double d = 0.04;
+  const Hydrostatics h = level_at(m, d);
+  EXPECT_TRUE(near_rel(h.volume, wigley_volume(p, d), 0.005));
+  EXPECT_TRUE(near_rel(h.centre_of_buoyancy.z() + d, wigley_kb(p, d), 0.005));
+}
+
+TEST(WigleyHull, HeeledAndTrimmedVolumeAgreesAcrossAxes) {
+  // At any pose the three volume integrals must agree (they share no term but the surface).
+  const WigleyParams p{1.0, 0.1, 0.0625, 0.09375, 0.005};
+  const HullMesh m = wigley_hull(p);
+  Pose pose;
+  pose.rotation = (Eigen::AngleAxisd(0.2, Vec3::UnitX()) * Eigen::AngleAxisd(0.03, Vec3::UnitY())).toRotationMatrix();
+  pose.translation = Vec3(0.3, -0.1, -0.05);
+  const Hydrostatics h = hydrostatics(m, pose);
+  EXPECT_TRUE(near_rel(h.volume_by_axis.x(), h.volume, 1e-9));
+  EXPECT_TRUE(near_rel(h.volume_by_axis.y(), h.volume, 1e-9));
+  // Fully submerged: the whole solid volume, centroid = solid centroid.
+  pose.rotation.setIdentity();
+  pose.translation = Vec3(0, 0, -1.0);
+  const Hydrostatics sub = hydrostatics(m, pose);
+  const SolidProperties solid = solid_properties(m);
+  EXPECT_TRUE(near_rel(sub.volume, solid.volume, 1e-12));
+  EXPECT_TRUE(near_rel(sub.centre_of_buoyancy.z(), solid.centroid.z() - 1.0, 1e-12));
+  EXPECT_NEAR(sub.waterplane_area, 0.0, 1e-15);
+}
+
+TEST(SolidProperties, BoxInertiaMatchesFormula) {
+  // A box as a Wigley-free check: a container hull is no box, so build one by hand.
+  HullMesh box;
+  const double a = 2, b = 1, c = 0.5;
+  for (int i = 0; i < 8; ++i) box.vertices.emplace_back(i & 1 ? a : 0, i & 2 ? b : 0, i & 4 ? c : 0);
+  box.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                   {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  ASSERT_NO_THROW(validate_mesh(box, "box"));
+  const SolidProperties s = solid_properties(box);
+  const double V = a * b * c;
+  EXPECT_TRUE(near_rel(s.volume, V, 1e-14));
+  EXPECT_TRUE(near_rel(s.inertia(0, 0), V * (b * b + c * c) / 12, 1e-12));
+  EXPECT_TRUE(near_rel(s.inertia(1, 1), V * (a * a + c * c) / 12, 1e-12));
+  EXPECT_TRUE(near_rel(s.inertia(2, 2), V * (a * a + b * b) / 12, 1e-12));
+  EXPECT_NEAR(s.inertia(0, 1), 0.0, 1e-14);
+}
+
+TEST(ContainerHull, Table1DimensionsAndBlockCoefficient) {
+  const ContainerHullParams p = ContainerHullParams::table1(4.3671, 0.03);  // the paper's model
+  const HullMesh m = container_hull(p);
+  ASSERT_NO_THROW(validate_mesh(m, "container"));
+  const Hydrostatics h = level_at(m, p.draft);
+  const auto box = bounds(m);
+  EXPECT_TRUE(near_rel(p.breadth, 0.6114, 0.001));  // Table 1, model column
+  EXPECT_TRUE(near_rel(p.draft, 0.2051, 0.001));
+  EXPECT_TRUE(near_rel(box[1].y() - box[0].y(), p.breadth, 1e-12));
+  const double cb = h.volume / (p.length * p.breadth * p.draft);
+  std::printf("container: CB %.4f, Awp %.4f m^2, S %.4f m^2, LCB %.4f m, KB %.4f m, %zu triangles\n", cb,
+              h.waterplane_area, h.wetted_area, h.centre_of_buoyancy.x(), h.centre_of_buoyancy.z() + p.draft,
+              m.triangles.size());
+  EXPECT_NEAR(cb, 0.65, 0.01);  // "about 0.65"
+  // The stem at the waterline stands at the FP (x = Lpp/2), raked forward above it.
+  EXPECT_TRUE(near_rel(box[1].x(), 0.5 * p.length + (p.depth - p.draft) * std::tan(p.stem_rake_deg * M_PI / 180), 1e-12));
+  EXPECT_TRUE(near_rel(h.volume_by_axis.x(), h.volume, 0.001));
+  EXPECT_TRUE(near_rel(h.volume_by_axis.y(), h.volume, 0.001));
+}
+
+TEST(ContainerHull, AnyScaleGivesTheSameShape) {
+  // CB and the proportions are scale-free: full scale and model scale agree.
+  const HullMesh full = container_hull(ContainerHullParams::table1(230.0, 230.0 / 80));
+  const HullMesh model = container_hull(ContainerHullParams::table1(4.3671, 4.3671 / 80));
+  const double vf = level_at(full, 10.8).volume, vm = level_at(model, 10.8 * 4.3671 / 230).volume;
+  EXPECT_TRUE(near_rel(vm / vf, std::pow(4.3671 / 230.0, 3), 1e-9));
+}
+
+TEST(ContainerHull, BowSegmentIsClosedAndIsTheHullsFore) {
+  ContainerHullParams p = ContainerHullParams::table1(4.3671, 0.03);
+  p.bow_length = 0.4 * p.length;
+  const HullMesh bow = container_hull(p);
+  ASSERT_NO_THROW(validate_mesh(bow, "bow"));
+  const auto box = bounds(bow);
+  EXPECT_TRUE(near_rel(box[0].x(), 0.1 * p.length, 1e-12));  // cut at Lpp/2 - 0.4 Lpp
+  // Its displacement is less than the whole hull's and more than the entrance-only share.
+  p.bow_length = 0.0;
+  const double whole = level_at(container_hull(p), p.draft).volume;
+  p.bow_length = 0.4 * p.length;
+  const double fore = level_at(bow, p.draft).volume;
+  EXPECT_LT(fore, 0.4 * whole);
+  EXPECT_GT(fore, 0.2 * whole);
+  p.bow_length = 0.1 * p.length;  // inside the entrance: refused
+  EXPECT_THROW(container_hull(p), std::invalid_argument);
+}
