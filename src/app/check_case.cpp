@@ -11,6 +11,10 @@ namespace periship::app {
 int check_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   try {
     const scene::Scene sc = scene::read_scene(file, overrides);
+    if (sc.bodies.empty()) {  // ship only
+      std::cout << resolved_case_yaml(sc, nullptr);
+      return 0;
+    }
     const Model m = build_model(sc);  // regions that hold no point are input errors too
     std::cout << resolved_case_yaml(sc, &m);
     return 0;

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "app/ship_resolved.hpp"
 #include "peri/material.hpp"
 
 namespace periship::app {
@@ -109,6 +110,7 @@ std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
     e << YAML::Key << "exclude_ends" << YAML::Value << a.exclude_ends;
   }
   e << YAML::EndMap;
+  if (sc.ship) emit_ship_yaml(e, sc);
   if (m) {
     e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap
       << YAML::Key << "points" << YAML::Value << m->solid.points.size()

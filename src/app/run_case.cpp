@@ -10,6 +10,7 @@
 #include "app/model.hpp"
 #include "app/progress.hpp"
 #include "app/resolved_case.hpp"
+#include "app/run_ship.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_file.hpp"
 #include "peri/adr.hpp"
@@ -163,6 +164,9 @@ int run_case(const RunOptions& o) {
   try {
     sc = scene::read_scene(o.case_file, o.overrides);
     prepare_output_dir(o.out_dir, o.overwrite);
+    if (sc.ship && !sc.bodies.empty())
+      throw scene::InputError(sc.file.string(), 0, "ship", "a ship among ice bodies needs the ship-ice coupling, which is not there yet");
+    if (is_ship_only(sc)) return run_ship(sc, o);
     if (o.threads > 0) omp_set_num_threads(o.threads);
     m = build_model(sc);
   } catch (const scene::InputError& e) {
