@@ -1,0 +1,140 @@
+// The ship section of a case file and ship-only runs of `periship run`: the open-water case
+// against the T = R(V) oracle, and input errors that name the file, line and key (exit 2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "app/cli_support.hpp"
+#include "scene/error_of.hpp"
+#include "scene/scene.hpp"
+#include "ship/build_ship.hpp"
+#include "ship/mesh_io_stl.hpp"
+#include "ship/parametric_hull.hpp"
+#include "tolerance.hpp"
+
+using namespace periship;
+using periship::test::near_rel;
+
+namespace {
+
+double summary_value(const std::filesystem::path& dir, const std::string& key) {
+  std::ifstream in(dir / "summary.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const auto at = text.find("\"" + key + "\":");
+  if (at == std::string::npos) return NAN;
+  return std::stod(text.substr(at + key.size() + 3));
+}
+
+// ITTC-1957 written out again, independently of ship::ResistanceModel.
+double ittc_speed(double thrust, double rho, double S, double L, double k, double nu) {
+  double lo = 0.0, hi = 10.0;
+  for (int i = 0; i < 200; ++i) {
+    const double v = 0.5 * (lo + hi);
+    const double cf = 0.075 / std::pow(std::log10(v * L / nu) - 2.0, 2);
+    (0.5 * rho * S * v * v * (1 + k) * cf < thrust ? lo : hi) = v;
+  }
+  return 0.5 * (lo + hi);
+}
+
+std::string write_case(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("periship_ship_" + name + ".yaml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+const std::string kShipOnly =
+    "name: t\n"
+    "ship:\n"
+    "  hull: {kind: wigley, length: 1 m, triangle_size: 10 mm}\n"
+    "  mode: prescribed_speed\n"
+    "  speed: 1 kn\n"
+    "solver:\n"
+    "  end_time: 1 s\n";
+
+}  // namespace
+
+TEST(ShipCase, OpenWaterCaseSettlesWhereThrustEqualsResistance) {
+  const auto dir = test::fresh_dir("open_water");
+  const test::Outcome o = test::run_periship("run " + test::source_path("cases/ship/open_water.yaml") + " --out " + dir.string() + " --quiet");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const double v = summary_value(dir, "final_speed_m_per_s");
+  // The oracle: V where 5 N = R(V), with the hull's wetted area, L = Lpp, k = 0.2, fresh water.
+  const double v_bal = ittc_speed(5.0, 1000.0, summary_value(dir, "wetted_area_m2"), 4.3671, 0.2, 1.1386e-6);
+  std::printf("open-water case: %.6f m/s against %.6f (T = R): %.2e\n", v, v_bal, v / v_bal - 1);
+  EXPECT_TRUE(near_rel(v, v_bal, 0.005));  // issue: 0.5 %
+  EXPECT_TRUE(near_rel(summary_value(dir, "target_speed_m_per_s"), v_bal, 1e-9));
+  EXPECT_NEAR(summary_value(dir, "block_coefficient"), 0.65, 0.01);
+  EXPECT_TRUE(std::filesystem::exists(dir / "results.h5"));
+  // The resolved case reads back as a case, and the output folder is not overwritten.
+  EXPECT_EQ(test::run_periship("check " + (dir / "case.resolved.yaml").string()).exit_code, 0);
+  const test::Outcome again = test::run_periship("run " + test::source_path("cases/ship/open_water.yaml") + " --out " + dir.string());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.output.find("is not empty"), std::string::npos) << again.output;
+}
+
+TEST(ShipCase, WigleyDerivedValuesMatchClosedForm) {
+  const scene::Scene sc = scene::read_scene_string(kShipOnly, "t.yaml", {});
+  ASSERT_TRUE(sc.ship);
+  EXPECT_TRUE(near_rel(sc.ship->draft, 0.0625, 1e-15));  // default T = 0.0625 L
+  EXPECT_TRUE(near_rel(sc.ship->speed, 1852.0 / 3600.0, 1e-15));
+  const ship::ShipDerived d = ship::derive_ship(*sc.ship);
+  EXPECT_TRUE(near_rel(d.mass, 1000.0 * 4.0 / 9.0 * 1.0 * 0.1 * 0.0625, 0.006));  // 10 mm mesh: 0.5 %
+  EXPECT_TRUE(near_rel(d.block_coefficient, 4.0 / 9.0, 0.006));
+  EXPECT_TRUE(near_rel(d.design.centre_of_buoyancy.z(), 0.625 * 0.0625, 0.005));
+}
+
+TEST(ShipCase, FileHullGivesTheSameShipAsTheGeneratedOne) {
+  ship::write_stl_binary(ship::container_hull(ship::ContainerHullParams::table1(4.3671, 0.05)),
+                         std::filesystem::temp_directory_path() / "periship_ship_hull.stl");
+  const std::string file_case = "ship:\n  hull: {kind: file, path: periship_ship_hull.stl}\n  draft: 0.2050638260869565 m\n"
+                                "  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
+  const std::string gen_case = "ship:\n  hull: {kind: container, triangle_size: 50 mm}\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
+  const auto a = ship::derive_ship(*scene::read_scene(write_case("file", file_case), {}).ship);
+  const auto b = ship::derive_ship(*scene::read_scene_string(gen_case, "gen.yaml", {}).ship);
+  EXPECT_TRUE(near_rel(a.mass, b.mass, 1e-6));  // binary STL: float32 coordinates
+  EXPECT_TRUE(near_rel(a.design.wetted_area, b.design.wetted_area, 1e-6));
+}
+
+TEST(ShipCase, InputErrorsNameFileLineAndKey) {
+  using scene::error_of;
+  auto read = [](const std::string& yaml) { return [yaml] { scene::read_scene_string(yaml, "c.yaml", {}); }; };
+  const std::string typo = kShipOnly.substr(0, kShipOnly.find("solver:")) + "  draftt: 1 m\nsolver:\n  end_time: 1 s\n";
+  const std::string e1 = error_of(read(typo));
+  EXPECT_NE(e1.find("c.yaml:6: key 'ship.draftt': unknown key 'draftt' (did you mean 'draft'?)"), std::string::npos) << e1;
+  const std::string unit = "ship:\n  hull: {kind: wigley}\n  speed: 3 N\nsolver: {end_time: 1 s}\n";
+  const std::string e2 = error_of(read(unit));
+  EXPECT_NE(e2.find("c.yaml:3: key 'ship.speed'"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("expected a velocity"), std::string::npos) << e2;
+  const std::string both = "ship:\n  mode: thrust\n  thrust: 1 N\n  thrust_curve: {time: [0], force: [1 N]}\nsolver: {end_time: 1 s}\n";
+  EXPECT_NE(error_of(read(both)).find("key 'ship.thrust_curve'"), std::string::npos);
+  const std::string dofs = "ship:\n  speed: 1 m/s\n  dofs: heave\nsolver: {end_time: 1 s}\n";
+  EXPECT_NE(error_of(read(dofs)).find("c.yaml:3: key 'ship.dofs'"), std::string::npos);
+  const std::string draft = "ship:\n  hull: {kind: wigley, length: 1 m, depth: 0.05 m}\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n";
+  EXPECT_NE(error_of(read(draft)).find("the draft must be below the deck"), std::string::npos);
+}
+
+TEST(ShipCase, BrokenHullFileExitsWithCode2AndSaysWhere) {
+  const auto dir = std::filesystem::temp_directory_path();
+  std::ofstream(dir / "periship_ship_hole.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
+                                                    "f 1 3 2\nf 1 4 3\nf 1 2 5\nf 2 3 5\nf 3 4 5\n";
+  const std::string c = write_case("hole", "ship:\n  hull:\n    kind: file\n    path: periship_ship_hole.obj\n  draft: 0.2 m\n"
+                                           "  speed: 1 m/s\nsolver: {end_time: 1 s}\n");
+  const test::Outcome o = test::run_periship("run " + c + " --out " + test::fresh_dir("hole").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("periship_ship_hole.yaml:4: key 'ship.hull.path': bad hull mesh: periship_ship_hole.obj:"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("not closed (a hole)"), std::string::npos) << o.output;
+  const test::Outcome missing = test::run_periship("check " + write_case("missing", "ship:\n  hull: {kind: file, path: nothing.stl}\n  draft: 1 m\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("key 'ship.hull.path': no hull file"), std::string::npos) << missing.output;
+}
+
+TEST(ShipCase, ShipAmongIceBodiesIsRefusedForNow) {
+  const std::string c = write_case("with_ice", "bodies:\n  - {shape: box, min: [0, 0, 0], max: [0.1, 0.1, 0.1], spacing: 25 mm}\n" + kShipOnly.substr(8));
+  const test::Outcome o = test::run_periship("run " + c + " --out " + test::fresh_dir("with_ice").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("needs the ship-ice coupling"), std::string::npos) << o.output;
+}

@@ -1,0 +1,278 @@
+// The Bullet ship: prescribed speed followed to round-off, thrust against resistance against
+// the closed-form approach and the T = R(V) speed, degrees of freedom held, and free heave on
+// the Wigley hull (floating draft, natural period, energy).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "peri/boundary.hpp"
+#include "ship/hydrostatics.hpp"
+#include "ship/parametric_hull.hpp"
+#include "ship/ship_motion.hpp"
+#include "ship/wigley_hull.hpp"
+#include "tolerance.hpp"
+
+using namespace periship::ship;
+using periship::test::near_rel;
+
+namespace {
+
+constexpr double kRho = 1000.0, kG = 9.81;
+
+// A coarse container model hull in surge: enough for the kinematics, which ignore its shape.
+ShipBodyConfig container_body(double mass, bool kinematic, Dofs dofs = Dofs::Surge) {
+  const ContainerHullParams p = ContainerHullParams::table1(4.3671, 0.2);
+  ShipBodyConfig c;
+  c.hull = container_hull(p);
+  c.mass = mass;
+  c.centre_of_mass = Vec3(0, 0, 0.15);
+  c.inertia = Vec3(10, 300, 300);
+  c.hull_origin = Vec3(1.0, 2.0, -p.draft);
+  c.kinematic = kinematic;
+  c.dofs = dofs;
+  return c;
+}
+
+// The Wigley hull free in all six degrees of freedom, with mass rho V(mass_draft) (the closed
+// form, or the mesh's own volume as in a run) and released with its keel at z = -release_draft.
+ShipBodyConfig wigley_body(const WigleyParams& p, double mass_draft, double release_draft, bool closed_form_mass) {
+  ShipBodyConfig c;
+  c.hull = wigley_hull(p);
+  Pose level;
+  level.translation = Vec3(0, 0, -mass_draft);
+  c.mass = kRho * (closed_form_mass ? wigley_volume(p, mass_draft) : hydrostatics(c.hull, level).volume);
+  c.centre_of_mass = Vec3(0, 0, 0.6 * p.draft);  // below the metacentre (KM = 5/8 T + 9 B^2/(105 T))
+  c.inertia = c.mass * Vec3(std::pow(0.4 * p.breadth, 2), std::pow(0.25 * p.length, 2), std::pow(0.25 * p.length, 2));
+  c.hull_origin = Vec3(0, 0, -release_draft);
+  c.dofs = Dofs::All;
+  c.hydrostatics = true;
+  c.water_density = kRho;
+  c.gravity = kG;
+  return c;
+}
+
+MotionConfig thrust_motion(double thrust, const ResistanceModel& r) {
+  MotionConfig m;
+  m.mode = MotionMode::Thrust;
+  m.thrust = {{0.0}, {thrust}};
+  m.resistance = r;
+  return m;
+}
+
+ResistanceModel quadratic(double speed, double force) {
+  ResistanceModel r;
+  r.kind = ResistanceKind::Quadratic;
+  r.reference_speed = speed;
+  r.reference_force = force;
+  return r;
+}
+
+// Heave energy: (1/2)(m + a) w^2 + m g z_G - rho g V z_B (z from the water plane): its
+// z-derivative is m g - rho g V, minus the net vertical force, so it is exactly conserved
+// by the continuous motion.
+double heave_energy(const ShipBody& b) {
+  const ShipBodyConfig& c = b.config();
+  const Pose p = b.pose();
+  const Hydrostatics h = hydrostatics(b.body_mesh(), p);
+  const double w = b.linear_velocity().z();
+  return 0.5 * (c.mass + c.added_mass_heave) * w * w + c.mass * c.gravity * p.translation.z() -
+         c.water_density * c.gravity * h.volume * h.centre_of_buoyancy.z();
+}
+
+struct HeaveRun {
+  double period = 0.0;         // mean of the upward zero crossings' intervals
+  double mean_draft = 0.0;     // midway between the extremes of the keel depth
+  double energy_error = 0.0;   // max |E - E0| / (1/2 k z0^2)
+  double first_period_error = 0.0, last_period_error = 0.0;
+};
+
+HeaveRun run_heave(const WigleyParams& p, double dt, double added_mass_coefficient, int periods) {
+  const double z0 = 0.01 * p.draft;  // released 1 % of T above the floating position
+  ShipBodyConfig c = wigley_body(p, p.draft, p.draft - z0, false);
+  c.added_mass_heave = added_mass_coefficient * c.mass;
+  ShipBody b(c);
+  const double k = kRho * kG * 2.0 / 3.0 * p.length * p.breadth;
+  const double t_n = 2 * std::numbers::pi * std::sqrt((c.mass + c.added_mass_heave) / k);
+  const int steps = static_cast<int>(periods * t_n / dt);
+  const double e0 = heave_energy(b), scale = 0.5 * k * z0 * z0;
+  HeaveRun r;
+  std::vector<double> crossings;
+  double prev = b.hull_pose().translation.z() + p.draft, lo = 1e9, hi = -1e9;
+  for (int i = 1; i <= steps; ++i) {
+    b.step(dt);
+    const double zeta = b.hull_pose().translation.z() + p.draft;  // rise above the design floating position
+    if (prev < 0 && zeta >= 0) crossings.push_back(b.time() - dt * zeta / (zeta - prev));
+    prev = zeta;
+    lo = std::min(lo, zeta);
+    hi = std::max(hi, zeta);
+    const double err = std::abs(heave_energy(b) - e0) / scale;
+    r.energy_error = std::max(r.energy_error, err);
+    if (b.time() < t_n) r.first_period_error = std::max(r.first_period_error, err);
+    if (b.time() > (periods - 1) * t_n) r.last_period_error = std::max(r.last_period_error, err);
+  }
+  r.period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  r.mean_draft = p.draft - 0.5 * (lo + hi);
+  return r;
+}
+
+}  // namespace
+
+TEST(PrescribedSpeed, FollowedToRoundOffWhateverTheForces) {
+  MotionConfig m;
+  m.mode = MotionMode::PrescribedSpeed;
+  m.speed = 0.5;
+  m.ramp_time = 2.0;
+  Ship s(container_body(355.0, true), m);
+  const Pose start = s.body().pose();
+  const double dt = 0.01;
+  double worst_v = 0, worst_x = 0;
+  for (int i = 1; i <= 1000; ++i) {
+    s.body().apply_external_wrench(Vec3(-1e6, 3e5, 2e5), Vec3(1e5, -1e5, 1e5));  // ice cannot slow it
+    const double t0 = s.time();
+    s.step(dt);
+    // Bullet's velocity of a kinematic body is the step's mean: (X(t+dt) - X(t)) / dt.
+    const double mean = (s.prescribed_travel(t0 + dt) - s.prescribed_travel(t0)) / dt;
+    worst_v = std::max(worst_v, std::abs(s.body().linear_velocity().x() - mean) / m.speed);
+    worst_x = std::max(worst_x, std::abs(s.travel() - s.prescribed_travel(s.time())));
+    EXPECT_EQ(s.body().pose().translation.y(), start.translation.y());
+    EXPECT_EQ(s.body().pose().translation.z(), start.translation.z());
+    EXPECT_EQ(s.body().angular_velocity().norm(), 0.0);
+  }
+  std::printf("prescribed speed: max |v - mean U| / U = %.2e, max |x - X| = %.2e m\n", worst_v, worst_x);
+  // Round-off: positions of ~10 m differenced over 5 mm steps lose 3 digits (1e-13); the
+  // travel is a difference of positions of ~10 m (1e-15 m each).
+  EXPECT_LT(worst_v, 1e-11);
+  EXPECT_LT(worst_x, 1e-13);
+  EXPECT_TRUE(near_rel(s.body().linear_velocity().x(), 0.5, 1e-11));  // past the ramp: U itself
+  EXPECT_TRUE(near_rel(s.body().velocity_at(Vec3(3, 1, 0)).x(), 0.5, 1e-11));
+  EXPECT_TRUE(near_rel(s.travel(), 0.5 * (10.0 - 1.0), 1e-13));  // U (t - ramp/2)
+  EXPECT_TRUE(near_rel(s.body().last_external_wrench().force.x(), -1e6, 1e-15));  // recorded, not applied
+}
+
+TEST(Thrust, ApproachFollowsClosedFormForQuadraticResistance) {
+  // (m + a) dV/dt = T - c V^2  ->  V = V_inf tanh(c V_inf t / (m + a)), V_inf = sqrt(T / c).
+  // Bullet's semi-implicit Euler is first order in the velocity: the error halves with dt.
+  const double m = 100.0, a = 0.1 * m, c = 10.0, T = 10.0, v_inf = std::sqrt(T / c);
+  auto max_error = [&](double dt) {
+    ShipBodyConfig cfg = container_body(m, false);
+    cfg.added_mass_surge = a;
+    Ship s(cfg, thrust_motion(T, quadratic(1.0, c)));
+    double err = 0.0;
+    while (s.time() < 60.0 - 1e-9) {
+      s.step(dt);
+      err = std::max(err, std::abs(s.surge_speed() - v_inf * std::tanh(c * v_inf * s.time() / (m + a))) / v_inf);
+    }
+    return err;
+  };
+  const double e1 = max_error(0.01), e2 = max_error(0.005);
+  std::printf("thrust, quadratic R: max |V - V_exact| / V_inf = %.3e (dt 10 ms), %.3e (5 ms), ratio %.2f\n", e1, e2, e1 / e2);
+  EXPECT_LT(e1, 1e-3);
+  EXPECT_NEAR(e1 / e2, 2.0, 0.1);  // first order
+}
+
+TEST(Thrust, SettlesWhereThrustEqualsIttcResistance) {
+  // The container model (Table 1) at 3 N thrust, ITTC-1957 with k = 0.2 and the hull's S.
+  ResistanceModel r;
+  r.wetted_area = 3.2988;
+  r.length = 4.3671;
+  r.form_factor = 0.2;
+  const double T = 3.0, v_bal = r.balance_speed(T);
+  EXPECT_TRUE(near_rel(r(v_bal), T, 1e-12));
+  Ship s(container_body(355.0, false), thrust_motion(T, r));
+  while (s.time() < 600.0 - 1e-9) s.step(0.01);
+  std::printf("thrust, ITTC-1957: V = %.6f m/s against %.6f (T = R): %.2e\n", s.surge_speed(), v_bal, s.surge_speed() / v_bal - 1);
+  EXPECT_TRUE(near_rel(s.surge_speed(), v_bal, 0.005));  // issue: 0.5 %
+  EXPECT_TRUE(near_rel(s.last_resistance(), T, 0.01));
+}
+
+TEST(Resistance, IttcLineValues) {
+  // C_F = 0.075 / (log10 Re - 2)^2: at Re = 1e7, 0.075 / 25 = 0.003.
+  EXPECT_TRUE(near_rel(ResistanceModel::ittc1957_cf(1e7), 0.003, 1e-14));
+  ResistanceModel r;
+  r.wetted_area = 2.0;
+  r.length = 1.1386;  // Re = V L / nu = 1e6 at V = 1 m/s
+  r.form_factor = 0.5;
+  EXPECT_TRUE(near_rel(r(1.0), 0.5 * 1000 * 2.0 * 1.0 * 1.5 * 0.075 / 16.0, 1e-12));
+  EXPECT_TRUE(near_rel(r(-1.0), -r(1.0), 1e-15));  // opposes the motion
+  ResistanceModel table;
+  table.kind = ResistanceKind::Table;
+  table.speeds = {0.5, 1.0};
+  table.forces = {2.0, 6.0};
+  EXPECT_TRUE(near_rel(table(0.25), 1.0, 1e-15));   // from R(0) = 0
+  EXPECT_TRUE(near_rel(table(0.75), 4.0, 1e-15));
+  EXPECT_TRUE(near_rel(table(2.0), 24.0, 1e-15));   // V^2 beyond the table
+  TimeCurve step{{0, 10, 10, 20}, {1, 1, 3, 3}};
+  EXPECT_EQ(step(9.999), 1.0);
+  EXPECT_EQ(step(10.0), 3.0);
+  EXPECT_EQ(step(50.0), 3.0);
+}
+
+TEST(Dofs, HeldDegreesOfFreedomStayHeld) {
+  {
+    ShipBody b(container_body(100.0, false, Dofs::Surge));
+    for (int i = 0; i < 100; ++i) {
+      b.apply_external_wrench(Vec3(10, 50, 70), Vec3(5, 6, 7));
+      b.step(0.01);
+    }
+    EXPECT_TRUE(near_rel(b.linear_velocity().x(), 10.0 / 100.0 * 1.0, 1e-12));
+    EXPECT_EQ(b.linear_velocity().y(), 0.0);
+    EXPECT_EQ(b.linear_velocity().z(), 0.0);  // gravity too: no hydrostatics in surge
+    EXPECT_EQ(b.angular_velocity().norm(), 0.0);
+  }
+  {
+    ShipBody b(container_body(100.0, false, Dofs::SurgeSwayYaw));
+    for (int i = 0; i < 100; ++i) {
+      b.apply_external_wrench(Vec3(0, 50, 70), Vec3(5, 6, 0.3));
+      b.step(0.01);
+    }
+    EXPECT_TRUE(near_rel(b.linear_velocity().y(), 50.0 / 100.0 * 1.0, 1e-12));  // F t / m
+    EXPECT_EQ(b.linear_velocity().z(), 0.0);
+    EXPECT_TRUE(near_rel(b.angular_velocity().z(), 0.3 / 300.0 * 1.0, 1e-9));  // tau t / I_zz
+    EXPECT_EQ(b.angular_velocity().x(), 0.0);
+    EXPECT_EQ(b.angular_velocity().y(), 0.0);
+  }
+}
+
+TEST(Heave, FloatsAtTheDraftWhereDisplacementEqualsMass) {
+  // Mass rho V(0.8 T) from the closed form, released at T, heave damped (ratio 0.5): it must
+  // come to rest at 0.8 T. The 5 mm mesh's volume is 0.15 % short: 0.3 % on the draft.
+  const WigleyParams p{1.0, 0.1, 0.0625, 0.09375, 0.005};
+  ShipBodyConfig c = wigley_body(p, 0.8 * p.draft, p.draft, true);
+  const double k = kRho * kG * 2.0 / 3.0 * p.length * p.breadth;
+  c.heave_damping = 2 * 0.5 * std::sqrt(k * c.mass);
+  ShipBody b(c);
+  while (b.time() < 3.0) b.step(0.002);
+  const double draft = -b.hull_pose().translation.z();
+  std::printf("floating draft %.6f m against %.6f (closed form): %.2e\n", draft, 0.8 * p.draft, draft / (0.8 * p.draft) - 1);
+  EXPECT_TRUE(near_rel(draft, 0.8 * p.draft, 0.005));
+  EXPECT_LT(std::abs(b.linear_velocity().z()), 1e-6);
+  EXPECT_LT(b.angular_velocity().norm(), 1e-6);
+}
+
+TEST(Heave, NaturalPeriodAndEnergy) {
+  // T_n = 2 pi sqrt((m + a) / (rho g A_wp)), A_wp = 2/3 L B (closed form); issue: 5 %.
+  const WigleyParams p{1.0, 0.1, 0.0625, 0.09375, 0.01};
+  const double m = kRho * 4.0 / 9.0 * p.length * p.breadth * p.draft;  // the closed-form mass, for the oracle
+  const double k = kRho * kG * 2.0 / 3.0 * p.length * p.breadth;
+  for (const double a : {0.0, 1.0}) {
+    const double t_n = 2 * std::numbers::pi * std::sqrt(m * (1 + a) / k);
+    const HeaveRun r = run_heave(p, t_n / 400, a, 10);
+    std::printf("heave (a = %.1f m): period %.5f s against %.5f: %.2e; mean draft error %.2e; energy error %.2e of (1/2) k z0^2\n",
+                a, r.period, t_n, r.period / t_n - 1, r.mean_draft / p.draft - 1, r.energy_error);
+    EXPECT_TRUE(near_rel(r.period, t_n, 0.05));
+    // Oscillates about the design draft (the mass comes from the same mesh): within 1e-3 of the
+    // 1 % amplitude (measured 1.2e-6 T; the sections narrow below the waterline, so the motion
+    // is not exactly symmetric).
+    EXPECT_NEAR(r.mean_draft, p.draft, 1e-5 * p.draft);
+    // No drift: the last period's energy error is no bigger than the first's (plus 20 %).
+    EXPECT_LT(r.last_period_error, 1.2 * r.first_period_error + 1e-12);
+  }
+  // Symplectic Euler keeps a modified energy within O(omega dt): halving dt halves the error.
+  const double t_n = 2 * std::numbers::pi * std::sqrt(m / k);
+  const HeaveRun coarse = run_heave(p, t_n / 200, 0.0, 5), fine = run_heave(p, t_n / 400, 0.0, 5);
+  std::printf("heave energy error: %.3e (T/200), %.3e (T/400), ratio %.2f\n", coarse.energy_error, fine.energy_error,
+              coarse.energy_error / fine.energy_error);
+  EXPECT_NEAR(coarse.energy_error / fine.energy_error, 2.0, 0.2);
+  EXPECT_LT(fine.energy_error, 2 * std::numbers::pi / 400);  // omega dt
+}
