@@ -14,6 +14,7 @@
 #include "peri/lattice.hpp"
 #include "peri/material.hpp"
 #include "peri/rubble_field.hpp"
+#include "scene/ship_scene.hpp"
 
 namespace periship::scene {
 
@@ -111,6 +112,7 @@ struct Scene {
   SolverSpec solver;
   OutputSpec output;
   AnalysisSpec analysis;
+  std::optional<ShipSpec> ship;  // the `ship:` section (read_ship.cpp)
 };
 
 // Reads and validates a case file, with command-line overrides ("key.path=value") applied
