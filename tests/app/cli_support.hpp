@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace periship::test {
 
@@ -25,8 +26,9 @@ inline Outcome run_periship(const std::string& args) {
   return o;
 }
 
+// A temp folder unique to this test process (two test runs on one machine must not share).
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("periship_test_" + name);
+  const auto dir = std::filesystem::temp_directory_path() / ("periship_test_" + std::to_string(getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   return dir;
 }

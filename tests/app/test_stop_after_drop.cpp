@@ -15,7 +15,7 @@ TEST(StopAfterDrop, WaitsForFracture) {
   // A small beam in three-point bending: the load at the loader rises, then falls to under
   // 30 % of that first peak as the stress wave spreads along the beam, long before any bond
   // breaks (before the fix the run stopped there, after 155 steps with no damage).
-  const auto file = fs::temp_directory_path() / "periship_case_stop.yaml";
+  const auto file = fs::temp_directory_path() / ("periship_case_stop_" + std::to_string(getpid()) + ".yaml");
   std::ofstream(file) << R"(name: stop_after_drop
 bodies:
   - shape: box
