@@ -42,15 +42,23 @@ void drift(Particles& p, double dt) {
 }
 }  // namespace
 
-void VerletIntegrator::step(double dt) {
+void VerletIntegrator::first_half(double dt) {
   Particles& p = solid_.points;
   half_kick(p, dt, solid_.material.density);
   drift(p, dt);
   t_ += dt;
   constrain_positions(p, bcs_, t_);
+}
+
+void VerletIntegrator::second_half(double dt) {
+  half_kick(solid_.points, dt, solid_.material.density);
+  constrain_velocities(solid_.points, bcs_, t_);
+}
+
+void VerletIntegrator::step(double dt) {
+  first_half(dt);
   evaluate_forces();
-  half_kick(p, dt, solid_.material.density);
-  constrain_velocities(p, bcs_, t_);
+  second_half(dt);
 }
 
 }  // namespace periship::peri

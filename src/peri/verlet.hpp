@@ -21,13 +21,18 @@ class VerletIntegrator {
   void start(double t);
   // One step of dt: half kick, drift, constraints, forces at t + dt, half kick.
   void step(double dt);
+  // The same step in its three parts, for a caller that moves another body between the drift
+  // and the force evaluation (the ship coupling): first_half(dt); ...; evaluate_forces();
+  // second_half(dt). step(dt) is exactly these three calls.
+  void first_half(double dt);   // half kick, drift, t += dt, position constraints
+  void evaluate_forces();       // bond forces, reactions, body forces, the force stages
+  void second_half(double dt);  // half kick, velocity constraints
   double time() const { return t_; }
   // Reaction force of each constrained region after the last force evaluation, N: the force the
   // rest of the body exerts on the region (sum of V_i f_i of bond forces only).
   const std::vector<Vec3>& reactions() const { return reactions_; }
 
  private:
-  void evaluate_forces();
   Solid& solid_;
   const std::vector<BoundaryCondition>& bcs_;
   std::vector<Vec3> reactions_;

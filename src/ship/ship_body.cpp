@@ -51,6 +51,8 @@ struct ShipBody::Impl {
     info.m_friction = 0.0;
     body = std::make_unique<btRigidBody>(info);
     if (c.kinematic) body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    // No implicit gyroscopic term: step() keeps the angular momentum itself (see there).
+    body->setFlags(body->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
     body->setActivationState(DISABLE_DEACTIVATION);
     switch (c.dofs) {
       case Dofs::Surge: body->setLinearFactor(btVector3(1, 0, 0)); body->setAngularFactor(btVector3(0, 0, 0)); break;
@@ -117,10 +119,36 @@ void ShipBody::step(double dt) {
     s.body->applyCentralForce(bt(f));
     s.body->applyTorque(bt(t));
   }
+  // Angular momentum L = I_world w before the step, plus the torque impulse Bullet adds.
+  const bool free_rotation = !c.kinematic && c.dofs == Dofs::All;
+  Vec3 angular_momentum = Vec3::Zero();
+  if (free_rotation) angular_momentum = inertia_world() * angular_velocity() + dt * eig(s.body->getTotalTorque());
   s.world.stepSimulation(dt, 0);  // maxSubSteps = 0: exactly one step of dt
+  // Bullet turns the body at constant w, so I_world w drifts as the inertia turns with it; set
+  // w from the conserved L at the new attitude (a torque-free body then keeps L to round-off).
+  if (free_rotation) s.body->setAngularVelocity(bt(inertia_world().inverse() * angular_momentum));
   s.force.setZero();
   s.torque.setZero();
   s.time += dt;
+}
+
+void ShipBody::apply_impulse(const Vec3& linear, const Vec3& angular) {
+  Impl& s = *impl_;
+  const ShipBodyConfig& c = s.cfg;
+  if (c.kinematic) return;
+  Vec3 j = linear;
+  if (c.added_mass_surge != 0.0 || c.added_mass_heave != 0.0) {
+    const Eigen::Matrix3d R = pose().rotation;
+    const Vec3 scale(c.mass / (c.mass + c.added_mass_surge), 1.0, c.mass / (c.mass + c.added_mass_heave));
+    j = R * scale.asDiagonal() * R.transpose() * j;
+  }
+  s.body->applyCentralImpulse(bt(j));   // v += J m^-1, times the linear factor (held dofs)
+  s.body->applyTorqueImpulse(bt(angular));  // w += I^-1 L, times the angular factor
+}
+
+Eigen::Matrix3d ShipBody::inertia_world() const {
+  const Eigen::Matrix3d R = pose().rotation;
+  return R * impl_->cfg.inertia.asDiagonal() * R.transpose();
 }
 
 Pose ShipBody::pose() const { return impl_->pose(); }

@@ -54,6 +54,10 @@ class ShipBody {
   void apply_external_wrench(const Vec3& force, const Vec3& torque);
   // Force at a world point: adds the force and its moment about the centre of mass.
   void apply_force_at(const Vec3& force, const Vec3& world_point);
+  // An instantaneous change of momentum now (linear impulse at the centre of mass, angular
+  // impulse about it, world frame; N s and N m s): the coupling's half kicks of the contact
+  // force. Held dofs and the added mass apply as for forces; a kinematic body ignores it.
+  void apply_impulse(const Vec3& linear, const Vec3& angular);
   // Kinematic bodies: the body-frame pose the next step() ends at.
   void set_kinematic_pose(const Pose& body_pose);
   // Exactly one Bullet step of dt seconds.
@@ -64,6 +68,8 @@ class ShipBody {
   Vec3 linear_velocity() const;  // of the centre of mass, world
   Vec3 angular_velocity() const;  // world
   Vec3 velocity_at(const Vec3& world_point) const;
+  // Inertia tensor about the centre of mass in world axes, R diag(I) R^T, kg m^2.
+  Eigen::Matrix3d inertia_world() const;
   std::vector<std::array<Vec3, 3>> hull_triangles_world() const;
   const HullMesh& body_mesh() const;  // the hull in the body frame
 

@@ -1,0 +1,82 @@
+#include "coupling/ship_ice_coupling.hpp"
+
+#include "peri/measures.hpp"
+
+namespace periship::coupling {
+
+using V3 = ship::Vec3;
+
+ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::BoundaryCondition>& conditions,
+                                 ship::Ship& ship, HullContact& hull, IceContact* ice_contact, const WaterForces* water)
+    : ice_(ice), ship_(ship), hull_(hull), ice_contact_(ice_contact), water_(water), verlet_(ice, conditions) {
+  // Stage 5's list, assembled once from what the scene asked for (DESIGN.md: no per-point if).
+  if (ice_contact_)
+    verlet_.add_force_stage([this](peri::Particles& p, double) { ice_contact_->add_forces(p, ice_.bonds); });
+  verlet_.add_force_stage([this](peri::Particles& p, double) {
+    contact_ = hull_.add_forces(p, pose_, velocity_, angular_velocity_);
+  });
+  if (water_ && water_->any())
+    verlet_.add_force_stage([this](peri::Particles& p, double) { water_->add_forces(p, ice_.bonds); });
+}
+
+void ShipIceCoupling::read_ship_kinematics() {
+  const ship::ShipBody& b = ship_.body();
+  pose_ = b.pose();
+  velocity_ = b.linear_velocity();
+  angular_velocity_ = b.angular_velocity();
+}
+
+void ShipIceCoupling::ship_half_kick(double dt) {
+  const double h = 0.5 * dt;
+  ledger_.ship_contact_impulse += h * contact_.on_ship.force;
+  ledger_.ice_contact_impulse -= h * contact_.on_ship.force;
+  ship_.body().apply_impulse(h * contact_.on_ship.force, h * contact_.on_ship.torque);
+}
+
+void ShipIceCoupling::update_momenta() {
+  const auto p = peri::momentum(ice_.points, ice_.material.density);
+  ledger_.ice_momentum = V3(p[0], p[1], p[2]);
+  ledger_.ship_momentum = ship_.body().config().kinematic ? V3::Zero() : V3(ship_.body().mass() * ship_.body().linear_velocity());
+}
+
+void ShipIceCoupling::update_energies() {
+  const auto& pts = ice_.points;
+  ledger_.ice_kinetic = peri::kinetic_energy(pts, ice_.material.density);
+  ledger_.elastic = peri::elastic_energy(pts, ice_.bonds, ice_.material.law);
+  ledger_.ice_contact = ice_contact_ ? ice_contact_->potential_energy(pts) : 0.0;
+  ledger_.hull_contact = contact_.potential_energy;
+  ledger_.water_potential = water_ ? water_->potential_energy(pts) : 0.0;
+  const ship::ShipBody& b = ship_.body();
+  if (b.config().kinematic) {
+    ledger_.ship_kinetic = 0.0;  // driven: its energy is not part of the ice's balance
+  } else {
+    const Eigen::Matrix3d inertia = pose_.rotation * b.config().inertia.asDiagonal() * pose_.rotation.transpose();
+    ledger_.ship_kinetic = 0.5 * b.mass() * velocity_.squaredNorm() + 0.5 * angular_velocity_.dot(inertia * angular_velocity_);
+  }
+}
+
+void ShipIceCoupling::start() {
+  read_ship_kinematics();
+  verlet_.start(ship_.time());
+  update_momenta();
+  ledger_.initial_momentum = ledger_.ice_momentum + ledger_.ship_momentum;
+  update_energies();
+  ledger_.initial_energy = ledger_.total_energy();
+}
+
+void ShipIceCoupling::substep(double dt) {
+  verlet_.first_half(dt);   // 1
+  ship_half_kick(dt);       // 2
+  const double u0 = ship_.surge_speed();
+  ship_.step(dt);           // 3
+  // Work of thrust minus resistance over the step, at the step's mean surge speed.
+  ledger_.propulsion_work += (ship_.last_thrust() - ship_.last_resistance()) * 0.5 * (u0 + ship_.surge_speed()) * dt;
+  read_ship_kinematics();   // 4
+  verlet_.evaluate_forces();  // 5 (bonds, ice-ice contact, ship-ice contact, water)
+  verlet_.second_half(dt);  // 6
+  ship_half_kick(dt);       // 7
+  read_ship_kinematics();
+  update_momenta();         // 8
+}
+
+}  // namespace periship::coupling

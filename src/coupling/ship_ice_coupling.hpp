@@ -1,0 +1,78 @@
+#pragma once
+// The substep protocol between the ice (peridynamic solid, velocity Verlet) and the ship
+// (Bullet). One call of substep(dt) is one coupled step, in this order, with no lag anywhere:
+//
+//   1. ice.first_half(dt)    half kick with the forces f(t), drift to x(t + dt)
+//   2. ship half kick        impulse dt/2 W(t) of the contact wrench on a dynamic ship
+//   3. ship.step(dt)         exactly one Bullet step (thrust, resistance, hydrostatics inside)
+//   4. ship kinematics       pose, velocity and angular velocity at t + dt, read from Bullet
+//   5. ice forces at t + dt  bonds, ice-ice contact, ship-ice contact (-> W(t + dt)), water
+//   6. ice.second_half(dt)   half kick with f(t + dt)
+//   7. ship half kick        impulse dt/2 W(t + dt)
+//   8. ledger                contact impulses on both sides, momentum, energies
+//
+// The contact force enters ice and ship as the same leapfrog half kicks, so their impulses
+// cancel to round-off every step and the closed system's momentum is conserved. A prescribed-
+// speed ship takes no kicks: the ice cannot slow it, and W is the ice load it feels (eq 24).
+#include <optional>
+
+#include "coupling/hull_contact.hpp"
+#include "coupling/ice_contact.hpp"
+#include "coupling/water.hpp"
+#include "peri/verlet.hpp"
+#include "ship/ship_motion.hpp"
+
+namespace periship::coupling {
+
+struct Ledger {
+  ship::Vec3 ice_contact_impulse = ship::Vec3::Zero();   // given to the ice by the hull, N s
+  ship::Vec3 ship_contact_impulse = ship::Vec3::Zero();  // given to the ship by the ice, N s (would-be, if kinematic)
+  ship::Vec3 ice_momentum = ship::Vec3::Zero();          // now, kg m/s
+  ship::Vec3 ship_momentum = ship::Vec3::Zero();         // m V of the body now, kg m/s
+  ship::Vec3 initial_momentum = ship::Vec3::Zero();      // ice + ship at the start
+  // Energies now, J.
+  double ice_kinetic = 0, elastic = 0, ice_contact = 0, hull_contact = 0, water_potential = 0, ship_kinetic = 0;
+  double propulsion_work = 0;  // work of thrust minus resistance on the ship so far, J
+  double initial_energy = 0;
+  double total_energy() const { return ice_kinetic + elastic + ice_contact + hull_contact + water_potential + ship_kinetic; }
+  // What no term explains: integration error, energy lost in broken bonds and to drag.
+  double residual() const { return total_energy() - initial_energy - propulsion_work; }
+};
+
+class ShipIceCoupling {
+ public:
+  // ice_contact and water may be null (not in the scene); the others are required. All are
+  // borrowed and must outlive the coupling.
+  ShipIceCoupling(peri::Solid& ice, const std::vector<peri::BoundaryCondition>& conditions, ship::Ship& ship,
+                  HullContact& hull, IceContact* ice_contact, const WaterForces* water);
+
+  // Forces at t = 0 with the ship where it starts; call once before the first substep.
+  void start();
+  void substep(double dt);
+
+  double time() const { return verlet_.time(); }
+  // The ice load of eq 24 at the last evaluation: the force on the hull and its torque.
+  const HullContactResult& contact() const { return contact_; }
+  const Ledger& ledger() const { return ledger_; }
+  // Recomputes the energies of the ledger (not done every substep: they cost a pass over the bonds).
+  void update_energies();
+  const peri::VerletIntegrator& ice_integrator() const { return verlet_; }
+
+ private:
+  void read_ship_kinematics();
+  void ship_half_kick(double dt);
+  void update_momenta();
+
+  peri::Solid& ice_;
+  ship::Ship& ship_;
+  HullContact& hull_;
+  IceContact* ice_contact_;
+  const WaterForces* water_;
+  peri::VerletIntegrator verlet_;
+  ship::Pose pose_;
+  ship::Vec3 velocity_ = ship::Vec3::Zero(), angular_velocity_ = ship::Vec3::Zero();
+  HullContactResult contact_;
+  Ledger ledger_;
+};
+
+}  // namespace periship::coupling
