@@ -74,3 +74,38 @@ TEST(ShipIceCoupling, AFreeShipHitByAFloeConservesMomentumAndEnergy) {
   EXPECT_LT(a.worst_energy, 0.01);
   EXPECT_NEAR(a.worst_energy / b.worst_energy, 4.0, 1.2);
 }
+
+// Test 3: a floe pushed against a resting hull by a steady 200 N comes to rest against it; the
+// contact force then balances the push, and the points stay outside the hull (penetration
+// r_sh - s below r_sh). Normal damping (zeta = 1) lets the floe settle.
+TEST(ShipIceCoupling, AFloePushedAgainstARestingHullIsHeldByAnEqualContactForce) {
+  coupling::HullContactOptions contact;
+  contact.damping_ratio = 1.0;
+  CoupledBox s(false, 2000.0, Vec3(3.1, 0.5, 0.25), Vec3::Zero(), contact);
+  const double push = 200.0, volume = 1.0 * 1.0 * 0.5;
+  peri::BoundaryCondition bc;
+  bc.kind = peri::ConditionKind::BodyForce;
+  bc.region = "floe";
+  for (std::size_t i = 0; i < s.ice.points.size(); ++i) bc.points.push_back(static_cast<std::int32_t>(i));
+  bc.value = {-push / volume, 0.0, 0.0};
+  bc.ramp_time = 0.2;
+  s.conditions.push_back(bc);
+  s.start();
+  const long steps = static_cast<long>(std::ceil(3.0 / s.dt));
+  const long window = static_cast<long>(std::ceil(1.0 / s.dt));
+  Vec3 sum = Vec3::Zero();
+  double deepest = 0.0;
+  for (long n = 0; n < steps; ++n) {
+    s.coupling->substep(s.dt);
+    deepest = std::max(deepest, s.coupling->contact().max_penetration);
+    if (n >= steps - window) sum += s.coupling->contact().on_ship.force;
+  }
+  const Vec3 mean = sum / static_cast<double>(window);
+  std::printf("[measured] pressed floe: mean contact force (%.3f, %.3f, %.3f) N for a %.0f N push; "
+              "deepest penetration %.3e m (r_sh %.3f m)\n", mean.x(), mean.y(), mean.z(), push, deepest, s.hull->contact_radius());
+  EXPECT_TRUE(near_rel(mean.x(), -push, 0.01));  // the hull is pushed along -x
+  EXPECT_NEAR(mean.y(), 0.0, 1e-6 * push);
+  EXPECT_NEAR(mean.z(), 0.0, 1e-6 * push);
+  EXPECT_LT(deepest, s.hull->contact_radius());
+  EXPECT_GT(deepest, 0.0);  // it did touch
+}
