@@ -44,7 +44,7 @@ int run_ship(const scene::Scene& sc, const RunOptions& o) {
               << dt << " s, " << steps << " steps\n";
     const auto& motion = s.motion();
     auto target = [&](double t) {
-      return motion.mode == ship::MotionMode::Thrust ? motion.resistance.balance_speed(motion.thrust(t)) : s.prescribed_speed(t);
+      return motion.mode == ship::MotionMode::Thrust ? motion.resistance.balance_speed(s.thrust_at(t)) : s.prescribed_speed(t);
     };
     const double z0 = s.body().hull_pose().translation.z() - spec.initial_heave;  // design floating position
     io::ResultsFile out(o.out_dir / "results.h5");
@@ -82,7 +82,7 @@ int run_ship(const scene::Scene& sc, const RunOptions& o) {
     j["final_speed_m_per_s"] = v;
     j["target_speed_m_per_s"] = vt;  // thrust: where T = R(V) for the final thrust
     j["speed_rel_error"] = vt > 0 ? v / vt - 1.0 : 0.0;
-    j["final_thrust_N"] = motion.mode == ship::MotionMode::Thrust ? motion.thrust(s.time()) : 0.0;
+    j["final_thrust_N"] = motion.mode == ship::MotionMode::Thrust ? s.thrust_at(s.time()) : 0.0;
     j["final_resistance_N"] = motion.resistance(v);
     j["distance_m"] = s.travel();
     j["final_heave_m"] = s.body().hull_pose().translation.z() - z0;

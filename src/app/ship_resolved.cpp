@@ -31,8 +31,9 @@ void emit_ship_yaml(YAML::Emitter& e, const scene::Scene& sc) {
     e << YAML::Key << "length" << YAML::Value << s.hull.length << YAML::Key << "breadth" << YAML::Value << s.hull.breadth
       << YAML::Key << "depth" << YAML::Value << s.hull.depth;
     if (s.hull.kind == scene::HullKind::ContainerBow) e << YAML::Key << "bow_length" << YAML::Value << s.hull.bow_length;
+    e << YAML::Key << "triangle_size" << YAML::Value << s.hull.triangle_size;
   }
-  e << YAML::Key << "triangle_size" << YAML::Value << s.hull.triangle_size << YAML::EndMap;
+  e << YAML::EndMap;
   e << YAML::Key << "draft" << YAML::Value << s.draft << YAML::Key << "mode" << YAML::Value << std::string(scene::to_string(s.mode))
     << YAML::Key << "ramp_time" << YAML::Value << s.ramp_time;
   if (s.mode == ship::MotionMode::PrescribedSpeed) {

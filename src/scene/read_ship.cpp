@@ -10,6 +10,7 @@
 #include "ship/mesh_io_obj.hpp"
 #include "ship/mesh_io_stl.hpp"
 #include "ship/mesh_validation.hpp"
+#include "ship/parametric_hull.hpp"
 
 namespace periship::scene {
 namespace {
@@ -60,11 +61,14 @@ void read_hull(Section s, const std::filesystem::path& case_dir, HullSpec& hull)
     const bool wigley = hull.kind == HullKind::Wigley;
     hull.breadth = h.quantity("breadth", Dimension::Length, wigley ? 0.1 * hull.length : hull.length * 32.2 / 230.0, Range::positive());
     hull.depth = h.quantity("depth", Dimension::Length, 0.0, Range::non_negative());
-    if (hull.kind == HullKind::ContainerBow)
-      hull.bow_length = h.quantity("bow_length", Dimension::Length, 0.4 * hull.length, {0.0, hull.length, false, true});
+    if (hull.kind == HullKind::ContainerBow) {
+      // The cut must lie aft of the entrance, where the stations are vertical planes.
+      const double entrance = ship::ContainerHullParams{}.entrance_fraction * hull.length;
+      hull.bow_length = h.quantity("bow_length", Dimension::Length, entrance, Range::between(entrance, hull.length));
+    }
+    hull.triangle_size = h.quantity("triangle_size", Dimension::Length, hull.length / 100.0, Range::positive());
+    if (hull.length / hull.triangle_size > 2000) throw h.error("triangle_size", "more than 2000 triangles along the hull; make triangle_size larger");
   }
-  hull.triangle_size = h.quantity("triangle_size", Dimension::Length, hull.length / 100.0, Range::positive());
-  if (hull.length / hull.triangle_size > 2000) throw h.error("triangle_size", "more than 2000 triangles along the hull; make triangle_size larger");
   h.finish();
 }
 

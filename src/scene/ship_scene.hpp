@@ -24,8 +24,8 @@ struct HullSpec {
   double length = 4.3671;        // Lpp (container) or L (wigley), m; the paper's model by default
   double breadth = 0.0;          // m; 0: Table 1's B/Lpp (container) or L/10 (wigley)
   double depth = 0.0;            // keel to deck, m; 0: Table 1 ratio (container) or 1.5 T (wigley)
-  double triangle_size = 0.0;    // target edge length, m; 0: length / 100
-  double bow_length = 0.0;       // container_bow: segment length from the FP, m; 0: 0.4 Lpp
+  double triangle_size = 0.0;    // target edge length, m (default length / 100); not for files
+  double bow_length = 0.0;       // container_bow: segment length from the FP, m (>= the 0.4 Lpp entrance)
   std::filesystem::path path;    // file: STL or OBJ, resolved against the case's folder
   double scale = 1.0;            // file: coordinates multiplied by this
   std::shared_ptr<const ship::HullMesh> file_mesh;  // file: loaded and validated when read
@@ -36,7 +36,7 @@ struct ShipSpec {
   double draft = 0.0;  // design draft T, m; 0: Table 1's T/Lpp (container), B*0.625 (wigley)
   ship::MotionMode mode = ship::MotionMode::PrescribedSpeed;
   double speed = 0.0;      // prescribed speed, m/s
-  double ramp_time = 0.0;  // s
+  double ramp_time = 0.0;  // s: smooth start of the prescribed speed, or of the thrust
   ship::TimeCurve thrust;  // N (a constant is one point)
   ship::ResistanceModel resistance;  // wetted area and length filled from the hull if not given
   bool wetted_area_given = false;

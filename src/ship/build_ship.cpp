@@ -37,7 +37,7 @@ HullMesh hull_mesh(const scene::HullSpec& h) {
       ContainerHullParams p = ContainerHullParams::table1(h.length, h.triangle_size);
       p.breadth = h.breadth;
       p.depth = h.depth;
-      if (h.kind == HullKind::ContainerBow) p.bow_length = std::max(h.bow_length, p.entrance_fraction * p.length);
+      if (h.kind == HullKind::ContainerBow) p.bow_length = h.bow_length;
       return container_hull(p);
     }
     case HullKind::Wigley:

@@ -15,6 +15,8 @@ Ship::Ship(const ShipBodyConfig& body, const MotionConfig& motion) : body_(body)
 double Ship::prescribed_speed(double t) const { return motion_.speed * peri::ramp_factor(t, motion_.ramp_time); }
 double Ship::prescribed_travel(double t) const { return motion_.speed * peri::ramp_integral(t, motion_.ramp_time); }
 
+double Ship::thrust_at(double t) const { return motion_.thrust(t) * peri::ramp_factor(t, motion_.ramp_time); }
+
 double Ship::surge_speed() const { return body_.linear_velocity().dot(body_.pose().rotation.col(0)); }
 
 double Ship::travel() const { return (body_.pose().translation - start_.translation).dot(start_.rotation.col(0)); }
@@ -29,7 +31,7 @@ void Ship::step(double dt) {
     last_resistance_ = motion_.resistance(prescribed_speed(t + dt));
   } else {
     const Vec3 ex = body_.pose().rotation.col(0);
-    last_thrust_ = motion_.thrust(t);
+    last_thrust_ = thrust_at(t);
     last_resistance_ = motion_.resistance(surge_speed());
     body_.apply_external_wrench((last_thrust_ - last_resistance_) * ex, Vec3::Zero());
   }

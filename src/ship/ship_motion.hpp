@@ -5,7 +5,7 @@
 //     X(t) = X0 + U int_0^t r(s) ds (r the smooth half-cosine ramp of peri::ramp_factor), set
 //     exactly each step; Bullet derives the velocity (X(t+dt) - X(t))/dt, which is the one the
 //     coupling sees. The ice cannot slow it; the external wrench is recorded (towing force).
-//   thrust: a dynamic body; thrust T(t) along the body x axis at the centre of mass and the
+//   thrust: a dynamic body; thrust T(t) r(t) along the body x axis at the centre of mass and the
 //     resistance -R(u) with u the surge speed; with the added mass a_x,
 //     (m + a_x) du/dt = T - R(u) + external forces.
 //
@@ -44,6 +44,8 @@ class Ship {
   // Prescribed mode: U r(t) and its integral.
   double prescribed_speed(double t) const;
   double prescribed_travel(double t) const;
+  // Thrust mode: T(t) times the same half-cosine ramp r(t) when ramp_time > 0.
+  double thrust_at(double t) const;
   // Thrust and resistance used in the last step (prescribed: thrust 0, R at the prescribed speed).
   double last_thrust() const { return last_thrust_; }
   double last_resistance() const { return last_resistance_; }

@@ -147,3 +147,24 @@ TEST(ContainerHull, BowSegmentIsClosedAndIsTheHullsFore) {
   p.bow_length = 0.1 * p.length;  // inside the entrance: refused
   EXPECT_THROW(container_hull(p), std::invalid_argument);
 }
+
+TEST(WigleyHull, RestoringRollMomentIsRhoGVGMPhi) {
+  // Heeled by 1 degree about the centreline at the waterline: the buoyancy moment about G is
+  // -rho g V GM sin(phi), GM = KB + BM - KG with KB = 5/8 T, BM = I_T / V = 9 B^2 / (105 T)
+  // (wall-sided at the waterline: the tan^2 term is 1e-4 of it at 1 degree). 1 %: the mesh.
+  const WigleyParams p{1.0, 0.1, 0.0625, 0.09375, 0.005};
+  const HullMesh m = wigley_hull(p);
+  const double phi = M_PI / 180, kg = 0.5 * p.draft;
+  Pose pose;
+  pose.rotation = Eigen::AngleAxisd(phi, Vec3::UnitX()).toRotationMatrix();
+  pose.translation = -pose.rotation * Vec3(0, 0, p.draft);  // (0, 0, T) of the hull stays at the origin
+  const Hydrostatics h = hydrostatics(m, pose);
+  const Vec3 g = pose.apply(Vec3(0, 0, kg));
+  const Wrench w = buoyancy_wrench(h, 1000.0, 9.81, g);
+  const double V = 4.0 / 9.0 * p.length * p.breadth * p.draft;
+  const double gm = 0.625 * p.draft + 9.0 * p.breadth * p.breadth / (105.0 * p.draft) - kg;
+  std::printf("Wigley roll moment %.6e against %.6e: %.2e\n", w.torque.x(), -1000 * 9.81 * V * gm * std::sin(phi),
+              w.torque.x() / (-1000 * 9.81 * V * gm * std::sin(phi)) - 1);
+  EXPECT_TRUE(near_rel(w.torque.x(), -1000.0 * 9.81 * V * gm * std::sin(phi), 0.01));
+  EXPECT_TRUE(near_rel(h.volume, V, 0.005));  // heeling about the waterline keeps the volume
+}

@@ -87,6 +87,19 @@ TEST(ShipCase, WigleyDerivedValuesMatchClosedForm) {
   EXPECT_TRUE(near_rel(d.design.centre_of_buoyancy.z(), 0.625 * 0.0625, 0.005));
 }
 
+TEST(ShipCase, BowSegmentAndGyrationRadiiThroughTheScene) {
+  const std::string bow = "ship:\n  hull: {kind: container_bow, triangle_size: 50 mm}\n  speed: 0.5 m/s\n"
+                          "  gyration_radii: [0.2 m, 1 m, 1.1 m]\n  kg: 0.15 m\nsolver: {end_time: 1 s}\n";
+  const std::string whole = "ship:\n  hull: {kind: container, triangle_size: 50 mm}\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
+  const auto b = ship::derive_ship(*scene::read_scene_string(bow, "bow.yaml", {}).ship);
+  const auto w = ship::derive_ship(*scene::read_scene_string(whole, "whole.yaml", {}).ship);
+  EXPECT_LT(b.mass, 0.4 * w.mass);  // the fore 40 % of a hull fuller aft
+  EXPECT_GT(b.mass, 0.2 * w.mass);
+  EXPECT_TRUE(near_rel(b.inertia.z(), b.mass * 1.1 * 1.1, 1e-15));  // m k^2
+  EXPECT_EQ(b.centre_of_mass.z(), 0.15);
+  EXPECT_TRUE(near_rel(b.centre_of_mass.x(), b.design.centre_of_buoyancy.x(), 1e-15));  // no trim
+}
+
 TEST(ShipCase, FileHullGivesTheSameShipAsTheGeneratedOne) {
   ship::write_stl_binary(ship::container_hull(ship::ContainerHullParams::table1(4.3671, 0.05)),
                          std::filesystem::temp_directory_path() / "periship_ship_hull.stl");
@@ -113,6 +126,8 @@ TEST(ShipCase, InputErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of(read(both)).find("key 'ship.thrust_curve'"), std::string::npos);
   const std::string dofs = "ship:\n  speed: 1 m/s\n  dofs: heave\nsolver: {end_time: 1 s}\n";
   EXPECT_NE(error_of(read(dofs)).find("c.yaml:3: key 'ship.dofs'"), std::string::npos);
+  const std::string bow = "ship:\n  hull: {kind: container_bow, bow_length: 1 m}\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n";
+  EXPECT_NE(error_of(read(bow)).find("c.yaml:2: key 'ship.hull.bow_length'"), std::string::npos) << error_of(read(bow));
   const std::string draft = "ship:\n  hull: {kind: wigley, length: 1 m, depth: 0.05 m}\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n";
   EXPECT_NE(error_of(read(draft)).find("the draft must be below the deck"), std::string::npos);
 }

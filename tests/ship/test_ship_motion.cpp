@@ -276,3 +276,13 @@ TEST(Heave, NaturalPeriodAndEnergy) {
   EXPECT_NEAR(coarse.energy_error / fine.energy_error, 2.0, 0.2);
   EXPECT_LT(fine.energy_error, 2 * std::numbers::pi / 400);  // omega dt
 }
+
+TEST(Thrust, RampStartsTheThrustSmoothly) {
+  MotionConfig m = thrust_motion(8.0, quadratic(1.0, 10.0));
+  m.ramp_time = 10.0;
+  Ship s(container_body(100.0, false), m);
+  while (s.time() < 5.0 - 1e-9) s.step(0.01);
+  s.step(0.01);  // the step from t = 5 s uses T r(5 s) = T / 2
+  EXPECT_TRUE(near_rel(s.last_thrust(), 4.0, 1e-12));
+  EXPECT_TRUE(near_rel(s.thrust_at(20.0), 8.0, 1e-15));
+}
