@@ -153,6 +153,9 @@ void read_ship(Section& root, Scene& sc) {
   sp.heave_damping_ratio = s.quantity("heave_damping_ratio", Dimension::Dimensionless, 0.0, Range::between(0.0, 10.0));
   sp.dofs = pick<ship::Dofs>(s, "dofs", "surge",
                              {{"surge", ship::Dofs::Surge}, {"surge_sway_yaw", ship::Dofs::SurgeSwayYaw}, {"all", ship::Dofs::All}});
+  if (sp.mode == ship::MotionMode::PrescribedSpeed && sp.dofs != ship::Dofs::Surge)
+    throw s.error("dofs", "a prescribed-speed ship is moved kinematically in surge and held otherwise: use dofs: surge, "
+                          "or mode: thrust for free sway, yaw, heave, roll and pitch");
   if (s.has("gyration_radii")) {
     const auto k = s.vector3("gyration_radii", Dimension::Length, {0, 0, 0});
     for (const double v : k)

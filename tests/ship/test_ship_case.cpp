@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/cli_support.hpp"
+#include "io/io_test_support.hpp"
 #include "scene/error_of.hpp"
 #include "scene/scene.hpp"
 #include "ship/build_ship.hpp"
@@ -40,6 +41,12 @@ double ittc_speed(double thrust, double rho, double S, double L, double k, doubl
   return 0.5 * (lo + hi);
 }
 
+std::vector<double> history(const std::filesystem::path& dir, const std::string& column) {
+  const io::H5Handle f = io::test::open_readonly(dir / "results.h5");
+  std::vector<hsize_t> dims;
+  return io::test::read_doubles(f.get(), "/history/ship/" + column, dims);
+}
+
 std::string write_case(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::temp_directory_path() / ("periship_ship_" + name + ".yaml");
   std::ofstream(path) << text;
@@ -68,7 +75,12 @@ TEST(ShipCase, OpenWaterCaseSettlesWhereThrustEqualsResistance) {
   EXPECT_TRUE(near_rel(v, v_bal, 0.005));  // issue: 0.5 %
   EXPECT_TRUE(near_rel(summary_value(dir, "target_speed_m_per_s"), v_bal, 1e-9));
   EXPECT_NEAR(summary_value(dir, "block_coefficient"), 0.65, 0.01);
-  EXPECT_TRUE(std::filesystem::exists(dir / "results.h5"));
+  // The history holds the run: thrust on its staircase, the last speed the summary's.
+  const auto t = history(dir, "time_s"), speed = history(dir, "surge_speed_m_per_s"), thrust = history(dir, "thrust_N");
+  ASSERT_EQ(t.size(), 1800u / 0.5 + 1);  // every 50 steps of 10 ms, and the start
+  EXPECT_EQ(speed.back(), v);
+  EXPECT_EQ(thrust[static_cast<std::size_t>(700.0 / 0.5)], 2.0);
+  EXPECT_EQ(history(dir, "heave_m").back(), 0.0);  // dofs: surge
   // The resolved case reads back as a case, and the output folder is not overwritten.
   EXPECT_EQ(test::run_periship("check " + (dir / "case.resolved.yaml").string()).exit_code, 0);
   const test::Outcome again = test::run_periship("run " + test::source_path("cases/ship/open_water.yaml") + " --out " + dir.string());
@@ -128,6 +140,8 @@ TEST(ShipCase, InputErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of(read(dofs)).find("c.yaml:3: key 'ship.dofs'"), std::string::npos);
   const std::string bow = "ship:\n  hull: {kind: container_bow, bow_length: 1 m}\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n";
   EXPECT_NE(error_of(read(bow)).find("c.yaml:2: key 'ship.hull.bow_length'"), std::string::npos) << error_of(read(bow));
+  const std::string kin = "ship:\n  speed: 1 m/s\n  dofs: all\nsolver: {end_time: 1 s}\n";
+  EXPECT_NE(error_of(read(kin)).find("c.yaml:3: key 'ship.dofs': a prescribed-speed ship is moved kinematically"), std::string::npos);
   const std::string draft = "ship:\n  hull: {kind: wigley, length: 1 m, depth: 0.05 m}\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n";
   EXPECT_NE(error_of(read(draft)).find("the draft must be below the deck"), std::string::npos);
 }
@@ -152,4 +166,27 @@ TEST(ShipCase, ShipAmongIceBodiesIsRefusedForNow) {
   const test::Outcome o = test::run_periship("run " + c + " --out " + test::fresh_dir("with_ice").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("needs the ship-ice coupling"), std::string::npos) << o.output;
+}
+
+TEST(ShipCase, HeaveDecayCaseOscillatesWithTheNaturalPeriod) {
+  // cases/ship/heave_decay.yaml: the Wigley hull free in six degrees of freedom, released 1 mm
+  // high. Period from the upward zero crossings of the heave against 2 pi sqrt(m / (rho g A_wp))
+  // with the closed-form A_wp = 2/3 L B (the issue's 5 %) and with the mesh's (0.5 %).
+  const auto dir = test::fresh_dir("heave_decay");
+  const test::Outcome o = test::run_periship("run " + test::source_path("cases/ship/heave_decay.yaml") + " --out " + dir.string() + " --quiet");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const auto t = history(dir, "time_s"), z = history(dir, "heave_m"), roll = history(dir, "roll_rad");
+  std::vector<double> up;
+  for (std::size_t i = 1; i < z.size(); ++i)
+    if (z[i - 1] < 0 && z[i] >= 0) up.push_back(t[i - 1] + (t[i] - t[i - 1]) * -z[i - 1] / (z[i] - z[i - 1]));
+  ASSERT_GE(up.size(), 8u);
+  const double period = (up.back() - up.front()) / static_cast<double>(up.size() - 1);
+  const double closed = 2 * M_PI * std::sqrt(summary_value(dir, "mass_kg") / (1000.0 * 9.81 * 2.0 / 3.0 * 1.0 * 0.1));
+  std::printf("heave decay case: period %.5f s, closed form %.5f (%.2e), mesh %.5f (%.2e)\n", period, closed, period / closed - 1,
+              summary_value(dir, "heave_natural_period_s"), period / summary_value(dir, "heave_natural_period_s") - 1);
+  EXPECT_TRUE(near_rel(period, closed, 0.05));
+  EXPECT_TRUE(near_rel(period, summary_value(dir, "heave_natural_period_s"), 0.005));
+  double max_roll = 0;
+  for (const double r : roll) max_roll = std::max(max_roll, std::abs(r));
+  EXPECT_LT(max_roll, 1e-6);  // a pure heave release excites no roll (measured at round-off)
 }
