@@ -29,6 +29,10 @@ ship::Vec3 angles(const Eigen::Matrix3d& R) {
 bool is_ship_only(const scene::Scene& sc) { return sc.ship.has_value() && sc.bodies.empty(); }
 
 int run_ship(const scene::Scene& sc, const RunOptions& o) {
+  if (sc.solver.method != scene::Method::Verlet) {
+    std::cerr << "periship: " << sc.file.string() << ": key 'solver.method': a ship-only run steps in time; use verlet (the default)\n";
+    return 2;
+  }
   try {
     const scene::ShipSpec& spec = *sc.ship;
     const ship::ShipDerived d = ship::derive_ship(spec);

@@ -161,6 +161,13 @@ TEST(ShipCase, BrokenHullFileExitsWithCode2AndSaysWhere) {
   EXPECT_NE(missing.output.find("key 'ship.hull.path': no hull file"), std::string::npos) << missing.output;
 }
 
+TEST(ShipCase, AdrIsRefusedForAShipRun) {
+  const std::string c = write_case("adr", kShipOnly + "  method: adr\n");
+  const test::Outcome o = test::run_periship("run " + c + " --out " + test::fresh_dir("ship_adr").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("key 'solver.method'"), std::string::npos) << o.output;
+}
+
 TEST(ShipCase, ShipAmongIceBodiesIsRefusedForNow) {
   const std::string c = write_case("with_ice", "bodies:\n  - {shape: box, min: [0, 0, 0], max: [0.1, 0.1, 0.1], spacing: 25 mm}\n" + kShipOnly.substr(8));
   const test::Outcome o = test::run_periship("run " + c + " --out " + test::fresh_dir("with_ice").string());
