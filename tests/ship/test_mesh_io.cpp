@@ -1,6 +1,7 @@
 // Hull files: a round trip of the parametric hull through STL (ASCII and binary) and OBJ keeps
 // its hydrostatics, and broken files are refused with a message that says what and where.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("periship_mesh_" + name); }
+fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("periship_mesh_" + std::to_string(getpid()) + "_" + name); }
 
 Hydrostatics level(const HullMesh& m, double draft) {
   Pose p;

@@ -1,6 +1,7 @@
 // The ship section of a case file and ship-only runs of `periship run`: the open-water case
 // against the T = R(V) oracle, and input errors that name the file, line and key (exit 2).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -48,7 +49,7 @@ std::vector<double> history(const std::filesystem::path& dir, const std::string&
 }
 
 std::string write_case(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("periship_ship_" + name + ".yaml");
+  const auto path = std::filesystem::temp_directory_path() / ("periship_ship_" + std::to_string(getpid()) + "_" + name + ".yaml");
   std::ofstream(path) << text;
   return path.string();
 }
@@ -114,7 +115,7 @@ TEST(ShipCase, BowSegmentAndGyrationRadiiThroughTheScene) {
 
 TEST(ShipCase, FileHullGivesTheSameShipAsTheGeneratedOne) {
   ship::write_stl_binary(ship::container_hull(ship::ContainerHullParams::table1(4.3671, 0.05)),
-                         std::filesystem::temp_directory_path() / "periship_ship_hull.stl");
+                         std::filesystem::temp_directory_path() / ("periship_ship_hull_" + std::to_string(getpid()) + ".stl"));
   const std::string file_case = "ship:\n  hull: {kind: file, path: periship_ship_hull.stl}\n  draft: 0.2050638260869565 m\n"
                                 "  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
   const std::string gen_case = "ship:\n  hull: {kind: container, triangle_size: 50 mm}\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
@@ -154,7 +155,7 @@ TEST(ShipCase, BrokenHullFileExitsWithCode2AndSaysWhere) {
                                            "  speed: 1 m/s\nsolver: {end_time: 1 s}\n");
   const test::Outcome o = test::run_periship("run " + c + " --out " + test::fresh_dir("hole").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find("periship_ship_hole.yaml:4: key 'ship.hull.path': bad hull mesh: periship_ship_hole.obj:"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("_hole.yaml:4: key 'ship.hull.path': bad hull mesh: periship_ship_hole.obj:"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("not closed (a hole)"), std::string::npos) << o.output;
   const test::Outcome missing = test::run_periship("check " + write_case("missing", "ship:\n  hull: {kind: file, path: nothing.stl}\n  draft: 1 m\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n"));
   EXPECT_EQ(missing.exit_code, 2);
