@@ -119,7 +119,12 @@ std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
     << YAML::Key << "ice_ice" << YAML::Value << sc.contact.ice_ice
     << YAML::Key << "ice_distance_factor" << YAML::Value << sc.contact.ice.distance_factor
     << YAML::Key << "ice_stiffness_factor" << YAML::Value << sc.contact.ice.stiffness_factor
-    << YAML::Key << "ice_skin_factor" << YAML::Value << sc.contact.ice.skin_factor << YAML::EndMap;
+    << YAML::Key << "ice_skin_factor" << YAML::Value << sc.contact.ice.skin_factor
+    << YAML::Key << "hull_stiffness_factor" << YAML::Value << sc.contact.hull.stiffness_factor
+    << YAML::Key << "hull_radius_factor" << YAML::Value << sc.contact.hull.radius_factor
+    << YAML::Key << "hull_friction" << YAML::Value << sc.contact.hull.friction
+    << YAML::Key << "hull_damping_ratio" << YAML::Value << sc.contact.hull.damping_ratio
+    << YAML::Key << "load_threshold" << YAML::Value << sc.contact.load_threshold << YAML::EndMap;
   e << YAML::Key << "regions" << YAML::Value << YAML::BeginSeq;
   for (const auto& r : sc.regions) {
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << r.name;

@@ -11,6 +11,7 @@
 #include "app/progress.hpp"
 #include "app/resolved_case.hpp"
 #include "app/rubble_report.hpp"
+#include "app/run_coupled.hpp"
 #include "app/run_ship.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_file.hpp"
@@ -181,11 +182,10 @@ int run_case(const RunOptions& o) {
   try {
     sc = scene::read_scene(o.case_file, o.overrides);
     prepare_output_dir(o.out_dir, o.overwrite);
-    if (sc.ship && !sc.bodies.empty())
-      throw scene::InputError(sc.file.string(), 0, "ship", "a ship among ice bodies needs the ship-ice coupling, which is not there yet");
     if (is_ship_only(sc)) return run_ship(sc, o);
     if (o.threads > 0) omp_set_num_threads(o.threads);
     m = build_model(sc);
+    if (is_coupled(sc)) set_coupled_time_step(sc, m);
   } catch (const scene::InputError& e) {
     std::cerr << "periship: " << e.what() << "\n";
     return 2;
@@ -203,7 +203,9 @@ int run_case(const RunOptions& o) {
       io::ResultsFile out(h5);
       std::vector<int> body(m.solid.points.body.begin(), m.solid.points.body.end());
       out.write_point_field_static("body", body);
-      if (sc.solver.method == scene::Method::Verlet)
+      if (is_coupled(sc))
+        run_coupled(sc, m, out, summary, o.progress);
+      else if (sc.solver.method == scene::Method::Verlet)
         run_verlet(sc, m, out, summary, o.progress);
       else
         run_adr(sc, m, out, summary, o.progress);

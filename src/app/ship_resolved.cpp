@@ -71,6 +71,7 @@ void emit_ship_yaml(YAML::Emitter& e, const scene::Scene& sc) {
     << YAML::Value << std::string(scene::to_string(s.dofs));
   if (s.gyration_radii) list(e, "gyration_radii", {(*s.gyration_radii)[0], (*s.gyration_radii)[1], (*s.gyration_radii)[2]});
   if (s.kg) e << YAML::Key << "kg" << YAML::Value << *s.kg;
+  e << YAML::Key << "start_x" << YAML::Value << s.start_x << YAML::Key << "start_y" << YAML::Value << s.start_y;
   e << YAML::Key << "initial_heave" << YAML::Value << s.initial_heave << YAML::Key << "water_density" << YAML::Value
     << s.water_density << YAML::Key << "gravity" << YAML::Value << s.gravity;
   e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap << YAML::Key << "mass" << YAML::Value << d.mass << YAML::Key

@@ -5,38 +5,68 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <utility>
 
 namespace periship::coupling {
 
 using ship::Vec3;
 
-Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, TriangleFeature* feature) {
   // Ericson 2005, section 5.1.5: find the Voronoi region of p (vertex, edge or face).
+  auto found = [&](TriangleFeature f, const Vec3& q) {
+    if (feature) *feature = f;
+    return q;
+  };
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  if (d1 <= 0.0 && d2 <= 0.0) return found(TriangleFeature::VertexA, a);
   const Vec3 bp = p - b;
   const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
+  if (d3 >= 0.0 && d4 <= d3) return found(TriangleFeature::VertexB, b);
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return found(TriangleFeature::EdgeAB, a + (d1 / (d1 - d3)) * ab);
   const Vec3 cp = p - c;
   const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
+  if (d6 >= 0.0 && d5 <= d6) return found(TriangleFeature::VertexC, c);
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return found(TriangleFeature::EdgeCA, a + (d2 / (d2 - d6)) * ac);
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    return found(TriangleFeature::EdgeBC, b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
   // Inside the face: the paper's case, u >= 0, v >= 0, u + v <= 1 (eqs 19-22).
   const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  return found(TriangleFeature::Face, a + ab * (vb * denom) + ac * (vc * denom));
 }
 
 HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptions& o, double micromodulus,
                          double spacing, double density)
     : mesh_(body_mesh), options_(o), c_sh_(o.stiffness_factor * micromodulus), radius_(o.radius_factor * spacing),
       density_(density) {
-  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) face_normal_.push_back(mesh_.area_vector(t).normalized());
+  // Pseudo-normals (Baerentzen & Aanaes 2005): the face normal on a face, the sum of the two
+  // face normals on an edge, the angle-weighted sum on a vertex. The sign of (p - c) . n with
+  // the pseudo-normal n of the closest feature tells inside from outside even at a sharp stem,
+  // where one face's normal would not.
+  const std::size_t nt = mesh_.triangles.size();
+  vertex_normal_.assign(mesh_.vertices.size(), Vec3::Zero());
+  std::map<std::pair<int, int>, Vec3> edge_sum;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Vec3 n = mesh_.area_vector(t).normalized();
+    face_normal_.push_back(n);
+    const auto& tri = mesh_.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& v = mesh_.vertices[tri[k]];
+      const Vec3 e1 = (mesh_.vertices[tri[(k + 1) % 3]] - v).normalized(), e2 = (mesh_.vertices[tri[(k + 2) % 3]] - v).normalized();
+      vertex_normal_[tri[k]] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * n;
+      const int i = tri[k], j = tri[(k + 1) % 3];
+      edge_sum[{std::min(i, j), std::max(i, j)}] += n;
+    }
+  }
+  auto edge_normal = [&](int i, int j) { return edge_sum[{std::min(i, j), std::max(i, j)}]; };
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto& tri = mesh_.triangles[t];
+    edge_normal_.push_back({edge_normal(tri[0], tri[1]), edge_normal(tri[1], tri[2]), edge_normal(tri[2], tri[0])});
+  }
   auto [lo, hi] = ship::bounds(mesh_);
   lo.array() -= radius_;
   hi.array() += radius_;
@@ -79,19 +109,32 @@ bool HullContact::nearest(const Vec3& q, Hit& hit) const {
   double best = std::numeric_limits<double>::infinity();
   Vec3 best_point = Vec3::Zero();
   std::int32_t best_t = -1;
+  TriangleFeature best_feature = TriangleFeature::Face;
   for (std::int64_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
     const std::int32_t t = cell_triangles_[s];
     const auto& tri = mesh_.triangles[t];
-    const Vec3 c = closest_point_on_triangle(q, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]]);
+    TriangleFeature feature;
+    const Vec3 c = closest_point_on_triangle(q, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]], &feature);
     const double d2 = (q - c).squaredNorm();
-    if (d2 < best) { best = d2; best_point = c; best_t = t; }
+    if (d2 < best) { best = d2; best_point = c; best_t = t; best_feature = feature; }
   }
   if (best_t < 0) return false;
+  const auto& tri = mesh_.triangles[best_t];
+  Vec3 pseudo;
+  switch (best_feature) {
+    case TriangleFeature::Face: pseudo = face_normal_[best_t]; break;
+    case TriangleFeature::VertexA: pseudo = vertex_normal_[tri[0]]; break;
+    case TriangleFeature::VertexB: pseudo = vertex_normal_[tri[1]]; break;
+    case TriangleFeature::VertexC: pseudo = vertex_normal_[tri[2]]; break;
+    case TriangleFeature::EdgeAB: pseudo = edge_normal_[best_t][0]; break;
+    case TriangleFeature::EdgeBC: pseudo = edge_normal_[best_t][1]; break;
+    case TriangleFeature::EdgeCA: pseudo = edge_normal_[best_t][2]; break;
+  }
   const Vec3 away = q - best_point;
   const double r = std::sqrt(best);
-  const bool inside = away.dot(face_normal_[best_t]) < 0.0;
+  const bool inside = away.dot(pseudo) < 0.0;
   hit.distance = inside ? -r : r;
-  hit.normal = (inside || r < 1e-12 * cell_) ? face_normal_[best_t] : Vec3(away / r);
+  hit.normal = (inside || r < 1e-12 * cell_) ? Vec3(pseudo.normalized()) : Vec3(away / r);
   return hit.distance < radius_;
 }
 

@@ -32,8 +32,13 @@ struct HullContactOptions {
   double damping_ratio = 0.0;     // zeta of the normal contact spring (0: none)
 };
 
-// Closest point on triangle (a, b, c) to p (Ericson's Voronoi-region walk).
-ship::Vec3 closest_point_on_triangle(const ship::Vec3& p, const ship::Vec3& a, const ship::Vec3& b, const ship::Vec3& c);
+// Which part of a triangle holds the closest point.
+enum class TriangleFeature { Face, VertexA, VertexB, VertexC, EdgeAB, EdgeBC, EdgeCA };
+
+// Closest point on triangle (a, b, c) to p (Ericson's Voronoi-region walk); the feature it lies
+// on goes to *feature when given.
+ship::Vec3 closest_point_on_triangle(const ship::Vec3& p, const ship::Vec3& a, const ship::Vec3& b, const ship::Vec3& c,
+                                     TriangleFeature* feature = nullptr);
 
 struct HullContactResult {
   ship::Wrench on_ship;            // force on the hull and its torque about the centre of mass, world
@@ -68,6 +73,8 @@ class HullContact {
 
   ship::HullMesh mesh_;
   std::vector<ship::Vec3> face_normal_;
+  std::vector<ship::Vec3> vertex_normal_;                // angle-weighted pseudo-normals
+  std::vector<std::array<ship::Vec3, 3>> edge_normal_;   // per triangle: edges ab, bc, ca
   HullContactOptions options_;
   double c_sh_, radius_, density_;
   // Triangles binned in the body frame: a uniform grid over the hull's bounds grown by the

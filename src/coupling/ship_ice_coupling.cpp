@@ -46,6 +46,7 @@ void ShipIceCoupling::update_energies() {
   ledger_.ice_contact = ice_contact_ ? ice_contact_->potential_energy(pts) : 0.0;
   ledger_.hull_contact = contact_.potential_energy;
   ledger_.water_potential = water_ ? water_->potential_energy(pts) : 0.0;
+  ledger_.fracture = peri::released_energy(ice_.bonds);
   const ship::ShipBody& b = ship_.body();
   if (b.config().kinematic) {
     ledger_.ship_kinetic = 0.0;  // driven: its energy is not part of the ice's balance
@@ -65,18 +66,27 @@ void ShipIceCoupling::start() {
 }
 
 void ShipIceCoupling::substep(double dt) {
+  const V3 force_before = contact_.on_ship.force, velocity_before = velocity_;
+  const double drag_before = water_ ? water_->last_drag_power() : 0.0;
   verlet_.first_half(dt);   // 1
   ship_half_kick(dt);       // 2
   const double u0 = ship_.surge_speed();
   ship_.step(dt);           // 3
-  // Work of thrust minus resistance over the step, at the step's mean surge speed.
-  ledger_.propulsion_work += (ship_.last_thrust() - ship_.last_resistance()) * 0.5 * (u0 + ship_.surge_speed()) * dt;
+  // Work of thrust minus resistance over the step, at the step's mean surge speed (a driven
+  // ship's propulsion is outside the balance: its work on the ice is driven_work).
+  if (!ship_.body().config().kinematic)
+    ledger_.propulsion_work += (ship_.last_thrust() - ship_.last_resistance()) * 0.5 * (u0 + ship_.surge_speed()) * dt;
   read_ship_kinematics();   // 4
   verlet_.evaluate_forces();  // 5 (bonds, ice-ice contact, ship-ice contact, water)
   verlet_.second_half(dt);  // 6
   ship_half_kick(dt);       // 7
   read_ship_kinematics();
   update_momenta();         // 8
+  // Work over the step by the trapezoid rule: a driven hull on the ice (the ice feels minus
+  // the force on the hull), and the water drag.
+  if (ship_.body().config().kinematic)
+    ledger_.driven_work -= 0.5 * dt * (force_before.dot(velocity_before) + contact_.on_ship.force.dot(velocity_));
+  if (water_) ledger_.drag_work += 0.5 * dt * (drag_before + water_->last_drag_power());
 }
 
 }  // namespace periship::coupling

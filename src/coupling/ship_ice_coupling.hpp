@@ -33,10 +33,14 @@ struct Ledger {
   // Energies now, J.
   double ice_kinetic = 0, elastic = 0, ice_contact = 0, hull_contact = 0, water_potential = 0, ship_kinetic = 0;
   double propulsion_work = 0;  // work of thrust minus resistance on the ship so far, J
+  double driven_work = 0;      // work of a prescribed-speed hull on the ice so far, J
+  double drag_work = 0;        // work of the water drag on the ice so far, J (<= 0)
+  double fracture = 0;         // elastic energy broken bonds held when they broke, J
   double initial_energy = 0;
   double total_energy() const { return ice_kinetic + elastic + ice_contact + hull_contact + water_potential + ship_kinetic; }
-  // What no term explains: integration error, energy lost in broken bonds and to drag.
-  double residual() const { return total_energy() - initial_energy - propulsion_work; }
+  double work_in() const { return propulsion_work + driven_work + drag_work; }
+  // What no term explains: integration error, and energy lost to contact damping and friction.
+  double residual() const { return total_energy() + fracture - initial_energy - work_in(); }
 };
 
 class ShipIceCoupling {

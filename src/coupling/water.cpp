@@ -60,7 +60,8 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b) const {
   const double weight = ice_density_ * g;
   const double form = 0.25 * rho_w * spec_.form_drag_coefficient;
   const double skin = rho_w * spec_.skin_drag_velocity;
-#pragma omp parallel for schedule(static)
+  double power = 0.0;  // of the drag on the ice, W (a diagnostic: its sum order may vary)
+#pragma omp parallel for schedule(static) reduction(+ : power)
   for (std::int64_t i = 0; i < n; ++i) {
     const double d = p.spacing[i];
     const double lw = immersed_length(p.z[i], d, level);
@@ -88,12 +89,14 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b) const {
         }
         const double inv_volume = 1.0 / p.volume[i];
         for (int a = 0; a < 3; ++a) f[a] += force[a] * inv_volume;
+        power += force[0] * p.vx[i] + force[1] * p.vy[i] + force[2] * p.vz[i];
       }
     }
     p.fx[i] += f[0];
     p.fy[i] += f[1];
     p.fz[i] += f[2];
   }
+  last_drag_power_ = power;
 }
 
 void WaterForces::add_forces(peri::Particles& p, const peri::Bonds& b) const {

@@ -59,6 +59,8 @@ class WaterForces {
   Vec3 net_force(const peri::Particles& p, const peri::Bonds& b) const;
 
   bool any() const { return spec_.gravity || spec_.buoyancy || spec_.drag; }
+  // Power of the drag forces on the ice at the last add_forces, W (<= 0 in still water).
+  double last_drag_power() const { return last_drag_power_; }
   const WaterSpec& spec() const { return spec_; }
   // Equilibrium draft of a free floe of thickness h: h rho_i / rho_w.
   double draft(double thickness) const { return thickness * ice_density_ / spec_.density; }
@@ -74,6 +76,7 @@ class WaterForces {
   // Per point, for faces -x, +x, -y, +y, -z, +z: the bond to the face neighbour as an offset
   // into the point's family, or kNoFace. Built only when drag is on.
   std::vector<std::array<std::uint16_t, 6>> face_bond_;
+  mutable double last_drag_power_ = 0.0;
 };
 
 }  // namespace periship::coupling

@@ -20,7 +20,11 @@ template <class Law>
     const std::int32_t j = b.neighbour[k];
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-    if (law.breaks((r - b.length[k]) / b.length[k])) b.stiffness[k] = 0;
+    const double s = (r - b.length[k]) / b.length[k];
+    if (b.stiffness[k] != 0 && law.breaks(s)) {
+      if (!b.released_energy.empty()) b.released_energy[i] += 0.5 * p.volume[i] * law.energy(s, b.stiffness[k], b.length[k]);
+      b.stiffness[k] = 0;
+    }
   }
 }
 

@@ -26,6 +26,9 @@ struct Bonds {
   // find_families leaves only V_j * beta here; apply_material (material.hpp) multiplies in c G.
   // Set to 0 when the bond breaks, which removes its force with no branch in the loop (eq 8).
   std::vector<BondStiffness> stiffness;
+  // Per point: the elastic energy its broken bonds held when they broke, J (half of each
+  // bond's, V_i w / 2, as in the strain energy), for the energy ledger.
+  std::vector<double> released_energy;
 
   std::size_t points() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::size_t size() const { return neighbour.size(); }

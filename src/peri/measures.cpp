@@ -27,6 +27,12 @@ std::vector<double> damage(const Particles& p, const Bonds& b, const FamilyOptio
   return phi;
 }
 
+double released_energy(const Bonds& b) {
+  double total = 0.0;
+  for (const double e : b.released_energy) total += e;
+  return total;
+}
+
 double elastic_energy(const Particles& p, const Bonds& b, const PmbLaw& law) {
   const std::size_t n = p.size();
   double total = 0.0;

@@ -16,6 +16,8 @@ std::vector<double> damage(const Particles& p, const Bonds& b, const FamilyOptio
 
 // Elastic energy of the bonds, J: sum_i V_i * 1/2 * sum_j w_ij.
 double elastic_energy(const Particles& p, const Bonds& b, const PmbLaw& law);
+// Elastic energy the broken bonds held when they broke, J (sum of Bonds::released_energy).
+double released_energy(const Bonds& b);
 // Kinetic energy, J.
 double kinetic_energy(const Particles& p, double density);
 // Linear momentum, kg m/s.

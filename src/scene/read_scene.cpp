@@ -193,6 +193,11 @@ void read_contact(Section root, Scene& sc) {
   ct.ice.stiffness_factor = c.quantity("ice_stiffness_factor", Dimension::Dimensionless, 5.0, Range::positive());
   const double room = 1.0 - sc.material.law.s0_compression - ct.ice.distance_factor;
   ct.ice.skin_factor = c.quantity("ice_skin_factor", Dimension::Dimensionless, std::min(0.09, 0.95 * room), Range::positive());
+  ct.hull.stiffness_factor = c.quantity("hull_stiffness_factor", Dimension::Dimensionless, 5.0, Range::positive());
+  ct.hull.radius_factor = c.quantity("hull_radius_factor", Dimension::Dimensionless, 0.5, Range::positive());
+  ct.hull.friction = c.quantity("hull_friction", Dimension::Dimensionless, 0.0, Range::non_negative());
+  ct.hull.damping_ratio = c.quantity("hull_damping_ratio", Dimension::Dimensionless, 0.0, Range::non_negative());
+  ct.load_threshold = c.quantity("load_threshold", Dimension::Force, 0.0, Range::non_negative());
   if (ct.ice_ice && ct.ice.skin_factor > room)
     throw c.error("ice_skin_factor", "the skin must stay below 1 - s0c - ice_distance_factor = " + std::to_string(room) +
                                          ", or a pair whose bond breaks could touch before the contact list is rebuilt");
@@ -284,6 +289,10 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
   for (auto& b : bodies) sc.bodies.push_back(read_body(b));
   read_water(root, sc);
   read_contact(root, sc);
+  if (sc.ship) {  // one water for ice and ship: its level, and its density unless the ship names one
+    sc.ship->water_level = sc.water ? sc.water->level : 0.0;
+    if (sc.ship->water_density == 0.0) sc.ship->water_density = sc.water ? sc.water->density : 1000.0;
+  }
   for (auto& r : root.children("regions")) {
     RegionSpec rs;
     rs.name = r.text("name", "");
@@ -298,6 +307,8 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
   read_solver(root, sc);
   if (sc.water && sc.solver.method != Method::Verlet)
     throw root.error("water", "the water's drag needs real dynamics: use solver.method verlet");
+  if (sc.ship && !sc.bodies.empty() && sc.solver.method != Method::Verlet)
+    throw root.error("solver", "a ship among ice runs with solver.method verlet");
   if (sc.contact.ice_ice && sc.solver.method != Method::Verlet)
     throw root.error("contact", "ice-ice contact runs with solver.method verlet; set contact.ice_ice: false for adr");
   read_output(root, sc);

@@ -166,7 +166,10 @@ void read_ship(Section& root, Scene& sc) {
   sp.initial_heave = s.quantity("initial_heave", Dimension::Length, 0.0);
   if (sp.initial_heave != 0.0 && sp.dofs != ship::Dofs::All) throw s.error("initial_heave", "heave is held unless dofs: all");
   if (sp.heave_damping_ratio != 0.0 && sp.dofs != ship::Dofs::All) throw s.error("heave_damping_ratio", "heave is held unless dofs: all");
-  sp.water_density = s.quantity("water_density", Dimension::Density, 1000.0, Range::positive());
+  sp.start_x = s.quantity("start_x", Dimension::Length, 0.0);
+  sp.start_y = s.quantity("start_y", Dimension::Length, 0.0);
+  // Absent: the water section's density (read later, see read_scene.cpp), else a model tank's.
+  sp.water_density = s.has("water_density") ? s.quantity("water_density", Dimension::Density, 1000.0, Range::positive()) : 0.0;
   sp.gravity = s.quantity("gravity", Dimension::Acceleration, 9.81, Range::positive());
   s.has_child("derived");  // written by the resolved case for information; ignored on input
   s.finish();

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/hull_contact.hpp"
 #include "coupling/ice_contact.hpp"
 #include "coupling/water.hpp"
 #include "peri/boundary.hpp"
@@ -63,6 +64,8 @@ struct ContactSpec {
   // more than one body (a rubble field is many), off for a single body.
   bool ice_ice = false;
   coupling::ContactOptions ice;
+  coupling::HullContactOptions hull;  // ship-ice contact, when the case has a ship and ice
+  double load_threshold = 0.0;        // N: ice-load events are up-crossings of this (0: half the peak)
 };
 
 struct SolverSpec {

@@ -47,7 +47,9 @@ struct ShipSpec {
   std::optional<std::array<double, 3>> gyration_radii;  // k_xx, k_yy, k_zz, m; absent: from the hull
   std::optional<double> kg;       // height of the centre of mass above the keel, m; absent: hull solid
   double initial_heave = 0.0;     // start this far above the design floating position, m
-  double water_density = 1000.0;  // kg/m^3 (fresh water of a model tank)
+  double start_x = 0.0, start_y = 0.0;  // world x, y of the hull frame's origin (midship, keel) at t = 0, m
+  double water_level = 0.0;       // z of the calm water: the scene's water.level when there is water
+  double water_density = 1000.0;  // kg/m^3 (fresh water of a model tank); the scene's water.density if not given
   double gravity = 9.81;          // m/s^2
 };
 

@@ -88,7 +88,8 @@ ShipBodyConfig body_config(const scene::ShipSpec& s, const ShipDerived& d) {
   c.mass = d.mass;
   c.centre_of_mass = d.centre_of_mass;
   c.inertia = d.inertia;
-  c.hull_origin = Vec3(0, 0, -s.draft + s.initial_heave);
+  c.hull_origin = Vec3(s.start_x, s.start_y, s.water_level - s.draft + s.initial_heave);
+  c.water_level = s.water_level;
   c.dofs = s.dofs;
   c.kinematic = s.mode == MotionMode::PrescribedSpeed;
   c.hydrostatics = s.dofs == Dofs::All;

@@ -1,0 +1,31 @@
+# The ship-ice exchange in one picture: a Wigley hull (10 m, beam 1 m, draft 0.625 m) at a
+# prescribed 1 m/s (0.5 s ramp) meets a floating floe 2 m x 2 m x 0.5 m (128 points), pushes it
+# ahead and brings it up to its own speed. The floe feels the hull's contact force (eq 23), the
+# hull the equal and opposite ice load (eq 24); the water drags the floe.
+#
+#   ./build/periship run cases/coupling/bow_pushes_floe.yaml --out out/bow_pushes_floe
+#   /usr/bin/python3 tools/plot_coupling.py out/bow_pushes_floe
+name: bow_pushes_floe
+material:
+  youngs_modulus: 1.8 GPa
+  density: 900 kg/m^3
+  failure: both
+bodies:
+  - name: floe
+    shape: box
+    min: [5.3 m, -1 m, -0.43902 m]   # floating at its draft 0.5 x 900 / 1025
+    max: [7.3 m, 1 m, 0.06098 m]
+    spacing: 0.25 m
+water:
+  level: 0 m
+ship:
+  hull: {kind: wigley, length: 10 m}
+  mode: prescribed_speed
+  speed: 1 m/s
+  ramp_time: 0.5 s
+solver:
+  method: verlet
+  end_time: 3 s
+output:
+  history_every: 50
+  snapshots: 4

@@ -1,0 +1,198 @@
+#include "app/run_coupled.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include "app/progress.hpp"
+#include "coupling/ship_ice_coupling.hpp"
+#include "peri/material.hpp"
+#include "peri/measures.hpp"
+#include "peri/stable_time_step.hpp"
+#include "ship/build_ship.hpp"
+
+namespace periship::app {
+namespace {
+
+using V3 = ship::Vec3;
+
+io::Json vec_json(const V3& v, double total) {
+  io::Json j = io::Json::object();
+  j["x"] = v.x();
+  j["y"] = v.y();
+  j["z"] = v.z();
+  j["total"] = total;
+  return j;
+}
+io::Json vec_array(const V3& v) {
+  io::Json j = io::Json::array();
+  for (int d = 0; d < 3; ++d) j.push_back(v[d]);
+  return j;
+}
+
+// Ice-load statistics over every step (eq 24): peak of |each component| and of the magnitude,
+// means, and load events (up-crossings of a threshold).
+struct LoadRecord {
+  std::vector<double> total;
+  V3 peak = V3::Zero(), sum = V3::Zero();
+  double peak_total = 0.0, sum_total = 0.0;
+  void add(const V3& f) {
+    const double t = f.norm();
+    total.push_back(t);
+    peak = peak.cwiseMax(f.cwiseAbs());
+    peak_total = std::max(peak_total, t);
+    sum += f;
+    sum_total += t;
+  }
+  std::size_t events_above(double threshold) const {
+    std::size_t n = 0;
+    for (std::size_t k = 1; k < total.size(); ++k) n += total[k - 1] <= threshold && total[k] > threshold;
+    return n;
+  }
+};
+
+}  // namespace
+
+bool is_coupled(const scene::Scene& sc) { return sc.ship.has_value() && !sc.bodies.empty(); }
+
+coupling::HullContact hull_contact_for(const scene::Scene& sc, const Model& m, const ship::HullMesh& body_mesh) {
+  double finest = sc.bodies.front().spacing;  // c of the finest body: the stiffest contact
+  for (const auto& b : sc.bodies) finest = std::min(finest, b.spacing);
+  const double c = peri::micromodulus(m.solid.material, sc.family.horizon_factor * finest);
+  return coupling::HullContact(body_mesh, sc.contact.hull, c, finest, m.solid.material.density);
+}
+
+void set_coupled_time_step(const scene::Scene& sc, Model& m) {
+  const ship::ShipDerived derived = ship::derive_ship(*sc.ship);
+  ship::HullMesh body_mesh = derived.hull;
+  for (auto& v : body_mesh.vertices) v -= derived.centre_of_mass;
+  const coupling::HullContact hull = hull_contact_for(sc, m, body_mesh);
+  const auto& p = m.solid.points;
+  // The stable step with every contact spring a point may hold: ice-ice and one hull contact.
+  m.stable_time_step = peri::stable_time_step(p, m.solid.bonds, m.solid.material.density, [&](std::size_t i) {
+    const double hull_spring = hull.stiffness() * p.volume[i] / hull.contact_radius();
+    return hull_spring + (m.ice_contact ? m.ice_contact->stiffness_budget(p, i) : 0.0);
+  });
+  m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
+}
+
+void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on) {
+  const scene::ShipSpec& spec = *sc.ship;
+  const ship::ShipDerived derived = ship::derive_ship(spec);
+  ship::Ship vessel(ship::body_config(spec, derived), ship::motion_config(spec, derived));
+  peri::Solid& ice = m.solid;
+  coupling::HullContact hull = hull_contact_for(sc, m, vessel.body().body_mesh());
+  const double dt = m.time_step, stable = m.stable_time_step;  // set_coupled_time_step
+  coupling::ShipIceCoupling coupled(ice, m.conditions, vessel, hull, m.ice_contact ? &*m.ice_contact : nullptr,
+                                    m.water ? &*m.water : nullptr);
+  coupled.start();
+
+  const std::int64_t steps = sc.solver.max_steps > 0 ? sc.solver.max_steps
+                                                     : static_cast<std::int64_t>(std::ceil(sc.solver.end_time / dt - 1e-9));
+  out.define_history("ice_load", {"time_s", "force_x_N", "force_y_N", "force_z_N", "force_N", "contact_points"});
+  out.define_history("coupled", {"time_s", "ship_x_m", "ship_speed_m_per_s", "thrust_N", "resistance_N", "torque_x_N_m",
+                                 "torque_y_N_m", "torque_z_N_m", "max_penetration_m", "ice_kinetic_J", "elastic_J",
+                                 "contact_J", "water_potential_J", "ship_kinetic_J", "energy_residual_J",
+                                 "momentum_error_kg_m_per_s", "broken_bond_fraction", "ice_mean_velocity_x_m_per_s"});
+  const std::int64_t snap_every = sc.output.snapshots > 1 ? std::max<std::int64_t>(1, steps / (sc.output.snapshots - 1)) : steps + 1;
+  auto snapshot = [&](std::int64_t step) {
+    const auto& p = ice.points;
+    std::vector<double> ux(p.size()), uy(p.size()), uz(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) { ux[i] = p.x[i] - p.x0[i]; uy[i] = p.y[i] - p.y0[i]; uz[i] = p.z[i] - p.z0[i]; }
+    out.write_snapshot(coupled.time(), step, io::SnapshotFields{p.x, p.y, p.z, ux, uy, uz, peri::damage(p, ice.bonds, ice.family)});
+  };
+  LoadRecord load;
+  auto record_load = [&] {
+    const auto& r = coupled.contact();
+    const V3 f = r.on_ship.force;
+    load.add(f);
+    out.append_history("ice_load", std::vector<double>{coupled.time(), f.x(), f.y(), f.z(), f.norm(),
+                                                       static_cast<double>(r.points_in_contact)});
+  };
+  double ice_mass = 0.0;
+  for (const double v : ice.points.volume) ice_mass += ice.material.density * v;
+  auto record_state = [&] {
+    coupled.update_energies();
+    const auto& l = coupled.ledger();
+    const auto& r = coupled.contact();
+    const V3 drift = l.ice_momentum + l.ship_momentum - l.initial_momentum - l.ice_contact_impulse - l.ship_contact_impulse;
+    out.append_history("coupled", std::vector<double>{
+        coupled.time(), vessel.body().hull_pose().translation.x(), vessel.surge_speed(), vessel.last_thrust(),
+        vessel.last_resistance(), r.on_ship.torque.x(), r.on_ship.torque.y(), r.on_ship.torque.z(), r.max_penetration,
+        l.ice_kinetic, l.elastic, l.ice_contact + l.hull_contact, l.water_potential, l.ship_kinetic, l.residual(),
+        drift.norm(), peri::broken_bond_fraction(ice.bonds, ice.initial_bonds), l.ice_momentum.x() / ice_mass});
+  };
+  std::cerr << "periship: coupled: ship " << derived.triangles << " triangles, mass " << derived.mass << " kg, "
+            << hull.triangles_per_cell_max() << " triangles per contact cell at most, dt = " << dt << " s, " << steps
+            << " steps\n";
+  if (sc.output.snapshots > 0) snapshot(0);
+  record_load();
+  record_state();
+  Progress progress(progress_on);
+  const auto start = std::chrono::steady_clock::now();
+  std::int64_t step = 0;
+  while (step < steps) {
+    coupled.substep(dt);
+    ++step;
+    record_load();
+    if (step % sc.output.history_every == 0 || step == steps) record_state();
+    if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) snapshot(step);
+    progress.update(static_cast<long>(step), static_cast<long>(steps), coupled.time());
+  }
+  progress.done();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (sc.output.snapshots > 0) snapshot(step);
+
+  coupled.update_energies();
+  const auto& l = coupled.ledger();
+  summary["case"] = sc.name;
+  summary["points"] = ice.points.size();
+  summary["bonds"] = ice.bonds.size() / 2;
+  summary["directed_bonds"] = ice.bonds.size();
+  summary["steps"] = step;
+  summary["sim_time_s"] = coupled.time();
+  summary["time_step_s"] = dt;
+  summary["stable_time_step_s"] = stable;
+  summary["wall_time_s"] = wall;
+  summary["threads"] = omp_get_max_threads();
+  summary["bond_updates_per_s"] = wall > 0 ? static_cast<double>(ice.bonds.size()) * static_cast<double>(step) / wall : 0.0;
+  summary["points_steps_per_s"] = wall > 0 ? static_cast<double>(ice.points.size()) * static_cast<double>(step) / wall : 0.0;
+  summary["damage_fraction"] = peri::broken_bond_fraction(ice.bonds, ice.initial_bonds);
+  const double n = static_cast<double>(load.total.size());
+  summary["ice_force_peak_N"] = vec_json(load.peak, load.peak_total);
+  summary["ice_force_mean_N"] = vec_json(load.sum / n, load.sum_total / n);
+  const double threshold = sc.contact.load_threshold > 0.0 ? sc.contact.load_threshold : 0.5 * load.peak_total;
+  summary["ice_load_threshold_N"] = threshold;
+  summary["ice_load_events"] = load.events_above(threshold);
+  io::Json ship_json = io::Json::object();
+  ship_json["mode"] = std::string(scene::to_string(spec.mode));
+  ship_json["mass_kg"] = derived.mass;
+  ship_json["final_x_m"] = vessel.body().hull_pose().translation.x();
+  ship_json["final_speed_m_per_s"] = vessel.surge_speed();
+  summary["ship"] = ship_json;
+  io::Json ledger = io::Json::object();
+  ledger["ice_contact_impulse_N_s"] = vec_array(l.ice_contact_impulse);
+  ledger["ship_contact_impulse_N_s"] = vec_array(l.ship_contact_impulse);
+  ledger["contact_impulse_sum_N_s"] = vec_array(l.ice_contact_impulse + l.ship_contact_impulse);
+  ledger["initial_momentum_kg_m_per_s"] = vec_array(l.initial_momentum);
+  ledger["momentum_kg_m_per_s"] = vec_array(l.ice_momentum + l.ship_momentum);
+  ledger["kinetic_J"] = l.ice_kinetic;
+  ledger["elastic_J"] = l.elastic;
+  ledger["contact_J"] = l.ice_contact + l.hull_contact;
+  ledger["water_potential_J"] = l.water_potential;
+  ledger["ship_kinetic_J"] = l.ship_kinetic;
+  ledger["propulsion_work_J"] = l.propulsion_work;
+  ledger["driven_hull_work_J"] = l.driven_work;
+  ledger["drag_work_J"] = l.drag_work;
+  ledger["fracture_J"] = l.fracture;
+  ledger["initial_energy_J"] = l.initial_energy;
+  ledger["energy_residual_J"] = l.residual();
+  ledger["energy_residual_relative"] = std::abs(l.residual()) / std::max({std::abs(l.work_in()), l.initial_energy, 1e-300});
+  ledger["residual_note"] = "E + fracture - E0 - work in: integration error and the energy lost to contact damping and friction";
+  summary["ledger"] = ledger;
+}
+
+}  // namespace periship::app
