@@ -120,6 +120,7 @@ std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
     << YAML::Key << "ice_distance_factor" << YAML::Value << sc.contact.ice.distance_factor
     << YAML::Key << "ice_stiffness_factor" << YAML::Value << sc.contact.ice.stiffness_factor
     << YAML::Key << "ice_skin_factor" << YAML::Value << sc.contact.ice.skin_factor
+    << YAML::Key << "ice_friction" << YAML::Value << sc.contact.ice.friction
     << YAML::Key << "hull_stiffness_factor" << YAML::Value << sc.contact.hull.stiffness_factor
     << YAML::Key << "hull_radius_factor" << YAML::Value << sc.contact.hull.radius_factor
     << YAML::Key << "hull_friction" << YAML::Value << sc.contact.hull.friction

@@ -59,10 +59,11 @@ HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptio
       const Vec3 e1 = (mesh_.vertices[tri[(k + 1) % 3]] - v).normalized(), e2 = (mesh_.vertices[tri[(k + 2) % 3]] - v).normalized();
       vertex_normal_[tri[k]] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * n;
       const int i = tri[k], j = tri[(k + 1) % 3];
-      edge_sum[{std::min(i, j), std::max(i, j)}] += n;
+      // try_emplace with an explicit zero: Eigen leaves a default-constructed vector unset.
+      edge_sum.try_emplace({std::min(i, j), std::max(i, j)}, Vec3::Zero()).first->second += n;
     }
   }
-  auto edge_normal = [&](int i, int j) { return edge_sum[{std::min(i, j), std::max(i, j)}]; };
+  auto edge_normal = [&](int i, int j) { return edge_sum.at({std::min(i, j), std::max(i, j)}); };
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tri = mesh_.triangles[t];
     edge_normal_.push_back({edge_normal(tri[0], tri[1]), edge_normal(tri[1], tri[2]), edge_normal(tri[2], tri[0])});
@@ -120,7 +121,7 @@ bool HullContact::nearest(const Vec3& q, Hit& hit) const {
   }
   if (best_t < 0) return false;
   const auto& tri = mesh_.triangles[best_t];
-  Vec3 pseudo;
+  Vec3 pseudo = face_normal_[best_t];
   switch (best_feature) {
     case TriangleFeature::Face: pseudo = face_normal_[best_t]; break;
     case TriangleFeature::VertexA: pseudo = vertex_normal_[tri[0]]; break;

@@ -78,7 +78,7 @@ bool IceContact::needs_rebuild(const peri::Particles& p) const {
 void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b) {
   if (needs_rebuild(p)) rebuild(p, b);
   const std::int64_t n = static_cast<std::int64_t>(p.size());
-  const double factor = options_.distance_factor;
+  const double factor = options_.distance_factor, mu = options_.friction;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     double sx = 0.0, sy = 0.0, sz = 0.0;
@@ -90,10 +90,21 @@ void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b) {
       if (r2 >= d * d || r2 == 0.0) continue;
       const double r = std::sqrt(r2);
       // Repulsive: along -e_ij, magnitude c_sh (1 - r/d) V_j; divided by r to scale (dx, dy, dz).
-      const double f = -c_sh_ * (1.0 - r / d) * p.volume[j] / r;
+      const double fn = c_sh_ * (1.0 - r / d) * p.volume[j];
+      const double f = -fn / r;
       sx += f * dx;
       sy += f * dy;
       sz += f * dz;
+      if (mu > 0.0) {  // antisymmetric in i, j like the normal force: action = reaction
+        const double ex = dx / r, ey = dy / r, ez = dz / r;
+        const double ux = p.vx[i] - p.vx[j], uy = p.vy[i] - p.vy[j], uz = p.vz[i] - p.vz[j];
+        const double un = ux * ex + uy * ey + uz * ez;
+        const double tx = ux - un * ex, ty = uy - un * ey, tz = uz - un * ez;
+        const double g = mu * fn / std::max(std::sqrt(tx * tx + ty * ty + tz * tz), 1e-3);
+        sx -= g * tx;
+        sy -= g * ty;
+        sz -= g * tz;
+      }
     }
     p.fx[i] += sx;
     p.fy[i] += sy;

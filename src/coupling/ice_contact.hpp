@@ -29,6 +29,9 @@ struct ContactOptions {
   double stiffness_factor = 5.0;  // c_sh = 5 c (Madenci & Oterkus 2014; the paper, eq 23)
   // Skin as a fraction of dx; must stay below (1 - s0c) - distance_factor (see above).
   double skin_factor = 0.09;
+  // Coulomb friction between touching points: -mu |f_n| u_t / max(|u_t|, 1 mm/s), u_t the
+  // sliding velocity of i relative to j (0: frictionless, the default).
+  double friction = 0.0;
 };
 
 class IceContact {

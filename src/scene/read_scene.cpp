@@ -191,6 +191,7 @@ void read_contact(Section root, Scene& sc) {
   ct.ice_ice = c.flag("ice_ice", many);
   ct.ice.distance_factor = c.quantity("ice_distance_factor", Dimension::Dimensionless, 0.9, {0.0, 2.0, false, true});
   ct.ice.stiffness_factor = c.quantity("ice_stiffness_factor", Dimension::Dimensionless, 5.0, Range::positive());
+  ct.ice.friction = c.quantity("ice_friction", Dimension::Dimensionless, 0.0, Range::non_negative());
   const double room = 1.0 - sc.material.law.s0_compression - ct.ice.distance_factor;
   ct.ice.skin_factor = c.quantity("ice_skin_factor", Dimension::Dimensionless, std::min(0.09, 0.95 * room), Range::positive());
   ct.hull.stiffness_factor = c.quantity("hull_stiffness_factor", Dimension::Dimensionless, 5.0, Range::positive());

@@ -135,7 +135,7 @@ TEST(HullContact, BinnedSearchEqualsAllTrianglesAndIsThreadIndependent) {
   std::size_t expected_count = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const bool touched = one.fx[i] != 0.0 || one.fy[i] != 0.0 || one.fz[i] != 0.0;
-    EXPECT_EQ(touched, expected[i]) << "point " << i;
+    EXPECT_EQ(touched, expected[i]) << "point " << i << " body " << (pose.rotation.transpose() * (Vec3(p.x[i], p.y[i], p.z[i]) - pose.translation)).transpose();
     expected_count += expected[i];
   }
   EXPECT_EQ(r1.points_in_contact, expected_count);
@@ -146,4 +146,23 @@ TEST(HullContact, BinnedSearchEqualsAllTrianglesAndIsThreadIndependent) {
   EXPECT_EQ(one.fx, two.fx);
   EXPECT_EQ(r1.on_ship.force, r2.on_ship.force);
   EXPECT_EQ(r1.on_ship.torque, r2.on_ship.torque);
+}
+
+// Friction along the hull: a point sliding over the top face at 0.5 m/s relative to a hull
+// moving at 0.2 m/s along x feels mu |f_n| against the relative sliding; normal damping opposes
+// the normal approach with 2 zeta sqrt(rho k) u_n.
+TEST(HullContact, FrictionAndDampingAct) {
+  coupling::HullContactOptions o;
+  o.friction = 0.2;
+  o.damping_ratio = 0.5;
+  coupling::HullContact contact(box_mesh(4, 2, 1), o, kC, kDx, kRho);
+  peri::Particles p = one_point(Vec3(1.3, 0.7, 1.05));
+  p.vx[0] = 0.7;
+  p.vz[0] = -0.1;  // approaching the face
+  contact.add_forces(p, ship::Pose{}, Vec3(0.2, 0, 0), Vec3::Zero());
+  const double v = kDx * kDx * kDx, r = 0.125;
+  const double spring = 5 * kC * (1 - 0.05 / r) * v;
+  const double damping = 2 * 0.5 * std::sqrt(kRho * 5 * kC * v / r) * 0.1;
+  EXPECT_TRUE(near_rel(p.fz[0], spring + damping, 1e-12));
+  EXPECT_TRUE(near_rel(p.fx[0], -0.2 * (spring + damping), 1e-12));  // sliding at 0.5 m/s, above 1 mm/s
 }

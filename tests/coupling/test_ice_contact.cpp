@@ -175,3 +175,21 @@ TEST(IceContact, TwoFloesCollidingHeadOnConserveMomentumAndEnergyAndSeparate) {
   EXPECT_GT(coarse.vb_end, 0.0);
   EXPECT_GT(coarse.least_distance, 0.3 * 0.225);  // deep in the repulsion, never through
 }
+
+// Friction: a point sliding past another at 0.2 m/s while pressed feels mu times the normal
+// force against its sliding, and the pair's forces stay equal and opposite.
+TEST(IceContact, FrictionOpposesSlidingWithMuTimesTheNormalForce) {
+  peri::Solid s;
+  s.points.add(0.0, 0.0, 0.0, 0.25, 0);
+  s.points.add(0.1, 0.0, 0.0, 0.25, 1);
+  s.points.vy[0] = 0.2;
+  s.build_bonds();
+  coupling::ContactOptions o;
+  o.friction = 0.3;
+  coupling::IceContact contact(o, 1e12, 0.003);
+  contact.add_forces(s.points, s.bonds);
+  const double normal = 5e12 * (1 - 0.1 / 0.225) * 0.25 * 0.25 * 0.25;
+  EXPECT_TRUE(near_rel(s.points.fx[0], -normal, 1e-12));
+  EXPECT_TRUE(near_rel(s.points.fy[0], -0.3 * normal, 1e-12));
+  EXPECT_EQ(s.points.fy[1], -s.points.fy[0]);
+}
