@@ -10,6 +10,7 @@ foreach(area peri scene io ship coupling app)
     target_compile_definitions(test_${area} PRIVATE
       PERISHIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PERISHIP_BINARY="$<TARGET_FILE:periship>")
     add_dependencies(test_${area} periship)
-    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # TIMEOUT: the two longest calibration runs take ~4-7 min when they share 2 cores.
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
   endif()
 endforeach()

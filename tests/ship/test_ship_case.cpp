@@ -169,13 +169,6 @@ TEST(ShipCase, AdrIsRefusedForAShipRun) {
   EXPECT_NE(o.output.find("key 'solver.method'"), std::string::npos) << o.output;
 }
 
-TEST(ShipCase, ShipAmongIceBodiesIsRefusedForNow) {
-  const std::string c = write_case("with_ice", "bodies:\n  - {shape: box, min: [0, 0, 0], max: [0.1, 0.1, 0.1], spacing: 25 mm}\n" + kShipOnly.substr(8));
-  const test::Outcome o = test::run_periship("run " + c + " --out " + test::fresh_dir("with_ice").string());
-  EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find("needs the ship-ice coupling"), std::string::npos) << o.output;
-}
-
 TEST(ShipCase, HeaveDecayCaseOscillatesWithTheNaturalPeriod) {
   // cases/ship/heave_decay.yaml: the Wigley hull free in six degrees of freedom, released 1 mm
   // high. Period from the upward zero crossings of the heave against 2 pi sqrt(m / (rho g A_wp))

@@ -1,0 +1,84 @@
+// Cost of each force stage of a coupled substep on the paper's field (51,200 points, 50 m x
+// 40 m, C = 0.8, A = 30 m^2, dx = 0.25 m) with the full-scale container bow 5 m into it: the
+// bond loop, ice-ice contact, ship-ice contact and the water. Seconds per pass; compare the
+// stages with the bond loop ("share" = stage / (sum of the four)).
+//   ./build/bench/bench_stages --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include "app/model.hpp"
+#include "app/run_coupled.hpp"
+#include "scene/scene.hpp"
+#include "ship/build_ship.hpp"
+
+using namespace periship;
+
+namespace {
+
+const char* kCase = R"(name: stages
+bodies:
+  - {name: rubble, shape: rubble, spacing: 0.25 m, channel: {x_min: 0 m, y_min: -20 m, length: 50 m, width: 40 m},
+     thickness: 0.5 m, concentration: 0.8, mean_floe_area: 30 m^2, seed: 1}
+water: {level: 0 m}
+ship:
+  hull: {kind: container_bow, length: 230 m, triangle_size: 1 m}
+  speed: 3.6 m/s
+  start_x: -110 m
+solver: {end_time: 1 s}
+)";
+
+struct Setup {
+  scene::Scene sc = scene::read_scene_string(kCase, "stages.yaml", {});
+  app::Model m = app::build_model(sc);
+  ship::ShipDerived derived = ship::derive_ship(*sc.ship);
+  ship::Ship vessel{ship::body_config(*sc.ship, derived), ship::motion_config(*sc.ship, derived)};
+  coupling::HullContact hull = app::hull_contact_for(sc, m, vessel.body().body_mesh());
+};
+
+Setup& setup() {
+  static Setup s;
+  return s;
+}
+
+void report(benchmark::State& state) {
+  state.counters["points"] = static_cast<double>(setup().m.solid.points.size());
+  state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(setup().m.solid.points.size()),
+                                                      benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_Bonds(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto& s = setup();
+  for (auto _ : state) s.m.solid.compute_bond_forces();
+  report(state);
+}
+void BM_IceContact(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto& s = setup();
+  for (auto _ : state) s.m.ice_contact->add_forces(s.m.solid.points, s.m.solid.bonds);
+  report(state);
+}
+void BM_HullContact(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto& s = setup();
+  const auto& b = s.vessel.body();
+  std::size_t touching = 0;
+  for (auto _ : state) touching = s.hull.add_forces(s.m.solid.points, b.pose(), b.linear_velocity(), b.angular_velocity()).points_in_contact;
+  report(state);
+  state.counters["in_contact"] = static_cast<double>(touching);
+  state.counters["triangles"] = static_cast<double>(s.derived.triangles);
+}
+void BM_Water(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto& s = setup();
+  for (auto _ : state) s.m.water->add_forces(s.m.solid.points, s.m.solid.bonds);
+  report(state);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Bonds)->Name("Stage/bonds")->Arg(1)->Arg(2)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_IceContact)->Name("Stage/ice_contact")->Arg(1)->Arg(2)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_HullContact)->Name("Stage/hull_contact")->Arg(1)->Arg(2)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_Water)->Name("Stage/water")->Arg(1)->Arg(2)->UseRealTime()->MinTime(1.0);
+BENCHMARK_MAIN();
