@@ -39,9 +39,13 @@ void rubble_derived(YAML::Emitter& e, const RubbleRecord& r) {
   e << YAML::Key << "floes" << YAML::Value << st.floes
     << YAML::Key << "realised_concentration" << YAML::Value << st.concentration
     << YAML::Key << "realised_mean_floe_area" << YAML::Value << st.mean_area
+    << YAML::Comment("quantiles: 10, 25, 50, 75, 90 %")
     << YAML::Key << "floe_area_std" << YAML::Value << st.std_area
     << YAML::Key << "floe_area_min" << YAML::Value << st.min_area
     << YAML::Key << "floe_area_max" << YAML::Value << st.max_area
+    << YAML::Key << "floe_area_quantiles" << YAML::Value << YAML::Flow << YAML::BeginSeq
+    << peri::quantile(st.areas, 0.1) << peri::quantile(st.areas, 0.25) << peri::quantile(st.areas, 0.5)
+    << peri::quantile(st.areas, 0.75) << peri::quantile(st.areas, 0.9) << YAML::EndSeq
     << YAML::Key << "min_gap_between_floes" << YAML::Value << st.min_gap
     << YAML::Key << "shrink_factor" << YAML::Value << r.field.shrink_factor
     << YAML::Key << "lower_face_z" << YAML::Value << r.spec.bottom
