@@ -1,6 +1,7 @@
 // periship command line.
 //   periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite]
 //   periship check CASE.yaml [--set key.path=value ...]
+//   periship sweep CASE.yaml --vary key.path=v1,v2,... [--vary ...] --out DIR [--jobs N] [...]
 // Exit codes: 0 done, 2 bad input (the message names the file, line and key), 1 other failure.
 #include <cstdlib>
 #include <iostream>
@@ -9,13 +10,17 @@
 
 #include "app/check_case.hpp"
 #include "app/run_case.hpp"
+#include "app/sweep.hpp"
+#include "scene/input_error.hpp"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage:\n"
     "  periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite] [--quiet]\n"
-    "  periship check CASE.yaml [--set key.path=value ...]\n";
+    "  periship check CASE.yaml [--set key.path=value ...]\n"
+    "  periship sweep CASE.yaml --vary key.path=v1,v2,... [--vary ...] --out DIR [--jobs N] [--set ...]\n"
+    "                 [--threads N] [--overwrite]\n";
 
 int usage_error(const std::string& message) {
   std::cerr << "periship: " << message << "\n" << kUsage;
@@ -31,8 +36,9 @@ int main(int argc, char** argv) {
     return args.empty() ? 2 : 0;
   }
   const std::string command = args[0];
-  if (command != "run" && command != "check") return usage_error("unknown command '" + command + "'");
+  if (command != "run" && command != "check" && command != "sweep") return usage_error("unknown command '" + command + "'");
   periship::app::RunOptions o;
+  periship::app::SweepOptions sweep;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> const std::string* {
@@ -54,6 +60,20 @@ int main(int argc, char** argv) {
       const long n = v ? std::strtol(v->c_str(), &end, 10) : 0;
       if (!v || *end != '\0' || n < 1 || n > 1024) return usage_error("--threads needs a whole number >= 1");
       o.threads = static_cast<int>(n);
+    } else if (a == "--vary" && command == "sweep") {
+      const auto* v = value("--vary");
+      if (!v) return usage_error("--vary needs key.path=v1,v2,...");
+      try {
+        sweep.vary.push_back(periship::app::parse_vary(*v));
+      } catch (const periship::scene::InputError& e) {
+        return usage_error(e.what());
+      }
+    } else if (a == "--jobs" && command == "sweep") {
+      const auto* v = value("--jobs");
+      char* end = nullptr;
+      const long n = v ? std::strtol(v->c_str(), &end, 10) : 0;
+      if (!v || *end != '\0' || n < 1 || n > 256) return usage_error("--jobs needs a whole number >= 1");
+      sweep.jobs = static_cast<int>(n);
     } else if (a == "--overwrite") {
       o.overwrite = true;
     } else if (a == "--quiet") {
@@ -68,6 +88,15 @@ int main(int argc, char** argv) {
   }
   if (o.case_file.empty()) return usage_error("no case file given");
   if (command == "check") return periship::app::check_case(o.case_file, o.overrides);
+  if (command == "sweep") {
+    if (o.out_dir.empty()) return usage_error("sweep needs --out DIR");
+    sweep.case_file = o.case_file;
+    sweep.out_dir = o.out_dir;
+    sweep.overrides = o.overrides;
+    sweep.threads = o.threads;
+    sweep.overwrite = o.overwrite;
+    return periship::app::run_sweep(sweep);
+  }
   if (o.out_dir.empty()) return usage_error("run needs --out DIR");
   return periship::app::run_case(o);
 }

@@ -1,0 +1,69 @@
+// `periship sweep`: every combination runs as its own process into DIR/vNNN, the table holds
+// each run's figures (the same as a direct run of that variant, bitwise), and a bad variant is
+// refused before anything runs.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli_support.hpp"
+
+using namespace periship::test;
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> row;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+}  // namespace
+
+TEST(Sweep, RunsEveryVariantAndTabulatesWhatADirectRunGives) {
+  const auto out = fresh_dir("sweep");
+  const std::string base = source_path("cases/coupling/bow_pushes_floe.yaml");
+  const Outcome o = run_periship("sweep " + base + " --vary ship.speed=0.5,1.0 --vary material.failure=both,none" +
+                                 " --set solver.end_time=0.9 --out " + out.string() + " --jobs 2 --threads 1");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const auto rows = read_csv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 5u);  // header + 2 x 2 variants
+  EXPECT_EQ(rows[0][1], "ship.speed");
+  EXPECT_EQ(rows[0][2], "material.failure");
+  // v003 is speed 1.0 with failure none; run it directly and compare the peak.
+  EXPECT_EQ(rows[4][1], "1.0");
+  EXPECT_EQ(rows[4][2], "none");
+  EXPECT_EQ(rows[4][3], "0");  // exit code
+  const auto direct = fresh_dir("sweep_direct");
+  const Outcome d = run_periship("run " + base + " --out " + direct.string() + " --quiet --threads 1 --set solver.end_time=0.9" +
+                                 " --set ship.speed=1.0 --set material.failure=none");
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  const YAML::Node s = YAML::LoadFile((direct / "summary.json").string());
+  const std::size_t peak_column =
+      static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), "ice_force_peak_N") - rows[0].begin());
+  ASSERT_LT(peak_column, rows[0].size());
+  EXPECT_EQ(std::stod(rows[4][peak_column]), s["ice_force_peak_N"]["total"].as<double>());
+  EXPECT_GT(std::stod(rows[4][peak_column]), 0.0);
+  EXPECT_TRUE(fs::exists(out / "v000" / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "v003.log"));
+}
+
+TEST(Sweep, ABadVariantIsRefusedBeforeAnythingRuns) {
+  const auto out = fresh_dir("sweep_bad");
+  const std::string base = source_path("cases/coupling/bow_pushes_floe.yaml");
+  const Outcome o = run_periship("sweep " + base + " --vary ship.speed=0.5,-1 --out " + out.string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("ship.speed"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(out));
+  const Outcome malformed = run_periship("sweep " + base + " --vary ship.speed --out " + out.string());
+  EXPECT_EQ(malformed.exit_code, 2);
+  EXPECT_NE(malformed.output.find("key.path=value1,value2"), std::string::npos) << malformed.output;
+}
