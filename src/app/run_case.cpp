@@ -12,6 +12,7 @@
 #include "app/resolved_case.hpp"
 #include "app/rubble_report.hpp"
 #include "app/run_coupled.hpp"
+#include "app/run_guard.hpp"
 #include "app/run_ship.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_file.hpp"
@@ -126,10 +127,13 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   };
   record();
   if (sc.output.snapshots > 0) write_snapshot(out, m, 0.0, 0);
+  RunGuard guard(sc);
+  guard.check(m.solid.points, m.solid.bonds, m.solid.family, 0.0, 0, out);
   while (step < steps) {
     verlet.step(dt);
     ++step;
     if (step % sc.output.history_every == 0) {
+      guard.check(m.solid.points, m.solid.bonds, m.solid.family, verlet.time(), step, out);
       record();
       if (analysis.finished(sc.solver.stop_after_drop)) break;
     }
@@ -214,6 +218,9 @@ int run_case(const RunOptions& o) {
     io::write_text_file_atomically(o.out_dir / "summary.json", summary.dump(2) + "\n");
     std::cerr << "periship: results in " << o.out_dir.string() << "\n";
     return 0;
+  } catch (const NumericalInstability& e) {
+    std::cerr << "periship: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "periship: run failed: " << e.what() << "\n";
     return 1;

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/progress.hpp"
+#include "app/run_guard.hpp"
 #include "coupling/ship_ice_coupling.hpp"
 #include "peri/material.hpp"
 #include "peri/measures.hpp"
@@ -134,11 +135,16 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   Progress progress(progress_on);
   const auto start = std::chrono::steady_clock::now();
   std::int64_t step = 0;
+  RunGuard guard(sc);
+  guard.check(ice.points, ice.bonds, ice.family, coupled.time(), 0, out);
   while (step < steps) {
     coupled.substep(dt);
     ++step;
     record_load();
-    if (step % sc.output.history_every == 0 || step == steps) record_state();
+    if (step % sc.output.history_every == 0 || step == steps) {
+      guard.check(ice.points, ice.bonds, ice.family, coupled.time(), step, out);
+      record_state();
+    }
     if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) snapshot(step);
     progress.update(static_cast<long>(step), static_cast<long>(steps), coupled.time());
   }

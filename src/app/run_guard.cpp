@@ -1,0 +1,51 @@
+#include "app/run_guard.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "peri/measures.hpp"
+
+namespace periship::app {
+
+RunGuard::RunGuard(const scene::Scene& sc) {
+  double fastest = 0.0;
+  for (const auto& c : sc.conditions)
+    if (c.kind == peri::ConditionKind::Velocity) fastest = std::max(fastest, std::hypot(c.velocity[0], c.velocity[1], c.velocity[2]));
+  if (sc.ship) fastest = std::max(fastest, sc.ship->speed);
+  limit_ = 50.0 + 10.0 * fastest;
+}
+
+void RunGuard::check(const peri::Particles& p, const peri::Bonds& b, const peri::FamilyOptions& f, double t,
+                     std::int64_t step, io::ResultsFile& out) {
+  const double limit2 = limit_ * limit_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+    const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]) && std::isfinite(v2);
+    if (finite && v2 <= limit2) continue;
+    std::ostringstream m;
+    m << "the run went numerically unstable at t = " << t << " s (step " << step << "): point " << i << " of body "
+      << p.body[i] << " at (" << p.x0[i] << ", " << p.y0[i] << ", " << p.z0[i] << ") in the reference ";
+    if (finite)
+      m << "moves at " << std::sqrt(v2) << " m/s, above the guard's " << limit_ << " m/s";
+    else
+      m << "has a non-finite position or velocity";
+    if (good_step_ >= 0) {
+      const std::size_t n = p.size();
+      std::vector<double> ux(n), uy(n), uz(n);
+      for (std::size_t k = 0; k < n; ++k) { ux[k] = x_[k] - p.x0[k]; uy[k] = y_[k] - p.y0[k]; uz[k] = z_[k] - p.z0[k]; }
+      out.write_snapshot(good_time_, good_step_, io::SnapshotFields{x_, y_, z_, ux, uy, uz, peri::damage(p, b, f)});
+      out.flush();
+      m << "; the last good state (t = " << good_time_ << " s, step " << good_step_ << ") is the last snapshot in results.h5";
+    }
+    m << ". Lower solver.safety_factor or solver.time_step.";
+    throw NumericalInstability(m.str());
+  }
+  x_ = p.x;
+  y_ = p.y;
+  z_ = p.z;
+  good_time_ = t;
+  good_step_ = step;
+}
+
+}  // namespace periship::app

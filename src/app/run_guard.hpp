@@ -1,0 +1,40 @@
+#pragma once
+// The run guard: a NaN or infinite value, or a point far faster than anything in the scene
+// could make it, stops the run (exit code 3) with what, where (point, body) and when, after
+// the last good state has been written to results.h5 as a snapshot.
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "io/results_file.hpp"
+#include "peri/bonds.hpp"
+#include "peri/particles.hpp"
+#include "scene/scene.hpp"
+
+namespace periship::app {
+
+class NumericalInstability : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class RunGuard {
+ public:
+  // Speed limit: 50 m/s plus 10 times the fastest motion the scene prescribes (loaders, the
+  // ship); PD ice in these scenes moves at a few m/s at most.
+  explicit RunGuard(const scene::Scene& sc);
+
+  // Checks every point at time t (step). On a failure writes the last good state (from the
+  // previous check that passed) as a snapshot into `out` and throws NumericalInstability.
+  void check(const peri::Particles& p, const peri::Bonds& b, const peri::FamilyOptions& f, double t, std::int64_t step,
+             io::ResultsFile& out);
+  double speed_limit() const { return limit_; }
+
+ private:
+  double limit_;
+  std::vector<double> x_, y_, z_;  // positions at the last good check
+  double good_time_ = 0.0;
+  std::int64_t good_step_ = -1;
+};
+
+}  // namespace periship::app
