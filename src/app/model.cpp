@@ -87,9 +87,7 @@ Model build_model(const scene::Scene& sc) {
   }
   if (sc.contact.ice_ice) {
     // c of the finest body (the stiffest contact) when bodies differ in spacing.
-    double finest = sc.bodies.front().spacing;
-    for (const auto& b : sc.bodies) finest = std::min(finest, b.spacing);
-    const double delta = sc.family.horizon_factor * finest;
+    const double delta = sc.family.horizon_factor * finest_spacing(sc);
     m.ice_contact.emplace(sc.contact.ice, peri::micromodulus(solid.material, delta), solid.material.law.s0_compression);
   }
   // With contact, the stable step also budgets the contact springs a point may hold.
@@ -98,6 +96,12 @@ Model build_model(const scene::Scene& sc) {
                                      : peri::stable_time_step(solid.points, solid.bonds, solid.material.density);
   m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
   return m;
+}
+
+double finest_spacing(const scene::Scene& sc) {
+  double finest = sc.bodies.front().spacing;
+  for (const auto& b : sc.bodies) finest = std::min(finest, b.spacing);
+  return finest;
 }
 
 int condition_on(const std::vector<peri::BoundaryCondition>& conditions, const std::string& region) {

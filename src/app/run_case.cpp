@@ -13,6 +13,7 @@
 #include "app/rubble_report.hpp"
 #include "app/run_coupled.hpp"
 #include "app/run_guard.hpp"
+#include "app/snapshot.hpp"
 #include "app/run_ship.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_file.hpp"
@@ -52,15 +53,6 @@ std::vector<std::string> history_columns(const Model& m, const LoadAnalysis& ana
   if (m.ice_contact) cols.push_back("contact_J");
   cols.push_back("broken_bond_fraction");
   return cols;
-}
-
-void write_snapshot(io::ResultsFile& out, const Model& m, double t, std::int64_t step) {
-  const auto& p = m.solid.points;
-  const std::size_t n = p.size();
-  std::vector<double> ux(n), uy(n), uz(n);
-  for (std::size_t i = 0; i < n; ++i) { ux[i] = p.x[i] - p.x0[i]; uy[i] = p.y[i] - p.y0[i]; uz[i] = p.z[i] - p.z0[i]; }
-  const auto phi = peri::damage(p, m.solid.bonds, m.solid.family);
-  out.write_snapshot(t, step, io::SnapshotFields{p.x, p.y, p.z, ux, uy, uz, phi});
 }
 
 void common_summary(io::Json& s, const scene::Scene& sc, const Model& m, std::int64_t steps, double sim_time,
@@ -126,23 +118,23 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     out.append_history("loads", row);
   };
   record();
-  if (sc.output.snapshots > 0) write_snapshot(out, m, 0.0, 0);
+  if (sc.output.snapshots > 0) write_snapshot(out, m.solid, 0.0, 0);
   RunGuard guard(sc);
-  guard.check(m.solid.points, m.solid.bonds, m.solid.family, 0.0, 0, out);
+  guard.check(m.solid, 0.0, 0, out);
   while (step < steps) {
     verlet.step(dt);
     ++step;
     if (step % sc.output.history_every == 0) {
-      guard.check(m.solid.points, m.solid.bonds, m.solid.family, verlet.time(), step, out);
+      guard.check(m.solid, verlet.time(), step, out);
       record();
       if (analysis.finished(sc.solver.stop_after_drop)) break;
     }
-    if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) write_snapshot(out, m, verlet.time(), step);
+    if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) write_snapshot(out, m.solid, verlet.time(), step);
     progress.update(static_cast<long>(step), static_cast<long>(steps), verlet.time());
   }
   progress.done();
   const double wall = timer.seconds();
-  if (sc.output.snapshots > 0) write_snapshot(out, m, verlet.time(), step);
+  if (sc.output.snapshots > 0) write_snapshot(out, m.solid, verlet.time(), step);
   common_summary(summary, sc, m, step, verlet.time(), wall, static_cast<double>(m.solid.bonds.size()) * static_cast<double>(step));
   analysis.summarise(summary);
   write_rubble_summary(summary, sc, m);
@@ -175,7 +167,7 @@ void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& s
     summary["max_rel_error"] = line.max_rel_error;
     if (shear) summary["max_rel_error_timoshenko"] = line.max_rel_error_timoshenko;
   }
-  if (sc.output.snapshots > 0) write_snapshot(out, m, 0.0, r.iterations);
+  if (sc.output.snapshots > 0) write_snapshot(out, m.solid, 0.0, r.iterations);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "app/progress.hpp"
 #include "app/run_guard.hpp"
+#include "app/snapshot.hpp"
 #include "coupling/ship_ice_coupling.hpp"
 #include "peri/material.hpp"
 #include "peri/measures.hpp"
@@ -60,8 +61,7 @@ struct LoadRecord {
 bool is_coupled(const scene::Scene& sc) { return sc.ship.has_value() && !sc.bodies.empty(); }
 
 coupling::HullContact hull_contact_for(const scene::Scene& sc, const Model& m, const ship::HullMesh& body_mesh) {
-  double finest = sc.bodies.front().spacing;  // c of the finest body: the stiffest contact
-  for (const auto& b : sc.bodies) finest = std::min(finest, b.spacing);
+  const double finest = finest_spacing(sc);  // c of the finest body: the stiffest contact
   const double c = peri::micromodulus(m.solid.material, sc.family.horizon_factor * finest);
   return coupling::HullContact(body_mesh, sc.contact.hull, c, finest, m.solid.material.density);
 }
@@ -99,12 +99,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
                                  "contact_J", "water_potential_J", "ship_kinetic_J", "energy_residual_J",
                                  "momentum_error_kg_m_per_s", "broken_bond_fraction", "ice_mean_velocity_x_m_per_s"});
   const std::int64_t snap_every = sc.output.snapshots > 1 ? std::max<std::int64_t>(1, steps / (sc.output.snapshots - 1)) : steps + 1;
-  auto snapshot = [&](std::int64_t step) {
-    const auto& p = ice.points;
-    std::vector<double> ux(p.size()), uy(p.size()), uz(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) { ux[i] = p.x[i] - p.x0[i]; uy[i] = p.y[i] - p.y0[i]; uz[i] = p.z[i] - p.z0[i]; }
-    out.write_snapshot(coupled.time(), step, io::SnapshotFields{p.x, p.y, p.z, ux, uy, uz, peri::damage(p, ice.bonds, ice.family)});
-  };
+  auto snapshot = [&](std::int64_t step) { write_snapshot(out, ice, coupled.time(), step); };
   LoadRecord load;
   auto record_load = [&] {
     const auto& r = coupled.contact();
@@ -136,13 +131,13 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   const auto start = std::chrono::steady_clock::now();
   std::int64_t step = 0;
   RunGuard guard(sc);
-  guard.check(ice.points, ice.bonds, ice.family, coupled.time(), 0, out);
+  guard.check(ice, coupled.time(), 0, out);
   while (step < steps) {
     coupled.substep(dt);
     ++step;
     record_load();
     if (step % sc.output.history_every == 0 || step == steps) {
-      guard.check(ice.points, ice.bonds, ice.family, coupled.time(), step, out);
+      guard.check(ice, coupled.time(), step, out);
       record_state();
     }
     if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) snapshot(step);

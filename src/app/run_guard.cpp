@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "peri/measures.hpp"
+#include "app/snapshot.hpp"
 
 namespace periship::app {
 
@@ -16,8 +16,8 @@ RunGuard::RunGuard(const scene::Scene& sc) {
   limit_ = 50.0 + 10.0 * fastest;
 }
 
-void RunGuard::check(const peri::Particles& p, const peri::Bonds& b, const peri::FamilyOptions& f, double t,
-                     std::int64_t step, io::ResultsFile& out) {
+void RunGuard::check(const peri::Solid& solid, double t, std::int64_t step, io::ResultsFile& out) {
+  const peri::Particles& p = solid.points;
   const double limit2 = limit_ * limit_;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
@@ -31,10 +31,7 @@ void RunGuard::check(const peri::Particles& p, const peri::Bonds& b, const peri:
     else
       m << "has a non-finite position or velocity";
     if (good_step_ >= 0) {
-      const std::size_t n = p.size();
-      std::vector<double> ux(n), uy(n), uz(n);
-      for (std::size_t k = 0; k < n; ++k) { ux[k] = x_[k] - p.x0[k]; uy[k] = y_[k] - p.y0[k]; uz[k] = z_[k] - p.z0[k]; }
-      out.write_snapshot(good_time_, good_step_, io::SnapshotFields{x_, y_, z_, ux, uy, uz, peri::damage(p, b, f)});
+      write_snapshot(out, solid, x_, y_, z_, good_time_, good_step_);
       out.flush();
       m << "; the last good state (t = " << good_time_ << " s, step " << good_step_ << ") is the last snapshot in results.h5";
     }

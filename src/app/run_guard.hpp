@@ -7,8 +7,7 @@
 #include <vector>
 
 #include "io/results_file.hpp"
-#include "peri/bonds.hpp"
-#include "peri/particles.hpp"
+#include "peri/solid.hpp"
 #include "scene/scene.hpp"
 
 namespace periship::app {
@@ -26,8 +25,7 @@ class RunGuard {
 
   // Checks every point at time t (step). On a failure writes the last good state (from the
   // previous check that passed) as a snapshot into `out` and throws NumericalInstability.
-  void check(const peri::Particles& p, const peri::Bonds& b, const peri::FamilyOptions& f, double t, std::int64_t step,
-             io::ResultsFile& out);
+  void check(const peri::Solid& solid, double t, std::int64_t step, io::ResultsFile& out);
   double speed_limit() const { return limit_; }
 
  private:

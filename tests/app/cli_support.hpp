@@ -1,8 +1,11 @@
 #pragma once
 // Runs the periship binary as a user would and captures its exit code and output.
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,6 +34,17 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("periship_test_" + std::to_string(getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   return dir;
+}
+
+// Reads one number from summary.json (flat keys only: enough for these figures); NaN if absent.
+inline double summary_value(const std::filesystem::path& dir, const std::string& key) {
+  std::ifstream in(dir / "summary.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const auto at = text.find("\"" + key + "\":");
+  if (at == std::string::npos) return NAN;
+  return std::stod(text.substr(at + key.size() + 3));
 }
 
 inline std::string source_path(const std::string& rel) { return std::string(PERISHIP_SOURCE_DIR) + "/" + rel; }

@@ -13,16 +13,6 @@
 using namespace periship::test;
 
 namespace {
-// Reads one number from summary.json (flat keys only: enough for these figures).
-double summary_value(const std::filesystem::path& dir, const std::string& key) {
-  std::ifstream in(dir / "summary.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  const auto at = text.find("\"" + key + "\":");
-  if (at == std::string::npos) return NAN;
-  return std::stod(text.substr(at + key.size() + 3));
-}
 double run_and_read(const std::string& name, const std::string& case_file, const std::string& sets,
                     const std::string& key, std::filesystem::path* dir_out = nullptr) {
   const auto dir = fresh_dir(name);

@@ -18,18 +18,10 @@
 
 using namespace periship;
 using periship::test::near_rel;
+using periship::test::summary_value;
 
 namespace {
 
-double summary_value(const std::filesystem::path& dir, const std::string& key) {
-  std::ifstream in(dir / "summary.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  const auto at = text.find("\"" + key + "\":");
-  if (at == std::string::npos) return NAN;
-  return std::stod(text.substr(at + key.size() + 3));
-}
 
 // ITTC-1957 written out again, independently of ship::ResistanceModel.
 double ittc_speed(double thrust, double rho, double S, double L, double k, double nu) {
