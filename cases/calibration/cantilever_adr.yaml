@@ -4,8 +4,12 @@
 # point layer. Figure: the centre-line deflection against Euler-Bernoulli,
 # w(x) = F x^2 (3L - x) / (6 E I), I = b h^3 / 12; max_rel_error away from both ends, where
 # "away" leaves out one beam depth plus one horizon (90 mm) at each end: Saint-Venant's end
-# zone of the clamp and of the spread load. The beam is stocky (L/h = 9.3), so summary.json
-# also gives max_rel_error_timoshenko against the deflection with shear (Cowper's kappa).
+# zone of the clamp and of the spread load. x runs from the centres of the last held layer
+# (x = -2.5 mm) to the centres of the loaded layer (697.5 mm), L = 700 mm: the bonds from free
+# points to held points deform over their whole length, so the discrete beam is clamped at the
+# held points' centres, not at the region's face (README, "ADR cases"). The beam is stocky
+# (L/h = 9.3), so summary.json also gives max_rel_error_timoshenko against the deflection with
+# shear (Cowper's kappa).
 #   periship run cases/calibration/cantilever_adr.yaml --out out/cantilever
 #   /usr/bin/python3 tools/plot_centre_line.py out/cantilever
 name: cantilever_adr
@@ -44,6 +48,6 @@ analysis:
   width: 75 mm
   height: 75 mm
   deflection_axis: z
-  line_start: [0 mm, 37.5 mm, 37.5 mm]
-  line_end: [700 mm, 37.5 mm, 37.5 mm]
+  line_start: [-2.5 mm, 37.5 mm, 37.5 mm]   # centres of the last held layer
+  line_end: [697.5 mm, 37.5 mm, 37.5 mm]    # centres of the loaded layer
   exclude_ends: 90 mm

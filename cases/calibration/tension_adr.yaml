@@ -2,7 +2,10 @@
 # relaxation: bar 70 x 70 x 175 mm (14 x 14 x 35 points, dx = 5 mm) held by three fixed point
 # layers beyond z = 0 and pulled by F = 500 N spread as a body-force density over its last
 # point layer. Figure: the centre-line displacement against the elastic bar u = F z / (E A);
-# max_rel_error over the bar away from both ends (2 horizons left out at each end).
+# max_rel_error over the bar away from both ends (3 horizons left out at each end). z runs from
+# the centres of the last held layer (z = -2.5 mm) to the centres of the loaded layer, as in the
+# cantilever (README, "ADR cases"); the clamp also holds the bar's end from contracting sideways,
+# which stiffens the first few layers (a Saint-Venant zone of its own), hence 3 horizons.
 #   periship run cases/calibration/tension_adr.yaml --out out/tension
 #   /usr/bin/python3 tools/plot_centre_line.py out/tension
 name: tension_adr
@@ -39,6 +42,6 @@ analysis:
   kind: bar_tension
   force: 500 N
   area: 4900 mm^2
-  line_start: [35 mm, 35 mm, 0 mm]
-  line_end: [35 mm, 35 mm, 175 mm]
-  exclude_ends: 30 mm
+  line_start: [35 mm, 35 mm, -2.5 mm]   # centres of the last held layer
+  line_end: [35 mm, 35 mm, 172.5 mm]    # centres of the loaded layer
+  exclude_ends: 45 mm

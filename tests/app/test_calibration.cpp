@@ -55,15 +55,15 @@ TEST(Calibration, BendingBreaksAtTheBottomAndDropsBrittly) {
   EXPECT_GT(summary_value(dir, "load_drop_after_peak"), 0.5);
 }
 
-TEST(Calibration, CantileverAdrMatchesTimoshenkoAwayFromTheEnds) {
+TEST(Calibration, CantileverAdrMatchesEulerBernoulliAwayFromTheEnds) {
   // The case itself (about 2 minutes: ADR needs ~28,000 iterations on a 140-point beam).
-  // Against Timoshenko (bending + shear) the error away from the ends (one depth plus one
-  // horizon left out) is under the issue's 5 % (measured 4.87 %). Against Euler-Bernoulli,
-  // which the issue names, it is 9.6 %: the beam is stocky (L/h = 9.3) and shear adds up to
-  // 6 % near the clamp (README, "ADR cases"); 10 % pins that figure.
+  // Away from the ends (one depth plus one horizon left out), against Euler-Bernoulli, which
+  // the issue names: under its 5 % (measured 4.19 %, nearly all of it the shear deflection of
+  // a stocky beam, L/h = 9.3). Against Timoshenko (bending + shear): measured 0.55 %, 1 % pins
+  // it (README, "ADR cases").
   std::filesystem::path dir;
   const double timoshenko = run_and_read("cantilever", "cases/calibration/cantilever_adr.yaml", "",
                                          "max_rel_error_timoshenko", &dir);
-  EXPECT_LT(timoshenko, 0.05);
-  EXPECT_LT(summary_value(dir, "max_rel_error"), 0.10);
+  EXPECT_LT(timoshenko, 0.01);
+  EXPECT_LT(summary_value(dir, "max_rel_error"), 0.05);
 }
