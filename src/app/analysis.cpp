@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
+#include <stdexcept>
 
 
 namespace periship::app {
@@ -92,6 +94,18 @@ void LoadAnalysis::summarise(io::Json& s) const {
     s["first_damage_x_m"] = first_damage_x_;
     s["first_damage_stress_Pa"] = 3.0 * first_damage_load_ * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height);
   }
+}
+
+std::vector<double> LoadAnalysis::state() const {
+  return {peak_load_, peak_time_, peak_displacement_, last_load_, peak_kinetic_ratio_, min_load_after_peak_,
+          broken_fraction_, first_damage_time_, first_damage_height_, first_damage_x_, first_damage_load_};
+}
+
+void LoadAnalysis::restore(const std::vector<double>& s) {
+  double* fields[] = {&peak_load_, &peak_time_, &peak_displacement_, &last_load_, &peak_kinetic_ratio_, &min_load_after_peak_,
+                      &broken_fraction_, &first_damage_time_, &first_damage_height_, &first_damage_x_, &first_damage_load_};
+  if (s.size() != std::size(fields)) throw std::runtime_error("checkpoint: the load analysis state has the wrong length");
+  for (std::size_t k = 0; k < s.size(); ++k) *fields[k] = s[k];
 }
 
 CentreLine centre_line_check(const scene::Scene& sc, const Model& m) {

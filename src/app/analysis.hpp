@@ -26,6 +26,9 @@ class LoadAnalysis {
   // load's swing in the first stress waves would end a run before anything broke.
   bool finished(double stop_after_drop) const;
   void summarise(io::Json& summary) const;
+  // What it has seen so far, for checkpoints (the same numbers back give the same figures).
+  std::vector<double> state() const;
+  void restore(const std::vector<double>& state);
 
  private:
   double load(const std::vector<peri::Vec3>& reactions) const;

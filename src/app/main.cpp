@@ -1,8 +1,9 @@
 // periship command line.
-//   periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite]
+//   periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite | --resume]
 //   periship check CASE.yaml [--set key.path=value ...]
 //   periship sweep CASE.yaml --vary key.path=v1,v2,... [--vary ...] --out DIR [--jobs N] [...]
-// Exit codes: 0 done, 2 bad input (the message names the file, line and key), 1 other failure.
+// Exit codes: 0 done, 2 bad input (the message names the file, line and key), 3 numerically
+// unstable (the last good state is in results.h5), 1 other failure.
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -17,7 +18,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage:\n"
-    "  periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite] [--quiet]\n"
+    "  periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite | --resume]\n"
+    "               [--quiet]\n"
     "  periship check CASE.yaml [--set key.path=value ...]\n"
     "  periship sweep CASE.yaml --vary key.path=v1,v2,... [--vary ...] --out DIR [--jobs N] [--set ...]\n"
     "                 [--threads N] [--overwrite]\n";
@@ -76,6 +78,8 @@ int main(int argc, char** argv) {
       sweep.jobs = static_cast<int>(n);
     } else if (a == "--overwrite") {
       o.overwrite = true;
+    } else if (a == "--resume" && command == "run") {
+      o.resume = true;
     } else if (a == "--quiet") {
       o.progress = false;
     } else if (!a.empty() && a[0] == '-') {
@@ -98,5 +102,6 @@ int main(int argc, char** argv) {
     return periship::app::run_sweep(sweep);
   }
   if (o.out_dir.empty()) return usage_error("run needs --out DIR");
+  if (o.resume && o.overwrite) return usage_error("--resume continues the run in --out; it cannot be combined with --overwrite");
   return periship::app::run_case(o);
 }

@@ -160,7 +160,8 @@ std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
     << YAML::Key << "adr_tolerance" << YAML::Value << s.adr_tolerance << YAML::EndMap;
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap
     << YAML::Key << "history_every" << YAML::Value << sc.output.history_every
-    << YAML::Key << "snapshots" << YAML::Value << sc.output.snapshots << YAML::EndMap;
+    << YAML::Key << "snapshots" << YAML::Value << sc.output.snapshots
+    << YAML::Key << "checkpoint_interval" << YAML::Value << sc.output.checkpoint_interval << YAML::EndMap;
   const auto& a = sc.analysis;
   e << YAML::Key << "analysis" << YAML::Value << YAML::BeginMap
     << YAML::Key << "kind" << YAML::Value << std::string(scene::to_string(a.kind));

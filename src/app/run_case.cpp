@@ -4,9 +4,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "app/analysis.hpp"
+#include "app/checkpoint.hpp"
 #include "app/model.hpp"
 #include "app/progress.hpp"
 #include "app/resolved_case.hpp"
@@ -84,7 +87,8 @@ void common_summary(io::Json& s, const scene::Scene& sc, const Model& m, std::in
   s["ledger"] = ledger;
 }
 
-void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on) {
+void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on,
+                Continuation& cont) {
   LoadAnalysis analysis(sc, m);
   out.define_history("loads", history_columns(m, analysis));
   peri::VerletIntegrator verlet(m.solid, m.conditions);
@@ -93,7 +97,6 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     verlet.add_force_stage([&m](peri::Particles& p, double) { m.ice_contact->add_forces(p, m.solid.bonds); });
   if (m.water && m.water->any())
     verlet.add_force_stage([&m](peri::Particles& p, double) { m.water->add_forces(p, m.solid.bonds); });
-  verlet.start(0.0);
   const double dt = m.time_step;
   const std::int64_t steps = sc.solver.max_steps > 0 ? sc.solver.max_steps
                                                      : static_cast<std::int64_t>(std::ceil(sc.solver.end_time / dt - 1e-9));
@@ -117,10 +120,35 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     row.push_back(now.broken_fraction);
     out.append_history("loads", row);
   };
-  record();
-  if (sc.output.snapshots > 0) write_snapshot(out, m.solid, 0.0, 0);
+  auto save_checkpoint = [&] {
+    out.flush();  // results.h5 must hold at least what the checkpoint says it does
+    io::StateWriter w(cont.checkpoint);
+    save_position(w, cont.resolved_case, position_of(out, step, {"loads"}));
+    save_solid(w, m.solid);
+    if (m.ice_contact) save_ice_contact(w, *m.ice_contact);
+    if (m.water) save_water(w, *m.water);
+    w.put("time", verlet.time());
+    const auto a = analysis.state();
+    w.put("load_analysis", std::span<const double>(a));
+    w.commit();
+  };
+  if (cont.from) {
+    const io::StateReader& r = *cont.from;
+    restore_solid(r, m.solid);
+    if (m.ice_contact) restore_ice_contact(r, *m.ice_contact);
+    if (m.water) restore_water(r, *m.water);
+    verlet.resume_at(r.scalar("time"));
+    analysis.restore(r.doubles("load_analysis"));
+    out.truncate(cont.at.history_rows, cont.at.snapshots);
+    step = cont.at.step;
+  } else {
+    verlet.start(0.0);
+    record();
+    if (sc.output.snapshots > 0) write_snapshot(out, m.solid, 0.0, 0);
+  }
   RunGuard guard(sc);
-  guard.check(m.solid, 0.0, 0, out);
+  guard.check(m.solid, verlet.time(), step, out);
+  CheckpointClock clock(cont.interval);
   while (step < steps) {
     verlet.step(dt);
     ++step;
@@ -130,6 +158,12 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
       if (analysis.finished(sc.solver.stop_after_drop)) break;
     }
     if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) write_snapshot(out, m.solid, verlet.time(), step);
+    // After everything this step writes: the checkpoint's position in results.h5 is then
+    // exactly the end of this step.
+    if (clock.due()) {
+      save_checkpoint();
+      clock.reset();
+    }
     progress.update(static_cast<long>(step), static_cast<long>(steps), verlet.time());
   }
   progress.done();
@@ -172,16 +206,58 @@ void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& s
 
 }  // namespace
 
+namespace {
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// --resume: DIR must hold an unfinished run of this same case. With a checkpoint, the run
+// continues from it; without one (killed before the first), it starts again from the top.
+void prepare_resume(const RunOptions& o, Continuation& cont) {
+  const fs::path dir = o.out_dir;
+  auto refuse = [&](const std::string& why) { throw scene::InputError("--out", 0, "--resume", why); };
+  if (!fs::exists(dir / "case.resolved.yaml")) refuse("'" + dir.string() + "' holds no run to resume");
+  if (fs::exists(dir / "summary.json"))
+    refuse("the run in '" + dir.string() + "' is complete (summary.json is there); nothing to resume");
+  if (fs::exists(cont.checkpoint) && fs::exists(dir / "results.h5")) {
+    try {
+      cont.from = std::make_unique<io::StateReader>(cont.checkpoint);
+    } catch (const std::exception& e) {
+      refuse(std::string(e.what()) + "; start a new run");
+    }
+    cont.at = restore_position(*cont.from, cont.resolved_case, cont.checkpoint);
+    return;
+  }
+  if (read_text(dir / "case.resolved.yaml") != cont.resolved_case)
+    refuse("the run in '" + dir.string() + "' is of another case; resume with the same case file and --set options");
+  for (const char* f : {"results.h5", "results.xdmf"}) fs::remove(dir / f);  // no checkpoint yet: from the top
+  std::cerr << "periship: no checkpoint in " << dir.string() << " yet; the run starts again from the beginning\n";
+}
+
+}  // namespace
+
 int run_case(const RunOptions& o) {
   scene::Scene sc;
   Model m;
+  Continuation cont;
   try {
     sc = scene::read_scene(o.case_file, o.overrides);
-    prepare_output_dir(o.out_dir, o.overwrite);
-    if (is_ship_only(sc)) return run_ship(sc, o);
+    if (!o.resume) prepare_output_dir(o.out_dir, o.overwrite);
+    if (is_ship_only(sc)) {
+      if (o.resume) throw scene::InputError("--resume", 0, "--resume", "a ship-only run is not checkpointed; run it again");
+      return run_ship(sc, o);
+    }
     if (o.threads > 0) omp_set_num_threads(o.threads);
     m = build_model(sc);
     if (is_coupled(sc)) set_coupled_time_step(sc, m);
+    cont.checkpoint = checkpoint_path(o.out_dir);
+    cont.resolved_case = resolved_case_yaml(sc, &m);
+    cont.interval = sc.solver.method == scene::Method::Verlet ? sc.output.checkpoint_interval : 0.0;
+    if (o.resume) prepare_resume(o, cont);
   } catch (const scene::InputError& e) {
     std::cerr << "periship: " << e.what() << "\n";
     return 2;
@@ -190,24 +266,31 @@ int run_case(const RunOptions& o) {
     fs::create_directories(o.out_dir);
     const fs::path h5 = o.out_dir / "results.h5";
     if (o.overwrite)
-      for (const char* f : {"results.h5", "results.xdmf", "summary.json", "case.resolved.yaml"}) fs::remove(o.out_dir / f);
-    io::write_text_file_atomically(o.out_dir / "case.resolved.yaml", resolved_case_yaml(sc, &m));
+      for (const char* f : {"results.h5", "results.xdmf", "summary.json", "case.resolved.yaml", "checkpoint.h5"})
+        fs::remove(o.out_dir / f);
+    if (!o.resume) io::write_text_file_atomically(o.out_dir / "case.resolved.yaml", cont.resolved_case);
     std::cerr << "periship: " << sc.name << ": " << m.solid.points.size() << " points, " << m.solid.bonds.size() / 2
-              << " bonds, dt = " << m.time_step << " s, " << omp_get_max_threads() << " threads\n";
+              << " bonds, dt = " << m.time_step << " s, " << omp_get_max_threads() << " threads";
+    if (cont.from) std::cerr << ", resumed at step " << cont.at.step;
+    std::cerr << "\n";
     io::Json summary = io::Json::object();
     {
-      io::ResultsFile out(h5);
-      std::vector<int> body(m.solid.points.body.begin(), m.solid.points.body.end());
-      out.write_point_field_static("body", body);
+      io::ResultsFile out = cont.from ? io::ResultsFile::reopen(h5) : io::ResultsFile(h5);
+      if (!cont.from) {
+        std::vector<int> body(m.solid.points.body.begin(), m.solid.points.body.end());
+        out.write_point_field_static("body", body);
+      }
       if (is_coupled(sc))
-        run_coupled(sc, m, out, summary, o.progress);
+        run_coupled(sc, m, out, summary, o.progress, cont);
       else if (sc.solver.method == scene::Method::Verlet)
-        run_verlet(sc, m, out, summary, o.progress);
+        run_verlet(sc, m, out, summary, o.progress, cont);
       else
         run_adr(sc, m, out, summary, o.progress);
       out.close();
     }
+    if (cont.from) summary["resumed_at_step"] = cont.at.step;
     io::write_text_file_atomically(o.out_dir / "summary.json", summary.dump(2) + "\n");
+    fs::remove(cont.checkpoint);  // the run is complete: nothing left to resume
     std::cerr << "periship: results in " << o.out_dir.string() << "\n";
     return 0;
   } catch (const NumericalInstability& e) {

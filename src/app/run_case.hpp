@@ -12,10 +12,12 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set key.path=value
   int threads = 0;                     // 0: OpenMP's default
   bool overwrite = false;
+  bool resume = false;   // continue the unfinished run in out_dir from its checkpoint
   bool progress = true;  // progress line on stderr for runs longer than a few seconds
 };
 
-// Returns the process exit code: 0 done, 2 bad input (nothing written), 1 other failure.
+// Returns the process exit code: 0 done, 2 bad input (nothing written), 3 numerically
+// unstable (app/run_guard.hpp), 1 other failure.
 // Messages go to stderr.
 int run_case(const RunOptions& options);
 

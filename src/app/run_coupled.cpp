@@ -80,7 +80,8 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m) {
   m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
 }
 
-void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on) {
+void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on,
+                 Continuation& cont) {
   const scene::ShipSpec& spec = *sc.ship;
   const ship::ShipDerived derived = ship::derive_ship(spec);
   ship::Ship vessel(ship::body_config(spec, derived), ship::motion_config(spec, derived));
@@ -89,7 +90,6 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   const double dt = m.time_step, stable = m.stable_time_step;  // set_coupled_time_step
   coupling::ShipIceCoupling coupled(ice, m.conditions, vessel, hull, m.ice_contact ? &*m.ice_contact : nullptr,
                                     m.water ? &*m.water : nullptr);
-  coupled.start();
 
   const std::int64_t steps = sc.solver.max_steps > 0 ? sc.solver.max_steps
                                                      : static_cast<std::int64_t>(std::ceil(sc.solver.end_time / dt - 1e-9));
@@ -124,14 +124,46 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   std::cerr << "periship: coupled: ship " << derived.triangles << " triangles, mass " << derived.mass << " kg, "
             << hull.triangles_per_cell_max() << " triangles per contact cell at most, dt = " << dt << " s, " << steps
             << " steps\n";
-  if (sc.output.snapshots > 0) snapshot(0);
-  record_load();
-  record_state();
+  std::int64_t step = 0;
+  auto save_checkpoint = [&] {
+    out.flush();  // results.h5 must hold at least what the checkpoint says it does
+    io::StateWriter w(cont.checkpoint);
+    save_position(w, cont.resolved_case, position_of(out, step, {"ice_load", "coupled"}));
+    save_solid(w, ice);
+    if (m.ice_contact) save_ice_contact(w, *m.ice_contact);
+    if (m.water) save_water(w, *m.water);
+    save_coupled(w, coupled, vessel.body());
+    w.put("load_total", std::span<const double>(load.total));
+    const std::vector<double> stats{load.peak.x(), load.peak.y(), load.peak.z(), load.sum.x(), load.sum.y(), load.sum.z(),
+                                    load.peak_total, load.sum_total};
+    w.put("load_stats", std::span<const double>(stats));
+    w.commit();
+  };
+  if (cont.from) {
+    const io::StateReader& r = *cont.from;
+    restore_solid(r, ice);
+    if (m.ice_contact) restore_ice_contact(r, *m.ice_contact);
+    if (m.water) restore_water(r, *m.water);
+    restore_coupled(r, coupled, vessel.body());
+    load.total = r.doubles("load_total");
+    const auto s = r.doubles("load_stats", 8);
+    load.peak = V3(s[0], s[1], s[2]);
+    load.sum = V3(s[3], s[4], s[5]);
+    load.peak_total = s[6];
+    load.sum_total = s[7];
+    out.truncate(cont.at.history_rows, cont.at.snapshots);
+    step = cont.at.step;
+  } else {
+    coupled.start();
+    if (sc.output.snapshots > 0) snapshot(0);
+    record_load();
+    record_state();
+  }
   Progress progress(progress_on);
   const auto start = std::chrono::steady_clock::now();
-  std::int64_t step = 0;
   RunGuard guard(sc);
-  guard.check(ice, coupled.time(), 0, out);
+  guard.check(ice, coupled.time(), step, out);
+  CheckpointClock clock(cont.interval);
   while (step < steps) {
     coupled.substep(dt);
     ++step;
@@ -141,6 +173,10 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
       record_state();
     }
     if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) snapshot(step);
+    if (clock.due() && step < steps) {  // after everything this step writes
+      save_checkpoint();
+      clock.reset();
+    }
     progress.update(static_cast<long>(step), static_cast<long>(steps), coupled.time());
   }
   progress.done();

@@ -3,6 +3,7 @@
 // (coupling/ship_ice_coupling.hpp). Writes summary.json (ice load peak and mean, load events,
 // the conservation ledger), results.h5 (/history/ice_load every step, /history/coupled,
 // snapshots) and case.resolved.yaml.
+#include "app/checkpoint.hpp"
 #include "app/model.hpp"
 #include "coupling/hull_contact.hpp"
 #include "app/run_case.hpp"
@@ -23,6 +24,8 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m);
 
 // Runs the coupled case on the built ice model (after set_coupled_time_step); fills `summary`.
 // Throws on a run failure.
-void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress);
+// Continues from cont.from when it is set and writes checkpoints every cont.interval seconds.
+void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress,
+                 Continuation& cont);
 
 }  // namespace periship::app

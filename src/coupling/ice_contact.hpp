@@ -47,6 +47,24 @@ class IceContact {
   std::size_t pairs_in_contact(const peri::Particles& p) const;
   std::int64_t rebuilds() const { return rebuilds_; }
 
+  // The pair list and the positions it was built at, for checkpoints: the list depends on the
+  // bonds intact when it was built, so it is saved rather than rebuilt on resume.
+  struct ListState {
+    std::vector<std::int64_t> offset;
+    std::vector<std::int32_t> other;
+    std::vector<double> x, y, z;
+    std::int64_t rebuilds = 0;
+  };
+  ListState list_state() const { return {offset_, other_, x_built_, y_built_, z_built_, rebuilds_}; }
+  void restore_list(ListState s) {
+    offset_ = std::move(s.offset);
+    other_ = std::move(s.other);
+    x_built_ = std::move(s.x);
+    y_built_ = std::move(s.y);
+    z_built_ = std::move(s.z);
+    rebuilds_ = s.rebuilds;
+  }
+
   // Stiffness (N/m^4, as in the stable-step sum) that contacts can add to point i: a budget
   // of kContactsPerPoint springs c_sh V / d, the six faces of a lattice cell pressed at once.
   static constexpr double kContactsPerPoint = 6.0;

@@ -65,6 +65,13 @@ void ShipIceCoupling::start() {
   ledger_.initial_energy = ledger_.total_energy();
 }
 
+void ShipIceCoupling::restore(const State& s) {
+  contact_ = s.contact;
+  ledger_ = s.ledger;
+  verlet_.resume_at(s.time);
+  read_ship_kinematics();
+}
+
 void ShipIceCoupling::substep(double dt) {
   const V3 force_before = contact_.on_ship.force, velocity_before = velocity_;
   const double drag_before = water_ ? water_->last_drag_power() : 0.0;

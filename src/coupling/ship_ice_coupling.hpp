@@ -62,6 +62,16 @@ class ShipIceCoupling {
   void update_energies();
   const peri::VerletIntegrator& ice_integrator() const { return verlet_; }
 
+  // For checkpoints: the last contact result (its wrench is the next step's first ship kick),
+  // the ledger and the clock. restore() goes after the ice points and the ship body.
+  struct State {
+    HullContactResult contact;
+    Ledger ledger;
+    double time = 0.0;
+  };
+  State state() const { return {contact_, ledger_, verlet_.time()}; }
+  void restore(const State& s);
+
  private:
   void read_ship_kinematics();
   void ship_half_kick(double dt);

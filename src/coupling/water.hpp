@@ -61,6 +61,8 @@ class WaterForces {
   bool any() const { return spec_.gravity || spec_.buoyancy || spec_.drag; }
   // Power of the drag forces on the ice at the last add_forces, W (<= 0 in still water).
   double last_drag_power() const { return last_drag_power_; }
+  // Checkpoints: the drag power of the last evaluation enters the next step's trapezoid rule.
+  void restore_last_drag_power(double power) const { last_drag_power_ = power; }
   const WaterSpec& spec() const { return spec_; }
   // Equilibrium draft of a free floe of thickness h: h rho_i / rho_w.
   double draft(double thickness) const { return thickness * ice_density_ / spec_.density; }

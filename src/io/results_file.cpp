@@ -4,6 +4,7 @@
 #include "io/h5_write.hpp"
 #include "io/xdmf_writer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <exception>
@@ -41,6 +42,7 @@ struct ResultsFile::Impl {
   std::map<std::string, HistoryTable> tables;
   std::vector<SnapshotInfo> snapshots;
   std::map<std::size_t, std::string> connectivity;  // point count -> /xdmf index dataset
+  bool reopened = false;  // define_history opens existing tables
 
   void write_pending(HistoryTable& t) {
     const hsize_t n = t.pending.front().size();
@@ -69,6 +71,7 @@ struct ResultsFile::Impl {
     if (it != connectivity.end()) return it->second;
     const std::string name = "polyvertex_" + std::to_string(n);
     const H5Handle group = open_or_create_group(file.get(), "xdmf", path);
+    if (h5_exists(group.get(), name, path)) return connectivity.emplace(n, "/xdmf/" + name).first->second;  // reopened
     std::vector<std::int64_t> index(n);
     std::iota(index.begin(), index.end(), std::int64_t{0});
     const std::array<hsize_t, 1> dims{n};
@@ -87,6 +90,74 @@ ResultsFile::ResultsFile(const std::filesystem::path& h5_path)
                              "' already exists; refusing to overwrite it (choose another --out)");
   impl_->file = h5_own(H5Fcreate(h5_path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
                        H5Fclose, "H5Fcreate", h5_path);
+}
+
+ResultsFile ResultsFile::reopen(const std::filesystem::path& h5_path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  ResultsFile r;
+  r.path_ = h5_path;
+  r.impl_ = std::make_unique<Impl>();
+  Impl& m = *r.impl_;
+  m.path = h5_path;
+  m.reopened = true;
+  const hid_t id = H5Fopen(h5_path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) throw std::runtime_error("cannot reopen results file '" + h5_path.string() + "' to resume the run");
+  m.file = H5Handle(id, H5Fclose);
+  // The snapshots already there, in index order, for results.xdmf.
+  if (h5_exists(m.file.get(), "snapshots", m.path)) {
+    const H5Handle snaps = h5_own(H5Gopen2(m.file.get(), "snapshots", H5P_DEFAULT), H5Gclose, "H5Gopen2 snapshots", m.path);
+    for (std::size_t k = 0;; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%06zu", k);
+      if (!h5_exists(snaps.get(), name, m.path)) break;
+      const H5Handle g = h5_own(H5Gopen2(snaps.get(), name, H5P_DEFAULT), H5Gclose, "H5Gopen2 snapshot", m.path);
+      if (!h5_exists(g.get(), "damage", m.path)) {  // the killed run was writing it: drop it
+        h5_check(H5Ldelete(snaps.get(), name, H5P_DEFAULT), "H5Ldelete snapshot", m.path);
+        break;
+      }
+      double time = 0.0;
+      const H5Handle a = h5_own(H5Aopen(g.get(), "time", H5P_DEFAULT), H5Aclose, "H5Aopen time", m.path);
+      h5_check(H5Aread(a.get(), H5T_NATIVE_DOUBLE, &time), "H5Aread time", m.path);
+      const H5Handle d = h5_own(H5Dopen2(g.get(), "damage", H5P_DEFAULT), H5Dclose, "H5Dopen2 damage", m.path);
+      const H5Handle sp = h5_own(H5Dget_space(d.get()), H5Sclose, "H5Dget_space damage", m.path);
+      const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp.get()));
+      m.snapshots.push_back({std::string("/snapshots/") + name, time, n, n > 0 ? m.connectivity_for(n) : std::string()});
+    }
+  }
+  return r;
+}
+
+std::int64_t ResultsFile::history_rows(const std::string& table) {
+  Impl& m = impl();
+  const auto it = m.tables.find(table);
+  if (it == m.tables.end()) throw std::invalid_argument("ResultsFile: history table '" + table + "' was never defined");
+  return static_cast<std::int64_t>(it->second.written + it->second.pending.front().size());
+}
+
+std::int64_t ResultsFile::snapshot_count() { return static_cast<std::int64_t>(impl().snapshots.size()); }
+
+void ResultsFile::truncate(const std::vector<std::pair<std::string, std::int64_t>>& rows, std::int64_t snapshots) {
+  Impl& m = impl();
+  for (auto& [name, t] : m.tables) m.write_pending(t);
+  for (const auto& [table, n] : rows) {
+    const auto it = m.tables.find(table);
+    if (it == m.tables.end()) throw std::invalid_argument("ResultsFile: history table '" + table + "' was never defined");
+    HistoryTable& t = it->second;
+    const auto keep = static_cast<hsize_t>(n);
+    if (keep > t.written)
+      throw std::runtime_error("results file '" + m.path.string() + "' holds " + std::to_string(t.written) + " rows of '" +
+                               table + "', fewer than the checkpoint's " + std::to_string(n));
+    for (const H5Handle& c : t.columns) h5_check(H5Dset_extent(c.get(), &keep), "H5Dset_extent (truncate)", m.path);
+    t.written = keep;
+  }
+  if (snapshots < static_cast<std::int64_t>(m.snapshots.size())) {
+    for (std::size_t k = static_cast<std::size_t>(snapshots); k < m.snapshots.size(); ++k)
+      h5_check(H5Ldelete(m.file.get(), m.snapshots[k].group.c_str(), H5P_DEFAULT), "H5Ldelete snapshot", m.path);
+    m.snapshots.resize(static_cast<std::size_t>(snapshots));
+  }
+  flush();
+  std::filesystem::path xdmf = m.path;
+  write_xdmf_for_snapshots(xdmf.replace_extension(".xdmf"), m.path.filename().string(), m.snapshots);
 }
 
 ResultsFile::~ResultsFile() {
@@ -125,6 +196,22 @@ void ResultsFile::define_history(const std::string& table, const std::vector<std
   for (const auto& c : columns) check_name(c, "history column");
 
   const H5Handle history = open_or_create_group(m.file.get(), "history", m.path);
+  if (m.reopened && h5_exists(history.get(), table, m.path)) {
+    const H5Handle group = h5_own(H5Gopen2(history.get(), table.c_str(), H5P_DEFAULT), H5Gclose, "H5Gopen2 " + table, m.path);
+    HistoryTable t;
+    for (const auto& c : columns) {
+      if (!h5_exists(group.get(), c, m.path))
+        throw std::runtime_error("results file '" + m.path.string() + "': table '" + table + "' has no column '" + c +
+                                 "' (written by another version of the case?)");
+      t.columns.push_back(h5_own(H5Dopen2(group.get(), c.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2 " + c, m.path));
+      const H5Handle sp = h5_own(H5Dget_space(t.columns.back().get()), H5Sclose, "H5Dget_space " + c, m.path);
+      const auto n = static_cast<hsize_t>(H5Sget_simple_extent_npoints(sp.get()));
+      t.written = t.columns.size() == 1 ? n : std::min(t.written, n);  // a kill between columns: the shortest
+      t.pending.emplace_back().reserve(kHistoryChunk);
+    }
+    m.tables.emplace(table, std::move(t));
+    return;
+  }
   const H5Handle group = open_or_create_group(history.get(), table, m.path);
   write_attribute(group.get(), "columns", columns, m.path);
 

@@ -25,6 +25,10 @@ class ResultsFile {
  public:
   // Creates the file; throws if it already exists (never overwrites a run) or cannot be created.
   explicit ResultsFile(const std::filesystem::path& h5_path);
+  // Reopens an earlier run's file to continue it (periship run --resume): define_history then
+  // opens a table that is already there (it must have the same columns) instead of creating
+  // it, and truncate() drops what was written after the checkpoint.
+  static ResultsFile reopen(const std::filesystem::path& h5_path);
   // Same as close(), but errors are reported on stderr instead of thrown.
   ~ResultsFile();
   ResultsFile(ResultsFile&&) noexcept;
@@ -46,6 +50,12 @@ class ResultsFile {
   // Attributes on the root group; an existing attribute of that name is replaced.
   void set_attribute(const std::string& name, double value);
   void set_attribute(const std::string& name, const std::string& value);
+  // Rows of a history table so far (written and buffered), and snapshots so far.
+  std::int64_t history_rows(const std::string& table);
+  std::int64_t snapshot_count();
+  // Cuts every history table back to rows[table] rows and removes the snapshots from index
+  // `snapshots` on (their groups are unlinked; HDF5 does not reclaim the space).
+  void truncate(const std::vector<std::pair<std::string, std::int64_t>>& rows, std::int64_t snapshots);
   // Writes the buffered history rows and flushes HDF5 to disk: after it returns the file is
   // readable up to this point even if the process dies without running destructors.
   void flush();
@@ -58,6 +68,7 @@ class ResultsFile {
  private:
   struct Impl;
   Impl& impl();
+  ResultsFile() = default;
   std::filesystem::path path_;
   std::unique_ptr<Impl> impl_;
 };

@@ -28,6 +28,9 @@ class VerletIntegrator {
   void evaluate_forces();       // bond forces, reactions, body forces, the force stages
   void second_half(double dt);  // half kick, velocity constraints
   double time() const { return t_; }
+  // Continue from a checkpoint: the points (with their forces f(t)) are already restored, so
+  // only the clock is set; no force evaluation, which would change velocity-dependent forces.
+  void resume_at(double t) { t_ = t; }
   // Reaction force of each constrained region after the last force evaluation, N: the force the
   // rest of the body exerts on the region (sum of V_i f_i of bond forces only).
   const std::vector<Vec3>& reactions() const { return reactions_; }

@@ -227,6 +227,7 @@ void read_output(Section root, Scene& sc) {
   Section o = root.child("output");
   sc.output.history_every = o.integer("history_every", 10, 1, std::int64_t{1} << 40);
   sc.output.snapshots = o.integer("snapshots", 5, 0, 100000);
+  sc.output.checkpoint_interval = o.quantity("checkpoint_interval", Dimension::Time, 300.0, Range::non_negative());
   o.finish();
 }
 

@@ -83,6 +83,9 @@ struct SolverSpec {
 struct OutputSpec {
   std::int64_t history_every = 10;  // steps between history rows
   std::int64_t snapshots = 5;       // snapshots over the run (first and last included)
+  // Wall-clock seconds between checkpoints (DIR/checkpoint.h5, for `periship run --resume`);
+  // 0: none. Verlet and coupled runs only (ADR runs are short and restart instead).
+  double checkpoint_interval = 300.0;
 };
 
 struct AnalysisSpec {

@@ -174,6 +174,38 @@ std::vector<std::array<Vec3, 3>> ShipBody::hull_triangles_world() const {
   return out;
 }
 
+ShipBody::State ShipBody::state() const {
+  State s;
+  s.pose = pose();
+  s.linear_velocity = linear_velocity();
+  s.angular_velocity = angular_velocity();
+  const btTransform& t = impl_->motion->target;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) s.kinematic_target.rotation(r, k) = t.getBasis()[r][k];
+  s.kinematic_target.translation = eig(t.getOrigin());
+  s.time = impl_->time;
+  return s;
+}
+
+void ShipBody::restore(const State& s) {
+  Impl& m = *impl_;
+  btMatrix3x3 b;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) b[r][k] = s.pose.rotation(r, k);
+  const btTransform t(b, bt(s.pose.translation));
+  // Velocities first: setCenterOfMassTransform copies them into the interpolation state.
+  m.body->setLinearVelocity(bt(s.linear_velocity));
+  m.body->setAngularVelocity(bt(s.angular_velocity));
+  // Twice: for a kinematic body the first call stores the old transform as the interpolation
+  // (previous-step) transform, from which Bullet derives the next velocity.
+  m.body->setCenterOfMassTransform(t);
+  m.body->setCenterOfMassTransform(t);
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) b[r][k] = s.kinematic_target.rotation(r, k);
+  m.motion->target = btTransform(b, bt(s.kinematic_target.translation));
+  m.time = s.time;
+}
+
 const HullMesh& ShipBody::body_mesh() const { return impl_->body_mesh; }
 double ShipBody::time() const { return impl_->time; }
 double ShipBody::mass() const { return impl_->cfg.mass; }

@@ -75,6 +75,16 @@ class ShipBody {
 
   double time() const;
   double mass() const;
+
+  // Everything a step depends on, for checkpoints: restoring it continues the motion bitwise.
+  struct State {
+    Pose pose;                 // body frame -> world
+    Vec3 linear_velocity = Vec3::Zero(), angular_velocity = Vec3::Zero();
+    Pose kinematic_target;     // the pose a kinematic body's next step ends at
+    double time = 0.0;
+  };
+  State state() const;
+  void restore(const State& s);
   const ShipBodyConfig& config() const;
   // Hydrostatics at the start of the last step (when on), and the external wrench summed for
   // it (the ice load, say, or the towing force a kinematic ship needs: not applied to it).

@@ -1,0 +1,75 @@
+#pragma once
+// Checkpoints of Verlet and coupled runs (`periship run ... --resume`, issue 8, "Nothing lost").
+// DIR/checkpoint.h5 holds everything the next step depends on: the ice points (positions,
+// velocities and the forces f(t) the next half kick uses), the bond stiffnesses (0 = broken)
+// and released energies, the ice-ice pair list, the water's last drag power, the ship body,
+// the coupling's last contact wrench and ledger, the run's own statistics, and where the
+// history tables and snapshots of results.h5 stood. It is written to checkpoint.h5.tmp and
+// renamed into place, after results.h5 has been flushed. A resumed run continues from it and
+// reaches bitwise the final state of an uninterrupted run, for any thread count.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "coupling/ice_contact.hpp"
+#include "coupling/ship_ice_coupling.hpp"
+#include "coupling/water.hpp"
+#include "io/results_file.hpp"
+#include "io/state_archive.hpp"
+#include "peri/solid.hpp"
+
+namespace periship::app {
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir);
+
+// Where the run stood: its step and how much of results.h5 belongs to it.
+struct RunPosition {
+  std::int64_t step = 0;
+  std::vector<std::pair<std::string, std::int64_t>> history_rows;  // per table
+  std::int64_t snapshots = 0;
+};
+RunPosition position_of(io::ResultsFile& out, std::int64_t step, const std::vector<std::string>& tables);
+
+void save_position(io::StateWriter& w, const std::string& resolved_case, const RunPosition& at);
+// Throws InputError (key --resume) when the checkpoint belongs to another case.
+RunPosition restore_position(const io::StateReader& r, const std::string& resolved_case,
+                             const std::filesystem::path& checkpoint);
+
+void save_solid(io::StateWriter& w, const peri::Solid& s);
+void restore_solid(const io::StateReader& r, peri::Solid& s);
+void save_ice_contact(io::StateWriter& w, const coupling::IceContact& c);
+void restore_ice_contact(const io::StateReader& r, coupling::IceContact& c);
+void save_water(io::StateWriter& w, const coupling::WaterForces& water);
+void restore_water(const io::StateReader& r, const coupling::WaterForces& water);
+// The ship body, then the coupling (its restore reads the ship's kinematics).
+void save_coupled(io::StateWriter& w, const coupling::ShipIceCoupling& c, const ship::ShipBody& body);
+void restore_coupled(const io::StateReader& r, coupling::ShipIceCoupling& c, ship::ShipBody& body);
+
+// How a run is continued and checkpointed, passed to the run loops.
+struct Continuation {
+  std::filesystem::path checkpoint;        // DIR/checkpoint.h5
+  std::string resolved_case;               // the run's identity (case.resolved.yaml)
+  double interval = 0.0;                   // wall seconds between checkpoints, 0: none
+  std::unique_ptr<io::StateReader> from;   // set when resuming from a checkpoint
+  RunPosition at;                          // where that checkpoint stood
+};
+
+// When the next checkpoint is due: every `interval` seconds of wall time (0: never).
+class CheckpointClock {
+ public:
+  explicit CheckpointClock(double interval_s) : interval_(interval_s) {}
+  bool due() const {
+    return interval_ > 0.0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= interval_;
+  }
+  void reset() { last_ = std::chrono::steady_clock::now(); }
+
+ private:
+  double interval_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace periship::app
