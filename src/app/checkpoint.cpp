@@ -162,7 +162,7 @@ void save_coupled(io::StateWriter& w, const coupling::ShipIceCoupling& c, const 
   for (const V3* a : {&l.ice_contact_impulse, &l.ship_contact_impulse, &l.ice_momentum, &l.ship_momentum, &l.initial_momentum})
     put_vec(v, *a);
   for (const double x : {l.ice_kinetic, l.elastic, l.ice_contact, l.hull_contact, l.water_potential, l.ship_kinetic,
-                         l.propulsion_work, l.driven_work, l.drag_work, l.fracture, l.initial_energy})
+                         l.propulsion_work, l.driven_work, l.drag_work, l.fracture, l.initial_energy, l.work_magnitude})
     v.push_back(x);
   v.push_back(s.time);
   w.put("coupling", std::span<const double>(v));
@@ -191,7 +191,7 @@ void restore_coupled(const io::StateReader& r, coupling::ShipIceCoupling& c, shi
   for (V3* a : {&l.ice_contact_impulse, &l.ship_contact_impulse, &l.ice_momentum, &l.ship_momentum, &l.initial_momentum})
     *a = k.vec();
   for (double* x : {&l.ice_kinetic, &l.elastic, &l.ice_contact, &l.hull_contact, &l.water_potential, &l.ship_kinetic,
-                    &l.propulsion_work, &l.driven_work, &l.drag_work, &l.fracture, &l.initial_energy})
+                    &l.propulsion_work, &l.driven_work, &l.drag_work, &l.fracture, &l.initial_energy, &l.work_magnitude})
     *x = k.next();
   s.time = k.next();
   c.restore(s);

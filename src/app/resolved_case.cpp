@@ -152,6 +152,7 @@ std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
   e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap
     << YAML::Key << "method" << YAML::Value << std::string(scene::to_string(s.method))
     << YAML::Key << "safety_factor" << YAML::Value << s.safety_factor
+    << YAML::Key << "energy_growth_limit" << YAML::Value << s.energy_growth_limit
     << YAML::Key << "time_step" << YAML::Value << s.time_step
     << YAML::Key << "end_time" << YAML::Value << s.end_time
     << YAML::Key << "steps" << YAML::Value << s.max_steps

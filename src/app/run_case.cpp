@@ -104,6 +104,21 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   Progress progress(progress_on);
   Timer timer;
   std::int64_t step = 0;
+  // The energy balance the run guard checks: work of the boundary conditions and the water
+  // drag by the trapezoid rule over every step, against the total energy at history steps.
+  struct Balance {
+    double work = 0.0, work_magnitude = 0.0, initial = 0.0, last_power = 0.0, last_constrained_kinetic = 0.0;
+  } balance;
+  auto constrained_kinetic = [&] { return peri::constrained_kinetic_energy(m.solid.points, m.conditions, m.solid.material.density); };
+  auto power_now = [&] {
+    return peri::boundary_power(m.solid.points, m.conditions, verlet.reactions(), verlet.time()) +
+           (m.water ? m.water->last_drag_power() : 0.0);
+  };
+  auto total_energy = [&](double kinetic, double elastic) {
+    return kinetic + elastic + (m.water ? m.water->potential_energy(m.solid.points) : 0.0) +
+           (m.ice_contact ? m.ice_contact->potential_energy(m.solid.points) : 0.0) + peri::released_energy(m.solid.bonds);
+  };
+  double last_growth = 0.0;
   auto record = [&] {
     std::vector<double> row{verlet.time()};
     for (std::size_t c = 0; c < m.conditions.size(); ++c)
@@ -119,6 +134,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     if (m.ice_contact) row.push_back(m.ice_contact->potential_energy(m.solid.points));
     row.push_back(now.broken_fraction);
     out.append_history("loads", row);
+    last_growth = total_energy(now.kinetic, now.elastic) - balance.initial - balance.work;
   };
   auto save_checkpoint = [&] {
     out.flush();  // results.h5 must hold at least what the checkpoint says it does
@@ -128,6 +144,9 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     if (m.ice_contact) save_ice_contact(w, *m.ice_contact);
     if (m.water) save_water(w, *m.water);
     w.put("time", verlet.time());
+    const std::vector<double> b{balance.work, balance.work_magnitude, balance.initial, balance.last_power,
+                                balance.last_constrained_kinetic, last_growth};
+    w.put("energy_balance", std::span<const double>(b));
     const auto a = analysis.state();
     w.put("load_analysis", std::span<const double>(a));
     w.commit();
@@ -138,11 +157,18 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     if (m.ice_contact) restore_ice_contact(r, *m.ice_contact);
     if (m.water) restore_water(r, *m.water);
     verlet.resume_at(r.scalar("time"));
+    const auto b = r.doubles("energy_balance", 6);
+    balance = {b[0], b[1], b[2], b[3], b[4]};
+    last_growth = b[5];
     analysis.restore(r.doubles("load_analysis"));
     out.truncate(cont.at.history_rows, cont.at.snapshots);
     step = cont.at.step;
   } else {
     verlet.start(0.0);
+    balance.initial = total_energy(peri::kinetic_energy(m.solid.points, m.solid.material.density),
+                                   peri::elastic_energy(m.solid.points, m.solid.bonds, m.solid.material.law));
+    balance.last_power = power_now();
+    balance.last_constrained_kinetic = constrained_kinetic();
     record();
     if (sc.output.snapshots > 0) write_snapshot(out, m.solid, 0.0, 0);
   }
@@ -152,9 +178,17 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   while (step < steps) {
     verlet.step(dt);
     ++step;
+    const double power = power_now();
+    const double kinetic = constrained_kinetic();
+    const double dw = 0.5 * dt * (balance.last_power + power) + (kinetic - balance.last_constrained_kinetic);
+    balance.last_constrained_kinetic = kinetic;
+    balance.work += dw;
+    balance.work_magnitude += std::abs(dw);
+    balance.last_power = power;
     if (step % sc.output.history_every == 0) {
-      guard.check(m.solid, verlet.time(), step, out);
       record();
+      guard.check_energy(last_growth, balance.work_magnitude, balance.initial, m.solid, verlet.time(), step, out);
+      guard.check(m.solid, verlet.time(), step, out);
       if (analysis.finished(sc.solver.stop_after_drop)) break;
     }
     if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) write_snapshot(out, m.solid, verlet.time(), step);
@@ -170,6 +204,8 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   const double wall = timer.seconds();
   if (sc.output.snapshots > 0) write_snapshot(out, m.solid, verlet.time(), step);
   common_summary(summary, sc, m, step, verlet.time(), wall, static_cast<double>(m.solid.bonds.size()) * static_cast<double>(step));
+  summary["ledger"]["boundary_work_J"] = balance.work;
+  summary["ledger"]["energy_growth_J"] = last_growth;
   analysis.summarise(summary);
   write_rubble_summary(summary, sc, m);
 }

@@ -169,8 +169,10 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
     ++step;
     record_load();
     if (step % sc.output.history_every == 0 || step == steps) {
-      guard.check(ice, coupled.time(), step, out);
       record_state();
+      const auto& l = coupled.ledger();
+      guard.check_energy(l.residual(), l.work_magnitude, l.initial_energy, ice, coupled.time(), step, out);
+      guard.check(ice, coupled.time(), step, out);
     }
     if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) snapshot(step);
     if (clock.due() && step < steps) {  // after everything this step writes
@@ -224,6 +226,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   ledger["propulsion_work_J"] = l.propulsion_work;
   ledger["driven_hull_work_J"] = l.driven_work;
   ledger["drag_work_J"] = l.drag_work;
+  ledger["work_magnitude_J"] = l.work_magnitude;
   ledger["fracture_J"] = l.fracture;
   ledger["initial_energy_J"] = l.initial_energy;
   ledger["energy_residual_J"] = l.residual();

@@ -3,6 +3,7 @@
 // could make it, stops the run (exit code 3) with what, where (point, body) and when, after
 // the last good state has been written to results.h5 as a snapshot.
 #include <cstdint>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -26,10 +27,21 @@ class RunGuard {
   // Checks every point at time t (step). On a failure writes the last good state (from the
   // previous check that passed) as a snapshot into `out` and throws NumericalInstability.
   void check(const peri::Solid& solid, double t, std::int64_t step, io::ResultsFile& out);
+  // Energy: `growth` is the total energy (kinetic, elastic, contact, water potential, ship
+  // kinetic) plus the fracture energy, minus its start and minus the work put in (a ledger's
+  // residual); `work` the magnitude of all work put in so far, `initial` the starting total.
+  // Damping, friction and drag only lower it; it grows when the integration does. Fails when
+  // growth > solver.energy_growth_limit * work + 1e-3 |initial| + 1e-9 J (the floor: round-off
+  // of a large constant such as the water potential). Call before check() at the same step, so
+  // the last good state stays the previous check's; a non-finite value is left to check().
+  void check_energy(double growth, double work, double initial, const peri::Solid& solid, double t, std::int64_t step,
+                    io::ResultsFile& out);
   double speed_limit() const { return limit_; }
 
  private:
+  [[noreturn]] void fail(std::ostringstream& message, const peri::Solid& solid, io::ResultsFile& out) const;
   double limit_;
+  double energy_limit_;
   std::vector<double> x_, y_, z_;  // positions at the last good check
   double good_time_ = 0.0;
   std::int64_t good_step_ = -1;

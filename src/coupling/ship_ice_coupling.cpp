@@ -1,5 +1,7 @@
 #include "coupling/ship_ice_coupling.hpp"
 
+#include <cmath>
+
 #include "peri/measures.hpp"
 
 namespace periship::coupling {
@@ -81,8 +83,11 @@ void ShipIceCoupling::substep(double dt) {
   ship_.step(dt);           // 3
   // Work of thrust minus resistance over the step, at the step's mean surge speed (a driven
   // ship's propulsion is outside the balance: its work on the ice is driven_work).
-  if (!ship_.body().config().kinematic)
-    ledger_.propulsion_work += (ship_.last_thrust() - ship_.last_resistance()) * 0.5 * (u0 + ship_.surge_speed()) * dt;
+  if (!ship_.body().config().kinematic) {
+    const double w = (ship_.last_thrust() - ship_.last_resistance()) * 0.5 * (u0 + ship_.surge_speed()) * dt;
+    ledger_.propulsion_work += w;
+    ledger_.work_magnitude += std::abs(w);
+  }
   read_ship_kinematics();   // 4
   verlet_.evaluate_forces();  // 5 (bonds, ice-ice contact, ship-ice contact, water)
   verlet_.second_half(dt);  // 6
@@ -91,9 +96,16 @@ void ShipIceCoupling::substep(double dt) {
   update_momenta();         // 8
   // Work over the step by the trapezoid rule: a driven hull on the ice (the ice feels minus
   // the force on the hull), and the water drag.
-  if (ship_.body().config().kinematic)
-    ledger_.driven_work -= 0.5 * dt * (force_before.dot(velocity_before) + contact_.on_ship.force.dot(velocity_));
-  if (water_) ledger_.drag_work += 0.5 * dt * (drag_before + water_->last_drag_power());
+  if (ship_.body().config().kinematic) {
+    const double w = -0.5 * dt * (force_before.dot(velocity_before) + contact_.on_ship.force.dot(velocity_));
+    ledger_.driven_work += w;
+    ledger_.work_magnitude += std::abs(w);
+  }
+  if (water_) {
+    const double w = 0.5 * dt * (drag_before + water_->last_drag_power());
+    ledger_.drag_work += w;
+    ledger_.work_magnitude += std::abs(w);
+  }
 }
 
 }  // namespace periship::coupling

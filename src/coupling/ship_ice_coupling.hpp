@@ -36,6 +36,7 @@ struct Ledger {
   double driven_work = 0;      // work of a prescribed-speed hull on the ice so far, J
   double drag_work = 0;        // work of the water drag on the ice so far, J (<= 0)
   double fracture = 0;         // elastic energy broken bonds held when they broke, J
+  double work_magnitude = 0;   // sum of |each step's work| of the three terms above, J (run guard)
   double initial_energy = 0;
   double total_energy() const { return ice_kinetic + elastic + ice_contact + hull_contact + water_potential + ship_kinetic; }
   double work_in() const { return propulsion_work + driven_work + drag_work; }

@@ -98,6 +98,39 @@ std::vector<std::uint8_t> constrained_components(std::size_t n,
   return flags;
 }
 
+double boundary_power(const Particles& p, const std::vector<BoundaryCondition>& bcs, const std::vector<Vec3>& reactions,
+                      double t) {
+  double power = 0.0;
+  for (std::size_t c = 0; c < bcs.size(); ++c) {
+    const BoundaryCondition& bc = bcs[c];
+    const double r = ramp_factor(t, bc.ramp_time);
+    if (bc.kind == ConditionKind::Velocity) {
+      for (int d = 0; d < 3; ++d)
+        if (bc.components[d]) power -= reactions[c][d] * bc.value[d] * r;
+    } else if (bc.kind == ConditionKind::BodyForce) {
+      for (const std::int32_t i : bc.points) {
+        const double v[3] = {p.vx[i], p.vy[i], p.vz[i]};
+        for (int d = 0; d < 3; ++d)
+          if (bc.components[d]) power += p.volume[i] * bc.value[d] * r * v[d];
+      }
+    }
+  }
+  return power;
+}
+
+double constrained_kinetic_energy(const Particles& p, const std::vector<BoundaryCondition>& bcs, double density) {
+  double e = 0.0;
+  for (const BoundaryCondition& bc : bcs) {
+    if (bc.kind != ConditionKind::Velocity) continue;
+    for (const std::int32_t i : bc.points) {
+      const double v[3] = {p.vx[i], p.vy[i], p.vz[i]};
+      for (int d = 0; d < 3; ++d)
+        if (bc.components[d]) e += 0.5 * density * p.volume[i] * v[d] * v[d];
+    }
+  }
+  return e;
+}
+
 Vec3 region_force(const Particles& p, const std::vector<std::int32_t>& points) {
   Vec3 f{0, 0, 0};
   for (const std::int32_t i : points) {

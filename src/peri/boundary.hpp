@@ -45,6 +45,14 @@ void constrain_velocities(Particles& p, const std::vector<BoundaryCondition>& bc
 std::vector<std::uint8_t> constrained_components(std::size_t n,
                                                  const std::vector<BoundaryCondition>& bcs);
 
+// Power (W) the boundary conditions put into the body at time t: -R_c . v_c(t) for each
+// velocity condition (R_c its reaction from `reactions`, the prescribed components only) plus
+// sum V_i b(t) . v_i over each body-force region. For the run guard's energy balance.
+double boundary_power(const Particles& p, const std::vector<BoundaryCondition>& bcs, const std::vector<Vec3>& reactions,
+                      double t);
+// Kinetic energy (J) of the prescribed velocity components of velocity conditions: the work the
+// constraint does is the power above plus the change of this (it also accelerates the region).
+double constrained_kinetic_energy(const Particles& p, const std::vector<BoundaryCondition>& bcs, double density);
 // Force (N) on the points of a region from the force arrays: sum V_i f_i. Called right after
 // the bond forces, it is the reaction the rest of the body exerts on the region.
 Vec3 region_force(const Particles& p, const std::vector<std::int32_t>& points);

@@ -212,6 +212,7 @@ void read_solver(Section root, Scene& sc) {
   auto& sv = sc.solver;
   sv.method = pick(s, "method", Method::Verlet, {{"verlet", Method::Verlet}, {"adr", Method::Adr}});
   sv.safety_factor = s.quantity("safety_factor", Dimension::Dimensionless, 0.8, {0.0, 1.0, false, true});
+  sv.energy_growth_limit = s.quantity("energy_growth_limit", Dimension::Dimensionless, 0.5, Range::non_negative());
   sv.time_step = s.quantity("time_step", Dimension::Time, 0.0, Range::non_negative());
   sv.end_time = s.quantity("end_time", Dimension::Time, 0.0, Range::non_negative());
   sv.max_steps = s.integer("steps", 0, 0, std::int64_t{1} << 40);

@@ -71,6 +71,9 @@ struct ContactSpec {
 struct SolverSpec {
   Method method = Method::Verlet;
   double safety_factor = 0.8;  // times the Silling-Askari stable step
+  // The run guard stops a run whose total energy exceeds its start plus the work put in by
+  // more than this fraction of the work put in (0: no energy check).
+  double energy_growth_limit = 0.5;
   double time_step = 0.0;      // s; 0: automatic
   double end_time = 0.0;       // s (verlet)
   std::int64_t max_steps = 0;  // 0: from end_time
