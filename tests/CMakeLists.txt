@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test program per source folder (tests mirror src/).
-foreach(area peri scene io ship coupling app)
+foreach(area peri scene io ship coupling app hard)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(area_sources)
     add_executable(test_${area} ${area_sources})
@@ -11,6 +11,8 @@ foreach(area peri scene io ship coupling app)
       PERISHIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PERISHIP_BINARY="$<TARGET_FILE:periship>")
     add_dependencies(test_${area} periship)
     # TIMEOUT: the two longest calibration runs take ~4-7 min when they share 2 cores.
-    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+    # The hard cases of issue 8 carry a label of their own: ctest -L hard.
+    set(area_labels ${area})
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS "${area_labels}")
   endif()
 endforeach()

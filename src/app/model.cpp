@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coupling/hull_overlap.hpp"
 #include "peri/stable_time_step.hpp"
 #include "scene/input_error.hpp"
 
@@ -58,6 +59,17 @@ Model build_model(const scene::Scene& sc) {
     }
     if (added == 0)
       throw body_error(sc, b, "spacing", "the body holds no lattice point; make it larger or the spacing smaller");
+  }
+  if (sc.ship) {
+    // The ship, derived once for the whole run; ice it starts overlapping is cut away (as ice
+    // the bow has already broken through), since releasing it would be an explosion.
+    m.ship = ship::derive_ship(*sc.ship);
+    ship::Pose start;
+    start.translation = ship::body_config(*sc.ship, *m.ship).hull_origin;
+    const double radius = sc.contact.hull.radius_factor * finest_spacing(sc);
+    const std::vector<bool> cut = coupling::points_overlapping_hull(solid.points, m.ship->hull, start, radius);
+    m.points_cut_by_hull = static_cast<std::size_t>(std::count(cut.begin(), cut.end(), true));
+    if (m.points_cut_by_hull > 0) solid.points = solid.points.without(cut);
   }
   solid.build_bonds();
   for (auto& r : m.rubble) r.stats = peri::measure_rubble(solid.points, r.first_body, r.field.sites.size(), r.spec);

@@ -10,6 +10,7 @@
 #include "peri/rubble_field.hpp"
 #include "peri/solid.hpp"
 #include "scene/scene.hpp"
+#include "ship/build_ship.hpp"
 
 namespace periship::app {
 
@@ -28,6 +29,10 @@ struct Model {
   std::optional<coupling::WaterForces> water;  // built only when the scene has water
   std::optional<coupling::IceContact> ice_contact;  // built only when the scene asks for it
   std::vector<peri::BoundaryCondition> conditions;
+  // A coupled scene's ship as derived once (hull mesh, mass, inertia), and how many ice points
+  // were removed because the hull started overlapping them (coupling/hull_overlap.hpp).
+  std::optional<ship::ShipDerived> ship;
+  std::size_t points_cut_by_hull = 0;
   double stable_time_step = 0.0;  // Silling-Askari bound, s
   double time_step = 0.0;         // used, s
 };

@@ -136,6 +136,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     out.append_history("loads", row);
     last_growth = total_energy(now.kinetic, now.elastic) - balance.initial - balance.work;
   };
+  RunGuard guard(sc);
   auto save_checkpoint = [&] {
     out.flush();  // results.h5 must hold at least what the checkpoint says it does
     io::StateWriter w(cont.checkpoint);
@@ -149,6 +150,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     w.put("energy_balance", std::span<const double>(b));
     const auto a = analysis.state();
     w.put("load_analysis", std::span<const double>(a));
+    w.put("guard_max_speed", guard.max_speed_seen());
     w.commit();
   };
   if (cont.from) {
@@ -172,8 +174,9 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     record();
     if (sc.output.snapshots > 0) write_snapshot(out, m.solid, 0.0, 0);
   }
-  RunGuard guard(sc);
-  guard.check(m.solid, verlet.time(), step, out);
+  guard.check(m.solid, verlet.time(), step, out);  // the last good state to fall back on
+  if (cont.from)  // after that check, which the uninterrupted run may not have made:
+    guard.restore_max_speed(cont.from->scalar("guard_max_speed"));
   CheckpointClock clock(cont.interval);
   while (step < steps) {
     verlet.step(dt);
@@ -204,6 +207,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   const double wall = timer.seconds();
   if (sc.output.snapshots > 0) write_snapshot(out, m.solid, verlet.time(), step);
   common_summary(summary, sc, m, step, verlet.time(), wall, static_cast<double>(m.solid.bonds.size()) * static_cast<double>(step));
+  summary["max_point_speed_m_per_s"] = guard.max_speed_seen();
   summary["ledger"]["boundary_work_J"] = balance.work;
   summary["ledger"]["energy_growth_J"] = last_growth;
   analysis.summarise(summary);
@@ -309,6 +313,9 @@ int run_case(const RunOptions& o) {
               << " bonds, dt = " << m.time_step << " s, " << omp_get_max_threads() << " threads";
     if (cont.from) std::cerr << ", resumed at step " << cont.at.step;
     std::cerr << "\n";
+    if (m.points_cut_by_hull > 0)
+      std::cerr << "periship: the hull starts inside the ice: " << m.points_cut_by_hull
+                << " points inside it or within the contact radius of it were removed (summary.json: points_cut_by_hull)\n";
     io::Json summary = io::Json::object();
     {
       io::ResultsFile out = cont.from ? io::ResultsFile::reopen(h5) : io::ResultsFile(h5);

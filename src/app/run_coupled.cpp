@@ -39,6 +39,7 @@ io::Json vec_array(const V3& v) {
 // means, and load events (up-crossings of a threshold).
 struct LoadRecord {
   std::vector<double> total;
+  double max_penetration = 0.0;  // over the run, m (r_sh - s of the deepest hull contact)
   V3 peak = V3::Zero(), sum = V3::Zero();
   double peak_total = 0.0, sum_total = 0.0;
   void add(const V3& f) {
@@ -67,7 +68,7 @@ coupling::HullContact hull_contact_for(const scene::Scene& sc, const Model& m, c
 }
 
 void set_coupled_time_step(const scene::Scene& sc, Model& m) {
-  const ship::ShipDerived derived = ship::derive_ship(*sc.ship);
+  const ship::ShipDerived& derived = *m.ship;  // build_model
   ship::HullMesh body_mesh = derived.hull;
   for (auto& v : body_mesh.vertices) v -= derived.centre_of_mass;
   const coupling::HullContact hull = hull_contact_for(sc, m, body_mesh);
@@ -83,7 +84,7 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m) {
 void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on,
                  Continuation& cont) {
   const scene::ShipSpec& spec = *sc.ship;
-  const ship::ShipDerived derived = ship::derive_ship(spec);
+  const ship::ShipDerived& derived = *m.ship;  // build_model
   ship::Ship vessel(ship::body_config(spec, derived), ship::motion_config(spec, derived));
   peri::Solid& ice = m.solid;
   coupling::HullContact hull = hull_contact_for(sc, m, vessel.body().body_mesh());
@@ -105,6 +106,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
     const auto& r = coupled.contact();
     const V3 f = r.on_ship.force;
     load.add(f);
+    load.max_penetration = std::max(load.max_penetration, r.max_penetration);
     out.append_history("ice_load", std::vector<double>{coupled.time(), f.x(), f.y(), f.z(), f.norm(),
                                                        static_cast<double>(r.points_in_contact)});
   };
@@ -125,6 +127,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
             << hull.triangles_per_cell_max() << " triangles per contact cell at most, dt = " << dt << " s, " << steps
             << " steps\n";
   std::int64_t step = 0;
+  RunGuard guard(sc);
   auto save_checkpoint = [&] {
     out.flush();  // results.h5 must hold at least what the checkpoint says it does
     io::StateWriter w(cont.checkpoint);
@@ -135,8 +138,9 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
     save_coupled(w, coupled, vessel.body());
     w.put("load_total", std::span<const double>(load.total));
     const std::vector<double> stats{load.peak.x(), load.peak.y(), load.peak.z(), load.sum.x(), load.sum.y(), load.sum.z(),
-                                    load.peak_total, load.sum_total};
+                                    load.peak_total, load.sum_total, load.max_penetration};
     w.put("load_stats", std::span<const double>(stats));
+    w.put("guard_max_speed", guard.max_speed_seen());
     w.commit();
   };
   if (cont.from) {
@@ -146,7 +150,8 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
     if (m.water) restore_water(r, *m.water);
     restore_coupled(r, coupled, vessel.body());
     load.total = r.doubles("load_total");
-    const auto s = r.doubles("load_stats", 8);
+    const auto s = r.doubles("load_stats", 9);
+    load.max_penetration = s[8];
     load.peak = V3(s[0], s[1], s[2]);
     load.sum = V3(s[3], s[4], s[5]);
     load.peak_total = s[6];
@@ -161,8 +166,9 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   }
   Progress progress(progress_on);
   const auto start = std::chrono::steady_clock::now();
-  RunGuard guard(sc);
-  guard.check(ice, coupled.time(), step, out);
+  guard.check(ice, coupled.time(), step, out);  // the last good state to fall back on
+  if (cont.from)  // after that check, which the uninterrupted run may not have made:
+    guard.restore_max_speed(cont.from->scalar("guard_max_speed"));
   CheckpointClock clock(cont.interval);
   while (step < steps) {
     coupled.substep(dt);
@@ -206,6 +212,14 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   const double threshold = sc.contact.load_threshold > 0.0 ? sc.contact.load_threshold : 0.5 * load.peak_total;
   summary["ice_load_threshold_N"] = threshold;
   summary["ice_load_events"] = load.events_above(threshold);
+  // Stability figures (issue 8's hard cases): the deepest hull contact over the run and now,
+  // against the contact radius (a point past r_sh has crossed the hull's surface), and the
+  // fastest point any guard check saw.
+  summary["hull_contact_radius_m"] = hull.contact_radius();
+  summary["points_cut_by_hull"] = m.points_cut_by_hull;
+  summary["max_penetration_m"] = load.max_penetration;
+  summary["final_max_penetration_m"] = coupled.contact().max_penetration;
+  summary["max_point_speed_m_per_s"] = guard.max_speed_seen();
   io::Json ship_json = io::Json::object();
   ship_json["mode"] = std::string(scene::to_string(spec.mode));
   ship_json["mass_kg"] = derived.mass;

@@ -22,6 +22,7 @@ void RunGuard::check(const peri::Solid& solid, double t, std::int64_t step, io::
   const double limit2 = limit_ * limit_;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+    if (v2 > max_v2_ && v2 <= limit2) max_v2_ = v2;
     const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]) && std::isfinite(v2);
     if (finite && v2 <= limit2) continue;
     std::ostringstream m;

@@ -2,6 +2,7 @@
 // The run guard: a NaN or infinite value, or a point far faster than anything in the scene
 // could make it, stops the run (exit code 3) with what, where (point, body) and when, after
 // the last good state has been written to results.h5 as a snapshot.
+#include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
@@ -37,11 +38,15 @@ class RunGuard {
   void check_energy(double growth, double work, double initial, const peri::Solid& solid, double t, std::int64_t step,
                     io::ResultsFile& out);
   double speed_limit() const { return limit_; }
+  // The largest point speed any check has seen, m/s (summary.json: max_point_speed_m_per_s).
+  double max_speed_seen() const { return std::sqrt(max_v2_); }
+  void restore_max_speed(double speed) { max_v2_ = speed * speed; }  // from a checkpoint
 
  private:
   [[noreturn]] void fail(std::ostringstream& message, const peri::Solid& solid, io::ResultsFile& out) const;
   double limit_;
   double energy_limit_;
+  double max_v2_ = 0.0;
   std::vector<double> x_, y_, z_;  // positions at the last good check
   double good_time_ = 0.0;
   std::int64_t good_step_ = -1;

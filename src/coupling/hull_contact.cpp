@@ -163,7 +163,10 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
       const Vec3 normal = pose.rotation * hit.normal;
       const double volume = p.volume[i];
       const double overlap = 1.0 - hit.distance / radius_;
-      Vec3 f = c_sh_ * overlap * volume * normal;  // force density, N/m^3 (eq 23, repulsive)
+      // Eq 23 up to kMaxOverlap, a constant force beyond: a point deep inside the hull (a case
+      // that starts overlapping) is pushed out gently instead of by a force that grows with depth.
+      const double pushed = std::min(overlap, kMaxOverlap);
+      Vec3 f = c_sh_ * pushed * volume * normal;  // force density, N/m^3 (eq 23, repulsive)
       const Vec3 u = Vec3(p.vx[i], p.vy[i], p.vz[i]) - (velocity + angular_velocity.cross(world - pose.translation));
       const double un = u.dot(normal);
       if (zeta > 0.0) f -= 2.0 * zeta * std::sqrt(density_ * c_sh_ * volume / radius_) * un * normal;
@@ -175,7 +178,9 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
       p.fx[i] += f.x();
       p.fy[i] += f.y();
       p.fz[i] += f.z();
-      mine.push_back({i, volume * f, 0.5 * c_sh_ * volume * volume * radius_ * overlap * overlap, radius_ - hit.distance});
+      // The potential of that force: quadratic, then linear in depth beyond kMaxOverlap.
+      const double shape = overlap <= kMaxOverlap ? overlap * overlap : kMaxOverlap * (2.0 * overlap - kMaxOverlap);
+      mine.push_back({i, volume * f, 0.5 * c_sh_ * volume * volume * radius_ * shape, radius_ - hit.distance});
     }
   }
   HullContactResult r;

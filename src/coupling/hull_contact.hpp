@@ -43,12 +43,15 @@ ship::Vec3 closest_point_on_triangle(const ship::Vec3& p, const ship::Vec3& a, c
 struct HullContactResult {
   ship::Wrench on_ship;            // force on the hull and its torque about the centre of mass, world
   std::size_t points_in_contact = 0;
-  double potential_energy = 0.0;   // J, sum of 1/2 c_sh V_i^2 r_sh (1 - s/r_sh)^2
+  double potential_energy = 0.0;   // J, sum of 1/2 c_sh V_i^2 r_sh (1 - s/r_sh)^2 (linear beyond kMaxOverlap)
   double max_penetration = 0.0;    // largest r_sh - s over the contacts, m
 };
 
 class HullContact {
  public:
+  // Largest overlap 1 - s/r_sh whose force grows with depth: one contact radius inside the
+  // hull's surface. Regular contacts stay at overlap < 1 (s > 0).
+  static constexpr double kMaxOverlap = 2.0;
   // body_mesh: the hull in the ship's body frame (origin at the centre of mass).
   // micromodulus: c of the ice; spacing: the ice lattice spacing dx; density: rho_i.
   HullContact(const ship::HullMesh& body_mesh, const HullContactOptions& options, double micromodulus, double spacing,

@@ -33,6 +33,22 @@ struct Particles {
     body.push_back(body_id);
   }
 
+  // The points whose flag in `drop` is false, in their order (before the bonds are built).
+  Particles without(const std::vector<bool>& drop) const {
+    Particles out;
+    for (std::size_t i = 0; i < size(); ++i) {
+      if (drop[i]) continue;
+      out.x0.push_back(x0[i]); out.y0.push_back(y0[i]); out.z0.push_back(z0[i]);
+      out.x.push_back(x[i]); out.y.push_back(y[i]); out.z.push_back(z[i]);
+      out.vx.push_back(vx[i]); out.vy.push_back(vy[i]); out.vz.push_back(vz[i]);
+      out.fx.push_back(fx[i]); out.fy.push_back(fy[i]); out.fz.push_back(fz[i]);
+      out.volume.push_back(volume[i]);
+      out.spacing.push_back(spacing[i]);
+      out.body.push_back(body[i]);
+    }
+    return out;
+  }
+
   void reserve(std::size_t n) {
     for (auto* v : {&x0, &y0, &z0, &x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz, &volume, &spacing})
       v->reserve(n);
