@@ -1,5 +1,5 @@
 // periship command line.
-//   periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite | --resume]
+//   periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite | --resume] [--profile]
 //   periship check CASE.yaml [--set key.path=value ...]
 //   periship sweep CASE.yaml --vary key.path=v1,v2,... [--vary ...] --out DIR [--jobs N] [...]
 // Exit codes: 0 done, 2 bad input (the message names the file, line and key), 3 numerically
@@ -19,7 +19,7 @@ namespace {
 constexpr const char* kUsage =
     "usage:\n"
     "  periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite | --resume]\n"
-    "               [--quiet]\n"
+    "               [--profile] [--quiet]\n"
     "  periship check CASE.yaml [--set key.path=value ...]\n"
     "  periship sweep CASE.yaml --vary key.path=v1,v2,... [--vary ...] --out DIR [--jobs N] [--set ...]\n"
     "                 [--threads N] [--overwrite]\n";
@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
       o.overwrite = true;
     } else if (a == "--resume" && command == "run") {
       o.resume = true;
+    } else if (a == "--profile" && command == "run") {
+      o.profile = true;
     } else if (a == "--quiet") {
       o.progress = false;
     } else if (!a.empty() && a[0] == '-') {

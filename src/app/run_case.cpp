@@ -11,6 +11,7 @@
 #include "app/analysis.hpp"
 #include "app/checkpoint.hpp"
 #include "app/model.hpp"
+#include "app/profile_report.hpp"
 #include "app/progress.hpp"
 #include "app/resolved_case.hpp"
 #include "app/rubble_report.hpp"
@@ -87,16 +88,19 @@ void common_summary(io::Json& s, const scene::Scene& sc, const Model& m, std::in
   s["ledger"] = ledger;
 }
 
-void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on,
+void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
                 Continuation& cont) {
+  const bool progress_on = o.progress;
+  peri::StageProfile profile;
   LoadAnalysis analysis(sc, m);
   out.define_history("loads", history_columns(m, analysis));
   peri::VerletIntegrator verlet(m.solid, m.conditions);
   // The force stages after the bond forces; those the scene does not call for are not added.
   if (m.ice_contact)
-    verlet.add_force_stage([&m](peri::Particles& p, double) { m.ice_contact->add_forces(p, m.solid.bonds); });
+    verlet.add_force_stage([&m](peri::Particles& p, double) { m.ice_contact->add_forces(p, m.solid.bonds); },
+                           "ice-ice contact");
   if (m.water && m.water->any())
-    verlet.add_force_stage([&m](peri::Particles& p, double) { m.water->add_forces(p, m.solid.bonds); });
+    verlet.add_force_stage([&m](peri::Particles& p, double) { m.water->add_forces(p, m.solid.bonds); }, "water");
   const double dt = m.time_step;
   const std::int64_t steps = sc.solver.max_steps > 0 ? sc.solver.max_steps
                                                      : static_cast<std::int64_t>(std::ceil(sc.solver.end_time / dt - 1e-9));
@@ -178,9 +182,11 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   if (cont.from)  // after that check, which the uninterrupted run may not have made:
     guard.restore_max_speed(cont.from->scalar("guard_max_speed"));
   CheckpointClock clock(cont.interval);
+  if (o.profile) verlet.set_profile(&profile);  // the steps only, not the start-up
   while (step < steps) {
     verlet.step(dt);
     ++step;
+    peri::ScopedStage timed(o.profile ? &profile : nullptr, "guard and output");
     const double power = power_now();
     const double kinetic = constrained_kinetic();
     const double dw = 0.5 * dt * (balance.last_power + power) + (kinetic - balance.last_constrained_kinetic);
@@ -208,6 +214,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   if (sc.output.snapshots > 0) write_snapshot(out, m.solid, verlet.time(), step);
   common_summary(summary, sc, m, step, verlet.time(), wall, static_cast<double>(m.solid.bonds.size()) * static_cast<double>(step));
   summary["max_point_speed_m_per_s"] = guard.max_speed_seen();
+  if (o.profile) report_profile(profile, step - (cont.from ? cont.at.step : 0), wall, summary);
   summary["ledger"]["boundary_work_J"] = balance.work;
   summary["ledger"]["energy_growth_J"] = last_growth;
   analysis.summarise(summary);
@@ -324,9 +331,9 @@ int run_case(const RunOptions& o) {
         out.write_point_field_static("body", body);
       }
       if (is_coupled(sc))
-        run_coupled(sc, m, out, summary, o.progress, cont);
+        run_coupled(sc, m, out, summary, o, cont);
       else if (sc.solver.method == scene::Method::Verlet)
-        run_verlet(sc, m, out, summary, o.progress, cont);
+        run_verlet(sc, m, out, summary, o, cont);
       else
         run_adr(sc, m, out, summary, o.progress);
       out.close();

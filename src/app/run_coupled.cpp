@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/profile_report.hpp"
 #include "app/progress.hpp"
 #include "app/run_guard.hpp"
 #include "app/snapshot.hpp"
@@ -81,8 +82,10 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m) {
   m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
 }
 
-void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on,
+void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
                  Continuation& cont) {
+  const bool progress_on = o.progress;
+  peri::StageProfile profile;
   const scene::ShipSpec& spec = *sc.ship;
   const ship::ShipDerived& derived = *m.ship;  // build_model
   ship::Ship vessel(ship::body_config(spec, derived), ship::motion_config(spec, derived));
@@ -165,6 +168,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
     record_state();
   }
   Progress progress(progress_on);
+  if (o.profile) coupled.set_profile(&profile);  // the steps only, not the start-up
   const auto start = std::chrono::steady_clock::now();
   guard.check(ice, coupled.time(), step, out);  // the last good state to fall back on
   if (cont.from)  // after that check, which the uninterrupted run may not have made:
@@ -173,6 +177,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   while (step < steps) {
     coupled.substep(dt);
     ++step;
+    peri::ScopedStage timed(o.profile ? &profile : nullptr, "guard and output");
     record_load();
     if (step % sc.output.history_every == 0 || step == steps) {
       record_state();
@@ -220,6 +225,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   summary["max_penetration_m"] = load.max_penetration;
   summary["final_max_penetration_m"] = coupled.contact().max_penetration;
   summary["max_point_speed_m_per_s"] = guard.max_speed_seen();
+  if (o.profile) report_profile(profile, step - (cont.from ? cont.at.step : 0), wall, summary);
   io::Json ship_json = io::Json::object();
   ship_json["mode"] = std::string(scene::to_string(spec.mode));
   ship_json["mass_kg"] = derived.mass;

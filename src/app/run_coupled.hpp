@@ -25,7 +25,7 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m);
 // Runs the coupled case on the built ice model (after set_coupled_time_step); fills `summary`.
 // Throws on a run failure.
 // Continues from cont.from when it is set and writes checkpoints every cont.interval seconds.
-void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress,
+void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& options,
                  Continuation& cont);
 
 }  // namespace periship::app

@@ -13,12 +13,13 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
     : ice_(ice), ship_(ship), hull_(hull), ice_contact_(ice_contact), water_(water), verlet_(ice, conditions) {
   // Stage 5's list, assembled once from what the scene asked for (DESIGN.md: no per-point if).
   if (ice_contact_)
-    verlet_.add_force_stage([this](peri::Particles& p, double) { ice_contact_->add_forces(p, ice_.bonds); });
+    verlet_.add_force_stage([this](peri::Particles& p, double) { ice_contact_->add_forces(p, ice_.bonds); },
+                            "ice-ice contact");
   verlet_.add_force_stage([this](peri::Particles& p, double) {
     contact_ = hull_.add_forces(p, pose_, velocity_, angular_velocity_);
-  });
+  }, "ship-ice contact");
   if (water_ && water_->any())
-    verlet_.add_force_stage([this](peri::Particles& p, double) { water_->add_forces(p, ice_.bonds); });
+    verlet_.add_force_stage([this](peri::Particles& p, double) { water_->add_forces(p, ice_.bonds); }, "water");
 }
 
 void ShipIceCoupling::read_ship_kinematics() {
@@ -80,7 +81,10 @@ void ShipIceCoupling::substep(double dt) {
   verlet_.first_half(dt);   // 1
   ship_half_kick(dt);       // 2
   const double u0 = ship_.surge_speed();
-  ship_.step(dt);           // 3
+  {
+    peri::ScopedStage timed(profile_, "ship (Bullet)");
+    ship_.step(dt);         // 3
+  }
   // Work of thrust minus resistance over the step, at the step's mean surge speed (a driven
   // ship's propulsion is outside the balance: its work on the ice is driven_work).
   if (!ship_.body().config().kinematic) {
@@ -93,6 +97,7 @@ void ShipIceCoupling::substep(double dt) {
   verlet_.second_half(dt);  // 6
   ship_half_kick(dt);       // 7
   read_ship_kinematics();
+  peri::ScopedStage timed(profile_, "ledger");
   update_momenta();         // 8
   // Work over the step by the trapezoid rule: a driven hull on the ice (the ice feels minus
   // the force on the hull), and the water drag.

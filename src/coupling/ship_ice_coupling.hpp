@@ -61,6 +61,11 @@ class ShipIceCoupling {
   const Ledger& ledger() const { return ledger_; }
   // Recomputes the energies of the ledger (not done every substep: they cost a pass over the bonds).
   void update_energies();
+  // Times the substep's stages into `profile` (null: no timing), for --profile.
+  void set_profile(peri::StageProfile* profile) {
+    profile_ = profile;
+    verlet_.set_profile(profile);
+  }
   const peri::VerletIntegrator& ice_integrator() const { return verlet_; }
 
   // For checkpoints: the last contact result (its wrench is the next step's first ship kick),
@@ -88,6 +93,7 @@ class ShipIceCoupling {
   ship::Vec3 velocity_ = ship::Vec3::Zero(), angular_velocity_ = ship::Vec3::Zero();
   HullContactResult contact_;
   Ledger ledger_;
+  peri::StageProfile* profile_ = nullptr;
 };
 
 }  // namespace periship::coupling

@@ -13,11 +13,20 @@ void VerletIntegrator::start(double t) {
 }
 
 void VerletIntegrator::evaluate_forces() {
-  solid_.compute_bond_forces();
-  for (std::size_t c = 0; c < bcs_.size(); ++c)
-    reactions_[c] = region_force(solid_.points, bcs_[c].points);
-  add_body_forces(solid_.points, bcs_, t_);
-  for (const auto& stage : stages_) stage(solid_.points, t_);
+  {
+    ScopedStage timed(profile_, solid_.fracture ? "bonds and fracture" : "bonds");
+    solid_.compute_bond_forces();
+  }
+  {
+    ScopedStage timed(profile_, "boundary conditions");
+    for (std::size_t c = 0; c < bcs_.size(); ++c)
+      reactions_[c] = region_force(solid_.points, bcs_[c].points);
+    add_body_forces(solid_.points, bcs_, t_);
+  }
+  for (std::size_t s = 0; s < stages_.size(); ++s) {
+    ScopedStage timed(profile_, stage_names_[s]);
+    stages_[s](solid_.points, t_);
+  }
 }
 
 namespace {
@@ -43,6 +52,7 @@ void drift(Particles& p, double dt) {
 }  // namespace
 
 void VerletIntegrator::first_half(double dt) {
+  ScopedStage timed(profile_, "integration");
   Particles& p = solid_.points;
   half_kick(p, dt, solid_.material.density);
   drift(p, dt);
@@ -51,6 +61,7 @@ void VerletIntegrator::first_half(double dt) {
 }
 
 void VerletIntegrator::second_half(double dt) {
+  ScopedStage timed(profile_, "integration");
   half_kick(solid_.points, dt, solid_.material.density);
   constrain_velocities(solid_.points, bcs_, t_);
 }

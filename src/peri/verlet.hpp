@@ -5,6 +5,7 @@
 
 #include "peri/boundary.hpp"
 #include "peri/solid.hpp"
+#include "peri/stage_profile.hpp"
 
 namespace periship::peri {
 
@@ -15,7 +16,13 @@ class VerletIntegrator {
   // An extra force stage (e.g. the water), run after the bond forces at every evaluation; it
   // adds force densities at time t. Stages the scene does not call for are never added.
   using ForceStage = std::function<void(Particles&, double t)>;
-  void add_force_stage(ForceStage stage) { stages_.push_back(std::move(stage)); }
+  // name: the stage's row in a --profile ("ice-ice contact", "water", ...).
+  void add_force_stage(ForceStage stage, const char* name = "other forces") {
+    stages_.push_back(std::move(stage));
+    stage_names_.push_back(name);
+  }
+  // Times every stage of every step into `profile` from now on (null: no timing).
+  void set_profile(StageProfile* profile) { profile_ = profile; }
 
   // Forces at the start (t = 0); call once before the first step.
   void start(double t);
@@ -40,6 +47,8 @@ class VerletIntegrator {
   const std::vector<BoundaryCondition>& bcs_;
   std::vector<Vec3> reactions_;
   std::vector<ForceStage> stages_;
+  std::vector<const char*> stage_names_;
+  StageProfile* profile_ = nullptr;
   double t_ = 0.0;
 };
 
