@@ -1,4 +1,9 @@
 find_package(GTest REQUIRED)
+# Optional: Debian's Open MPI launcher, for the test of `periship sweep` under mpirun.
+find_program(PERISHIP_MPIRUN_PROGRAM mpirun)
+if(NOT PERISHIP_MPIRUN_PROGRAM)
+  set(PERISHIP_MPIRUN_PROGRAM "")
+endif()
 include(GoogleTest)
 # One test program per source folder (tests mirror src/).
 foreach(area peri scene io ship coupling app hard)
@@ -8,7 +13,8 @@ foreach(area peri scene io ship coupling app hard)
     target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(test_${area} PRIVATE periship_app GTest::gtest_main)
     target_compile_definitions(test_${area} PRIVATE
-      PERISHIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PERISHIP_BINARY="$<TARGET_FILE:periship>")
+      PERISHIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PERISHIP_BINARY="$<TARGET_FILE:periship>"
+      PERISHIP_MPIRUN="${PERISHIP_MPIRUN_PROGRAM}")
     add_dependencies(test_${area} periship)
     # TIMEOUT: the two longest calibration runs take ~4-7 min when they share 2 cores.
     # The hard cases of issue 8 carry a label of their own: ctest -L hard.

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -62,6 +64,48 @@ pid_t start(const SweepOptions& o, const Variant& v, const fs::path& log) {
   return pid;
 }
 
+// This process's place under mpirun: Open MPI (OMPI_COMM_WORLD_*) or MPICH/PMI (PMI_*) set
+// these in every rank's environment, so the sweep needs no MPI library; alone, rank 0 of 1.
+struct Ranks {
+  int rank = 0, size = 1;
+  std::string job;  // the launcher's job id, to tell this sweep's marker from an old one
+};
+Ranks ranks_from_environment() {
+  Ranks r;
+  auto number = [](const char* name, int fallback) {
+    const char* v = std::getenv(name);
+    return v ? std::atoi(v) : fallback;
+  };
+  if (std::getenv("OMPI_COMM_WORLD_SIZE")) {
+    r.rank = number("OMPI_COMM_WORLD_RANK", 0);
+    r.size = number("OMPI_COMM_WORLD_SIZE", 1);
+  } else if (std::getenv("PMI_SIZE")) {
+    r.rank = number("PMI_RANK", 0);
+    r.size = number("PMI_SIZE", 1);
+  }
+  for (const char* id : {"PMIX_NAMESPACE", "OMPI_MCA_ess_base_jobid", "PMI_JOBID"})
+    if (const char* v = std::getenv(id)) { r.job = v; break; }
+  if (r.size < 1 || r.rank < 0 || r.rank >= r.size) r = Ranks{};
+  return r;
+}
+
+std::string read_file(const fs::path& f) {
+  std::ifstream in(f);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Waits (polling the shared folder) until `ready` holds, at most `seconds`; false on timeout.
+template <class Ready>
+bool wait_for(Ready ready, double seconds) {
+  for (double waited = 0.0; waited < seconds; waited += 0.2) {
+    if (ready()) return true;
+    usleep(200000);
+  }
+  return ready();
+}
+
 std::string figure(const YAML::Node& s, const std::string& key, const std::string& sub = "") {
   // No `n = n[sub]`: assigning a YAML::Node writes into the node it refers to.
   const YAML::Node n = s[key];
@@ -100,6 +144,8 @@ std::pair<std::string, std::vector<std::string>> parse_vary(const std::string& t
 
 int run_sweep(const SweepOptions& o) {
   std::vector<Variant> variants = combinations(o);
+  const Ranks ranks = ranks_from_environment();
+  const fs::path marker = o.out_dir / ".sweep_started";
   try {
     if (o.vary.empty()) throw scene::InputError("--vary", 0, "", "a sweep needs at least one --vary key=v1,v2,...");
     for (auto& v : variants) {  // every variant must be a valid case before anything runs
@@ -107,25 +153,40 @@ int run_sweep(const SweepOptions& o) {
       sets.insert(sets.end(), v.sets.begin(), v.sets.end());
       scene::read_scene(o.case_file, sets);
     }
-    prepare_output_dir(o.out_dir, o.overwrite);
+    if (ranks.rank == 0) prepare_output_dir(o.out_dir, o.overwrite);
   } catch (const scene::InputError& e) {
     std::cerr << "periship: " << e.what() << "\n";
     return 2;
   }
-  fs::create_directories(o.out_dir);
+  // Under mpirun, rank 0 prepares the folder and the others start once it says so.
+  if (ranks.rank == 0) {
+    fs::create_directories(o.out_dir);
+    if (ranks.size > 1) io::write_text_file_atomically(marker, ranks.job + "\n");
+  } else if (!wait_for([&] { return fs::exists(marker) && read_file(marker) == ranks.job + "\n"; }, 120.0)) {
+    std::cerr << "periship: rank " << ranks.rank << ": rank 0 did not start the sweep in " << o.out_dir.string() << "\n";
+    return 1;
+  }
   char name[32];
   for (std::size_t k = 0; k < variants.size(); ++k) {
     std::snprintf(name, sizeof name, "v%03zu", k);
     variants[k].dir = o.out_dir / name;
-    if (o.overwrite) fs::remove_all(variants[k].dir);
+    // Each rank clears only its own variants: another rank may already be running one.
+    if (o.overwrite && static_cast<int>(k % static_cast<std::size_t>(ranks.size)) == ranks.rank) fs::remove_all(variants[k].dir);
   }
+  // This rank's share: variants k with k mod ranks == rank (all of them when alone).
+  std::vector<std::size_t> mine;
+  for (std::size_t k = 0; k < variants.size(); ++k)
+    if (static_cast<int>(k % static_cast<std::size_t>(ranks.size)) == ranks.rank) mine.push_back(k);
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
-  std::cerr << "periship: sweep of " << variants.size() << " variants, " << o.jobs << " at a time\n";
-  while (next < variants.size() || !running.empty()) {
-    while (next < variants.size() && static_cast<int>(running.size()) < o.jobs) {
-      const fs::path log = o.out_dir / variants[next].dir.filename().string().append(".log");
-      running[start(o, variants[next], log)] = next;
+  std::cerr << "periship: sweep of " << variants.size() << " variants, " << o.jobs << " at a time";
+  if (ranks.size > 1) std::cerr << "; rank " << ranks.rank << " of " << ranks.size << " runs " << mine.size();
+  std::cerr << "\n";
+  while (next < mine.size() || !running.empty()) {
+    while (next < mine.size() && static_cast<int>(running.size()) < o.jobs) {
+      const Variant& v = variants[mine[next]];
+      const fs::path log = o.out_dir / v.dir.filename().string().append(".log");
+      running[start(o, v, log)] = mine[next];
       ++next;
     }
     int status = 0;
@@ -137,6 +198,26 @@ int run_sweep(const SweepOptions& o) {
     std::cerr << "periship: " << variants[k].dir.filename().string() << " (";
     for (std::size_t i = 0; i < variants[k].sets.size(); ++i) std::cerr << (i ? ", " : "") << variants[k].sets[i];
     std::cerr << ") exit " << variants[k].exit_code << "\n";
+  }
+  if (ranks.size > 1) {
+    // Each rank reports its exit codes; rank 0 gathers them and writes the table.
+    std::string done;
+    for (const std::size_t k : mine) done += std::to_string(k) + " " + std::to_string(variants[k].exit_code) + "\n";
+    io::write_text_file_atomically(o.out_dir / (".sweep_rank_" + std::to_string(ranks.rank)), done);
+    if (ranks.rank != 0) {
+      bool ok = true;
+      for (const std::size_t k : mine) ok = ok && variants[k].exit_code == 0;
+      return ok ? 0 : 1;
+    }
+    for (int r = 1; r < ranks.size; ++r) {
+      const fs::path report = o.out_dir / (".sweep_rank_" + std::to_string(r));
+      if (!wait_for([&] { return fs::exists(report); }, 7.0 * 24 * 3600)) return 1;
+      std::istringstream in(read_file(report));
+      std::size_t k;
+      int code;
+      while (in >> k >> code)
+        if (k < variants.size()) variants[k].exit_code = code;
+    }
   }
   std::string csv = "variant";
   for (const auto& [key, values] : o.vary) csv.append(",").append(csv_field(key));

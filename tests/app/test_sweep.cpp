@@ -5,6 +5,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -66,4 +68,36 @@ TEST(Sweep, ABadVariantIsRefusedBeforeAnythingRuns) {
   const Outcome malformed = run_periship("sweep " + base + " --vary ship.speed --out " + out.string());
   EXPECT_EQ(malformed.exit_code, 2);
   EXPECT_NE(malformed.output.find("key.path=value1,value2"), std::string::npos) << malformed.output;
+}
+
+TEST(Sweep, UnderMpirunTheRanksShareTheVariantsAndRankZeroWritesTheTable) {
+  // Two ranks, four variants: rank 0 runs v000 and v002, rank 1 v001 and v003 (variant k on
+  // rank k mod 2), each reports its exit codes, and rank 0's table holds all four, each with
+  // the figures of a run on its own.
+  if (std::string(PERISHIP_MPIRUN).empty()) GTEST_SKIP() << "mpirun not found (Debian: openmpi-bin)";
+  const auto dir = fresh_dir("sweep_mpi");
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(PERISHIP_MPIRUN) +
+                          " -np 2 --oversubscribe " + PERISHIP_BINARY + " sweep " +
+                          source_path("cases/calibration/compression.yaml") +
+                          " --vary solver.end_time=0.1ms,0.2ms,0.3ms,0.4ms --threads 1 --out " + dir.string() + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buf[4096];
+  while (fgets(buf, sizeof buf, pipe)) output += buf;
+  ASSERT_EQ(pclose(pipe), 0) << output;
+  EXPECT_NE(output.find("rank 0 of 2 runs 2"), std::string::npos) << output;
+  EXPECT_NE(output.find("rank 1 of 2 runs 2"), std::string::npos) << output;
+  std::ifstream rank1(dir / ".sweep_rank_1");
+  std::stringstream r1;
+  r1 << rank1.rdbuf();
+  EXPECT_EQ(r1.str(), "1 0\n3 0\n");
+  const auto rows = read_csv(dir / "sweep.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  const double dt = summary_value(dir / "v000", "time_step_s");
+  for (std::size_t k = 1; k <= 4; ++k) {
+    EXPECT_EQ(rows[k][2], "0") << "exit code of v00" << k - 1;
+    // steps = ceil(end_time / dt): the figures are each variant's own.
+    EXPECT_EQ(std::stol(rows[k][4]), static_cast<long>(std::ceil(1e-4 * static_cast<double>(k) / dt - 1e-9)));
+  }
 }
