@@ -104,7 +104,6 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   const double dt = m.time_step;
   const std::int64_t steps = sc.solver.max_steps > 0 ? sc.solver.max_steps
                                                      : static_cast<std::int64_t>(std::ceil(sc.solver.end_time / dt - 1e-9));
-  const std::int64_t snap_every = sc.output.snapshots > 1 ? std::max<std::int64_t>(1, steps / (sc.output.snapshots - 1)) : steps + 1;
   Progress progress(progress_on);
   Timer timer;
   std::int64_t step = 0;
@@ -200,7 +199,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
       guard.check(m.solid, verlet.time(), step, out);
       if (analysis.finished(sc.solver.stop_after_drop)) break;
     }
-    if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) write_snapshot(out, m.solid, verlet.time(), step);
+    if (interior_snapshot_at(step, steps, sc.output.snapshots)) write_snapshot(out, m.solid, verlet.time(), step);
     // After everything this step writes: the checkpoint's position in results.h5 is then
     // exactly the end of this step.
     if (clock.due()) {

@@ -102,7 +102,6 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
                                  "torque_y_N_m", "torque_z_N_m", "max_penetration_m", "ice_kinetic_J", "elastic_J",
                                  "contact_J", "water_potential_J", "ship_kinetic_J", "energy_residual_J",
                                  "momentum_error_kg_m_per_s", "broken_bond_fraction", "ice_mean_velocity_x_m_per_s"});
-  const std::int64_t snap_every = sc.output.snapshots > 1 ? std::max<std::int64_t>(1, steps / (sc.output.snapshots - 1)) : steps + 1;
   auto snapshot = [&](std::int64_t step) { write_snapshot(out, ice, coupled.time(), step); };
   LoadRecord load;
   auto record_load = [&] {
@@ -185,7 +184,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
       guard.check_energy(l.residual(), l.work_magnitude, l.initial_energy, ice, coupled.time(), step, out);
       guard.check(ice, coupled.time(), step, out);
     }
-    if (sc.output.snapshots > 1 && step % snap_every == 0 && step < steps) snapshot(step);
+    if (interior_snapshot_at(step, steps, sc.output.snapshots)) snapshot(step);
     if (clock.due() && step < steps) {  // after everything this step writes
       save_checkpoint();
       clock.reset();
