@@ -10,6 +10,7 @@
 
 #include "app/analysis.hpp"
 #include "app/checkpoint.hpp"
+#include "app/memory_report.hpp"
 #include "app/model.hpp"
 #include "app/profile_report.hpp"
 #include "app/progress.hpp"
@@ -86,6 +87,7 @@ void common_summary(io::Json& s, const scene::Scene& sc, const Model& m, std::in
   for (const double c : p) mom.push_back(c);
   ledger["momentum_kg_m_per_s"] = mom;
   s["ledger"] = ledger;
+  memory_summary(s, m);
 }
 
 void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,

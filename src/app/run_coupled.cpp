@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/memory_report.hpp"
 #include "app/profile_report.hpp"
 #include "app/progress.hpp"
 #include "app/run_guard.hpp"
@@ -224,6 +225,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   summary["max_penetration_m"] = load.max_penetration;
   summary["final_max_penetration_m"] = coupled.contact().max_penetration;
   summary["max_point_speed_m_per_s"] = guard.max_speed_seen();
+  memory_summary(summary, m);
   if (o.profile) report_profile(profile, step - (cont.from ? cont.at.step : 0), wall, summary);
   io::Json ship_json = io::Json::object();
   ship_json["mode"] = std::string(scene::to_string(spec.mode));
