@@ -2,6 +2,7 @@
 //   periship run CASE.yaml --out DIR [--set key.path=value ...] [--threads N] [--overwrite | --resume] [--profile]
 //   periship check CASE.yaml [--set key.path=value ...]
 //   periship sweep CASE.yaml --vary key.path=v1,v2,... [--vary ...] --out DIR [--jobs N] [...]
+//   periship study CASE.yaml --out DIR [--jobs N] [...]   (what accuracy costs in time)
 // Exit codes: 0 done, 2 bad input (the message names the file, line and key), 3 numerically
 // unstable (the last good state is in results.h5), 1 other failure.
 #include <cstdlib>
@@ -11,6 +12,7 @@
 
 #include "app/check_case.hpp"
 #include "app/run_case.hpp"
+#include "app/study.hpp"
 #include "app/sweep.hpp"
 #include "scene/input_error.hpp"
 
@@ -22,7 +24,8 @@ constexpr const char* kUsage =
     "               [--profile] [--quiet]\n"
     "  periship check CASE.yaml [--set key.path=value ...]\n"
     "  periship sweep CASE.yaml --vary key.path=v1,v2,... [--vary ...] --out DIR [--jobs N] [--set ...]\n"
-    "                 [--threads N] [--overwrite]\n";
+    "                 [--threads N] [--overwrite]\n"
+    "  periship study CASE.yaml --out DIR [--jobs N] [--threads N] [--set ...] [--overwrite]\n";
 
 int usage_error(const std::string& message) {
   std::cerr << "periship: " << message << "\n" << kUsage;
@@ -38,7 +41,8 @@ int main(int argc, char** argv) {
     return args.empty() ? 2 : 0;
   }
   const std::string command = args[0];
-  if (command != "run" && command != "check" && command != "sweep") return usage_error("unknown command '" + command + "'");
+  if (command != "run" && command != "check" && command != "sweep" && command != "study")
+    return usage_error("unknown command '" + command + "'");
   periship::app::RunOptions o;
   periship::app::SweepOptions sweep;
   for (std::size_t i = 1; i < args.size(); ++i) {
@@ -70,7 +74,7 @@ int main(int argc, char** argv) {
       } catch (const periship::scene::InputError& e) {
         return usage_error(e.what());
       }
-    } else if (a == "--jobs" && command == "sweep") {
+    } else if (a == "--jobs" && (command == "sweep" || command == "study")) {
       const auto* v = value("--jobs");
       char* end = nullptr;
       const long n = v ? std::strtol(v->c_str(), &end, 10) : 0;
@@ -94,6 +98,21 @@ int main(int argc, char** argv) {
   }
   if (o.case_file.empty()) return usage_error("no case file given");
   if (command == "check") return periship::app::check_case(o.case_file, o.overrides);
+  if (command == "study") {
+    if (o.out_dir.empty()) return usage_error("study needs --out DIR");
+    sweep.case_file = o.case_file;
+    sweep.out_dir = o.out_dir;
+    sweep.overrides = o.overrides;
+    sweep.threads = o.threads;
+    sweep.overwrite = o.overwrite;
+    try {
+      sweep.labelled = periship::app::study_variants(sweep);
+    } catch (const periship::scene::InputError& e) {
+      std::cerr << "periship: " << e.what() << "\n";
+      return 2;
+    }
+    return periship::app::run_sweep(sweep);
+  }
   if (command == "sweep") {
     if (o.out_dir.empty()) return usage_error("sweep needs --out DIR");
     sweep.case_file = o.case_file;

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <fstream>
@@ -143,11 +144,13 @@ std::pair<std::string, std::vector<std::string>> parse_vary(const std::string& t
 }
 
 int run_sweep(const SweepOptions& o) {
-  std::vector<Variant> variants = combinations(o);
+  std::vector<Variant> variants = o.labelled.empty() ? combinations(o) : std::vector<Variant>{};
+  for (const auto& [label, sets] : o.labelled) variants.push_back(Variant{{label}, sets, {}, -1});
   const Ranks ranks = ranks_from_environment();
   const fs::path marker = o.out_dir / ".sweep_started";
   try {
-    if (o.vary.empty()) throw scene::InputError("--vary", 0, "", "a sweep needs at least one --vary key=v1,v2,...");
+    if (o.vary.empty() && o.labelled.empty())
+      throw scene::InputError("--vary", 0, "", "a sweep needs at least one --vary key=v1,v2,...");
     for (auto& v : variants) {  // every variant must be a valid case before anything runs
       std::vector<std::string> sets = o.overrides;
       sets.insert(sets.end(), v.sets.begin(), v.sets.end());
@@ -220,21 +223,45 @@ int run_sweep(const SweepOptions& o) {
     }
   }
   std::string csv = "variant";
+  if (!o.labelled.empty()) csv += ",setting";
   for (const auto& [key, values] : o.vary) csv.append(",").append(csv_field(key));
   csv += ",exit_code,points,steps,sim_time_s,wall_time_s,bond_updates_per_s,damage_fraction,"
-         "ice_force_peak_N,ice_force_peak_x_N,ice_force_mean_N,ice_force_mean_x_N,ice_load_events\n";
+         "ice_force_peak_N,ice_force_peak_x_N,ice_force_mean_N,ice_force_mean_x_N,ice_load_events";
+  if (!o.labelled.empty()) csv += ",peak_vs_reference,mean_vs_reference";
+  csv += "\n";
+  // The reference's figures, for the relative deviations of a labelled sweep.
+  double ref_peak = NAN, ref_mean = NAN;
+  auto load_summary = [](const Variant& v) {
+    YAML::Node s;
+    if (v.exit_code == 0 && fs::exists(v.dir / "summary.json")) s = YAML::LoadFile((v.dir / "summary.json").string());
+    return s;
+  };
+  auto number = [](const std::string& text) { return text.empty() ? NAN : std::stod(text); };
+  if (!o.labelled.empty()) {
+    const YAML::Node r = load_summary(variants.front());
+    if (r) {
+      ref_peak = number(figure(r, "ice_force_peak_N", "total"));
+      ref_mean = number(figure(r, "ice_force_mean_N", "total"));
+    }
+  }
   bool all_ok = true;
   for (const auto& v : variants) {
     csv += v.dir.filename().string();
     for (const auto& value : v.values) csv.append(",").append(csv_field(value));
     csv.append(",").append(std::to_string(v.exit_code));
-    YAML::Node s;
-    if (v.exit_code == 0 && fs::exists(v.dir / "summary.json")) s = YAML::LoadFile((v.dir / "summary.json").string());
+    const YAML::Node s = load_summary(v);
     for (const auto& [k, sub] : std::vector<std::pair<std::string, std::string>>{
              {"points", ""}, {"steps", ""}, {"sim_time_s", ""}, {"wall_time_s", ""}, {"bond_updates_per_s", ""},
              {"damage_fraction", ""}, {"ice_force_peak_N", "total"}, {"ice_force_peak_N", "x"},
              {"ice_force_mean_N", "total"}, {"ice_force_mean_N", "x"}, {"ice_load_events", ""}})
       csv.append(",").append(s ? figure(s, k, sub) : std::string());
+    if (!o.labelled.empty()) {
+      const double peak = s ? number(figure(s, "ice_force_peak_N", "total")) : NAN;
+      const double mean = s ? number(figure(s, "ice_force_mean_N", "total")) : NAN;
+      char rel[64];
+      std::snprintf(rel, sizeof rel, ",%.6g,%.6g", peak / ref_peak - 1.0, mean / ref_mean - 1.0);
+      csv += rel;
+    }
     csv += "\n";
     all_ok = all_ok && v.exit_code == 0;
   }

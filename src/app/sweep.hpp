@@ -14,6 +14,10 @@ struct SweepOptions {
   std::filesystem::path case_file, out_dir;
   std::vector<std::string> overrides;  // --set, applied to every variant
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;  // key -> values
+  // Instead of the combinations of `vary`: these variants, each a label and its --set list; the
+  // table then has a "setting" column, and the first variant is the reference the others'
+  // peak and mean ice load are compared with (periship study).
+  std::vector<std::pair<std::string, std::vector<std::string>>> labelled;
   int jobs = 1;
   int threads = 0;  // per variant (0: OpenMP's default)
   bool overwrite = false;

@@ -101,3 +101,33 @@ TEST(Sweep, UnderMpirunTheRanksShareTheVariantsAndRankZeroWritesTheTable) {
     EXPECT_EQ(std::stol(rows[k][4]), static_cast<long>(std::ceil(1e-4 * static_cast<double>(k) / dt - 1e-9)));
   }
 }
+
+TEST(Study, MovesOneSettingAtATimeAndComparesWithTheFinestRun) {
+  // periship study over a short coupled case: the reference is the case at half its spacing,
+  // the bow starts in the field (the overlapped ice is cut away), so all meet ice at once;
+  // every other row moves one setting (spacing x 2, half the safety factor, horizon 4.0,
+  // contact stiffness x 1/2 and x 2, no ice-ice contact, no drag) and its deviations are its
+  // figures over the reference's, recomputed here from the table itself.
+  const auto dir = fresh_dir("study");
+  const Outcome o = run_periship("study " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
+                                 " --jobs 2 --threads 1 --set solver.end_time=0.1s --set bodies[0].channel.x_min=4.8m --set ship.ramp_time=0s");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const auto rows = read_csv(dir / "sweep.csv");
+  ASSERT_EQ(rows.size(), 10u);  // header + 9 settings
+  const auto& head = rows[0];
+  auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  ASSERT_LT(col("mean_vs_reference"), head.size());
+  EXPECT_NE(rows[1][col("setting")].find("reference: dx 0.125"), std::string::npos);
+  EXPECT_EQ(std::stod(rows[1][col("mean_vs_reference")]), 0.0);
+  const double ref_mean = std::stod(rows[1][col("ice_force_mean_N")]);
+  ASSERT_GT(ref_mean, 0.0);
+  for (std::size_t r = 2; r < rows.size(); ++r) {
+    ASSERT_EQ(rows[r][col("exit_code")], "0") << rows[r][col("setting")];
+    EXPECT_NEAR(std::stod(rows[r][col("mean_vs_reference")]), std::stod(rows[r][col("ice_force_mean_N")]) / ref_mean - 1.0,
+                1e-5);
+  }
+  EXPECT_EQ(rows[8][col("setting")], "approximation: no ice-ice contact");
+  EXPECT_EQ(rows[9][col("setting")], "approximation: no water drag");
+}
