@@ -5,6 +5,7 @@
 #include "app/model.hpp"
 #include "app/resolved_case.hpp"
 #include "scene/input_error.hpp"
+#include "ship/mesh_validation.hpp"
 
 namespace periship::app {
 
@@ -20,6 +21,9 @@ int check_case(const std::filesystem::path& file, const std::vector<std::string>
     return 0;
   } catch (const scene::InputError& e) {
     std::cerr << "periship: " << e.what() << "\n";
+    return 2;
+  } catch (const ship::MeshError& e) {  // a parametric hull the given proportions break
+    std::cerr << "periship: " << file.string() << ": key 'ship.hull': bad hull mesh: " << e.what() << "\n";
     return 2;
   }
 }

@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/model_checks.hpp"
 #include "peri/stable_time_step.hpp"
 #include "scene/input_error.hpp"
 
 namespace periship::app {
 namespace {
-
-scene::InputError scene_error(const scene::Scene& s, const std::string& key, const std::string& msg) {
-  return scene::InputError(s.file.string(), 0, key, msg);
-}
 
 // An error at a key of body b, located where the key was written (the file line or --set).
 scene::InputError body_error(const scene::Scene& s, std::size_t b, const std::string& key, const std::string& msg) {
@@ -32,8 +29,10 @@ Model build_model(const scene::Scene& sc) {
   solid.fracture = sc.failure != scene::Failure::None;
   if (sc.failure == scene::Failure::CompressionOnly) solid.material.law = peri::compression_only(sc.material.law);
   std::int32_t next_id = 0;  // body ids: one per plain body, one per floe of a rubble body
+  std::vector<std::size_t> first_point;  // of each scene body, then the point count
   for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
     const auto& body = sc.bodies[b];
+    first_point.push_back(solid.points.size());
     const std::int32_t id = next_id++;
     std::size_t added = 0;
     switch (body.shape) {
@@ -59,6 +58,10 @@ Model build_model(const scene::Scene& sc) {
     if (added == 0)
       throw body_error(sc, b, "spacing", "the body holds no lattice point; make it larger or the spacing smaller");
   }
+  first_point.push_back(solid.points.size());
+  // Before the bonds, the costly part: overlapping bodies and empty regions are input errors.
+  check_bodies_apart(sc, solid.points, first_point);
+  check_regions_hold_points(sc, solid.points);
   solid.build_bonds();
   for (auto& r : m.rubble) r.stats = peri::measure_rubble(solid.points, r.first_body, r.field.sites.size(), r.spec);
   if (sc.water) m.water.emplace(solid.points, solid.bonds, *sc.water, solid.material.density);
@@ -71,8 +74,9 @@ Model build_model(const scene::Scene& sc) {
     bc.ramp_time = cs.ramp_time;
     for (const auto& r : sc.regions)
       if (r.name == cs.region) bc.points = peri::points_in_box(solid.points, r.box);
-    if (bc.points.empty())
-      throw scene_error(sc, "conditions[" + std::to_string(c) + "].region", "region '" + cs.region + "' holds no point");
+    if (bc.points.empty())  // check_regions_hold_points has said so already; kept for a direct caller
+      throw scene::InputError(cs.origin.file.empty() ? sc.file.string() : cs.origin.file, cs.origin.line,
+                              "conditions[" + std::to_string(c) + "].region", "region '" + cs.region + "' holds no point");
     switch (cs.kind) {
       case peri::ConditionKind::Fixed: break;
       case peri::ConditionKind::Velocity: bc.value = cs.velocity; break;
@@ -85,6 +89,7 @@ Model build_model(const scene::Scene& sc) {
     }
     m.conditions.push_back(std::move(bc));
   }
+  check_no_point_held_twice(sc, m.conditions, solid.points);
   if (sc.contact.ice_ice) {
     // c of the finest body (the stiffest contact) when bodies differ in spacing.
     const double delta = sc.family.horizon_factor * finest_spacing(sc);
@@ -95,6 +100,7 @@ Model build_model(const scene::Scene& sc) {
                                                               [&](std::size_t i) { return m.ice_contact->stiffness_budget(solid.points, i); })
                                      : peri::stable_time_step(solid.points, solid.bonds, solid.material.density);
   m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
+  check_run_length(sc, m.time_step);
   return m;
 }
 

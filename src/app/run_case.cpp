@@ -21,6 +21,7 @@
 #include "peri/measures.hpp"
 #include "peri/verlet.hpp"
 #include "scene/input_error.hpp"
+#include "ship/mesh_validation.hpp"
 
 namespace periship::app {
 namespace fs = std::filesystem;
@@ -184,6 +185,9 @@ int run_case(const RunOptions& o) {
     if (is_coupled(sc)) set_coupled_time_step(sc, m);
   } catch (const scene::InputError& e) {
     std::cerr << "periship: " << e.what() << "\n";
+    return 2;
+  } catch (const ship::MeshError& e) {  // a parametric hull the given proportions break
+    std::cerr << "periship: " << o.case_file.string() << ": key 'ship.hull': bad hull mesh: " << e.what() << "\n";
     return 2;
   }
   try {

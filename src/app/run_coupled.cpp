@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/model_checks.hpp"
 #include "app/progress.hpp"
 #include "app/run_guard.hpp"
 #include "app/snapshot.hpp"
@@ -78,6 +79,7 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m) {
     return hull_spring + (m.ice_contact ? m.ice_contact->stiffness_budget(p, i) : 0.0);
   });
   m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
+  check_run_length(sc, m.time_step);  // the contact springs make the step shorter
 }
 
 void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on) {

@@ -10,6 +10,7 @@
 #include "io/json_writer.hpp"
 #include "io/results_file.hpp"
 #include "ship/build_ship.hpp"
+#include "ship/mesh_validation.hpp"
 
 namespace periship::app {
 namespace fs = std::filesystem;
@@ -102,6 +103,9 @@ int run_ship(const scene::Scene& sc, const RunOptions& o) {
     io::write_text_file_atomically(o.out_dir / "summary.json", j.dump(2) + "\n");
     std::cerr << "periship: final speed " << v << " m/s (target " << vt << "); results in " << o.out_dir.string() << "\n";
     return 0;
+  } catch (const ship::MeshError& e) {  // from derive_ship, before anything is written
+    std::cerr << "periship: " << sc.file.string() << ": key 'ship.hull': bad hull mesh: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "periship: run failed: " << e.what() << "\n";
     return 1;

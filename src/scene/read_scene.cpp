@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "scene/case_reader.hpp"
+#include "scene/check_scene.hpp"
 #include "scene/scene.hpp"
 
 namespace periship::scene {
@@ -61,14 +62,41 @@ peri::RubbleSpec read_rubble(Section& b, double spacing) {
   r.channel.x_max = r.channel.x_min + ch.required_quantity("length", Dimension::Length, Range::positive());
   r.channel.y_max = r.channel.y_min + ch.required_quantity("width", Dimension::Length, Range::positive());
   ch.finish();
+  const double width = r.channel.y_max - r.channel.y_min, length = r.channel.x_max - r.channel.x_min;
+  if (std::min(width, length) < 2.0 * spacing)
+    throw ch.error(width < length ? "width" : "length", "the channel is " + format_quantity(std::min(width, length), Dimension::Length) +
+                                                            " across, less than two lattice spacings (" +
+                                                            format_quantity(2.0 * spacing, Dimension::Length) + "): it holds no floe");
   r.thickness = b.required_quantity("thickness", Dimension::Length, Range::positive());
+  if (spacing > r.thickness * (1.0 + 1e-9))
+    throw b.error("spacing", "the spacing " + format_quantity(spacing, Dimension::Length) + " is larger than the ice thickness " +
+                                 format_quantity(r.thickness, Dimension::Length) +
+                                 ": the floes would be thinner than one point; accepted: a spacing of at most the thickness "
+                                 "that divides it (h, h/2, h/3, ...)");
   const double layers = r.thickness / spacing;
   if (std::abs(layers - std::round(layers)) > 1e-6 || std::round(layers) < 1)
     throw b.error("thickness", "the thickness must be a whole number of spacings (" + std::to_string(layers) +
                                    " now); change thickness or spacing");
   r.concentration = b.required_quantity("concentration", Dimension::Dimensionless, {0.0, 1.0, false, true});
   r.mean_floe_area = b.required_quantity("mean_floe_area", Dimension::Area, Range::positive());
+  const double column = spacing * spacing;  // the top-view area of one point
+  // The generator (peri/rubble_field.cpp) needs 4 columns a floe; said here with the numbers.
+  if (r.mean_floe_area < 4.0 * column * (1.0 - 1e-9))
+    throw b.error("mean_floe_area", "a mean floe of " + format_quantity(r.mean_floe_area, Dimension::Area) + " holds fewer than 4 points across (" +
+                                        "one point covers spacing^2 = " + format_quantity(column, Dimension::Area) +
+                                        "); accepted: at least 4 spacing^2 = " + format_quantity(4.0 * column, Dimension::Area) +
+                                        ", or refine the spacing");
+  if (r.concentration * width * length < r.mean_floe_area * (1.0 - 1e-9))
+    throw b.error("mean_floe_area", "the ice area C x length x width = " + format_quantity(r.concentration * width * length, Dimension::Area) +
+                                        " is smaller than one mean floe; enlarge the channel or make the floes smaller");
   r.min_floe_area = b.quantity("min_floe_area", Dimension::Area, 0.0, Range::non_negative());
+  if (r.min_floe_area > 0.0 && r.min_floe_area < column * (1.0 - 1e-9))
+    throw b.error("min_floe_area", "a minimum floe of " + format_quantity(r.min_floe_area, Dimension::Area) +
+                                       " is smaller than one point's area (spacing^2 = " + format_quantity(column, Dimension::Area) +
+                                       "), so it removes nothing; accepted: 0 (no minimum) or at least spacing^2");
+  if (r.min_floe_area > 0.9 * r.mean_floe_area)
+    throw b.error("min_floe_area", "the minimum floe area must stay below 0.9 of mean_floe_area (at most " +
+                                       format_quantity(0.9 * r.mean_floe_area, Dimension::Area) + "), or the mean cannot be met");
   r.pattern = pick(b, "pattern", peri::SeedPattern::Random,
                    {{"random", peri::SeedPattern::Random}, {"lloyd", peri::SeedPattern::Lloyd}});
   r.lloyd_iterations = static_cast<int>(b.integer("lloyd_iterations", 5, 0, 1000));
@@ -76,6 +104,7 @@ peri::RubbleSpec read_rubble(Section& b, double spacing) {
   // Absent: the ice-ice contact distance, contact.ice_distance_factor x spacing (set by
   // read_contact), so the floes start out of contact.
   r.contact_radius = b.quantity("contact_radius", Dimension::Length, 0.0, Range::positive());
+  ch.finish();
   return r;
 }
 
@@ -97,6 +126,10 @@ BodySpec read_body(Section b) {
       const auto c = b.required_vector3("centre", Dimension::Length);
       body.cylinder = {c[0], c[1], b.required_quantity("radius", Dimension::Length, Range::positive()),
                        c[2], c[2] + b.required_quantity("length", Dimension::Length, Range::positive())};
+      if (body.cylinder.z_max - body.cylinder.z_min < body.spacing * (1 - 1e-9))
+        throw b.error("spacing", "the cylinder is shorter than one lattice spacing; make spacing smaller or length larger");
+      if (2.0 * body.cylinder.radius < body.spacing * (1 - 1e-9))
+        throw b.error("spacing", "the cylinder's diameter is smaller than one lattice spacing; make spacing smaller or radius larger");
       break;
     }
     case Shape::Polygon: {
@@ -108,6 +141,13 @@ BodySpec read_body(Section b) {
       body.polygon.z_min = b.required_quantity("z_min", Dimension::Length);
       body.polygon.z_max = b.required_quantity("z_max", Dimension::Length);
       if (!(body.polygon.z_max > body.polygon.z_min)) throw b.error("z_max", "z_max must exceed z_min");
+      if (body.polygon.z_max - body.polygon.z_min < body.spacing * (1 - 1e-9))
+        throw b.error("spacing", "the polygon's thickness z_max - z_min is less than one lattice spacing; make spacing smaller");
+      double area2 = 0.0;  // twice the signed area (shoelace)
+      for (std::size_t i = 0, j = xs.size() - 1; i < xs.size(); j = i++) area2 += xs[j] * ys[i] - xs[i] * ys[j];
+      if (!(std::abs(area2) / 2 >= body.spacing * body.spacing))
+        throw b.error("vertices_x", "the polygon encloses " + format_quantity(std::abs(area2) / 2, Dimension::Area) +
+                                        ", less than one point's area (spacing^2); are the vertices collinear or in the wrong unit?");
       break;
     }
     case Shape::Rubble:
@@ -141,6 +181,7 @@ std::array<bool, 3> read_components(Section& c) {
 ConditionSpec read_condition(Section c, const std::vector<RegionSpec>& regions) {
   ConditionSpec cs;
   cs.region = c.text("region", "");
+  cs.origin = origin_of(c, "region");
   if (std::none_of(regions.begin(), regions.end(), [&](const RegionSpec& r) { return r.name == cs.region; })) {
     std::string names;
     for (const auto& r : regions) names += (names.empty() ? "" : ", ") + r.name;
@@ -220,6 +261,20 @@ void read_solver(Section root, Scene& sc) {
   sv.adr_tolerance = s.quantity("adr_tolerance", Dimension::Dimensionless, 1e-6, Range::positive());
   if (sv.method == Method::Verlet && sv.end_time == 0.0 && sv.max_steps == 0)
     throw s.error("end_time", "a verlet run needs end_time or steps");
+  // Both given: steps would win silently, and the run would not end when the user thinks.
+  if (sv.end_time > 0.0 && sv.max_steps > 0)
+    throw s.error("steps", "give end_time or steps, not both (end_time " + format_quantity(sv.end_time, Dimension::Time) +
+                               ", steps " + std::to_string(sv.max_steps) + ")");
+  // The step is known now when given, or for a ship alone (10 ms); otherwise once the model
+  // is built (app/model_checks.cpp).
+  const double dt = sv.time_step > 0.0 ? sv.time_step : sc.ship && sc.bodies.empty() ? 0.01 : 0.0;
+  if (sv.method == Method::Verlet && dt > 0.0 && sv.end_time > 0.0 && sv.end_time < dt)
+    throw s.error("end_time", "end_time " + format_quantity(sv.end_time, Dimension::Time) + " is shorter than one time step (" +
+                                  format_quantity(dt, Dimension::Time) + "); accepted: end_time >= the time step");
+  if (sv.stop_after_drop > 0.0 && sc.analysis.kind != AnalysisKind::Compression && sc.analysis.kind != AnalysisKind::Bending)
+    throw s.error("stop_after_drop", "stop_after_drop watches the load of a compression or bending analysis; this case has analysis kind " +
+                                         std::string(to_string(sc.analysis.kind)) + ", so the run would never stop early");
+  for (const char* key : {"end_time", "steps", "time_step"}) sc.key_origins[std::string("solver.") + key] = origin_of(s, key);
   s.finish();
 }
 
@@ -241,6 +296,12 @@ void read_analysis(Section root, Scene& sc) {
     an.region = a.text("region", "");
     if (std::none_of(sc.regions.begin(), sc.regions.end(), [&](const RegionSpec& r) { return r.name == an.region; }))
       throw a.error("region", "no region named '" + an.region + "'");
+    // The load is the reaction of a held or driven region; a free region measures nothing.
+    if (std::none_of(sc.conditions.begin(), sc.conditions.end(), [&](const ConditionSpec& c) {
+          return c.region == an.region && c.kind != peri::ConditionKind::BodyForce;
+        }))
+      throw a.error("region", "region '" + an.region + "' carries no fixed or velocity condition, so it has no reaction to measure; "
+                              "name the loaded region (the indenter or the support)");
   };
   const std::string axis = a.choice("axis", "z", {"x", "y", "z"});
   an.axis = axis[0] - 'x';
@@ -271,6 +332,14 @@ void read_analysis(Section root, Scene& sc) {
       an.exclude_ends = a.quantity("exclude_ends", Dimension::Length, 0.0, Range::non_negative());
       if (an.kind == AnalysisKind::BarTension && an.area <= 0.0)
         throw a.error("area", "bar_tension needs the cross-section area");
+      {
+        const double length = std::hypot(an.line_end[0] - an.line_start[0], an.line_end[1] - an.line_start[1], an.line_end[2] - an.line_start[2]);
+        if (!(length > 0.0)) throw a.error("line_end", "line_end must differ from line_start (the centre line has no length)");
+        if (!(2.0 * an.exclude_ends < length))
+          throw a.error("exclude_ends", "leaving out " + format_quantity(an.exclude_ends, Dimension::Length) + " at each end of a " +
+                                            format_quantity(length, Dimension::Length) + " centre line leaves nothing to compare; "
+                                            "accepted: exclude_ends < half the line");
+      }
       break;
   }
   a.finish();
@@ -301,10 +370,12 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
     for (const auto& other : sc.regions)
       if (other.name == rs.name) throw r.error("name", "two regions are named '" + rs.name + "'");
     rs.box = read_box(r, "region");
+    rs.origin = origin_of(r, "min");
     r.finish();
     sc.regions.push_back(rs);
   }
   for (auto& c : root.children("conditions")) sc.conditions.push_back(read_condition(c, sc.regions));
+  read_analysis(root, sc);  // before the solver: stop_after_drop needs the analysis kind
   read_solver(root, sc);
   if (sc.water && sc.solver.method != Method::Verlet)
     throw root.error("water", "the water's drag needs real dynamics: use solver.method verlet");
@@ -313,7 +384,7 @@ Scene build(Section root, const std::vector<std::string>& overrides) {
   if (sc.contact.ice_ice && sc.solver.method != Method::Verlet)
     throw root.error("contact", "ice-ice contact runs with solver.method verlet; set contact.ice_ice: false for adr");
   read_output(root, sc);
-  read_analysis(root, sc);
+  check_consistency(root, sc);  // keys of different sections against each other (check_scene.cpp)
   root.has_child("derived");  // as above: a resolved case reads back as the same case
   root.finish();
   return sc;

@@ -15,6 +15,10 @@
 namespace periship::scene {
 namespace {
 
+// Hull lengths a case may give: a 1 cm tank model to a 1 km ship (the largest ships are under
+// 460 m). Outside them the hull is almost surely in the wrong unit.
+constexpr double kMinHullLength = 0.01, kMaxHullLength = 1000.0;
+
 template <class Enum>
 Enum pick(Section& s, const std::string& key, const std::string& def, const std::vector<std::pair<std::string, Enum>>& options) {
   std::vector<std::string> names;
@@ -56,8 +60,11 @@ void read_hull(Section s, const std::filesystem::path& case_dir, HullSpec& hull)
     hull.length = box[1].x() - box[0].x();
     hull.breadth = box[1].y() - box[0].y();
     hull.depth = box[1].z() - box[0].z();
+    if (!(hull.length >= kMinHullLength && hull.length <= kMaxHullLength))
+      throw h.error("scale", "the hull is " + format_quantity(hull.length, Dimension::Length) + " long after scale " + std::to_string(hull.scale) +
+                                 "; accepted: 1 cm to 1 km (a file in millimetres needs scale: 0.001)");
   } else {
-    hull.length = h.quantity("length", Dimension::Length, 4.3671, Range::positive());
+    hull.length = h.quantity("length", Dimension::Length, 4.3671, Range::between(kMinHullLength, kMaxHullLength));
     const bool wigley = hull.kind == HullKind::Wigley;
     hull.breadth = h.quantity("breadth", Dimension::Length, wigley ? 0.1 * hull.length : hull.length * 32.2 / 230.0, Range::positive());
     hull.depth = h.quantity("depth", Dimension::Length, 0.0, Range::non_negative());

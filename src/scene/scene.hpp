@@ -26,6 +26,13 @@ enum class Failure { Both, CompressionOnly, None };
 enum class Method { Verlet, Adr };
 enum class AnalysisKind { None, Compression, Bending, BarTension, Cantilever };
 
+// Where a key was written: file (or "--set ...") and line, so that an error found only when
+// the model is built (points exist) can still name it.
+struct KeyOrigin {
+  std::string file;
+  int line = 0;
+};
+
 struct BodySpec {
   std::string name;
   Shape shape = Shape::Box;
@@ -37,16 +44,14 @@ struct BodySpec {
   double spacing = 0.0;  // lattice spacing dx, m
   // Where the keys whose trouble shows only when the body is built (e.g. "concentration" of a
   // rubble field) were written: file (or "--set ...") and line, so that error can name them.
-  struct Origin {
-    std::string file;
-    int line = 0;
-  };
+  using Origin = KeyOrigin;
   std::map<std::string, Origin> key_origins;
 };
 
 struct RegionSpec {
   std::string name;
   peri::Box box{};
+  KeyOrigin origin;  // of its `min` (the box)
 };
 
 struct ConditionSpec {
@@ -57,6 +62,7 @@ struct ConditionSpec {
   Vec3 force{0, 0, 0};          // total force over the region, N (kind body_force)
   Vec3 force_density{0, 0, 0};  // N/m^3 (kind body_force; added to force / region volume)
   double ramp_time = 0.0;       // s
+  KeyOrigin origin;             // of its `region`
 };
 
 struct ContactSpec {
@@ -116,6 +122,9 @@ struct Scene {
   OutputSpec output;
   AnalysisSpec analysis;
   std::optional<ShipSpec> ship;  // the `ship:` section (read_ship.cpp)
+  // Origins of the keys checked only once the model is built, by dotted path
+  // ("solver.end_time", "solver.steps", "solver.time_step").
+  std::map<std::string, KeyOrigin> key_origins;
 };
 
 // Reads and validates a case file, with command-line overrides ("key.path=value") applied

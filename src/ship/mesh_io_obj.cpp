@@ -4,15 +4,18 @@
 #include <fstream>
 #include <sstream>
 
+#include "ship/mesh_io_stl.hpp"
+#include "ship/mesh_limits.hpp"
 #include "ship/mesh_validation.hpp"
 
 namespace periship::ship {
 namespace fs = std::filesystem;
 
-HullMesh read_obj(const fs::path& path) {
-  std::ifstream in(path);
-  const std::string name = path.filename().string();
-  if (!in) throw MeshError(path.string() + ": cannot open the file");
+HullMesh read_obj(const fs::path& path) { return parse_obj(read_hull_file_bytes(path), path.filename().string()); }
+
+HullMesh parse_obj(const std::string& text, const std::string& name) {
+  if (text.empty()) throw MeshError(name + ": the file is empty");
+  std::istringstream in(text);
   HullMesh mesh;
   std::string line;
   int line_no = 0;
@@ -23,6 +26,8 @@ HullMesh read_obj(const fs::path& path) {
     if (!(ls >> word) || word[0] == '#') continue;
     auto fail = [&](const std::string& what) { return MeshError(name + ":" + std::to_string(line_no) + ": " + what); };
     if (word == "v") {
+      if (mesh.vertices.size() >= kMaxHullTriangles)
+        throw fail("more than " + std::to_string(kMaxHullTriangles) + " vertices; periship reads at most that many");
       Vec3 p;
       for (int c = 0; c < 3; ++c) {
         std::string s;
@@ -47,12 +52,16 @@ HullMesh read_obj(const fs::path& path) {
         idx.push_back(static_cast<int>(zero_based));
       }
       if (idx.size() < 3) throw fail("a face needs at least 3 vertices");
+      if (mesh.triangles.size() + idx.size() - 2 > kMaxHullTriangles)
+        throw fail("more than " + std::to_string(kMaxHullTriangles) + " triangles; periship reads at most that many");
       for (std::size_t k = 1; k + 1 < idx.size(); ++k) {
         mesh.triangles.push_back({idx[0], idx[k], idx[k + 1]});
         mesh.source_lines.push_back(line_no);
       }
     }
   }
+  if (mesh.triangles.empty())
+    throw MeshError(name + ": holds no face ('f' line)" + (mesh.vertices.empty() ? " and no vertex ('v' line)" : ""));
   return mesh;
 }
 

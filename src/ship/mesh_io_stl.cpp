@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "ship/mesh_limits.hpp"
 #include "ship/mesh_validation.hpp"
 #include "ship/mesh_weld.hpp"
 
@@ -13,18 +14,39 @@ namespace periship::ship {
 namespace fs = std::filesystem;
 namespace {
 
-std::string bytes_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeshError(path.string() + ": cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+// True when the bytes hold only text: a binary STL's float32 records almost always hold a zero
+// or another control byte, so this tells a binary file whose 80-byte header happens to start
+// with "solid" (many exporters write that) from an ASCII one.
+bool looks_like_text(const std::string& b) {
+  for (const char ch : b) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 9 || (c > 13 && c < 32) || c == 127) return false;
+  }
+  return true;
+}
+
+std::uint32_t header_count(const std::string& b) {
+  std::uint32_t n = 0;
+  std::memcpy(&n, b.data() + 80, 4);
+  return n;
 }
 
 HullMesh parse_binary(const std::string& b, const std::string& name) {
-  std::uint32_t n = 0;
-  std::memcpy(&n, b.data() + 80, 4);
+  const std::uint32_t n = header_count(b);
+  const std::size_t expected = 84 + 50 * static_cast<std::size_t>(n);
+  // Refused before anything is allocated: a corrupt count may claim billions of triangles.
+  if (n > kMaxHullTriangles)
+    throw MeshError(name + ": the binary STL header claims " + std::to_string(n) + " triangles; periship reads at most " +
+                    std::to_string(kMaxHullTriangles) + " (a corrupt header, or a mesh far finer than a hull needs)");
+  if (b.size() < expected)
+    throw MeshError(name + ": truncated binary STL: its header says " + std::to_string(n) + " triangles (" +
+                    std::to_string(expected) + " bytes), but the file has " + std::to_string(b.size()) + " bytes (" +
+                    std::to_string((b.size() - 84) / 50) + " whole triangles)");
+  if (b.size() > expected)
+    throw MeshError(name + ": binary STL with " + std::to_string(b.size() - expected) + " bytes after its " + std::to_string(n) +
+                    " triangles: the header's count is wrong or the file is damaged");
   HullMesh mesh;
+  mesh.triangles.reserve(n);
   VertexWelder weld(mesh);
   for (std::uint32_t t = 0; t < n; ++t) {
     const char* rec = b.data() + 84 + 50 * static_cast<std::size_t>(t);
@@ -40,7 +62,6 @@ HullMesh parse_binary(const std::string& b, const std::string& name) {
     }
     mesh.triangles.push_back(tri);
   }
-  (void)name;
   return mesh;
 }
 
@@ -51,18 +72,31 @@ HullMesh parse_ascii(const std::string& text, const std::string& name) {
   std::string line;
   int line_no = 0, facet_line = 0;
   std::vector<Vec3> corners;
-  bool in_facet = false, saw_solid = false;
+  bool in_facet = false, saw_solid = false, saw_end = false;
   while (std::getline(in, line)) {
     ++line_no;
     std::istringstream ls(line);
     std::string word;
     if (!(ls >> word)) continue;
     auto fail = [&](const std::string& what) { return MeshError(name + ":" + std::to_string(line_no) + ": " + what); };
-    if (word == "solid") { saw_solid = true; continue; }
+    if (word == "solid") {
+      if (saw_solid && !saw_end) throw fail("a second 'solid' before 'endsolid'");
+      saw_solid = true;
+      saw_end = false;
+      continue;
+    }
     if (!saw_solid) throw fail("not an STL file: an ASCII STL starts with 'solid' (and a binary one has 84 + 50 n bytes)");
-    if (word == "facet") { in_facet = true; facet_line = line_no; corners.clear(); }
-    else if (word == "vertex") {
+    if (saw_end) throw fail("'" + word + "' after 'endsolid'");
+    if (word == "facet") {
+      if (in_facet) throw fail("'facet' inside the facet of line " + std::to_string(facet_line) + " (missing 'endfacet')");
+      if (mesh.triangles.size() >= kMaxHullTriangles)
+        throw fail("more than " + std::to_string(kMaxHullTriangles) + " triangles; periship reads at most that many");
+      in_facet = true;
+      facet_line = line_no;
+      corners.clear();
+    } else if (word == "vertex") {
       if (!in_facet) throw fail("'vertex' outside a facet");
+      if (corners.size() == 3) throw fail("a facet needs exactly 3 vertices, found a fourth");
       std::string sx, sy, sz;
       if (!(ls >> sx >> sy >> sz)) throw fail("a vertex needs three coordinates");
       Vec3 p;
@@ -75,31 +109,57 @@ HullMesh parse_ascii(const std::string& text, const std::string& name) {
       }
       corners.push_back(p);
     } else if (word == "endfacet") {
+      if (!in_facet) throw fail("'endfacet' without its 'facet'");
       if (corners.size() != 3) throw fail("a facet needs exactly 3 vertices, found " + std::to_string(corners.size()));
       mesh.triangles.push_back({weld.index(corners[0]), weld.index(corners[1]), weld.index(corners[2])});
       mesh.source_lines.push_back(facet_line);
       in_facet = false;
-    } else if (word == "outer" || word == "endloop" || word == "endsolid") {
+    } else if (word == "endsolid") {
+      if (in_facet) throw fail("'endsolid' inside the facet of line " + std::to_string(facet_line) + " (missing 'endfacet')");
+      saw_end = true;
+    } else if (word == "outer" || word == "endloop") {
     } else {
       throw fail("unexpected '" + word + "'");
     }
   }
-  if (in_facet) throw MeshError(name + ":" + std::to_string(facet_line) + ": facet never closed (missing 'endfacet')");
+  if (in_facet) throw MeshError(name + ":" + std::to_string(facet_line) + ": facet never closed (missing 'endfacet'): the file is truncated");
+  if (!saw_solid) throw MeshError(name + ": holds no STL data (only blank lines)");
+  if (!saw_end)
+    throw MeshError(name + ":" + std::to_string(line_no) + ": the file ends without 'endsolid' after " +
+                    std::to_string(mesh.triangles.size()) + " facets: it is truncated");
   return mesh;
 }
 
 }  // namespace
 
-HullMesh read_stl(const fs::path& path) {
-  const std::string b = bytes_of(path);
-  const std::string name = path.filename().string();
-  if (b.size() >= 84) {
-    std::uint32_t n = 0;
-    std::memcpy(&n, b.data() + 80, 4);
-    if (b.size() == 84 + 50 * static_cast<std::size_t>(n)) return parse_binary(b, name);
-  }
+std::string read_hull_file_bytes(const fs::path& path) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw MeshError(path.string() + ": cannot read the file (" + ec.message() + ")");
+  if (size == 0) throw MeshError(path.filename().string() + ": the file is empty");
+  if (size > kMaxHullFileBytes)
+    throw MeshError(path.filename().string() + ": " + std::to_string(size) + " bytes; periship reads hull files of at most " +
+                    std::to_string(kMaxHullFileBytes >> 20) + " MiB");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw MeshError(path.string() + ": cannot open the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw MeshError(path.string() + ": cannot read the file (I/O error)");
+  return ss.str();
+}
+
+HullMesh parse_stl(const std::string& b, const std::string& name) {
+  if (b.empty()) throw MeshError(name + ": the file is empty");
+  // Binary: the exact size for the header's count, or any file that is not text (then a size
+  // that does not match is reported as truncation, not as a puzzling ASCII error).
+  if (b.size() >= 84 && (b.size() == 84 + 50 * static_cast<std::size_t>(header_count(b)) || !looks_like_text(b)))
+    return parse_binary(b, name);
+  if (b.size() < 84 && !looks_like_text(b))
+    throw MeshError(name + ": truncated binary STL: " + std::to_string(b.size()) + " bytes, less than its 84-byte header");
   return parse_ascii(b, name);
 }
+
+HullMesh read_stl(const fs::path& path) { return parse_stl(read_hull_file_bytes(path), path.filename().string()); }
 
 void write_stl_ascii(const HullMesh& mesh, const fs::path& path) {
   std::ofstream out(path);

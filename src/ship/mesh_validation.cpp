@@ -5,6 +5,8 @@
 #include <sstream>
 #include <utility>
 
+#include "ship/mesh_limits.hpp"
+
 namespace periship::ship {
 namespace {
 
@@ -23,9 +25,16 @@ std::string point(const Vec3& v) {
 }  // namespace
 
 void validate_mesh(const HullMesh& m, const std::string& source) {
+  if (m.triangles.empty()) throw MeshError(source + ": the mesh holds no triangle (an empty file?)");
   if (m.triangles.size() < 4) throw MeshError(source + ": a closed hull needs at least 4 triangles, found " + std::to_string(m.triangles.size()));
-  for (std::size_t i = 0; i < m.vertices.size(); ++i)
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
     if (!m.vertices[i].allFinite()) throw MeshError(source + ": vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+    // Finite but huge (a float32 overflow reads as 3e38): the volume would overflow to inf
+    // and pass the outward test below.
+    if (m.vertices[i].cwiseAbs().maxCoeff() > kMaxHullCoordinate)
+      throw MeshError(source + ": vertex " + std::to_string(i) + " at " + point(m.vertices[i]) + " has a coordinate beyond 1e9 in magnitude; "
+                      "a hull's coordinates must stay within +-1e9 (in the file's units)");
+  }
   const auto box = bounds(m);
   const double size = (box[1] - box[0]).norm();
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {

@@ -1,0 +1,173 @@
+// Cross-section consistency of a case (see check_scene.hpp). Each message says what is wrong,
+// with the numbers, and what would be accepted.
+#include "scene/check_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "scene/case_reader.hpp"
+
+namespace periship::scene {
+namespace {
+
+std::string length_text(double v) { return format_quantity(v, Dimension::Length); }
+
+// Top view (x_min, y_min, x_max, y_max) and height range (z_min, z_max) of an ice body as it
+// will be built: a rubble field floats at its draft h rho_i / rho_w below the waterline.
+struct Extent {
+  double x0, y0, x1, y1, z0, z1;
+};
+
+Extent extent_of(const BodySpec& b, const Scene& sc) {
+  switch (b.shape) {
+    case Shape::Box: return {b.box.min[0], b.box.min[1], b.box.max[0], b.box.max[1], b.box.min[2], b.box.max[2]};
+    case Shape::Cylinder: {
+      const auto& c = b.cylinder;
+      return {c.cx - c.radius, c.cy - c.radius, c.cx + c.radius, c.cy + c.radius, c.z_min, c.z_max};
+    }
+    case Shape::Polygon: {
+      Extent e{INFINITY, INFINITY, -INFINITY, -INFINITY, b.polygon.z_min, b.polygon.z_max};
+      for (const auto& v : b.polygon.vertices) {
+        e.x0 = std::min(e.x0, v[0]); e.x1 = std::max(e.x1, v[0]);
+        e.y0 = std::min(e.y0, v[1]); e.y1 = std::max(e.y1, v[1]);
+      }
+      return e;
+    }
+    case Shape::Rubble: {
+      const coupling::WaterSpec w = sc.water.value_or(coupling::WaterSpec{});
+      const auto& r = b.rubble;
+      const double bottom = w.level - r.thickness * sc.material.density / w.density;
+      return {r.channel.x_min, r.channel.y_min, r.channel.x_max, r.channel.y_max, bottom, bottom + r.thickness};
+    }
+  }
+  return {};
+}
+
+void check_ice_floats(Section& root, const Scene& sc) {
+  if (!sc.water || sc.bodies.empty() || !sc.water->gravity || !sc.water->buoyancy) return;
+  if (sc.material.density >= sc.water->density)
+    throw root.child("material").error("density", "ice of " + format_quantity(sc.material.density, Dimension::Density) +
+                                                      " is not lighter than the water (water.density " +
+                                                      format_quantity(sc.water->density, Dimension::Density) +
+                                                      "): with gravity and buoyancy it sinks without end (there is no sea bed); "
+                                                      "accepted: a density below the water's");
+}
+
+void check_model_size(Section& root, const Scene& sc) {
+  double total = 0.0;
+  std::size_t largest = 0;
+  for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
+    total += estimated_points(sc.bodies[b]);
+    if (estimated_points(sc.bodies[b]) > estimated_points(sc.bodies[largest])) largest = b;
+  }
+  if (!(total <= kMaxPoints)) {  // also catches an overflow to inf
+    auto bodies = root.children("bodies");
+    char n[32], limit[32];
+    std::snprintf(n, sizeof n, "%.3g", total);
+    std::snprintf(limit, sizeof limit, "%.0e", kMaxPoints);
+    throw bodies[largest].error("spacing", std::string("the case would hold about ") + n + " lattice points (this body " +
+                                               std::to_string(static_cast<long long>(std::min(estimated_points(sc.bodies[largest]), 9e18))) +
+                                               "); periship builds at most " + limit +
+                                               ": is the spacing in the right unit? Make it larger or the bodies smaller");
+  }
+}
+
+// The ship against the ice of a coupled case: scales, the channel, where it starts.
+void check_ship_and_ice(Section& root, const Scene& sc) {
+  if (!sc.ship || sc.bodies.empty()) return;
+  const ShipSpec& sp = *sc.ship;
+  Section ship = root.child("ship");
+  auto bodies = root.children("bodies");
+  const double level = sp.water_level, keel = level - sp.draft, deck = keel + sp.hull.depth;
+  if (sc.water && ship.has("water_density") && sp.water_density != sc.water->density)
+    throw ship.error("water_density", "the ship floats in water of " + format_quantity(sp.water_density, Dimension::Density) +
+                                          " but the ice in water.density " + format_quantity(sc.water->density, Dimension::Density) +
+                                          ": there is one water; leave ship.water_density out (it then takes water.density)");
+  // Hull frame: x from the aft end to the bow. Parametric hulls run from -L/2 to L/2 (the
+  // container bow from L/2 - bow_length); a file hull's own bounds.
+  double aft = -0.5 * sp.hull.length;
+  if (sp.hull.kind == HullKind::ContainerBow) aft = 0.5 * sp.hull.length - sp.hull.bow_length;
+  if (sp.hull.kind == HullKind::File && sp.hull.file_mesh) {
+    const auto box = ship::bounds(*sp.hull.file_mesh);
+    aft = box[0].x();
+  }
+  const double half_beam = 0.5 * sp.hull.breadth;
+  const double ship_y0 = sp.start_y - half_beam, ship_y1 = sp.start_y + half_beam;
+  bool meets_some = false;
+  for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
+    const BodySpec& body = sc.bodies[b];
+    const Extent e = extent_of(body, sc);
+    if (body.shape == Shape::Rubble) {
+      if (e.y1 - e.y0 < sp.hull.breadth)
+        throw bodies[b].child("channel").error("width", "the channel (" + length_text(e.y1 - e.y0) + " wide) is narrower than the ship's beam (" +
+                                                            length_text(sp.hull.breadth) + "); accepted: a width of at least the beam");
+      const double stern = sp.start_x + aft;
+      if (stern > e.x0 && stern < e.x1 && ship_y1 > e.y0 && ship_y0 < e.y1)
+        throw ship.error("start_x", "the ship starts inside the rubble field of bodies[" + std::to_string(b) + "]: its aft end (x = " +
+                                        length_text(stern) + ") lies within the channel (x from " + length_text(e.x0) + " to " +
+                                        length_text(e.x1) + "), so floes would fill the hull; start it with the aft end before the channel "
+                                        "(start_x <= " + length_text(e.x0 - aft) + ") or move the channel");
+    }
+    // Ice deeper than the keel or higher than the deck: a model-scale hull in full-scale ice.
+    if (e.z0 < keel - 1e-9 * sp.draft)
+      throw ship.error("draft", "the ice of bodies[" + std::to_string(b) + "] reaches " + length_text(level - e.z0) +
+                                    " below the waterline, deeper than the ship's keel (draft " + length_text(sp.draft) +
+                                    "): are the ship and the ice at the same scale? Accepted: ice no deeper than the draft");
+    if (e.z1 > deck)
+      throw ship.error("draft", "the ice of bodies[" + std::to_string(b) + "] stands " + length_text(e.z1 - level) +
+                                    " above the waterline, higher than the ship's deck (" + length_text(deck - level) +
+                                    " above it): the hull would not meet its top; are the ship and the ice at the same scale?");
+    // The ship moves along +x (speed and thrust are >= 0); in surge alone it meets only the
+    // ice in its lane and ahead of its aft end.
+    meets_some = meets_some || (ship_y1 > e.y0 && ship_y0 < e.y1 && sp.start_x + aft < e.x1);
+  }
+  // Ice that moves (a current or driven regions) may still come to the ship.
+  const bool ice_moves = (sc.water && (sc.water->current[0] != 0.0 || sc.water->current[1] != 0.0)) ||
+                         std::any_of(sc.conditions.begin(), sc.conditions.end(),
+                                     [](const ConditionSpec& c) { return c.kind != peri::ConditionKind::Fixed; });
+  if (!meets_some && sp.dofs == ship::Dofs::Surge && !ice_moves)
+    throw ship.error(ship.has("start_y") ? "start_y" : "start_x",
+                     "the ship (y from " + length_text(ship_y0) + " to " + length_text(ship_y1) + ", aft end at x = " +
+                         length_text(sp.start_x + aft) + ", sailing towards +x) never meets any ice body: place it so that its "
+                         "lane crosses the ice ahead of it");
+  if (sp.kg && *sp.kg > sp.hull.depth)
+    throw ship.error("kg", "the centre of mass (kg " + length_text(*sp.kg) + ") lies above the deck (hull depth " +
+                               length_text(sp.hull.depth) + ")");
+}
+
+}  // namespace
+
+KeyOrigin origin_of(const Section& s, const std::string& key) {
+  const InputError at = s.error(key, "");
+  return {at.file(), at.line()};
+}
+
+double estimated_points(const BodySpec& b) {
+  const double cell = b.spacing * b.spacing * b.spacing;
+  switch (b.shape) {
+    case Shape::Box: return (b.box.max[0] - b.box.min[0]) * (b.box.max[1] - b.box.min[1]) * (b.box.max[2] - b.box.min[2]) / cell;
+    case Shape::Cylinder:
+      return std::numbers::pi * b.cylinder.radius * b.cylinder.radius * (b.cylinder.z_max - b.cylinder.z_min) / cell;
+    case Shape::Polygon: {
+      double area2 = 0.0;
+      const auto& v = b.polygon.vertices;
+      for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) area2 += v[j][0] * v[i][1] - v[i][0] * v[j][1];
+      return 0.5 * std::abs(area2) * (b.polygon.z_max - b.polygon.z_min) / cell;
+    }
+    case Shape::Rubble: {
+      const auto& r = b.rubble;
+      return r.concentration * (r.channel.x_max - r.channel.x_min) * (r.channel.y_max - r.channel.y_min) * r.thickness / cell;
+    }
+  }
+  return 0.0;
+}
+
+void check_consistency(Section& root, const Scene& sc) {
+  check_model_size(root, sc);
+  check_ice_floats(root, sc);
+  check_ship_and_ice(root, sc);
+}
+
+}  // namespace periship::scene
