@@ -11,6 +11,8 @@
 namespace periship::app {
 namespace {
 
+constexpr double kMaxSteps = 1099511627776.0;  // 2^40, as solver.steps (read_scene.cpp)
+
 scene::InputError at(const scene::KeyOrigin& o, const scene::Scene& sc, const std::string& key, const std::string& msg) {
   return scene::InputError(o.file.empty() ? sc.file.string() : o.file, o.line, key, msg);
 }
@@ -95,8 +97,14 @@ void check_bodies_apart(const scene::Scene& sc, const peri::Particles& p, const 
 }
 
 void check_run_length(const scene::Scene& sc, double dt) {
-  if (sc.solver.method != scene::Method::Verlet || sc.solver.max_steps > 0 || !(sc.solver.end_time < dt)) return;
+  if (sc.solver.method != scene::Method::Verlet || sc.solver.max_steps > 0) return;
   const auto o = sc.key_origins.find("solver.end_time");
+  // The same bound as solver.steps: a step count that fits in 64 bits, with room to spare.
+  if (!(sc.solver.end_time / dt <= kMaxSteps))
+    throw at(o != sc.key_origins.end() ? o->second : scene::KeyOrigin{}, sc, "solver.end_time",
+             "end_time " + scene::format_quantity(sc.solver.end_time, scene::Dimension::Time) + " is more than 2^40 time steps of " +
+                 scene::format_quantity(dt, scene::Dimension::Time) + "; accepted: at most 2^40 steps (is end_time in the right unit?)");
+  if (!(sc.solver.end_time < dt)) return;
   throw at(o != sc.key_origins.end() ? o->second : scene::KeyOrigin{}, sc, "solver.end_time",
            "end_time " + scene::format_quantity(sc.solver.end_time, scene::Dimension::Time) + " is shorter than one time step (" +
                scene::format_quantity(dt, scene::Dimension::Time) + ", from the stable step x safety_factor): the run would take no step; "

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 namespace periship::scene {
@@ -88,6 +89,48 @@ std::string join(const Strings& items) {
   std::string out;
   for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
   return out;
+}
+
+// Documents of a YAML stream, counted from the parser's events without building nodes.
+// Not YAML::LoadAll: in yaml-cpp 0.7 it loops for ever, allocating a null document each turn,
+// on a token that cannot start a value at the top level, e.g. a stray ',' (yaml-cpp issue
+// 1040, fixed upstream by pull request 1319). Here a document that starts where the previous
+// one started made no progress: the parser is stuck there.
+struct DocumentCount {
+  int documents = 0;
+  YAML::Mark second;                   // start of the second document
+  std::optional<YAML::Mark> stuck_at;  // where the parser stopped making progress
+};
+
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  DocumentCount count;
+  bool stuck() const { return count.stuck_at.has_value(); }
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (count.documents > 0 && mark.pos == last_.pos) count.stuck_at = mark;
+    if (++count.documents == 2) count.second = mark;
+    last_ = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  YAML::Mark last_;
+};
+
+DocumentCount count_documents(const std::string& yaml) {
+  std::istringstream in(yaml);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  while (!counter.stuck() && parser.HandleNextDocument(counter)) {
+  }
+  return counter.count;
 }
 
 std::string describe(const YAML::Node& node) {
@@ -214,28 +257,34 @@ Section::Section(std::shared_ptr<Document> doc, YAML::Node node, std::string pat
     : doc_(std::move(doc)), node_(std::move(node)), path_(std::move(path)), line_(line) {}
 
 Section Section::load_string(const std::string& yaml, const std::string& pseudo_file_name) {
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(yaml);
+    // yaml-cpp's Load() would silently drop every document after the first: count them.
+    const DocumentCount count = count_documents(yaml);
+    if (count.stuck_at)
+      throw InputError(pseudo_file_name, count.stuck_at->line + 1, "",
+                       "YAML syntax error: " +
+                           (static_cast<std::size_t>(count.stuck_at->pos) < yaml.size()
+                                ? "'" + std::string(1, yaml[static_cast<std::size_t>(count.stuck_at->pos)]) + "'"
+                                : std::string("the end of the file")) +
+                           " cannot start a value here");
+    if (count.documents > 1)
+      throw InputError(pseudo_file_name, count.second.line + 1, "",
+                       "holds " + std::to_string(count.documents) +
+                           " YAML documents (separated by '---'); a case file holds one");
+    root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     throw InputError(pseudo_file_name, e.mark.is_null() ? 0 : e.mark.line + 1, "",
                      "YAML syntax error: " + e.msg);
   }
-  // yaml-cpp's Load() would silently drop every document after the first.
-  if (docs.size() > 1)
-    throw InputError(pseudo_file_name, line_of(docs[1]), "",
-                     "holds " + std::to_string(docs.size()) +
-                         " YAML documents (separated by '---'); a case file holds one");
-  if (docs.empty() || docs[0].IsNull())
-    throw InputError(pseudo_file_name, 0, "", "the case file is empty");
-  if (!docs[0].IsMap())
-    throw InputError(pseudo_file_name, line_of(docs[0]), "",
-                     "the top level must be a mapping of 'key: value' lines, got " +
-                         describe(docs[0]));
+  if (root.IsNull()) throw InputError(pseudo_file_name, 0, "", "the case file is empty");
+  if (!root.IsMap())
+    throw InputError(pseudo_file_name, line_of(root), "",
+                     "the top level must be a mapping of 'key: value' lines, got " + describe(root));
 
   auto doc = std::make_shared<Document>();
   doc->file = pseudo_file_name;
-  doc->root = docs[0];
+  doc->root = root;
   return Section(doc, doc->root, "", 0);
 }
 
@@ -332,6 +381,12 @@ double Section::to_quantity(const YAML::Node& value, const std::string& full_key
   } catch (const UnitError& e) {
     throw error_at(full_key, line, e.what());
   }
+  // Every length of a case (positions and sizes alike) within 1000 km of the origin: far beyond
+  // any ice field, and near enough that a lattice spacing of 1 um stays far above the round-off
+  // of a coordinate (1e6 m x 2.2e-16 = 2e-10 m), so no two points can fall on one position.
+  if (dim == Dimension::Length && !(std::abs(v) <= kMaxCaseLength))
+    throw error_at(full_key, line, "a length beyond 1000 km (got " + format_quantity(v, dim) +
+                                       "); accepted: lengths within +-1000 km (+-1e6 m)");
   if (!range.contains(v)) {
     // Show the SI value the bounds are in; also the user's text when it used another unit.
     const std::string si = format_quantity(v, dim);

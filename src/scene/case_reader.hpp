@@ -17,6 +17,9 @@
 
 namespace periship::scene {
 
+// No length of a case may exceed this in magnitude, m (1000 km); see Section::quantity.
+inline constexpr double kMaxCaseLength = 1e6;
+
 // Accepted interval of a quantity, in SI.
 struct Range {
   double min = -std::numeric_limits<double>::infinity();
@@ -51,7 +54,8 @@ class Section {
   bool has(const std::string& key) const;
 
   // A number with an optional unit ("70 mm", or a YAML number taken as SI), in SI.
-  // Absent -> default_value (not range-checked). Out of range -> InputError.
+  // Absent -> default_value (not range-checked). Out of range -> InputError; so is any
+  // length beyond kMaxCaseLength, here and in the vectors and lists below.
   double quantity(const std::string& key, Dimension dim, double default_value, Range range = {});
   double required_quantity(const std::string& key, Dimension dim, Range range = {});
 

@@ -12,7 +12,13 @@
 namespace periship::scene {
 namespace {
 
-std::string length_text(double v) { return format_quantity(v, Dimension::Length); }
+// Four significant digits: enough to recognise a value, without the round-off of a difference
+// (a channel 0.9 m wide is y_max - y_min = 0.8999999999999999).
+std::string length_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g m", v);
+  return buf;
+}
 
 // Top view (x_min, y_min, x_max, y_max) and height range (z_min, z_max) of an ice body as it
 // will be built: a rubble field floats at its draft h rho_i / rho_w below the waterline.

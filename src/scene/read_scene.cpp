@@ -111,7 +111,9 @@ peri::RubbleSpec read_rubble(Section& b, double spacing) {
 BodySpec read_body(Section b) {
   BodySpec body;
   body.name = b.text("name", "");
-  body.spacing = b.required_quantity("spacing", Dimension::Length, Range::positive());
+  // At least 1 um: below it the ice is no longer a continuum, and with lengths within
+  // kMaxCaseLength two points stay distinct after round-off.
+  body.spacing = b.required_quantity("spacing", Dimension::Length, Range::between(1e-6, kMaxCaseLength));
   body.shape = pick(b, "shape", Shape::Box,
                     {{"box", Shape::Box}, {"cylinder", Shape::Cylinder}, {"polygon", Shape::Polygon},
                      {"rubble", Shape::Rubble}});
@@ -271,6 +273,9 @@ void read_solver(Section root, Scene& sc) {
   if (sv.method == Method::Verlet && dt > 0.0 && sv.end_time > 0.0 && sv.end_time < dt)
     throw s.error("end_time", "end_time " + format_quantity(sv.end_time, Dimension::Time) + " is shorter than one time step (" +
                                   format_quantity(dt, Dimension::Time) + "); accepted: end_time >= the time step");
+  if (sv.method == Method::Verlet && dt > 0.0 && sv.end_time / dt > static_cast<double>(std::int64_t{1} << 40))
+    throw s.error("end_time", "end_time " + format_quantity(sv.end_time, Dimension::Time) + " is more than 2^40 time steps of " +
+                                  format_quantity(dt, Dimension::Time) + "; accepted: at most 2^40 steps (is end_time in the right unit?)");
   if (sv.stop_after_drop > 0.0 && sc.analysis.kind != AnalysisKind::Compression && sc.analysis.kind != AnalysisKind::Bending)
     throw s.error("stop_after_drop", "stop_after_drop watches the load of a compression or bending analysis; this case has analysis kind " +
                                          std::string(to_string(sc.analysis.kind)) + ", so the run would never stop early");

@@ -157,7 +157,7 @@ TEST(CaseChecks, SolverKeysAgainstEachOther) {
   std::string e = read_error(kBoxes, {"solver.steps=10"});
   EXPECT_TRUE(has(e, "key 'solver.steps': give end_time or steps, not both")) << e;
   e = read_error(kBoxes, {"solver.time_step=1 s"});
-  EXPECT_TRUE(has(e, "case.yaml:26: key 'solver.end_time': end_time 0.001 s is shorter than one time step (1 s)")) << e;
+  EXPECT_TRUE(has(e, "case.yaml:24: key 'solver.end_time': end_time 0.001 s is shorter than one time step (1 s)")) << e;
   e = read_error(kBoxes, {"solver.stop_after_drop=0.5"});
   EXPECT_TRUE(has(e, "key 'solver.stop_after_drop'")) << e;
   EXPECT_TRUE(has(e, "would never stop early")) << e;
@@ -173,7 +173,7 @@ TEST(CaseChecks, AnalysisKeysAgainstTheConditions) {
   std::string text = kBoxes;
   text += "analysis:\n  kind: compression\n  region: top\n  area: 1 m^2\n  gauge_length: 1 m\n";
   std::string e = read_error(text);
-  EXPECT_TRUE(has(e, "case.yaml:29: key 'analysis.region': region 'top' carries no fixed or velocity condition")) << e;
+  EXPECT_TRUE(has(e, "case.yaml:27: key 'analysis.region': region 'top' carries no fixed or velocity condition")) << e;
   const std::string bar = std::string(kBoxes) +
                           "analysis: {kind: bar_tension, area: 1, force: 1, line_start: [0, 0, 0], line_end: [1, 0, 0], exclude_ends: 0.6}\n";
   e = read_error(bar);
@@ -188,17 +188,18 @@ TEST(CaseChecks, RegionThatHoldsNoPointNamesItsLine) {
   std::string text = kBoxes;
   text.replace(text.find("max: [0.25 m, 1 m, 0.5 m]"), 25, "max: [0.1 m, 1 m, 0.5 m]");
   const std::string f = build_error(text);
-  EXPECT_TRUE(has(f, "case.yaml:16: key 'regions[0]': region 'end' holds no point")) << f;
+  EXPECT_TRUE(has(f, "case.yaml:15: key 'regions[0]': region 'end' holds no point")) << f;
 }
 
 TEST(CaseChecks, APointHeldByTwoConditions) {
   std::string text = kBoxes;
-  text += "  - region: top\n    kind: velocity\n    velocity: [0, 0, -1 mm/s]\n";
+  const std::string second = "  - region: top\n    kind: velocity\n    velocity: [0, 0, -1 mm/s]\n";
+  text.insert(text.find("solver:"), second);
   const std::string e = build_error(text);
-  EXPECT_TRUE(has(e, "case.yaml:27: key 'conditions[1].region'")) << e;
+  EXPECT_TRUE(has(e, "case.yaml:23: key 'conditions[1].region'")) << e;
   EXPECT_TRUE(has(e, "motion prescribed by conditions[0] (region 'end') and by this one (region 'top')")) << e;
   // Split by components, the same regions are fine.
-  text += "    components: z\n";
+  text.insert(text.find("solver:"), "    components: z\n");
   std::string ok = text;
   ok.replace(ok.find("    kind: fixed\n"), 16, "    kind: fixed\n    components: xy\n");
   EXPECT_EQ(build_error(ok), "(no InputError)");

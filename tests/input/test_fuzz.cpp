@@ -134,8 +134,12 @@ TEST(Fuzz, MutatedCasesAndHullFilesAreAcceptedOrRefusedCleanly) {
   const std::vector<Seed> corpus = seeds();
   // 12,000 inputs: 1,000 mutants of each of the 8 cases and 6 hull files, hull mutants with
   // a share of the cases' count since each is cheap. Seeded: the same inputs every run.
-  constexpr int kCaseMutants = 1000, kHullMutants = 670;
-  test::Mutator mutate(20261213);
+  // PERISHIP_FUZZ_SEED and PERISHIP_FUZZ_ROUNDS (a multiplier) explore further by hand.
+  const char* seed_env = std::getenv("PERISHIP_FUZZ_SEED");
+  const char* rounds_env = std::getenv("PERISHIP_FUZZ_ROUNDS");
+  const int rounds = rounds_env ? std::max(1, std::atoi(rounds_env)) : 1;
+  const int kCaseMutants = 1000 * rounds, kHullMutants = 670 * rounds;
+  test::Mutator mutate(seed_env ? std::strtoull(seed_env, nullptr, 10) : 20261213);
   test::Watchdog watchdog(kPerInputLimit, temp("hang_input.bin"));
   int inputs = 0, accepted = 0, foreign = 0;
   double slowest = 0.0;
@@ -167,8 +171,10 @@ TEST(Fuzz, MutatedCasesAndHullFilesAreAcceptedOrRefusedCleanly) {
   EXPECT_EQ(foreign, 0);
 }
 
-// Every file of tests/fuzz_corpus is replayed. A name starting with "refused_" must be
-// refused with an input error; any other must at least not escape with another exception.
+// Every file of tests/fuzz_corpus is replayed: the inputs the loop found troublesome (a stray
+// ',' that hung yaml-cpp's LoadAll, a water level of 2^63 m that put two points on one
+// position) and hand-made edge cases. A name starting with "refused_" must be refused with
+// an input error, "accepted_" accepted; none may escape with another exception.
 TEST(Fuzz, CorpusReplays) {
   const fs::path dir = fs::path(PERISHIP_SOURCE_DIR) / "tests/fuzz_corpus";
   ASSERT_TRUE(fs::is_directory(dir));
@@ -184,8 +190,11 @@ TEST(Fuzz, CorpusReplays) {
     watchdog.done();
     ++files;
     EXPECT_EQ(r.foreign, "") << entry.path().filename();
-    if (entry.path().filename().string().rfind("refused_", 0) == 0) {
-      EXPECT_FALSE(r.accepted) << entry.path().filename();
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("refused_", 0) == 0) {
+      EXPECT_FALSE(r.accepted) << name;
+    } else if (name.rfind("accepted_", 0) == 0) {
+      EXPECT_TRUE(r.accepted) << name;
     }
   }
   EXPECT_GE(files, 10);

@@ -1,0 +1,4 @@
+name: a
+bodies: &b
+  - *b
+solver: {steps: 1}

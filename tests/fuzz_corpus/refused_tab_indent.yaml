@@ -1,0 +1,3 @@
+name: t
+solver:
+	steps: 1
