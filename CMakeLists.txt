@@ -13,6 +13,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PERISHIP_NATIVE "Compile for this machine's CPU (-march=native): lets the bond loop use AVX2/FMA" ON)
 option(PERISHIP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PERISHIP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# For running the fuzz test (tests/input) under AddressSanitizer and UndefinedBehaviorSanitizer
+# in a build folder of its own; off by default (CI builds once, without it). Any report aborts.
+option(PERISHIP_SANITIZE "Build with -fsanitize=address,undefined (slow; for the fuzz test)" OFF)
+if(PERISHIP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Dependencies: Debian 12 packages only (see README). Nothing is downloaded.
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -293,6 +293,11 @@ Section Section::load_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(name, 0, "", "cannot read case file: it is a directory");
+  // A device or a pipe (/dev/zero) would be read for ever; a case file is a few kB of text.
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(name, 0, "", "cannot read case file: it is not a regular file");
+  if (std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > kMaxCaseFileBytes)
+    throw InputError(name, 0, "", "the case file is larger than 16 MiB; a case is a few kB of YAML");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int err = errno;

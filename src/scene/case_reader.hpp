@@ -19,6 +19,8 @@ namespace periship::scene {
 
 // No length of a case may exceed this in magnitude, m (1000 km); see Section::quantity.
 inline constexpr double kMaxCaseLength = 1e6;
+// A case file larger than this is refused unread (a case is a few kB of YAML).
+inline constexpr std::uintmax_t kMaxCaseFileBytes = std::uintmax_t{16} << 20;
 
 // Accepted interval of a quantity, in SI.
 struct Range {

@@ -82,7 +82,7 @@ peri::RubbleSpec read_rubble(Section& b, double spacing) {
   const double column = spacing * spacing;  // the top-view area of one point
   // The generator (peri/rubble_field.cpp) needs 4 columns a floe; said here with the numbers.
   if (r.mean_floe_area < 4.0 * column * (1.0 - 1e-9))
-    throw b.error("mean_floe_area", "a mean floe of " + format_quantity(r.mean_floe_area, Dimension::Area) + " holds fewer than 4 points across (" +
+    throw b.error("mean_floe_area", "a mean floe of " + format_quantity(r.mean_floe_area, Dimension::Area) + " holds fewer than 4 lattice columns (" +
                                         "one point covers spacing^2 = " + format_quantity(column, Dimension::Area) +
                                         "); accepted: at least 4 spacing^2 = " + format_quantity(4.0 * column, Dimension::Area) +
                                         ", or refine the spacing");
@@ -104,7 +104,6 @@ peri::RubbleSpec read_rubble(Section& b, double spacing) {
   // Absent: the ice-ice contact distance, contact.ice_distance_factor x spacing (set by
   // read_contact), so the floes start out of contact.
   r.contact_radius = b.quantity("contact_radius", Dimension::Length, 0.0, Range::positive());
-  ch.finish();
   return r;
 }
 

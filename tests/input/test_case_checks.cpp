@@ -212,3 +212,17 @@ TEST(CaseChecks, OverlappingBodies) {
   // Side by side one spacing apart (the lattice neighbours of two floes) is not an overlap.
   EXPECT_EQ(build_error(kBoxes, {"bodies[1].min=[1 m, 0, 0]", "bodies[1].max=[2 m, 1 m, 0.5 m]"}), "(no InputError)");
 }
+
+TEST(CaseChecks, ADeviceIsNotReadForEver) {
+  const std::string e = error_of([] { (void)scene::read_scene("/dev/zero", {}); });
+  EXPECT_TRUE(has(e, "/dev/zero: cannot read case file: it is not a regular file")) << e;
+}
+
+TEST(CaseChecks, LengthsBeyond1000kmAndSubMicronSpacings) {
+  std::string e = read_error(kCoupled, {"water.level=9223372036854775808 m"});
+  EXPECT_TRUE(has(e, "key 'water.level': a length beyond 1000 km")) << e;
+  e = read_error(kBoxes, {"bodies[0].min=[0, 0, -1e7 km]"});
+  EXPECT_TRUE(has(e, "key 'bodies[0].min[2]': a length beyond 1000 km")) << e;
+  e = read_error(kBoxes, {"bodies[0].spacing=1e-9"});
+  EXPECT_TRUE(has(e, "key 'bodies[0].spacing': must be in [1e-06 m")) << e;
+}
