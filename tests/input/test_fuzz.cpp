@@ -49,6 +49,7 @@ enum class Kind { Case, Stl, Obj };
 struct Result {
   bool accepted = false;
   std::string foreign;  // what() of an exception that is not an input error; empty when none
+  std::string message;  // the input error's, when refused
 };
 
 Result feed(Kind kind, const std::string& input) {
@@ -64,9 +65,11 @@ Result feed(Kind kind, const std::string& input) {
       ship::validate_mesh(m, "fuzz");
     }
     r.accepted = true;
-  } catch (const scene::InputError&) {
+  } catch (const scene::InputError& e) {
+    r.message = e.what();
     if (kind != Kind::Case) r.foreign = "scene::InputError from a hull reader";
   } catch (const ship::MeshError& e) {
+    r.message = e.what();
     if (kind == Kind::Case) r.foreign = std::string("ship::MeshError escaped the case reader: ") + e.what();
   } catch (const std::exception& e) {
     r.foreign = std::string(typeid(e).name()) + ": " + e.what();
@@ -141,6 +144,10 @@ TEST(Fuzz, MutatedCasesAndHullFilesAreAcceptedOrRefusedCleanly) {
   const int kCaseMutants = 1000 * rounds, kHullMutants = 670 * rounds;
   test::Mutator mutate(seed_env ? std::strtoull(seed_env, nullptr, 10) : 20261213);
   test::Watchdog watchdog(kPerInputLimit, temp("hang_input.bin"));
+  // PERISHIP_FUZZ_LOG=FILE writes each input's outcome, to compare two builds.
+  const char* log_env = std::getenv("PERISHIP_FUZZ_LOG");
+  std::ofstream log;
+  if (log_env) log.open(log_env);
   int inputs = 0, accepted = 0, foreign = 0;
   double slowest = 0.0;
   const auto start = Clock::now();
@@ -155,6 +162,7 @@ TEST(Fuzz, MutatedCasesAndHullFilesAreAcceptedOrRefusedCleanly) {
       watchdog.done();
       ++inputs;
       accepted += r.accepted;
+      if (log) log << seed.name << " " << k << " " << (r.accepted ? "accepted" : "refused") << " " << r.message << "\n";
       if (!r.foreign.empty()) {
         const fs::path dump = temp("failure_" + std::to_string(foreign++));
         std::ofstream(dump, std::ios::binary) << input;
