@@ -5,8 +5,9 @@ if(NOT PERISHIP_MPIRUN_PROGRAM)
   set(PERISHIP_MPIRUN_PROGRAM "")
 endif()
 include(GoogleTest)
-# One test program per source folder (tests mirror src/).
-foreach(area peri scene io ship coupling app hard)
+# One test program per source folder (tests mirror src/), plus `hard` (the hard cases of
+# issue 8) and `input` (bad input across them: case checks, hull files, the fuzz test).
+foreach(area peri scene io ship coupling app hard input)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(area_sources)
     add_executable(test_${area} ${area_sources})
@@ -17,7 +18,7 @@ foreach(area peri scene io ship coupling app hard)
       PERISHIP_MPIRUN="${PERISHIP_MPIRUN_PROGRAM}")
     add_dependencies(test_${area} periship)
     # TIMEOUT: the two longest calibration runs take ~4-7 min when they share 2 cores.
-    # The hard cases of issue 8 carry a label of their own: ctest -L hard.
+    # Each program's tests carry its folder's name as a label: ctest -L hard, ctest -L input.
     set(area_labels ${area})
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS "${area_labels}")
   endif()

@@ -9,6 +9,7 @@
 
 #include "app/memory_report.hpp"
 #include "app/profile_report.hpp"
+#include "app/model_checks.hpp"
 #include "app/progress.hpp"
 #include "app/run_guard.hpp"
 #include "app/snapshot.hpp"
@@ -81,6 +82,7 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m) {
     return hull_spring + (m.ice_contact ? m.ice_contact->stiffness_budget(p, i) : 0.0);
   });
   m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
+  check_run_length(sc, m.time_step);  // the contact springs make the step shorter
 }
 
 void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
