@@ -1,7 +1,10 @@
 # Three-point bending test of the paper's section 3 (Fig 5-7; Ji et al. 2011): beam
 # 75 x 75 x 700 mm, 5 mm spacing (15 x 15 x 140 points), simply supported on two lines of
-# bottom points 600 mm apart (the paper does not give the span; we take 50 mm overhangs),
-# loaded at mid-span by a top loader of three point layers moving down at 0.02 m/s.
+# bottom points 600 mm apart, at x = 52.5 and 652.5 mm (the paper does not give the span; we
+# take about 50 mm overhangs), loaded at mid-span by a top loader of three point layers
+# moving down at 0.02 m/s. Each support is a single line of points across the width: two
+# neighbouring lines held in z would form a short clamp that carries a restraining moment
+# and lowers the mid-span moment (README, "Bending").
 # Both critical stretches are active. Figure: bending strength sigma_f = 3 P L0 / (2 b h^2)
 # (eq 11), target 1.125 MPa = E * s0t.
 #   periship run cases/calibration/bending.yaml --out out/bending
@@ -20,12 +23,13 @@ bodies:
     max: [700 mm, 75 mm, 75 mm]
     spacing: 5 mm
 regions:
-  # A pin (x, y, z held) and a roller (z held) on the bottom line of points.
+  # A pin (x, y, z held) and a roller (z held), each one line of bottom points (the points
+  # at x = 52.5 and 652.5 mm, z = 2.5 mm).
   - name: pin
-    min: [45 mm, 0 mm, 0 mm]
+    min: [50 mm, 0 mm, 0 mm]
     max: [55 mm, 75 mm, 5 mm]
   - name: roller
-    min: [645 mm, 0 mm, 0 mm]
+    min: [650 mm, 0 mm, 0 mm]
     max: [655 mm, 75 mm, 5 mm]
   - name: loader
     min: [345 mm, 0 mm, 60 mm]

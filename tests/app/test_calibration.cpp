@@ -45,12 +45,13 @@ TEST(Calibration, BendingBreaksAtTheBottomAndDropsBrittly) {
   // The case itself at 0.02 m/s (about 2 minutes): a faster loader is not quasi-static here,
   // as the beam's first bending period (about 7 ms) is longer than the time to failure.
   // Checks: the first broken bonds lie in the bottom (tension) sixth of the depth, the load
-  // falls by more than half after the peak, and the strength (eq 11) lies within 15 % of
-  // E s0t = 1.125 MPa. Measured +13.6 %, outside the 10 % (README, "Bending"): this
-  // test pins what we have so that a regression shows.
+  // falls by more than half after the peak, and the strength (eq 11) lies within the issue's
+  // 10 % of E s0t = 1.125 MPa. Measured +9.4 % with single-line supports (README, "Bending":
+  // 7 % of it is the lowest point layer sitting half a spacing above the face); the former
+  // two-line supports clamped the beam a little and gave +13.6 %.
   std::filesystem::path dir;
   const double strength = run_and_read("bending", "cases/calibration/bending.yaml", "", "strength_Pa", &dir);
-  EXPECT_TRUE(near_rel(strength, 1.125e6, 0.15));
+  EXPECT_TRUE(near_rel(strength, 1.125e6, 0.10));
   EXPECT_LT(summary_value(dir, "first_damage_height_fraction"), 1.0 / 6.0);
   EXPECT_GT(summary_value(dir, "load_drop_after_peak"), 0.5);
 }
