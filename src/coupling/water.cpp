@@ -60,42 +60,53 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b) const {
   const double weight = ice_density_ * g;
   const double form = 0.25 * rho_w * spec_.form_drag_coefficient;
   const double skin = rho_w * spec_.skin_drag_velocity;
-  double power = 0.0;  // of the drag on the ice, W (a diagnostic: its sum order may vary)
-#pragma omp parallel for schedule(static) reduction(+ : power)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const double d = p.spacing[i];
-    const double lw = immersed_length(p.z[i], d, level);
-    double f[3] = {0.0, 0.0, 0.0};
-    if constexpr (Gravity) f[2] -= weight;                 // eq 14
-    if constexpr (Buoyancy) f[2] += rho_w * g * lw / d;    // eqs 15-16
-    if constexpr (Drag) {
-      if (lw > 0.0) {
-        const double u[3] = {p.vx[i] - spec_.current[0], p.vy[i] - spec_.current[1], p.vz[i] - spec_.current[2]};
-        const std::int64_t first = b.offset[i];
-        const auto& faces = face_bond_[static_cast<std::size_t>(i)];
-        auto exposed = [&](int face) { return faces[face] == kNoFace || b.stiffness[first + faces[face]] == 0; };
-        double force[3] = {0.0, 0.0, 0.0};
-        // Side faces are wet over l_w; the lower face once the point touches water; the upper
-        // face only when the point is fully under.
-        const double area[6] = {d * lw, d * lw, d * lw, d * lw, d * d, lw >= d ? d * d : 0.0};
-        for (int face = 0; face < 6; ++face) {
-          if (area[face] == 0.0 || !exposed(face)) continue;
-          const int a = kFaces[face].axis;
-          force[a] -= form * area[face] * std::abs(u[a]) * u[a];
+  // The drag power (W, for the energy ledger) is summed per fixed block of points and the
+  // blocks in order, so it is bitwise the same for any thread count (a resumed run on another
+  // thread count must reproduce the ledger).
+  constexpr std::int64_t kBlock = 256;
+  const std::int64_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<double> block_power(static_cast<std::size_t>(blocks), 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t blk = 0; blk < blocks; ++blk) {
+    double power = 0.0;
+    for (std::int64_t i = blk * kBlock; i < std::min(n, (blk + 1) * kBlock); ++i) {
+      const double d = p.spacing[i];
+      const double lw = immersed_length(p.z[i], d, level);
+      double f[3] = {0.0, 0.0, 0.0};
+      if constexpr (Gravity) f[2] -= weight;                 // eq 14
+      if constexpr (Buoyancy) f[2] += rho_w * g * lw / d;    // eqs 15-16
+      if constexpr (Drag) {
+        if (lw > 0.0) {
+          const double u[3] = {p.vx[i] - spec_.current[0], p.vy[i] - spec_.current[1], p.vz[i] - spec_.current[2]};
+          const std::int64_t first = b.offset[i];
+          const auto& faces = face_bond_[static_cast<std::size_t>(i)];
+          auto exposed = [&](int face) { return faces[face] == kNoFace || b.stiffness[first + faces[face]] == 0; };
+          double force[3] = {0.0, 0.0, 0.0};
+          // Side faces are wet over l_w; the lower face once the point touches water; the upper
+          // face only when the point is fully under.
+          const double area[6] = {d * lw, d * lw, d * lw, d * lw, d * d, lw >= d ? d * d : 0.0};
+          for (int face = 0; face < 6; ++face) {
+            if (area[face] == 0.0 || !exposed(face)) continue;
+            const int a = kFaces[face].axis;
+            force[a] -= form * area[face] * std::abs(u[a]) * u[a];
+          }
+          if (exposed(4)) {
+            force[0] -= skin * d * d * u[0];
+            force[1] -= skin * d * d * u[1];
+          }
+          const double inv_volume = 1.0 / p.volume[i];
+          for (int a = 0; a < 3; ++a) f[a] += force[a] * inv_volume;
+          power += force[0] * p.vx[i] + force[1] * p.vy[i] + force[2] * p.vz[i];
         }
-        if (exposed(4)) {
-          force[0] -= skin * d * d * u[0];
-          force[1] -= skin * d * d * u[1];
-        }
-        const double inv_volume = 1.0 / p.volume[i];
-        for (int a = 0; a < 3; ++a) f[a] += force[a] * inv_volume;
-        power += force[0] * p.vx[i] + force[1] * p.vy[i] + force[2] * p.vz[i];
       }
+      p.fx[i] += f[0];
+      p.fy[i] += f[1];
+      p.fz[i] += f[2];
     }
-    p.fx[i] += f[0];
-    p.fy[i] += f[1];
-    p.fz[i] += f[2];
+    block_power[static_cast<std::size_t>(blk)] = power;
   }
+  double power = 0.0;
+  for (const double b_power : block_power) power += b_power;
   last_drag_power_ = power;
 }
 

@@ -49,6 +49,12 @@ struct Particles {
     return out;
   }
 
+  // Gives back the slack the fills' push_back left (memory per point, issue 7).
+  void shrink_to_fit() {
+    for (auto* v : {&x0, &y0, &z0, &x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz, &volume, &spacing}) v->shrink_to_fit();
+    body.shrink_to_fit();
+  }
+
   void reserve(std::size_t n) {
     for (auto* v : {&x0, &y0, &z0, &x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz, &volume, &spacing})
       v->reserve(n);

@@ -58,7 +58,8 @@ std::string figures_of(const fs::path& dir) {
   std::string line, out;
   while (std::getline(in, line))
     if (line.find("wall_time_s") == std::string::npos && line.find("_per_s\"") == std::string::npos &&
-        line.find("\"threads\"") == std::string::npos && line.find("resumed_at_step") == std::string::npos)
+        line.find("\"threads\"") == std::string::npos && line.find("resumed_at_step") == std::string::npos &&
+        line.find("peak_process_bytes") == std::string::npos)
       out += line.substr(0, line.find_last_not_of(',') + 1) + "\n";  // the dropped line may have been last
   return out;
 }
