@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Cost per substep against the number of points (issue 7, docs/performance.md): the paper's
+# rubble field (C 0.8, 30 m^2 floes, dx 0.25 m, ice-ice contact, water) on four channel
+# sizes spanning 16x in points, 400 steps each with --profile; prints points, the timed
+# seconds per step and the log-log slope between the smallest and the largest.
+#   bash tools/measure_scaling.sh [THREADS]    (default 2)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+threads="${1:-2}"
+out=$(mktemp -d)
+rows=""
+for size in "12.5 10 -5" "25 10 -5" "25 20 -10" "50 40 -20"; do
+  set -- $size
+  dir="$out/L$1_W$2"
+  ./build/periship run cases/rubble/paper_field.yaml --out "$dir" --quiet --profile --threads "$threads" \
+    --set bodies[0].channel.length="$1" --set bodies[0].channel.width="$2" \
+    --set bodies[0].channel.y_min="$3" --set solver.steps=400 --set solver.end_time=0 \
+    --set output.snapshots=0 2> "$dir.log" || { cat "$dir.log"; exit 1; }
+  rows+=$(/usr/bin/python3 -c "
+import json
+s = json.load(open('$dir/summary.json'))
+timed = sum(v['seconds'] for k, v in s['profile'].items() if k != 'untimed')
+print(f\"{s['points']} {timed / s['steps']:.6e} {s['profile']['bonds and fracture']['seconds'] / s['steps']:.6e}\")
+")$'\n'
+done
+/usr/bin/python3 - "$rows" <<'PY'
+import math, sys
+rows = [list(map(float, r.split())) for r in sys.argv[1].strip().splitlines()]
+print("| points | per step (ms) | bonds per step (ms) | per point-step (ns) |")
+print("|---|---|---|---|")
+for n, t, b in rows:
+    print(f"| {int(n):,} | {1e3 * t:.3f} | {1e3 * b:.3f} | {1e9 * t / n:.1f} |")
+(n0, t0, _), (n1, t1, _) = rows[0], rows[-1]
+xs = [math.log(r[0]) for r in rows]; ys = [math.log(r[1]) for r in rows]
+mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+print(f"\nlog-log slope (least squares over the four sizes): {slope:.3f}; points span {n1 / n0:.1f}x")
+PY
+rm -rf "$out"
