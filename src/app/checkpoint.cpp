@@ -63,6 +63,8 @@ RunPosition restore_position(const io::StateReader& r, const std::string& resolv
   return at;
 }
 
+namespace {
+
 void save_solid(io::StateWriter& w, const peri::Solid& s) {
   const peri::Particles& p = s.points;
   const std::pair<const char*, const std::vector<double>*> arrays[] = {
@@ -110,6 +112,20 @@ void restore_ice_contact(const io::StateReader& r, coupling::IceContact& c) {
 void save_water(io::StateWriter& w, const coupling::WaterForces& water) { w.put("water_drag_power", water.last_drag_power()); }
 void restore_water(const io::StateReader& r, const coupling::WaterForces& water) {
   water.restore_last_drag_power(r.scalar("water_drag_power"));
+}
+
+}  // namespace
+
+void save_model(io::StateWriter& w, const Model& m) {
+  save_solid(w, m.solid);
+  if (m.ice_contact) save_ice_contact(w, *m.ice_contact);
+  if (m.water) save_water(w, *m.water);
+}
+
+void restore_model(const io::StateReader& r, Model& m) {
+  restore_solid(r, m.solid);
+  if (m.ice_contact) restore_ice_contact(r, *m.ice_contact);
+  if (m.water) restore_water(r, *m.water);
 }
 
 namespace {

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/model.hpp"
 #include "coupling/ice_contact.hpp"
 #include "coupling/ship_ice_coupling.hpp"
 #include "coupling/water.hpp"
@@ -39,12 +40,9 @@ void save_position(io::StateWriter& w, const std::string& resolved_case, const R
 RunPosition restore_position(const io::StateReader& r, const std::string& resolved_case,
                              const std::filesystem::path& checkpoint);
 
-void save_solid(io::StateWriter& w, const peri::Solid& s);
-void restore_solid(const io::StateReader& r, peri::Solid& s);
-void save_ice_contact(io::StateWriter& w, const coupling::IceContact& c);
-void restore_ice_contact(const io::StateReader& r, coupling::IceContact& c);
-void save_water(io::StateWriter& w, const coupling::WaterForces& water);
-void restore_water(const io::StateReader& r, const coupling::WaterForces& water);
+// The ice of the model: its points and bonds, the ice-ice pair list and the water's state.
+void save_model(io::StateWriter& w, const Model& m);
+void restore_model(const io::StateReader& r, Model& m);
 // The ship body, then the coupling (its restore reads the ship's kinematics).
 void save_coupled(io::StateWriter& w, const coupling::ShipIceCoupling& c, const ship::ShipBody& body);
 void restore_coupled(const io::StateReader& r, coupling::ShipIceCoupling& c, ship::ShipBody& body);

@@ -98,28 +98,21 @@ int main(int argc, char** argv) {
   }
   if (o.case_file.empty()) return usage_error("no case file given");
   if (command == "check") return periship::app::check_case(o.case_file, o.overrides);
-  if (command == "study") {
-    if (o.out_dir.empty()) return usage_error("study needs --out DIR");
+  if (command == "sweep" || command == "study") {
+    if (o.out_dir.empty()) return usage_error(command + " needs --out DIR");
     sweep.case_file = o.case_file;
     sweep.out_dir = o.out_dir;
     sweep.overrides = o.overrides;
     sweep.threads = o.threads;
     sweep.overwrite = o.overwrite;
-    try {
-      sweep.labelled = periship::app::study_variants(sweep);
-    } catch (const periship::scene::InputError& e) {
-      std::cerr << "periship: " << e.what() << "\n";
-      return 2;
+    if (command == "study") {
+      try {
+        sweep.labelled = periship::app::study_variants(sweep);
+      } catch (const periship::scene::InputError& e) {
+        std::cerr << "periship: " << e.what() << "\n";
+        return 2;
+      }
     }
-    return periship::app::run_sweep(sweep);
-  }
-  if (command == "sweep") {
-    if (o.out_dir.empty()) return usage_error("sweep needs --out DIR");
-    sweep.case_file = o.case_file;
-    sweep.out_dir = o.out_dir;
-    sweep.overrides = o.overrides;
-    sweep.threads = o.threads;
-    sweep.overwrite = o.overwrite;
     return periship::app::run_sweep(sweep);
   }
   if (o.out_dir.empty()) return usage_error("run needs --out DIR");

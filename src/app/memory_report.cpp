@@ -18,11 +18,7 @@ void memory_summary(io::Json& summary, const Model& m) {
     points += bytes(*v);
   points += bytes(p.body);
   const double bonds = bytes(b.offset) + bytes(b.neighbour) + bytes(b.length) + bytes(b.stiffness) + bytes(b.released_energy);
-  double contact = 0.0;
-  if (m.ice_contact) {
-    const auto s = m.ice_contact->list_state();
-    contact = bytes(s.offset) + bytes(s.other) + bytes(s.x) + bytes(s.y) + bytes(s.z);
-  }
+  const double contact = m.ice_contact ? static_cast<double>(m.ice_contact->list_bytes()) : 0.0;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double n = static_cast<double>(std::max<std::size_t>(p.size(), 1));

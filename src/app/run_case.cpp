@@ -4,9 +4,7 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "app/analysis.hpp"
 #include "app/checkpoint.hpp"
@@ -147,9 +145,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     out.flush();  // results.h5 must hold at least what the checkpoint says it does
     io::StateWriter w(cont.checkpoint);
     save_position(w, cont.resolved_case, position_of(out, step, {"loads"}));
-    save_solid(w, m.solid);
-    if (m.ice_contact) save_ice_contact(w, *m.ice_contact);
-    if (m.water) save_water(w, *m.water);
+    save_model(w, m);
     w.put("time", verlet.time());
     const std::vector<double> b{balance.work, balance.work_magnitude, balance.initial, balance.last_power,
                                 balance.last_constrained_kinetic, last_growth};
@@ -161,9 +157,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   };
   if (cont.from) {
     const io::StateReader& r = *cont.from;
-    restore_solid(r, m.solid);
-    if (m.ice_contact) restore_ice_contact(r, *m.ice_contact);
-    if (m.water) restore_water(r, *m.water);
+    restore_model(r, m);
     verlet.resume_at(r.scalar("time"));
     const auto b = r.doubles("energy_balance", 6);
     balance = {b[0], b[1], b[2], b[3], b[4]};
@@ -257,13 +251,6 @@ void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& s
 
 namespace {
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // --resume: DIR must hold an unfinished run of this same case. With a checkpoint, the run
 // continues from it; without one (killed before the first), it starts again from the top.
 void prepare_resume(const RunOptions& o, Continuation& cont) {
@@ -281,7 +268,7 @@ void prepare_resume(const RunOptions& o, Continuation& cont) {
     cont.at = restore_position(*cont.from, cont.resolved_case, cont.checkpoint);
     return;
   }
-  if (read_text(dir / "case.resolved.yaml") != cont.resolved_case)
+  if (io::read_text_file(dir / "case.resolved.yaml") != cont.resolved_case)
     refuse("the run in '" + dir.string() + "' is of another case; resume with the same case file and --set options");
   for (const char* f : {"results.h5", "results.xdmf"}) fs::remove(dir / f);  // no checkpoint yet: from the top
   std::cerr << "periship: no checkpoint in " << dir.string() << " yet; the run starts again from the beginning\n";

@@ -137,9 +137,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
     out.flush();  // results.h5 must hold at least what the checkpoint says it does
     io::StateWriter w(cont.checkpoint);
     save_position(w, cont.resolved_case, position_of(out, step, {"ice_load", "coupled"}));
-    save_solid(w, ice);
-    if (m.ice_contact) save_ice_contact(w, *m.ice_contact);
-    if (m.water) save_water(w, *m.water);
+    save_model(w, m);
     save_coupled(w, coupled, vessel.body());
     w.put("load_total", std::span<const double>(load.total));
     const std::vector<double> stats{load.peak.x(), load.peak.y(), load.peak.z(), load.sum.x(), load.sum.y(), load.sum.z(),
@@ -150,9 +148,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   };
   if (cont.from) {
     const io::StateReader& r = *cont.from;
-    restore_solid(r, ice);
-    if (m.ice_contact) restore_ice_contact(r, *m.ice_contact);
-    if (m.water) restore_water(r, *m.water);
+    restore_model(r, m);
     restore_coupled(r, coupled, vessel.body());
     load.total = r.doubles("load_total");
     const auto s = r.doubles("load_stats", 9);

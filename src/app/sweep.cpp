@@ -90,13 +90,6 @@ Ranks ranks_from_environment() {
   return r;
 }
 
-std::string read_file(const fs::path& f) {
-  std::ifstream in(f);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Waits (polling the shared folder) until `ready` holds, at most `seconds`; false on timeout.
 template <class Ready>
 bool wait_for(Ready ready, double seconds) {
@@ -165,7 +158,7 @@ int run_sweep(const SweepOptions& o) {
   if (ranks.rank == 0) {
     fs::create_directories(o.out_dir);
     if (ranks.size > 1) io::write_text_file_atomically(marker, ranks.job + "\n");
-  } else if (!wait_for([&] { return fs::exists(marker) && read_file(marker) == ranks.job + "\n"; }, 120.0)) {
+  } else if (!wait_for([&] { return fs::exists(marker) && io::read_text_file(marker) == ranks.job + "\n"; }, 120.0)) {
     std::cerr << "periship: rank " << ranks.rank << ": rank 0 did not start the sweep in " << o.out_dir.string() << "\n";
     return 1;
   }
@@ -215,7 +208,7 @@ int run_sweep(const SweepOptions& o) {
     for (int r = 1; r < ranks.size; ++r) {
       const fs::path report = o.out_dir / (".sweep_rank_" + std::to_string(r));
       if (!wait_for([&] { return fs::exists(report); }, 7.0 * 24 * 3600)) return 1;
-      std::istringstream in(read_file(report));
+      std::istringstream in(io::read_text_file(report));
       std::size_t k;
       int code;
       while (in >> k >> code)

@@ -55,6 +55,11 @@ class IceContact {
     std::vector<double> x, y, z;
     std::int64_t rebuilds = 0;
   };
+  // Memory the list holds, bytes (summary.json memory), without copying it.
+  std::size_t list_bytes() const {
+    return offset_.capacity() * sizeof(std::int64_t) + other_.capacity() * sizeof(std::int32_t) +
+           (x_built_.capacity() + y_built_.capacity() + z_built_.capacity()) * sizeof(double);
+  }
   ListState list_state() const { return {offset_, other_, x_built_, y_built_, z_built_, rebuilds_}; }
   void restore_list(ListState s) {
     offset_ = std::move(s.offset);

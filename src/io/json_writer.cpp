@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -170,6 +172,13 @@ void write_text_file_atomically(const std::filesystem::path& path, const std::st
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) fail("rename from '" + tmp.string() + "' failed", ec.value());
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace periship::io

@@ -36,12 +36,25 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-// Reads one number from summary.json (flat keys only: enough for these figures); NaN if absent.
-inline double summary_value(const std::filesystem::path& dir, const std::string& key) {
+// Writes a case file into the temp folder, under a name unique to this test process.
+inline std::filesystem::path write_case(const std::string& name, const std::string& text) {
+  const auto path =
+      std::filesystem::temp_directory_path() / ("periship_case_" + std::to_string(getpid()) + "_" + name + ".yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+// DIR/summary.json as text.
+inline std::string summary_text(const std::filesystem::path& dir) {
   std::ifstream in(dir / "summary.json");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  return ss.str();
+}
+
+// Reads one number from summary.json (flat keys only: enough for these figures); NaN if absent.
+inline double summary_value(const std::filesystem::path& dir, const std::string& key) {
+  const std::string text = summary_text(dir);
   const auto at = text.find("\"" + key + "\":");
   if (at == std::string::npos) return NAN;
   return std::stod(text.substr(at + key.size() + 3));

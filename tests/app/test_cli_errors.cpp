@@ -10,11 +10,6 @@ using namespace periship::test;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path write_case(const std::string& name, const std::string& text) {
-  const auto path = fs::temp_directory_path() / ("periship_case_" + std::to_string(getpid()) + "_" + name + ".yaml");
-  std::ofstream(path) << text;
-  return path;
-}
 const char* kMinimal = R"(name: tiny
 bodies:
   - name: cube

@@ -9,15 +9,6 @@
 
 using namespace periship::test;
 
-namespace {
-std::string summary_text(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-}  // namespace
-
 TEST(Profile, AnIceOnlyRunTimesOnlyTheStagesItHas) {
   const auto dir = fresh_dir("profile_ice");
   const Outcome o = run_periship("run " + source_path("cases/calibration/compression.yaml") + " --out " + dir.string() +

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include "cli_support.hpp"
@@ -54,7 +55,7 @@ bool run_and_kill(const std::string& case_args, const fs::path& dir, std::chrono
 
 // summary.json without what depends on the wall clock and the thread count.
 std::string figures_of(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
+  std::istringstream in(summary_text(dir));
   std::string line, out;
   while (std::getline(in, line))
     if (line.find("wall_time_s") == std::string::npos && line.find("_per_s\"") == std::string::npos &&

@@ -21,10 +21,7 @@ class HardCase : public ::testing::TestWithParam<std::string> {};
 
 // summary.json's ice_force_peak_N.total (a nested key, which summary_value does not reach).
 double peak_ice_force(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = summary_text(dir);
   const auto peak = text.find("\"ice_force_peak_N\"");
   const auto total = text.find("\"total\":", peak);
   return peak == std::string::npos || total == std::string::npos ? NAN : std::stod(text.substr(total + 8));

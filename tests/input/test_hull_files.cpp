@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/cli_support.hpp"
+#include "ship/mesh_error_of.hpp"
 #include "ship/mesh_io_obj.hpp"
 #include "ship/mesh_io_stl.hpp"
 #include "ship/mesh_limits.hpp"
@@ -35,15 +36,7 @@ fs::path write(const std::string& name, const std::string& bytes) {
   return p;
 }
 
-std::string error_of(const fs::path& file) {
-  try {
-    const HullMesh m = file.extension() == ".obj" ? read_obj(file) : read_stl(file);
-    validate_mesh(m, file.filename().string());
-  } catch (const MeshError& e) {
-    return e.what();
-  }
-  return "(no MeshError)";
-}
+std::string error_of(const fs::path& file) { return periship::test::mesh_error_of(file); }
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 const HullMesh& wigley() {

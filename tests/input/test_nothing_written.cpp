@@ -35,13 +35,6 @@ output:
   snapshots: 2
 )";
 
-fs::path write_case(const std::string& name, const std::string& text) {
-  const auto dir = fs::temp_directory_path() / ("periship_nw_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / (name + ".yaml")) << text;
-  return dir / (name + ".yaml");
-}
-
 // Every file of a folder with its size and contents, to compare before and after.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;

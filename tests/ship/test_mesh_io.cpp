@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "mesh_error_of.hpp"
 #include "ship/hydrostatics.hpp"
 #include "ship/mesh_io_obj.hpp"
 #include "ship/mesh_io_stl.hpp"
@@ -27,15 +28,7 @@ Hydrostatics level(const HullMesh& m, double draft) {
   return hydrostatics(m, p);
 }
 
-std::string error_of(const fs::path& file) {
-  try {
-    const HullMesh m = file.extension() == ".obj" ? read_obj(file) : read_stl(file);
-    validate_mesh(m, file.filename().string());
-  } catch (const MeshError& e) {
-    return e.what();
-  }
-  return "(no MeshError)";
-}
+std::string error_of(const fs::path& file) { return periship::test::mesh_error_of(file); }
 
 // A unit tetrahedron, outward, as OBJ text, with `faces` replacing its face lines.
 std::string tetra_obj(const std::string& faces) {
