@@ -25,7 +25,7 @@ constexpr const char* kUsage =
     "  periship check CASE.yaml [--set key.path=value ...]\n"
     "  periship sweep CASE.yaml --vary key.path=v1,v2,... [--vary ...] --out DIR [--jobs N] [--set ...]\n"
     "                 [--threads N] [--overwrite]\n"
-    "  periship study CASE.yaml --out DIR [--jobs N] [--threads N] [--set ...] [--overwrite]\n";
+    "  periship study CASE.yaml --out DIR [--seeds 1,2,3] [--jobs N] [--threads N] [--set ...] [--overwrite]\n";
 
 int usage_error(const std::string& message) {
   std::cerr << "periship: " << message << "\n" << kUsage;
@@ -73,6 +73,14 @@ int main(int argc, char** argv) {
         sweep.vary.push_back(periship::app::parse_vary(*v));
       } catch (const periship::scene::InputError& e) {
         return usage_error(e.what());
+      }
+    } else if (a == "--seeds" && command == "study") {
+      const auto* v = value("--seeds");
+      if (!v) return usage_error("--seeds needs a list of rubble seeds, e.g. --seeds 1,2,3");
+      try {
+        sweep.seeds = periship::app::parse_vary("seed=" + *v).second;
+      } catch (const periship::scene::InputError&) {
+        return usage_error("--seeds needs a list of rubble seeds, e.g. --seeds 1,2,3");
       }
     } else if (a == "--jobs" && (command == "sweep" || command == "study")) {
       const auto* v = value("--jobs");

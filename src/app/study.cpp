@@ -2,12 +2,14 @@
 
 #include <sstream>
 
+#include "scene/input_error.hpp"
 #include "scene/scene.hpp"
 
 namespace periship::app {
 
-std::vector<std::pair<std::string, std::vector<std::string>>> study_variants(const SweepOptions& o) {
-  const scene::Scene sc = scene::read_scene(o.case_file, o.overrides);
+namespace {
+
+std::vector<std::pair<std::string, std::vector<std::string>>> settings_of(const scene::Scene& sc) {
   auto number = [](double v) {
     std::ostringstream s;
     s.precision(6);
@@ -39,6 +41,28 @@ std::vector<std::pair<std::string, std::vector<std::string>>> study_variants(con
   if (sc.ship && !sc.bodies.empty() && !sc.sleeping.enabled)
     v.push_back({"approximation: sleeping floes (2 m)", {"sleeping.enabled=true"}});
   return v;
+}
+
+}  // namespace
+
+std::vector<LabelledVariant> study_variants(const SweepOptions& o) {
+  const scene::Scene sc = scene::read_scene(o.case_file, o.overrides);
+  std::vector<LabelledVariant> out;
+  if (o.seeds.empty()) {
+    for (auto& [label, sets] : settings_of(sc)) out.push_back({label, "", sets});
+    return out;
+  }
+  std::vector<std::size_t> rubble;
+  for (std::size_t b = 0; b < sc.bodies.size(); ++b)
+    if (sc.bodies[b].shape == scene::Shape::Rubble) rubble.push_back(b);
+  if (rubble.empty())
+    throw scene::InputError(o.case_file.string(), 0, "--seeds", "the case has no rubble body whose seed could vary");
+  for (const std::string& seed : o.seeds)
+    for (auto& [label, sets] : settings_of(sc)) {
+      for (const std::size_t b : rubble) sets.push_back("bodies[" + std::to_string(b) + "].seed=" + seed);
+      out.push_back({label, seed, sets});
+    }
+  return out;
 }
 
 }  // namespace periship::app

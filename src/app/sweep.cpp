@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
@@ -27,6 +28,7 @@ struct Variant {
   std::vector<std::string> sets;    // the --set arguments
   fs::path dir;
   int exit_code = -1;
+  std::string group;  // labelled sweeps: compared with the first variant of the same group
 };
 
 std::vector<Variant> combinations(const SweepOptions& o) {
@@ -138,7 +140,8 @@ std::pair<std::string, std::vector<std::string>> parse_vary(const std::string& t
 
 int run_sweep(const SweepOptions& o) {
   std::vector<Variant> variants = o.labelled.empty() ? combinations(o) : std::vector<Variant>{};
-  for (const auto& [label, sets] : o.labelled) variants.push_back(Variant{{label}, sets, {}, -1});
+  for (const auto& l : o.labelled) variants.push_back(Variant{{l.label}, l.sets, {}, -1, l.group});
+  const bool grouped = std::any_of(o.labelled.begin(), o.labelled.end(), [](const LabelledVariant& l) { return !l.group.empty(); });
   const Ranks ranks = ranks_from_environment();
   const fs::path marker = o.out_dir / ".sweep_started";
   try {
@@ -217,30 +220,31 @@ int run_sweep(const SweepOptions& o) {
   }
   std::string csv = "variant";
   if (!o.labelled.empty()) csv += ",setting";
+  if (grouped) csv += ",seed";
   for (const auto& [key, values] : o.vary) csv.append(",").append(csv_field(key));
   csv += ",exit_code,points,steps,sim_time_s,wall_time_s,bond_updates_per_s,damage_fraction,"
          "ice_force_peak_N,ice_force_peak_x_N,ice_force_mean_N,ice_force_mean_x_N,ice_load_events";
   if (!o.labelled.empty()) csv += ",peak_vs_reference,mean_vs_reference";
   csv += "\n";
-  // The reference's figures, for the relative deviations of a labelled sweep.
-  double ref_peak = NAN, ref_mean = NAN;
   auto load_summary = [](const Variant& v) {
     YAML::Node s;
     if (v.exit_code == 0 && fs::exists(v.dir / "summary.json")) s = YAML::LoadFile((v.dir / "summary.json").string());
     return s;
   };
   auto number = [](const std::string& text) { return text.empty() ? NAN : std::stod(text); };
-  if (!o.labelled.empty()) {
-    const YAML::Node r = load_summary(variants.front());
-    if (r) {
-      ref_peak = number(figure(r, "ice_force_peak_N", "total"));
-      ref_mean = number(figure(r, "ice_force_mean_N", "total"));
-    }
+  // Each group's reference figures (its first variant), for the relative deviations.
+  std::map<std::string, std::pair<double, double>> reference_peak_mean;
+  for (const auto& v : variants) {
+    if (o.labelled.empty() || reference_peak_mean.count(v.group)) continue;
+    const YAML::Node r = load_summary(v);
+    reference_peak_mean[v.group] = {r ? number(figure(r, "ice_force_peak_N", "total")) : NAN,
+                                    r ? number(figure(r, "ice_force_mean_N", "total")) : NAN};
   }
   bool all_ok = true;
   for (const auto& v : variants) {
     csv += v.dir.filename().string();
     for (const auto& value : v.values) csv.append(",").append(csv_field(value));
+    if (grouped) csv.append(",").append(csv_field(v.group));
     csv.append(",").append(std::to_string(v.exit_code));
     const YAML::Node s = load_summary(v);
     for (const auto& [k, sub] : std::vector<std::pair<std::string, std::string>>{
@@ -252,6 +256,7 @@ int run_sweep(const SweepOptions& o) {
       const double peak = s ? number(figure(s, "ice_force_peak_N", "total")) : NAN;
       const double mean = s ? number(figure(s, "ice_force_mean_N", "total")) : NAN;
       char rel[64];
+      const auto [ref_peak, ref_mean] = reference_peak_mean.at(v.group);
       std::snprintf(rel, sizeof rel, ",%.6g,%.6g", peak / ref_peak - 1.0, mean / ref_mean - 1.0);
       csv += rel;
     }

@@ -10,14 +10,22 @@
 
 namespace periship::app {
 
+// One variant of a labelled sweep (periship study): its label, the group it is compared within
+// (the rubble seed in a several-seed study; empty when there is one group) and its --set list.
+struct LabelledVariant {
+  std::string label, group;
+  std::vector<std::string> sets;
+};
+
 struct SweepOptions {
   std::filesystem::path case_file, out_dir;
   std::vector<std::string> overrides;  // --set, applied to every variant
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;  // key -> values
-  // Instead of the combinations of `vary`: these variants, each a label and its --set list; the
-  // table then has a "setting" column, and the first variant is the reference the others'
-  // peak and mean ice load are compared with (periship study).
-  std::vector<std::pair<std::string, std::vector<std::string>>> labelled;
+  // Instead of the combinations of `vary`: these variants. The table then has a "setting" column
+  // (and a "seed" column when groups are given), and the first variant of each group is the
+  // reference its other variants' peak and mean ice load are compared with (periship study).
+  std::vector<LabelledVariant> labelled;
+  std::vector<std::string> seeds;  // periship study --seeds: the rubble seeds to repeat the study over
   int jobs = 1;
   int threads = 0;  // per variant (0: OpenMP's default)
   bool overwrite = false;

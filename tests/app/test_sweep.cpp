@@ -132,3 +132,49 @@ TEST(Study, MovesOneSettingAtATimeAndComparesWithTheFinestRun) {
   EXPECT_EQ(rows[9][col("setting")], "approximation: no water drag");
   EXPECT_EQ(rows[10][col("setting")], "approximation: sleeping floes (2 m)");
 }
+
+TEST(Study, WithSeedsRepeatsEverySettingOnEachFieldAgainstThatFieldsReference) {
+  // periship study --seeds 1,2: the ten settings once per rubble seed. Each seed's rows are
+  // compared with that seed's own finest run, so the deviations are recomputed here per seed
+  // from the table; the two fields differ (another Voronoi draw), so their references do too.
+  const auto dir = fresh_dir("study_seeds");
+  const Outcome o = run_periship("study " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
+                                 " --seeds 1,2 --jobs 2 --threads 1 --set solver.end_time=0.1s" +
+                                 " --set bodies[0].channel.x_min=4.8m --set ship.ramp_time=0s");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const auto rows = read_csv(dir / "sweep.csv");
+  ASSERT_EQ(rows.size(), 21u);  // header + 2 seeds x 10 settings
+  const auto& head = rows[0];
+  auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  ASSERT_LT(col("seed"), head.size());
+  for (const std::size_t first : {1u, 11u}) {
+    const std::string seed = rows[first][col("seed")];
+    EXPECT_EQ(seed, first == 1 ? "1" : "2");
+    EXPECT_NE(rows[first][col("setting")].find("reference: dx 0.125"), std::string::npos);
+    const double ref_mean = std::stod(rows[first][col("ice_force_mean_N")]);
+    ASSERT_GT(ref_mean, 0.0);
+    for (std::size_t r = first; r < first + 10; ++r) {
+      ASSERT_EQ(rows[r][col("exit_code")], "0") << rows[r][col("setting")];
+      EXPECT_EQ(rows[r][col("seed")], seed);
+      EXPECT_EQ(rows[r][col("setting")], rows[r - first + 1][col("setting")]);
+      EXPECT_NEAR(std::stod(rows[r][col("mean_vs_reference")]), std::stod(rows[r][col("ice_force_mean_N")]) / ref_mean - 1.0,
+                  1e-5);
+    }
+  }
+  EXPECT_NE(rows[1][col("ice_force_mean_N")], rows[11][col("ice_force_mean_N")]);
+  // The seed reached the run: the variant's resolved case holds it.
+  const YAML::Node resolved = YAML::LoadFile((dir / "v011" / "case.resolved.yaml").string());
+  EXPECT_EQ(resolved["bodies"][0]["seed"].as<int>(), 2);
+}
+
+TEST(Study, SeedsOnACaseWithoutRubbleAreRefusedNamingTheOption) {
+  const auto dir = fresh_dir("study_seeds_no_rubble");
+  const Outcome o = run_periship("study " + source_path("cases/coupling/bow_pushes_floe.yaml") + " --out " + dir.string() +
+                                 " --seeds 1,2");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("--seeds"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("bow_pushes_floe.yaml"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir));
+}
