@@ -10,6 +10,9 @@ import re
 import sys
 from pathlib import Path
 
+import h5py
+import numpy as np
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -25,6 +28,28 @@ SECTIONS = {  # case-name prefix: (what varies, its label, how to read it from t
 }
 
 
+# The paper counts "peaks above 1e5 N" (5.3) without saying how its load was sampled; our load
+# changes every step as points touch and leave the hull. We count up-crossings of 1e5 N both on
+# every step and on the load averaged over a sliding FILTER_S window, a filter chosen before
+# looking at the counts (a tenth of a second: slower than the contact chatter, faster than a
+# floe's passage along the bow).
+FILTER_S = 0.1
+THRESHOLD_N = 1e5
+
+
+def filtered_load(run: Path):
+    """Peak and up-crossings of THRESHOLD_N of the ice load's FILTER_S sliding mean."""
+    with h5py.File(run / "results.h5", "r") as f:
+        t = f["history/ice_load/time_s"][:]
+        load = f["history/ice_load/force_N"][:]
+    if len(t) < 2:
+        return float("nan"), 0
+    width = max(1, int(round(FILTER_S / (t[1] - t[0]))))
+    mean = np.convolve(load, np.ones(width) / width, mode="valid")
+    above = mean > THRESHOLD_N
+    return float(mean.max()), int(np.count_nonzero(above[1:] & ~above[:-1]) + int(above[0]))
+
+
 def runs(out: Path):
     found = {key: [] for key in SECTIONS}
     for summary in sorted(out.glob("5_*/summary.json")):
@@ -33,9 +58,10 @@ def runs(out: Path):
         if key not in SECTIONS:
             continue
         s = json.loads(summary.read_text())
+        peak_filtered, events_filtered = filtered_load(summary.parent)
         found[key].append((SECTIONS[key][2](name), s["ice_force_peak_N"]["total"], s["ice_force_mean_N"]["total"],
                            s.get("ice_load_events", 0), s.get("sleeping", {}).get("mean_awake_fraction", 1.0),
-                           s["wall_time_s"], name))
+                           s["wall_time_s"], name, peak_filtered, events_filtered))
     return {k: sorted(v) for k, v in found.items() if v}
 
 
@@ -44,11 +70,13 @@ def main(out: Path) -> None:
     if not found:
         raise SystemExit(f"no finished 5.2-5.4 runs under {out}")
     fig, axes = plt.subplots(1, len(found), figsize=(4.2 * len(found), 3.6), dpi=120, squeeze=False)
-    lines = ["| case | parameter | peak (kN) | mean (kN) | load events | mean awake | wall (s) |", "|---|---|---|---|---|---|---|"]
+    lines = [f"| case | parameter | peak (kN) | peak of {FILTER_S:g} s mean (kN) | mean (kN) | events > 1e5 N, every step | "
+             f"events > 1e5 N, {FILTER_S:g} s mean | mean awake | wall (s) |", "|---|---|---|---|---|---|---|---|---|"]
     for ax, (key, rows) in zip(axes[0], found.items()):
         what, label, _ = SECTIONS[key]
         x = [r[0] for r in rows]
         ax.plot(x, [r[1] / 1e3 for r in rows], "o-", label="periship peak")
+        ax.plot(x, [r[7] / 1e3 for r in rows], "d-", label=f"periship peak of {FILTER_S:g} s mean")
         ax.plot(x, [r[2] / 1e3 for r in rows], "s--", label="periship mean")
         if key == "5_3":
             px = sorted(PAPER_5_3_PEAK_N)
@@ -59,7 +87,8 @@ def main(out: Path) -> None:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
         for r in rows:
-            lines.append(f"| {r[6]} | {r[0]:g} | {r[1] / 1e3:.0f} | {r[2] / 1e3:.1f} | {r[3]} | {r[4]:.2f} | {r[5]:.0f} |")
+            lines.append(f"| {r[6]} | {r[0]:g} | {r[1] / 1e3:.0f} | {r[7] / 1e3:.0f} | {r[2] / 1e3:.1f} | {r[3]} | {r[8]} | "
+                         f"{r[4]:.2f} | {r[5]:.0f} |")
     fig.tight_layout()
     fig.savefig(out / "paper_cases.png")
     (out / "paper_cases.md").write_text("\n".join(lines) + "\n")
