@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """What accuracy costs in time (docs/accuracy-cost.md): each setting of `periship study` as a
-point, its wall time against how far its mean and peak ice load lie from the reference (the
+point, its cost (CPU time, or wall time in older tables) against how far its mean and peak ice load lie from the reference (the
 finest spacing). A user with an error budget picks the cheapest point under it.
 
 With `periship study --seeds`, each setting is the mean over the seeds of its deviation from
@@ -20,6 +20,12 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+
+def cost_of(r):
+    """The run's CPU time when the table has it (steadier than the wall time on a shared
+    machine; the same as the wall time for one thread on a quiet one), else its wall time."""
+    return float(r.get("cpu_time_s") or r["wall_time_s"])
 
 
 def settings_of(rows):
@@ -46,13 +52,14 @@ def write_table(study: Path, settings, seeds) -> Path:
     if len(seeds) > 1:
         lines += [f"Seeds {', '.join(seeds)}; each deviation against the same seed's reference, "
                   "mean over the seeds (least .. largest).", ""]
-    lines += ["| setting | wall (s) | mean ice load (kN) | mean vs reference | peak vs reference | damage |",
-              "|---|---|---|---|---|---|"]
+    lines += ["| setting | wall (s) | CPU (s) | mean ice load (kN) | mean vs reference | peak vs reference | damage |",
+              "|---|---|---|---|---|---|---|"]
     for name, rs in settings.items():
         wall = statistics.mean(float(r["wall_time_s"]) for r in rs)
+        cpu = statistics.mean(cost_of(r) for r in rs)
         load = statistics.mean(float(r["ice_force_mean_N"]) for r in rs) / 1e3
         damage = statistics.mean(float(r["damage_fraction"]) for r in rs)
-        lines.append(f"| {name} | {wall:.1f} | {load:.2f} | {percent([float(r['mean_vs_reference']) for r in rs])} | "
+        lines.append(f"| {name} | {wall:.1f} | {cpu:.1f} | {load:.2f} | {percent([float(r['mean_vs_reference']) for r in rs])} | "
                      f"{percent([float(r['peak_vs_reference']) for r in rs])} | {100 * damage:.1f} % |")
     if len(seeds) > 1:
         reference = next(iter(settings.values()))
@@ -74,7 +81,7 @@ def main(study: Path) -> None:
     settings = settings_of(rows)
     fig, ax = plt.subplots(figsize=(7.6, 4.8), dpi=120)
     for name, rs in settings.items():
-        wall = statistics.mean(float(r["wall_time_s"]) for r in rs)
+        wall = statistics.mean(cost_of(r) for r in rs)
         for key, marker, colour in (("mean_vs_reference", "o", "tab:blue"), ("peak_vs_reference", "^", "tab:orange")):
             dev = [100 * abs(float(r[key])) for r in rs if math.isfinite(float(r[key]))]
             if not dev:
@@ -88,7 +95,7 @@ def main(study: Path) -> None:
     ax.scatter([], [], marker="o", color="tab:blue", label="mean ice load")
     ax.scatter([], [], marker="^", color="tab:orange", label="peak ice load")
     ax.set_xscale("log")
-    ax.set_xlabel("wall time (s)")
+    ax.set_xlabel("CPU time (s)" if rows[0].get("cpu_time_s") else "wall time (s)")
     ax.set_ylabel("deviation from the reference (%)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/cpu_clock.hpp"
 #include "app/memory_report.hpp"
 #include "app/profile_report.hpp"
 #include "app/model_checks.hpp"
@@ -211,6 +212,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   Progress progress(progress_on);
   if (o.profile) coupled.set_profile(&profile);  // the steps only, not the start-up
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
   guard.check(ice, coupled.time(), step, out);  // the last good state to fall back on
   if (cont.from)  // after that check, which the uninterrupted run may not have made:
     guard.restore_max_speed(cont.from->scalar("guard_max_speed"));
@@ -235,6 +237,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   }
   progress.done();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = process_cpu_seconds() - cpu_start;
   if (sc.output.snapshots > 0) snapshot(step);
 
   coupled.update_energies();
@@ -248,6 +251,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   summary["time_step_s"] = dt;
   summary["stable_time_step_s"] = stable;
   summary["wall_time_s"] = wall;
+  summary["cpu_time_s"] = cpu;  // of the steps, every thread (cpu_clock.hpp)
   summary["threads"] = omp_get_max_threads();
   // Bond updates made: all bonds every step, or the awake points' bonds when floes sleep.
   const double bond_updates = sleeping ? sleeping->bond_updates() : static_cast<double>(ice.bonds.size()) * static_cast<double>(step);

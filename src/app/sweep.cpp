@@ -222,7 +222,7 @@ int run_sweep(const SweepOptions& o) {
   if (!o.labelled.empty()) csv += ",setting";
   if (grouped) csv += ",seed";
   for (const auto& [key, values] : o.vary) csv.append(",").append(csv_field(key));
-  csv += ",exit_code,points,steps,sim_time_s,wall_time_s,bond_updates_per_s,damage_fraction,"
+  csv += ",exit_code,points,steps,sim_time_s,wall_time_s,cpu_time_s,bond_updates_per_s,damage_fraction,"
          "ice_force_peak_N,ice_force_peak_x_N,ice_force_mean_N,ice_force_mean_x_N,ice_load_events";
   if (!o.labelled.empty()) csv += ",peak_vs_reference,mean_vs_reference";
   csv += "\n";
@@ -248,7 +248,7 @@ int run_sweep(const SweepOptions& o) {
     csv.append(",").append(std::to_string(v.exit_code));
     const YAML::Node s = load_summary(v);
     for (const auto& [k, sub] : std::vector<std::pair<std::string, std::string>>{
-             {"points", ""}, {"steps", ""}, {"sim_time_s", ""}, {"wall_time_s", ""}, {"bond_updates_per_s", ""},
+             {"points", ""}, {"steps", ""}, {"sim_time_s", ""}, {"wall_time_s", ""}, {"cpu_time_s", ""}, {"bond_updates_per_s", ""},
              {"damage_fraction", ""}, {"ice_force_peak_N", "total"}, {"ice_force_peak_N", "x"},
              {"ice_force_mean_N", "total"}, {"ice_force_mean_N", "x"}, {"ice_load_events", ""}})
       csv.append(",").append(s ? figure(s, k, sub) : std::string());

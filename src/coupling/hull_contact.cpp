@@ -97,10 +97,23 @@ HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptio
   }
   cell_triangles_.reserve(static_cast<std::size_t>(cell_start_.back()));
   for (const auto& b : bins) cell_triangles_.insert(cell_triangles_.end(), b.begin(), b.end());
+  // The closest point on a triangle is computed with rounding; a margin far above it and far
+  // below the radius keeps every triangle nearer than the radius inside its grown box.
+  const double margin = radius_ + 1e-9 * (1.0 + (hi - lo).norm());
+  slot_box_.reserve(cell_triangles_.size());
+  for (const std::int32_t t : cell_triangles_) {
+    Vec3 tlo = mesh_.vertices[mesh_.triangles[t][0]], thi = tlo;
+    for (const int v : mesh_.triangles[t]) { tlo = tlo.cwiseMin(mesh_.vertices[v]); thi = thi.cwiseMax(mesh_.vertices[v]); }
+    slot_box_.push_back({{tlo.x() - margin, tlo.y() - margin, tlo.z() - margin}, {thi.x() + margin, thi.y() + margin, thi.z() + margin}});
+  }
   broad_ = HullBroadPhase(grid_min_, cell_, dims_, cell_start_);
 }
 
-bool HullContact::nearest(const Vec3& q, Hit& hit) const {
+bool HullContact::nearest(const Vec3& q, Hit& hit) const { return search(q, hit, false); }
+
+bool HullContact::nearest_within_radius(const Vec3& q, Hit& hit) const { return search(q, hit, true); }
+
+bool HullContact::search(const Vec3& q, Hit& hit, bool within_radius_only) const {
   long idx[3];
   for (int d = 0; d < 3; ++d) {
     const double u = (q[d] - grid_min_[d]) / cell_;
@@ -113,6 +126,11 @@ bool HullContact::nearest(const Vec3& q, Hit& hit) const {
   std::int32_t best_t = -1;
   TriangleFeature best_feature = TriangleFeature::Face;
   for (std::int64_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
+    if (within_radius_only) {
+      const GrownBox& b = slot_box_[static_cast<std::size_t>(s)];
+      if (q.x() < b.lo[0] || q.x() > b.hi[0] || q.y() < b.lo[1] || q.y() > b.hi[1] || q.z() < b.lo[2] || q.z() > b.hi[2])
+        continue;
+    }
     const std::int32_t t = cell_triangles_[s];
     const auto& tri = mesh_.triangles[t];
     TriangleFeature feature;
@@ -121,6 +139,9 @@ bool HullContact::nearest(const Vec3& q, Hit& hit) const {
     if (d2 < best) { best = d2; best_point = c; best_t = t; best_feature = feature; }
   }
   if (best_t < 0) return false;
+  // Beyond the radius, a subset's nearest triangle need not be the hull's, and its normal could
+  // call an outside point inside: only contacts within the radius are answered.
+  if (within_radius_only && best >= radius_ * radius_) return false;
   const auto& tri = mesh_.triangles[best_t];
   Vec3 pseudo = face_normal_[best_t];
   switch (best_feature) {
@@ -153,6 +174,8 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
     double energy, penetration;
   };
   std::vector<std::vector<Contact>> found(static_cast<std::size_t>(omp_get_max_threads()));
+  const bool first_call = was_in_contact_.size() != p.size();
+  if (first_call) was_in_contact_.assign(p.size(), 0);
 #pragma omp parallel
   {
     // Each thread takes its static share of the points; the broad phase drops, in one
@@ -166,7 +189,10 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
       if (!which.visits(static_cast<std::size_t>(i))) continue;
       const Vec3 world(p.x[i], p.y[i], p.z[i]);
       Hit hit;
-      if (!nearest(to_body * (world - pose.translation), hit)) continue;
+      const Vec3 q = to_body * (world - pose.translation);
+      const bool touching = first_call || was_in_contact_[i] ? search(q, hit, false) : search(q, hit, true);
+      was_in_contact_[i] = touching;
+      if (!touching) continue;
       const Vec3 normal = pose.rotation * hit.normal;
       const double volume = p.volume[i];
       const double overlap = 1.0 - hit.distance / radius_;

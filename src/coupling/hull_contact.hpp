@@ -74,6 +74,12 @@ class HullContact {
     ship::Vec3 normal = ship::Vec3::Zero();
   };
   bool nearest(const ship::Vec3& q, Hit& hit) const;
+  // The same answer for every q that is not deeper inside the hull than the contact radius,
+  // faster: a triangle is tested only when q lies in its box grown by the radius, as every
+  // triangle nearer than the radius must. A q deep inside is then missed (no triangle that
+  // near), so add_forces asks this only of points that were not in contact the step before:
+  // no point crosses the radius in one step (it moves ~1e-3 of it).
+  bool nearest_within_radius(const ship::Vec3& q, Hit& hit) const;
 
   double contact_radius() const { return radius_; }
   double stiffness() const { return c_sh_; }
@@ -81,6 +87,8 @@ class HullContact {
   const HullBroadPhase& broad_phase() const { return broad_; }
 
  private:
+  bool search(const ship::Vec3& q, Hit& hit, bool within_radius_only) const;
+
   ship::HullMesh mesh_;
   std::vector<ship::Vec3> face_normal_;
   std::vector<ship::Vec3> vertex_normal_;                // angle-weighted pseudo-normals
@@ -94,7 +102,16 @@ class HullContact {
   std::array<long, 3> dims_{1, 1, 1};
   std::vector<std::int64_t> cell_start_;
   std::vector<std::int32_t> cell_triangles_;
+  // Per slot of cell_triangles_: that triangle's box grown by the contact radius (and a
+  // rounding margin), in slot order so that a cell's boxes are read in one stream.
+  struct GrownBox {
+    double lo[3], hi[3];
+  };
+  std::vector<GrownBox> slot_box_;
   std::size_t max_per_cell_ = 0;
+  // Per ice point: 1 if it was in contact at the last call (it gets the full search, which
+  // also finds a point deep inside). Empty before the first call: every point then gets it.
+  std::vector<std::uint8_t> was_in_contact_;
   HullBroadPhase broad_;
 };
 

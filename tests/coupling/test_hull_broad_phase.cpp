@@ -101,3 +101,32 @@ TEST(HullBroadPhase, KeepsEveryPointInContactAndDropsMostOthers) {
     if (i >= 1000 && i < 2000) expected.push_back(i);
   EXPECT_EQ(part, expected);
 }
+
+// The search that tests only the triangles whose grown box holds q gives the full search's
+// answer, bitwise, for every probe not deeper inside the hull than the contact radius (on
+// triangles, vertices and mid-edges, where ties between triangles are decided), and misses
+// exactly the deeper ones, which add_forces gives the full search (they were in contact the
+// step before).
+TEST(HullContact, SearchWithinTheRadiusMatchesTheFullSearchExceptDeepInside) {
+  const ship::HullMesh mesh = container_bow();
+  const coupling::HullContact contact(mesh, {}, kC, kDx, kRho);
+  const double radius = contact.contact_radius();
+  std::size_t hits = 0, deep = 0;
+  for (const Vec3& q : probe_points(mesh, 200000, 11)) {
+    coupling::HullContact::Hit full, fast;
+    const bool in_full = contact.nearest(q, full);
+    const bool in_fast = contact.nearest_within_radius(q, fast);
+    if (in_full && full.distance <= -radius) {
+      ++deep;
+      EXPECT_FALSE(in_fast);
+      continue;
+    }
+    ASSERT_EQ(in_full, in_fast) << q.transpose();
+    if (!in_full) continue;
+    ++hits;
+    EXPECT_EQ(full.distance, fast.distance);
+    EXPECT_EQ(full.normal, fast.normal);
+  }
+  EXPECT_GT(hits, 40000u);
+  EXPECT_GT(deep, 1000u);
+}
