@@ -53,12 +53,13 @@ bool run_and_kill(const std::string& case_args, const fs::path& dir, std::chrono
   return running;
 }
 
-// summary.json without what depends on the wall clock and the thread count.
+// summary.json without what depends on the wall and CPU clocks and the thread count.
 std::string figures_of(const fs::path& dir) {
   std::istringstream in(summary_text(dir));
   std::string line, out;
   while (std::getline(in, line))
-    if (line.find("wall_time_s") == std::string::npos && line.find("_per_s\"") == std::string::npos &&
+    if (line.find("wall_time_s") == std::string::npos && line.find("cpu_time_s") == std::string::npos &&
+        line.find("_per_s\"") == std::string::npos &&
         line.find("\"threads\"") == std::string::npos && line.find("resumed_at_step") == std::string::npos &&
         line.find("peak_process_bytes") == std::string::npos)
       out += line.substr(0, line.find_last_not_of(',') + 1) + "\n";  // the dropped line may have been last
