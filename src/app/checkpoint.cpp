@@ -72,7 +72,7 @@ void save_solid(io::StateWriter& w, const peri::Solid& s) {
       {"fx", &p.fx}, {"fy", &p.fy}, {"fz", &p.fz}};
   for (const auto& [name, v] : arrays) w.put(std::string("ice_") + name, std::span<const double>(*v));
   w.put("bond_stiffness", std::span<const float>(s.bonds.stiffness));
-  w.put("bond_length", std::span<const float>(s.bonds.length));  // waking floes reset lengths
+  w.put("bond_length", std::span<const double>(s.bonds.length));  // waking floes reset lengths
   w.put("bond_released_energy", std::span<const double>(s.bonds.released_energy));
 }
 
@@ -84,7 +84,7 @@ void restore_solid(const io::StateReader& r, peri::Solid& s) {
       {"fx", &p.fx}, {"fy", &p.fy}, {"fz", &p.fz}};
   for (const auto& [name, v] : arrays) *v = r.doubles(std::string("ice_") + name, n);
   s.bonds.stiffness = r.floats("bond_stiffness", static_cast<std::int64_t>(s.bonds.size()));
-  s.bonds.length = r.floats("bond_length", static_cast<std::int64_t>(s.bonds.size()));
+  s.bonds.length = r.doubles("bond_length", static_cast<std::int64_t>(s.bonds.size()));
   for (auto& c : s.bonds.break_count) ++c;  // the stiffnesses changed: caches of them look again
   s.bonds.released_energy = r.doubles("bond_released_energy", static_cast<std::int64_t>(s.bonds.released_energy.size()));
 }

@@ -44,7 +44,7 @@ void compute_bond_forces_over(const Law& law, Particles& p, Bonds& b, std::int64
   double* __restrict fz = p.fz.data();
   const std::int64_t* __restrict offset = b.offset.data();
   const std::int32_t* __restrict nbr = b.neighbour.data();
-  const BondLength* __restrict length = b.length.data();
+  const double* __restrict length = b.length.data();
   const BondStiffness* __restrict stiffness = b.stiffness.data();
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < count; ++a) {
@@ -60,8 +60,7 @@ void compute_bond_forces_over(const Law& law, Particles& p, Bonds& b, std::int64
       const std::int32_t j = nbr[k];
       const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
       const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double len = length[k];
-      const double s = (r - len) / len;  // eq 5
+      const double s = (r - length[k]) / length[k];  // eq 5
       double kb = stiffness[k];
       if constexpr (Fracture) {
         // No store here: a breaking bond only drops out of this sum. The loop streams its

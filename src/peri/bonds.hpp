@@ -15,17 +15,11 @@ namespace periship::peri {
 // model's error; the two halves of a bond still hold the same value (one body has one point
 // volume), so action = reaction stays exact. Lengths and all arithmetic stay double.
 using BondStiffness = float;
-// Storage type of a bond's reference length, single precision for the same reason: 12 bytes a
-// bond instead of 16. The stretch is still computed in double from the stored length, so both
-// halves of a bond see the same length and action = reaction stays exact; at rest a bond then
-// reads a stretch of at most 2^-24 (6e-8, 1e-4 of the tensile limit), which cancels between
-// opposite bonds inside the lattice.
-using BondLength = float;
 
 struct Bonds {
   std::vector<std::int64_t> offset;    // size n + 1
   std::vector<std::int32_t> neighbour;  // j of directed bond k (i -> j)
-  std::vector<BondLength> length;       // reference length |xi|, m
+  std::vector<double> length;           // reference length |xi|, m
   // Bond stiffness k = c * V_j * beta * G, N/m^3 per unit stretch: micromodulus c (eq 7) times
   // the neighbour volume, the partial-volume
   // fraction (Silling & Askari 2005) and the surface correction (Madenci & Oterkus 2014).

@@ -4,8 +4,6 @@
 // pieces are the connected components of the intact bonds.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include <queue>
 #include <random>
 
@@ -285,14 +283,5 @@ TEST(SleepingFloes, WakingTakesTheCurrentShapeAsUndeformedAndBooksTheStrainEnerg
   EXPECT_TRUE(near_rel(peri::elastic_energy(p, box.ice.bonds, box.ice.material.law), strain, 1e-12)) << "kept while asleep";
   EXPECT_TRUE(near_rel(sleeping.update(box.ice, nullptr, on_it, 2, 1e-4).energy_dropped, strain, 1e-9)) << "dropped on waking";
   EXPECT_EQ(sleeping.awake_points(), p.size());
-  // Free of strain but for the lengths' single-precision rounding (peri::BondLength): every
-  // bond then reads a stretch of at most 2^-23, so the energy is at most that of all bonds at it.
-  const peri::Bonds& b = box.ice.bonds;
-  const double eps = std::ldexp(1.0, -23);
-  double rounding_bound = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k)
-      rounding_bound += 0.5 * p.volume[i] * box.ice.material.law.energy(eps, b.stiffness[k], b.length[k]);
-  EXPECT_LE(peri::elastic_energy(p, box.ice.bonds, box.ice.material.law), rounding_bound);
-  EXPECT_LT(rounding_bound, 1e-6 * strain);
+  EXPECT_NEAR(peri::elastic_energy(p, box.ice.bonds, box.ice.material.law), 0.0, 1e-12 * strain);
 }

@@ -57,18 +57,16 @@ void deform(Solid& s, Field u) {
 TEST(PmbLaw, UniaxialStrainEnergyOfInteriorPointMatchesClassical) {
   // u_x = zeta x: classical W = (lambda + 2 mu) zeta^2 / 2 = 0.9 K zeta^2 for nu = 1/4.
   // The surface correction targets the continuum, so an interior point must match it; the
-  // small-strain PD energy differs from the quadratic form by O(zeta), and the bond lengths'
-  // single-precision rounding (peri::BondLength) adds a stretch of up to 2^-24 = 6e-8 to each
-  // bond, at most 2 x 6e-8 / zeta = 1.2e-3 of W at zeta = 1e-4: tolerance 2e-3.
+  // small-strain PD energy differs from the quadratic form by O(zeta): tolerance 1e-4 at 1e-5.
   Solid s = cube(true);
-  const double zeta = 1e-4, K = s.material.bulk_modulus();
+  const double zeta = 1e-5, K = s.material.bulk_modulus();
   for (int axis = 0; axis < 3; ++axis) {
     deform(s, [&](double x, double y, double z) {
       std::array<double, 3> d{0, 0, 0};
       d[axis] = zeta * (axis == 0 ? x : axis == 1 ? y : z);
       return d;
     });
-    EXPECT_TRUE(near_rel(energy_density(s, kCentre), 0.9 * K * zeta * zeta, 2e-3)) << axis;
+    EXPECT_TRUE(near_rel(energy_density(s, kCentre), 0.9 * K * zeta * zeta, 1e-4)) << axis;
   }
 }
 
