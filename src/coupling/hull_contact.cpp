@@ -80,9 +80,14 @@ HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptio
   const std::size_t cells = static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]);
   std::vector<std::vector<std::int32_t>> bins(cells);
   auto coord = [&](double v, int d) { return std::clamp(static_cast<long>(std::floor((v - grid_min_[d]) / cell_)), 0L, dims_[d] - 1); };
-  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
-    Vec3 tlo = mesh_.vertices[mesh_.triangles[t][0]], thi = tlo;
-    for (const int v : mesh_.triangles[t]) { tlo = tlo.cwiseMin(mesh_.vertices[v]); thi = thi.cwiseMax(mesh_.vertices[v]); }
+  // Each triangle's bounding box, for its bins here and its grown box per slot below.
+  std::vector<Vec3> box_lo(nt), box_hi(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    box_lo[t] = box_hi[t] = mesh_.vertices[mesh_.triangles[t][0]];
+    for (const int v : mesh_.triangles[t]) { box_lo[t] = box_lo[t].cwiseMin(mesh_.vertices[v]); box_hi[t] = box_hi[t].cwiseMax(mesh_.vertices[v]); }
+  }
+  for (std::size_t t = 0; t < nt; ++t) {
+    Vec3 tlo = box_lo[t], thi = box_hi[t];
     tlo.array() -= radius_;
     thi.array() += radius_;
     for (long k = coord(tlo.z(), 2); k <= coord(thi.z(), 2); ++k)
@@ -102,8 +107,7 @@ HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptio
   const double margin = radius_ + 1e-9 * (1.0 + (hi - lo).norm());
   slot_box_.reserve(cell_triangles_.size());
   for (const std::int32_t t : cell_triangles_) {
-    Vec3 tlo = mesh_.vertices[mesh_.triangles[t][0]], thi = tlo;
-    for (const int v : mesh_.triangles[t]) { tlo = tlo.cwiseMin(mesh_.vertices[v]); thi = thi.cwiseMax(mesh_.vertices[v]); }
+    const Vec3 &tlo = box_lo[t], &thi = box_hi[t];
     slot_box_.push_back({{tlo.x() - margin, tlo.y() - margin, tlo.z() - margin}, {thi.x() + margin, thi.y() + margin, thi.z() + margin}});
   }
   broad_ = HullBroadPhase(grid_min_, cell_, dims_, cell_start_);
@@ -190,7 +194,7 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
       const Vec3 world(p.x[i], p.y[i], p.z[i]);
       Hit hit;
       const Vec3 q = to_body * (world - pose.translation);
-      const bool touching = first_call || was_in_contact_[i] ? search(q, hit, false) : search(q, hit, true);
+      const bool touching = search(q, hit, /*within_radius_only=*/!first_call && !was_in_contact_[i]);
       was_in_contact_[i] = touching;
       if (!touching) continue;
       const Vec3 normal = pose.rotation * hit.normal;
