@@ -36,8 +36,12 @@ find_package(CGAL REQUIRED)
 # single-precision stiffness to double under the fracture select (no FP traps are used). Not
 # -ffast-math, which would let the compiler assume no NaN and defeat the run guard.
 set(PERISHIP_FLAGS -Wall -Wextra -fno-math-errno -fno-trapping-math)
+# 256-bit vectors even where the CPU has AVX-512: on this project's AMD EPYC (Zen 4, which
+# splits a 512-bit operation in two) g++ 12 picks 512-bit vectors for -march=native, and the
+# bond loop's gathers, square roots and divisions then ran 1.4x slower than with 256-bit ones
+# (bench_bond_loop, docs/performance.md). Intel's AVX-512 CPUs already default to 256.
 if(PERISHIP_NATIVE)
-  list(APPEND PERISHIP_FLAGS -march=native)
+  list(APPEND PERISHIP_FLAGS -march=native -mprefer-vector-width=256)
 endif()
 
 file(GLOB_RECURSE PERISHIP_CORE_SOURCES CONFIGURE_DEPENDS
