@@ -273,6 +273,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   summary["max_penetration_m"] = load.max_penetration;
   summary["final_max_penetration_m"] = coupled.contact().max_penetration;
   summary["max_point_speed_m_per_s"] = guard.max_speed_seen();
+  if (m.ice_contact) summary["ice_contact_list_builds"] = m.ice_contact->rebuilds();
   summary["sleeping"] = sleeping_summary(sc.sleeping, sleeping ? &*sleeping : nullptr, l.sleep_loss);
   memory_summary(summary, m);
   if (o.profile) report_profile(profile, step - (cont.from ? cont.at.step : 0), wall, summary);

@@ -6,40 +6,84 @@
 #include <stdexcept>
 
 namespace periship::peri {
+namespace {
+
+// The cell of v along an axis, saturated far outside any real box (a NaN gives cell 0).
+long cell_of_value(double v, double origin, double side) {
+  const double c = std::floor((v - origin) / side);
+  return c > -1e15 && c < 1e15 ? static_cast<long>(c) : 0;
+}
+
+// Folds cell c into [0, fold).
+long folded(long c, long fold) {
+  const long r = c % fold;
+  return r < 0 ? r + fold : r;
+}
+
+}  // namespace
+
+long CellList::bucket_coord(double v, int axis) const {
+  const long c = cell_of_value(v, origin_[axis], side_);
+  return fold_[axis] == dims_[axis] ? std::clamp(c, 0L, dims_[axis] - 1) : folded(c, fold_[axis]);
+}
+
+int CellList::around(double v, int axis, long out[3]) const {
+  const long c = cell_of_value(v, origin_[axis], side_);
+  int n = 0;
+  if (fold_[axis] == dims_[axis]) {
+    const long cc = std::clamp(c, 0L, dims_[axis] - 1);
+    for (long q = std::max(cc - 1, 0L); q <= std::min(cc + 1, dims_[axis] - 1); ++q) out[n++] = q;
+  } else {
+    for (long q = c - 1; q <= c + 1; ++q) out[n++] = folded(q, fold_[axis]);  // distinct: fold >= 3
+  }
+  return n;
+}
 
 CellList::CellList(std::span<const double> x, std::span<const double> y,
                    std::span<const double> z, double cell_side)
     : side_(cell_side) {
   if (!(cell_side > 0.0)) throw std::invalid_argument("cell side must be > 0");
   const std::size_t n = x.size();
-  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-  if (n > 0) {
-    const std::span<const double> c[3] = {x, y, z};
-    for (int a = 0; a < 3; ++a) {
+  if (n >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::invalid_argument("cell list: too many points for 32-bit indices");
+  const std::span<const double> c[3] = {x, y, z};
+  double cells[3];
+  for (int a = 0; a < 3; ++a) {
+    double lo = 0.0, hi = 0.0;
+    if (n > 0) {
       const auto [mn, mx] = std::minmax_element(c[a].begin(), c[a].end());
-      lo[a] = *mn;
-      hi[a] = *mx;
+      lo = *mn;
+      hi = *mx;
+    }
+    origin_[a] = lo;
+    cells[a] = std::isfinite(hi - lo) ? std::min(std::floor((hi - lo) / side_) + 1.0, 1e15) : 1.0;
+    dims_[a] = static_cast<long>(cells[a]);
+    fold_[a] = dims_[a];
+  }
+  // At most 8 buckets a point (and 4096 for small clouds): fold the vertical down to 8
+  // layers, then the two horizontal axes, the shorter one no further than the square root.
+  const double budget = std::max(8.0 * static_cast<double>(n), 4096.0);
+  if (cells[0] * cells[1] * cells[2] > budget) {
+    fold_[2] = std::min(dims_[2], 8L);
+    const double per_layer = budget / static_cast<double>(fold_[2]);
+    if (cells[0] * cells[1] > per_layer) {
+      const int s = cells[0] <= cells[1] ? 0 : 1, l = 1 - s;  // the shorter axis first
+      fold_[s] = std::min(dims_[s], std::max(3L, static_cast<long>(std::sqrt(per_layer))));
+      fold_[l] = std::min(dims_[l], std::max(3L, static_cast<long>(per_layer / static_cast<double>(fold_[s]))));
     }
   }
-  for (int a = 0; a < 3; ++a) {
-    origin_[a] = lo[a];
-    const double cells = std::floor((hi[a] - lo[a]) / side_) + 1.0;
-    if (cells > 1e6) throw std::invalid_argument("cell list: domain too large for the cell side");
-    dims_[a] = static_cast<long>(cells);
-  }
-  const long ncell = dims_[0] * dims_[1] * dims_[2];
-  std::vector<long> cell_of(n);
-  std::vector<std::int64_t> count(ncell + 1, 0);
+  const long buckets = fold_[0] * fold_[1] * fold_[2];
+  std::vector<long> bucket_of(n);
+  std::vector<std::int32_t> count(static_cast<std::size_t>(buckets) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    cell_of[i] = (cell_coord(z[i], 2) * dims_[1] + cell_coord(y[i], 1)) * dims_[0] +
-                 cell_coord(x[i], 0);
-    ++count[cell_of[i] + 1];
+    bucket_of[i] = (bucket_coord(z[i], 2) * fold_[1] + bucket_coord(y[i], 1)) * fold_[0] + bucket_coord(x[i], 0);
+    ++count[static_cast<std::size_t>(bucket_of[i]) + 1];
   }
-  for (long c = 0; c < ncell; ++c) count[c + 1] += count[c];
+  for (long b = 0; b < buckets; ++b) count[b + 1] += count[b];
   start_ = count;
   sorted_.resize(n);
-  // Counting sort: ascending point index within each cell.
-  for (std::size_t i = 0; i < n; ++i) sorted_[count[cell_of[i]]++] = static_cast<std::int32_t>(i);
+  // Counting sort: ascending point index within each bucket.
+  for (std::size_t i = 0; i < n; ++i) sorted_[count[bucket_of[i]]++] = static_cast<std::int32_t>(i);
 }
 
 }  // namespace periship::peri
