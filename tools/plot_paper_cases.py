@@ -21,6 +21,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 KNOT = 0.514444
 # The paper's own figures (section 5.3): peak ice load at concentrations 0.4, 0.6, 0.8.
 PAPER_5_3_PEAK_N = {0.4: 305400.0, 0.6: 401510.0, 0.8: 473280.0}
+# Section 5.4 (Fig 26): "between 51829 N and 85813 N, with a mean value of 665740 N"; the range
+# is printed a factor 10 too small (its own mean lies outside it), read as 518-858 kN, the
+# upper end being 5.1's 0.858 MN peak.
+PAPER_5_4_RANGE_N = (518290.0, 858130.0)
+PAPER_5_4_MEAN_N = 665740.0
 SECTIONS = {  # case-name prefix: (what varies, its label, how to read it from the name)
     "5_2": ("speed", "speed (kn)", lambda n: float(re.search(r"_(\d+)kn", n).group(1))),
     "5_3": ("concentration", "concentration", lambda n: float(re.search(r"concentration(\d+)", n).group(1)) / 100),
@@ -81,6 +86,9 @@ def main(out: Path) -> None:
         if key == "5_3":
             px = sorted(PAPER_5_3_PEAK_N)
             ax.plot(px, [PAPER_5_3_PEAK_N[c] / 1e3 for c in px], "k^:", label="paper peak (5.3)")
+        if key == "5_4":
+            ax.axhspan(PAPER_5_4_RANGE_N[0] / 1e3, PAPER_5_4_RANGE_N[1] / 1e3, color="0.85", label="paper's peaks, range (5.4)")
+            ax.axhline(PAPER_5_4_MEAN_N / 1e3, color="k", ls=":", label="paper's peaks, mean (5.4)")
         ax.set_xlabel(label)
         ax.set_ylabel("ice load (kN)")
         ax.set_title(f"section {key.replace('_', '.')}: against {what}", fontsize=9)
