@@ -41,7 +41,7 @@ int CellList::around(double v, int axis, long out[3]) const {
 
 CellList::CellList(std::span<const double> x, std::span<const double> y,
                    std::span<const double> z, double cell_side)
-    : side_(cell_side) {
+    : side_(cell_side * (1.0 + 1e-12)) {  // a hair wider: two points one side apart, rounded, stay in adjacent cells
   if (!(cell_side > 0.0)) throw std::invalid_argument("cell side must be > 0");
   const std::size_t n = x.size();
   if (n >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))

@@ -17,6 +17,8 @@
 // study's long runs hold 5 %; on this short window the slope of a speed that rises and falls
 // with the ice is noisy: rounding-level changes of the arithmetic (which reshuffle the chaotic
 // contact) gave 4.5 %, 12.9 % and 17.4 % with the deviation from the partner inside 7.2 %.
+// So the bound here only rejects a ship far from steady (the first version's 26 %); the
+// partner check (15 %) and Newton's law (1 %) are what this test stands on.
 #include <gtest/gtest.h>
 
 #include <cmath>

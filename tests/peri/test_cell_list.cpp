@@ -62,13 +62,23 @@ TEST(CellList, AThinPlateGivesTheBruteForceNeighbours) {
 TEST(CellList, FloesDrivenDeepAndFarGiveTheBruteForceNeighbours) {
   // As late in a ship run: part of the plate pushed 10 m under the waterline (the vertical
   // folds), a few points scattered 200 m away and a lone point 1 km off (the horizontal folds
-  // too). The box then needs about 10^9 cells of 0.2475 m for 1,700 points.
+  // too). The box then needs about 3·10^8 cells of 0.2475 m for 1,700 points.
   std::mt19937 rng(2);
   Cloud c = plate(rng, 10, 5);
   std::uniform_real_distribution<double> depth(-10.0, -0.5), wide(-200.0, 200.0);
   for (std::size_t i = 0; i < c.x.size(); i += 3) c.z[i] = depth(rng);
   for (int k = 0; k < 40; ++k) c.add(wide(rng), wide(rng), -0.2);
   for (int k = 0; k < 5; ++k) c.add(1000.0 + 0.1 * k, 0.0, -0.2);  // five points in one far cluster
+  expect_neighbours_as_brute_force(c, 0.2475);
+}
+
+TEST(CellList, FloesDrivenDeepOnlyFoldTheVerticalAndGiveTheBruteForceNeighbours) {
+  // As in 5.4's field at its end: deep but not spread far, so only the vertical folds (43
+  // layers of cells onto 8, which 43 is not a multiple of).
+  std::mt19937 rng(3);
+  Cloud c = plate(rng, 12, 10);
+  std::uniform_real_distribution<double> depth(-10.0, -0.5);
+  for (std::size_t i = 0; i < c.x.size(); i += 3) c.z[i] = depth(rng);
   expect_neighbours_as_brute_force(c, 0.2475);
 }
 
