@@ -38,8 +38,8 @@ find_package(CGAL REQUIRED)
 set(PERISHIP_FLAGS -Wall -Wextra -fno-math-errno -fno-trapping-math)
 # 256-bit vectors even where the CPU has AVX-512: on this project's AMD EPYC (Zen 4, which
 # splits a 512-bit operation in two) g++ 12 picks 512-bit vectors for -march=native, and the
-# bond loop's gathers, square roots and divisions then ran 1.4x slower than with 256-bit ones
-# (bench_bond_loop, docs/performance.md). Intel's AVX-512 CPUs already default to 256.
+# bond loop's gathers, square roots and divisions then ran 1.3-1.5x slower on two threads
+# than with 256-bit ones (bench_bond_loop, docs/performance.md). Intel's AVX-512 CPUs already default to 256.
 if(PERISHIP_NATIVE)
   list(APPEND PERISHIP_FLAGS -march=native -mprefer-vector-width=256)
 endif()

@@ -7,8 +7,8 @@
 // cells k + F, k + 2F, ... (the vertical first, down to 8 layers, then the horizontal). Late
 // in a ship run the bow drives floes 10 m under the waterline and spreads them sideways; the
 // unfolded box of contact-sized cells then held 2.3 million cells for 51,200 points, and
-// allocating and summing them made a build of the ice-ice pair list 20x slower than at the
-// start (docs/performance.md). A folded bucket also holds points of far cells; they are
+// allocating and summing them made a build of the ice-ice pair list about 17x slower than at
+// the start (127-143 against 7-8 ms, docs/performance.md). A folded bucket also holds points of far cells; they are
 // visited too and fail the caller's distance test, so the answer does not change.
 #include <cstdint>
 #include <span>
