@@ -38,6 +38,20 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
   if (n == 0) return;
   const double max_dx = *std::max_element(p.spacing.begin(), p.spacing.end());
   const peri::CellList cells(p.x, p.y, p.z, reach_factor * max_dx);
+  // The positions in the grid's bucket order, so each of a point's (at most 18) candidate
+  // ranges is read contiguously; gathering them from p.x by point index cost most of a build.
+  const auto order = cells.sorted();
+  std::vector<double> xs(static_cast<std::size_t>(n)), ys(xs.size()), zs(xs.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < n; ++s) {
+    const auto j = static_cast<std::size_t>(order[static_cast<std::size_t>(s)]);
+    xs[static_cast<std::size_t>(s)] = p.x[j];
+    ys[static_cast<std::size_t>(s)] = p.y[j];
+    zs[static_cast<std::size_t>(s)] = p.z[j];
+  }
+  // A first test against the widest reach (exact where the spacing is uniform: 0.5 (s + s) is
+  // s), then the pair's own reach, as before, for the few that pass.
+  const double widest2 = (reach_factor * max_dx) * (reach_factor * max_dx);
   // Each thread lists the pairs of its static share of the points; the shares are joined in
   // thread order, so the list is the same for any thread count.
   std::vector<std::vector<std::int32_t>> part(static_cast<std::size_t>(omp_get_max_threads()));
@@ -51,14 +65,25 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
     std::vector<std::int32_t> mine;
     for (std::int64_t i = first; i < last; ++i) {
       mine.clear();
-      cells.for_each_candidate(p.x[i], p.y[i], p.z[i], [&](std::int32_t j) {
-        if (j == i) return;
-        const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
-        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
-        if (dx * dx + dy * dy + dz * dz >= reach * reach) return;
-        if (p.body[i] == p.body[j] && intact_bond(b, static_cast<std::size_t>(i), j)) return;
-        mine.push_back(j);
+      const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
+      cells.for_each_candidate_range(xi, yi, zi, [&](std::int32_t lo, std::int32_t hi) {
+        for (std::int32_t s = lo; s < hi; ++s) {
+          const double dx = xs[s] - xi, dy = ys[s] - yi, dz = zs[s] - zi;
+          if (dx * dx + dy * dy + dz * dz < widest2) mine.push_back(s);
+        }
       });
+      // mine holds sorted-order slots; keep the pairs within their own reach and unbonded.
+      std::size_t kept = 0;
+      for (const std::int32_t s : mine) {
+        const std::int32_t j = order[static_cast<std::size_t>(s)];
+        if (j == i) continue;
+        const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
+        const double dx = p.x[j] - xi, dy = p.y[j] - yi, dz = p.z[j] - zi;
+        if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
+        if (p.body[i] == p.body[j] && intact_bond(b, static_cast<std::size_t>(i), j)) continue;
+        mine[kept++] = j;
+      }
+      mine.resize(kept);
       std::sort(mine.begin(), mine.end());
       list.insert(list.end(), mine.begin(), mine.end());
       offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int64_t>(mine.size());  // a count for now

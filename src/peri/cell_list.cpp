@@ -6,39 +6,6 @@
 #include <stdexcept>
 
 namespace periship::peri {
-namespace {
-
-// The cell of v along an axis, saturated far outside any real box (a NaN gives cell 0).
-long cell_of_value(double v, double origin, double side) {
-  const double c = std::floor((v - origin) / side);
-  return c > -1e15 && c < 1e15 ? static_cast<long>(c) : 0;
-}
-
-// Folds cell c into [0, fold).
-long folded(long c, long fold) {
-  const long r = c % fold;
-  return r < 0 ? r + fold : r;
-}
-
-}  // namespace
-
-long CellList::bucket_coord(double v, int axis) const {
-  const long c = cell_of_value(v, origin_[axis], side_);
-  return fold_[axis] == dims_[axis] ? std::clamp(c, 0L, dims_[axis] - 1) : folded(c, fold_[axis]);
-}
-
-int CellList::around(double v, int axis, long out[3]) const {
-  const long c = cell_of_value(v, origin_[axis], side_);
-  int n = 0;
-  if (fold_[axis] == dims_[axis]) {
-    const long cc = std::clamp(c, 0L, dims_[axis] - 1);
-    for (long q = std::max(cc - 1, 0L); q <= std::min(cc + 1, dims_[axis] - 1); ++q) out[n++] = q;
-  } else {
-    for (long q = c - 1; q <= c + 1; ++q) out[n++] = folded(q, fold_[axis]);  // distinct: fold >= 3
-  }
-  return n;
-}
-
 CellList::CellList(std::span<const double> x, std::span<const double> y,
                    std::span<const double> z, double cell_side)
     : side_(cell_side * (1.0 + 1e-12)) {  // a hair wider: two points one side apart, rounded, stay in adjacent cells

@@ -10,6 +10,8 @@
 // allocating and summing them made a build of the ice-ice pair list about 17x slower than at
 // the start (127-143 against 7-8 ms, docs/performance.md). A folded bucket also holds points of far cells; they are
 // visited too and fail the caller's distance test, so the answer does not change.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -26,28 +28,75 @@ class CellList {
   // positions (ascending point index within a bucket), so results are deterministic.
   template <class Visit>
   void for_each_candidate(double px, double py, double pz, Visit visit) const {
+    for_each_candidate_range(px, py, pz, [&](std::int32_t first, std::int32_t last) {
+      for (std::int32_t s = first; s < last; ++s) visit(sorted_[s]);
+    });
+  }
+
+  // The same candidates as ranges [first, last) of sorted(): the buckets of the three cells
+  // along x of one row are adjacent in sorted() (x is the fastest bucket coordinate), so the
+  // 27 cells are at most 9 ranges (18 where the x axis folds), and a caller holding the
+  // points' data in sorted() order reads each range contiguously.
+  template <class Visit>
+  void for_each_candidate_range(double px, double py, double pz, Visit visit) const {
     long b[3][3];
     int nb[3];
     const double p[3] = {px, py, pz};
     for (int a = 0; a < 3; ++a) nb[a] = around(p[a], a, b[a]);
     for (int k = 0; k < nb[2]; ++k)
-      for (int j = 0; j < nb[1]; ++j)
-        for (int i = 0; i < nb[0]; ++i) {
-          const long cell = (b[2][k] * fold_[1] + b[1][j]) * fold_[0] + b[0][i];
-          for (std::int32_t s = start_[cell]; s < start_[cell + 1]; ++s) visit(sorted_[s]);
+      for (int j = 0; j < nb[1]; ++j) {
+        const long row = (b[2][k] * fold_[1] + b[1][j]) * fold_[0];
+        for (int i = 0; i < nb[0];) {  // runs of consecutive x buckets
+          const long lo = b[0][i];
+          long hi = lo;
+          for (++i; i < nb[0] && b[0][i] == hi + 1; ++i) ++hi;
+          visit(start_[row + lo], start_[row + hi + 1]);
         }
+      }
   }
+
+  // Point indices grouped by bucket (ascending within one): the order of the ranges above.
+  std::span<const std::int32_t> sorted() const { return sorted_; }
 
   // Buckets held: at most max(8 n, 4096) for n points, however far the cloud spreads.
   std::size_t buckets() const { return start_.size() - 1; }
 
  private:
+  // The cell of v along an axis, saturated far outside any real box (a NaN gives cell 0).
+  long cell_of(double v, int axis) const {
+    const double c = std::floor((v - origin_[axis]) / side_);
+    return c > -1e15 && c < 1e15 ? static_cast<long>(c) : 0;
+  }
+  // Cell c folded into [0, fold).
+  static long folded(long c, long fold) {
+    const long r = c % fold;
+    return r < 0 ? r + fold : r;
+  }
   // The bucket coordinate of value v along an axis: its cell, folded if the axis is.
-  long bucket_coord(double v, int axis) const;
-  // The distinct bucket coordinates of the cells c - 1, c, c + 1 along an axis around v;
-  // returns how many (an unfolded axis drops cells outside the box, as the box's edge holds
-  // no points beyond it).
-  int around(double v, int axis, long out[3]) const;
+  long bucket_coord(double v, int axis) const {
+    const long c = cell_of(v, axis);
+    return fold_[axis] == dims_[axis] ? std::clamp(c, 0L, dims_[axis] - 1) : folded(c, fold_[axis]);
+  }
+  // The distinct bucket coordinates of the cells c - 1, c, c + 1 along an axis around v, in
+  // ascending cell order; returns how many (an unfolded axis drops cells outside the box, as
+  // the box's edge holds no points beyond it). Inline: it runs three times per query.
+  int around(double v, int axis, long out[3]) const {
+    const long c = cell_of(v, axis);
+    const long dims = dims_[axis], fold = fold_[axis];
+    if (fold == dims) {
+      const long cc = std::clamp(c, 0L, dims - 1);
+      int n = 0;
+      if (cc > 0) out[n++] = cc - 1;
+      out[n++] = cc;
+      if (cc + 1 < dims) out[n++] = cc + 1;
+      return n;
+    }
+    const long f = folded(c, fold);  // one division; the neighbours wrap (fold >= 3: distinct)
+    out[0] = f == 0 ? fold - 1 : f - 1;
+    out[1] = f;
+    out[2] = f + 1 == fold ? 0 : f + 1;
+    return 3;
+  }
 
   double side_;
   double origin_[3];
