@@ -16,12 +16,13 @@ CellList::CellList(std::span<const double> x, std::span<const double> y,
   const std::span<const double> c[3] = {x, y, z};
   double cells[3];
   for (int a = 0; a < 3; ++a) {
-    double lo = 0.0, hi = 0.0;
-    if (n > 0) {
-      const auto [mn, mx] = std::minmax_element(c[a].begin(), c[a].end());
-      lo = *mn;
-      hi = *mx;
+    // Branch-free, so it vectorises (minmax_element did not); NaNs are passed over.
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const double v : c[a]) {
+      lo = v < lo ? v : lo;
+      hi = v > hi ? v : hi;
     }
+    if (!(lo <= hi)) lo = hi = 0.0;  // no points, or no number among them
     origin_[a] = lo;
     cells[a] = std::isfinite(hi - lo) ? std::min(std::floor((hi - lo) / side_) + 1.0, 1e15) : 1.0;
     dims_[a] = static_cast<long>(cells[a]);
@@ -42,10 +43,13 @@ CellList::CellList(std::span<const double> x, std::span<const double> y,
   const long buckets = fold_[0] * fold_[1] * fold_[2];
   std::vector<long> bucket_of(n);
   std::vector<std::int32_t> count(static_cast<std::size_t>(buckets) + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+  // The buckets in parallel (three floors and divisions a point: most of a build); the
+  // counting sort after it in order, so the grid is the same for any thread count.
+  const auto points = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < points; ++i)
     bucket_of[i] = (bucket_coord(z[i], 2) * fold_[1] + bucket_coord(y[i], 1)) * fold_[0] + bucket_coord(x[i], 0);
-    ++count[static_cast<std::size_t>(bucket_of[i]) + 1];
-  }
+  for (std::size_t i = 0; i < n; ++i) ++count[static_cast<std::size_t>(bucket_of[i]) + 1];
   for (long b = 0; b < buckets; ++b) count[b + 1] += count[b];
   start_ = count;
   sorted_.resize(n);
