@@ -3,7 +3,8 @@
 // bond loop, ice-ice contact, ship-ice contact and the water. Seconds per pass; compare the
 // stages with the bond loop ("share" = stage / (sum of the four)). Also: the ship-ice contact
 // with the bow further in (hull_contact_at/THREADS/METRES: the hull moved METRES further over
-// the undisturbed field, so more points are near its surface, as later in case 5.1), and one
+// the undisturbed field, so more points are near its surface, as later in case 5.1; and
+// hull_contact_moving, the same with the hull advancing as in the run), and one
 // build of the ice-ice pair list (ice_contact_list, rebuilt whenever a point has moved half
 // the skin).
 //   ./build/bench/bench_stages --benchmark_counters_tabular=true
@@ -72,14 +73,43 @@ void BM_HullContact(benchmark::State& state) {
   state.counters["in_contact"] = static_cast<double>(touching);
   state.counters["triangles"] = static_cast<double>(s.derived.triangles);
 }
+// A fresh copy of the hull contact, called once at the set-up pose (the bow 5 m in, as a
+// run starts): the contact's per-point memory (who touched, who may skip) then matches a run
+// rather than whatever an earlier benchmark left.
+coupling::HullContact primed_hull() {
+  auto& s = setup();
+  coupling::HullContact hull = s.hull;
+  const auto& b = s.vessel.body();
+  hull.add_forces(s.m.solid.points, b.pose(), b.linear_velocity(), b.angular_velocity());
+  return hull;
+}
 void BM_HullContactAt(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   auto& s = setup();
+  coupling::HullContact hull = primed_hull();
   const auto& b = s.vessel.body();
   ship::Pose pose = b.pose();
   pose.translation.x() += static_cast<double>(state.range(1));
   std::size_t touching = 0;
-  for (auto _ : state) touching = s.hull.add_forces(s.m.solid.points, pose, b.linear_velocity(), b.angular_velocity()).points_in_contact;
+  for (auto _ : state) touching = hull.add_forces(s.m.solid.points, pose, b.linear_velocity(), b.angular_velocity()).points_in_contact;
+  report(state);
+  state.counters["in_contact"] = static_cast<double>(touching);
+}
+// As hull_contact_at, with the hull advancing 0.29 mm a pass (3.6 m/s over case 5.1's step of
+// 8e-5 s), so each point's clearance runs out as it would in the run (at a fixed pose every
+// point not touching skips its search after the first pass).
+void BM_HullContactMoving(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto& s = setup();
+  coupling::HullContact hull = primed_hull();
+  const auto& b = s.vessel.body();
+  ship::Pose pose = b.pose();
+  pose.translation.x() += static_cast<double>(state.range(1));
+  std::size_t touching = 0;
+  for (auto _ : state) {
+    pose.translation.x() += 3.6 * 8e-5;
+    touching = hull.add_forces(s.m.solid.points, pose, b.linear_velocity(), b.angular_velocity()).points_in_contact;
+  }
   report(state);
   state.counters["in_contact"] = static_cast<double>(touching);
 }
@@ -88,7 +118,8 @@ void BM_IceContactList(benchmark::State& state) {
   auto& s = setup();
   std::vector<std::int64_t> offset;
   std::vector<std::int32_t> other;
-  for (auto _ : state) coupling::IceContact::candidate_pairs(s.m.solid.points, s.m.solid.bonds, 0.99, offset, other);
+  coupling::IceContact::PairSearch work;  // kept from build to build, as IceContact does
+  for (auto _ : state) coupling::IceContact::candidate_pairs(s.m.solid.points, s.m.solid.bonds, 0.99, offset, other, work);
   report(state);
 }
 void BM_Water(benchmark::State& state) {
@@ -104,6 +135,7 @@ BENCHMARK(BM_Bonds)->Name("Stage/bonds")->Arg(1)->Arg(2)->UseRealTime()->MinTime
 BENCHMARK(BM_IceContact)->Name("Stage/ice_contact")->Arg(1)->Arg(2)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_HullContact)->Name("Stage/hull_contact")->Arg(1)->Arg(2)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_HullContactAt)->Name("Stage/hull_contact_at")->ArgsProduct({{1, 2}, {20, 40}})->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_HullContactMoving)->Name("Stage/hull_contact_moving")->ArgsProduct({{1, 2}, {20, 40}})->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_IceContactList)->Name("Stage/ice_contact_list")->Arg(1)->Arg(2)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Water)->Name("Stage/water")->Arg(1)->Arg(2)->UseRealTime()->MinTime(1.0);
 BENCHMARK_MAIN();

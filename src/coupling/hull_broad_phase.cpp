@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace periship::coupling {
+
+using ship::Vec3;
+
 namespace {
 
 constexpr std::int32_t kOutside = -1;
@@ -36,6 +40,73 @@ HullBroadPhase::HullBroadPhase(const ship::Vec3& grid_min, double cell, const st
           for (long c1 = std::max(j - 1, 0L); c1 <= std::min(j + 1, dims_[1] - 1); ++c1)
             for (long c0 = std::max(i - 1, 0L); c0 <= std::min(i + 1, dims_[0] - 1); ++c0) near_[index(c0, c1, c2)] |= kNextToOne;
       }
+  const long s0 = dims_[0] + 1, s1 = dims_[1] + 1;
+  holding_sum_.assign(static_cast<std::size_t>(s0 * s1 * (dims_[2] + 1)), 0);
+  auto sum = [&](long i, long j, long k) -> std::int32_t& { return holding_sum_[static_cast<std::size_t>((k * s1 + j) * s0 + i)]; };
+  for (long k = 1; k <= dims_[2]; ++k)
+    for (long j = 1; j <= dims_[1]; ++j)
+      for (long i = 1; i <= dims_[0]; ++i)
+        sum(i, j, k) = static_cast<std::int32_t>((near_[index(i - 1, j - 1, k - 1)] & kHolds) != 0) + sum(i - 1, j, k) +
+                       sum(i, j - 1, k) + sum(i, j, k - 1) - sum(i - 1, j - 1, k) - sum(i - 1, j, k - 1) -
+                       sum(i, j - 1, k - 1) + sum(i - 1, j - 1, k - 1);
+}
+
+bool HullBroadPhase::any_holds(const long lo[3], const long hi[3]) const {
+  long a[3], b[3];  // half-open [a, b) in table coordinates
+  for (int d = 0; d < 3; ++d) {
+    a[d] = std::clamp(lo[d], 0L, dims_[d]);
+    b[d] = std::clamp(hi[d] + 1, 0L, dims_[d]);
+    if (a[d] >= b[d]) return false;
+  }
+  const long s0 = dims_[0] + 1, s1 = dims_[1] + 1;
+  auto sum = [&](long i, long j, long k) { return holding_sum_[static_cast<std::size_t>((k * s1 + j) * s0 + i)]; };
+  return sum(b[0], b[1], b[2]) - sum(a[0], b[1], b[2]) - sum(b[0], a[1], b[2]) - sum(b[0], b[1], a[2]) + sum(a[0], a[1], b[2]) +
+             sum(a[0], b[1], a[2]) + sum(b[0], a[1], a[2]) - sum(a[0], a[1], a[2]) >
+         0;
+}
+
+bool HullBroadPhase::block_far(const double* x, const double* y, const double* z, std::int64_t first, std::int64_t len,
+                               const ship::Pose& pose) const {
+  // The block's world bounds, and whether a coordinate is NaN (it would pass the bounds by).
+  double lo[3] = {x[first], y[first], z[first]}, hi[3] = {lo[0], lo[1], lo[2]};
+  int nan = 0;
+  for (std::int64_t k = first; k < first + len; ++k) {
+    nan |= (x[k] != x[k]) | (y[k] != y[k]) | (z[k] != z[k]);
+    lo[0] = x[k] < lo[0] ? x[k] : lo[0];
+    hi[0] = x[k] > hi[0] ? x[k] : hi[0];
+    lo[1] = y[k] < lo[1] ? y[k] : lo[1];
+    hi[1] = y[k] > hi[1] ? y[k] : hi[1];
+    lo[2] = z[k] < lo[2] ? z[k] : lo[2];
+    hi[2] = z[k] > hi[2] ? z[k] : hi[2];
+  }
+  if (nan) return false;
+  // Body-frame cell coordinates of the world box's eight corners: by linearity every point of
+  // the box lies in their bounds (up to rounding, far inside the margin).
+  double ulo[3], uhi[3];
+  for (int d = 0; d < 3; ++d) {
+    ulo[d] = std::numeric_limits<double>::infinity();
+    uhi[d] = -ulo[d];
+  }
+  const Eigen::Matrix3d r = pose.rotation.transpose();
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 w((corner & 1 ? hi : lo)[0], (corner & 2 ? hi : lo)[1], (corner & 4 ? hi : lo)[2]);
+    const Vec3 q = r * (w - pose.translation);
+    for (int d = 0; d < 3; ++d) {
+      const double u = (q[d] - min_[d]) * inv_cell_;
+      ulo[d] = std::min(ulo[d], u);
+      uhi[d] = std::max(uhi[d], u);
+    }
+  }
+  long clo[3], chi[3];
+  for (int d = 0; d < 3; ++d) {
+    // Not finite (a NaN or infinite point, or a box beyond any real grid): leave it to the points.
+    if (!(std::abs(ulo[d]) < 1e15 && std::abs(uhi[d]) < 1e15)) return false;
+    // Grown by the margin, then by one cell: a kept point is in a cell holding triangles, or
+    // within the margin of a face of a cell next to one.
+    clo[d] = static_cast<long>(std::floor(ulo[d] - kMargin)) - 1;
+    chi[d] = static_cast<long>(std::floor(uhi[d] + kMargin)) + 1;
+  }
+  return !any_holds(clo, chi);
 }
 
 void HullBroadPhase::keep(const peri::Particles& p, std::int64_t first, std::int64_t last, const ship::Pose& pose,
@@ -53,6 +124,7 @@ void HullBroadPhase::keep(const peri::Particles& p, std::int64_t first, std::int
   std::int32_t code[kBlock];
   for (std::int64_t b = first; b < last; b += kBlock) {
     const std::int64_t len = std::min(kBlock, last - b);
+    if (block_far(x, y, z, b, len, pose)) continue;
     // Vectorised: the body-frame cell of each point, or why it has none.
 #pragma omp simd
     for (std::int64_t k = 0; k < len; ++k) {

@@ -10,6 +10,11 @@
 // point next to such a cell. So a point it drops is one the exact search would have dropped;
 // a kept point still gets the exact search. Points with a non-finite coordinate are kept, so
 // the exact search sees them as before.
+//
+// Before that, whole blocks of 256 points (consecutive indices: pieces of one floe, close
+// together) are dropped when the body-frame box around the block's points, grown by one cell,
+// holds no cell with triangles: then no point of it could be kept. That needs only the
+// block's bounds, so most of a field far from the hull costs one min/max pass.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -38,6 +43,14 @@ class HullBroadPhase {
   long dims_[3] = {1, 1, 1};
   // Per cell: bit 1 when it holds a triangle, bit 2 when it or one of its 26 neighbours does.
   std::vector<std::uint8_t> near_;
+  // Summed-volume table of the cells holding triangles: entry (i, j, k) of a (dims + 1)^3
+  // array counts them over cells [0, i) x [0, j) x [0, k), so any box of cells is 8 reads.
+  std::vector<std::int32_t> holding_sum_;
+  // Whether cells [lo, hi] (inclusive, per axis, clamped to the grid) hold any triangle.
+  bool any_holds(const long lo[3], const long hi[3]) const;
+  // Whether no point of x, y, z [first, first + len) can be kept (see above).
+  bool block_far(const double* x, const double* y, const double* z, std::int64_t first, std::int64_t len,
+                 const ship::Pose& pose) const;
 };
 
 }  // namespace periship::coupling

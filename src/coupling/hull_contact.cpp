@@ -42,7 +42,7 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
 HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptions& o, double micromodulus,
                          double spacing, double density)
     : mesh_(body_mesh), options_(o), c_sh_(o.stiffness_factor * micromodulus), radius_(o.radius_factor * spacing),
-      density_(density) {
+      density_(density), reach_(radius_ * (1.0 + kSkinRadii)) {
   // Pseudo-normals (Baerentzen & Aanaes 2005): the face normal on a face, the sum of the two
   // face normals on an edge, the angle-weighted sum on a vertex. The sign of (p - c) . n with
   // the pseudo-normal n of the closest feature tells inside from outside even at a sharp stem,
@@ -69,8 +69,8 @@ HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptio
     edge_normal_.push_back({edge_normal(tri[0], tri[1]), edge_normal(tri[1], tri[2]), edge_normal(tri[2], tri[0])});
   }
   auto [lo, hi] = ship::bounds(mesh_);
-  lo.array() -= radius_;
-  hi.array() += radius_;
+  lo.array() -= reach_;
+  hi.array() += reach_;
   // Cells about one mean edge long (at least two contact radii), at most ~2 million of them.
   cell_ = std::max(2.0 * radius_, ship::mean_edge_length(mesh_));
   const Vec3 size = hi - lo;
@@ -88,8 +88,8 @@ HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptio
   }
   for (std::size_t t = 0; t < nt; ++t) {
     Vec3 tlo = box_lo[t], thi = box_hi[t];
-    tlo.array() -= radius_;
-    thi.array() += radius_;
+    tlo.array() -= reach_;
+    thi.array() += reach_;
     for (long k = coord(tlo.z(), 2); k <= coord(thi.z(), 2); ++k)
       for (long j = coord(tlo.y(), 1); j <= coord(thi.y(), 1); ++j)
         for (long i = coord(tlo.x(), 0); i <= coord(thi.x(), 0); ++i)
@@ -103,8 +103,12 @@ HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptio
   cell_triangles_.reserve(static_cast<std::size_t>(cell_start_.back()));
   for (const auto& b : bins) cell_triangles_.insert(cell_triangles_.end(), b.begin(), b.end());
   // The closest point on a triangle is computed with rounding; a margin far above it and far
-  // below the radius keeps every triangle nearer than the radius inside its grown box.
-  const double margin = radius_ + 1e-9 * (1.0 + (hi - lo).norm());
+  // below the radius keeps every triangle nearer than reach_ inside its grown box.
+  const double rounding = 1e-9 * (1.0 + (hi - lo).norm());
+  const double margin = reach_ + rounding;
+  // A clearance's floats (coordinates within the grid, |q| <= its diagonal) are off by at most
+  // 2^-24 of the diagonal each; with the distances' rounding, that is what the room loses.
+  room_margin_ = 2.0 * std::sqrt(3.0) * (hi - lo).norm() * std::ldexp(1.0, -24) + 2.0 * rounding;
   slot_box_.reserve(cell_triangles_.size());
   for (const std::int32_t t : cell_triangles_) {
     const Vec3 &tlo = box_lo[t], &thi = box_hi[t];
@@ -117,7 +121,9 @@ bool HullContact::nearest(const Vec3& q, Hit& hit) const { return search(q, hit,
 
 bool HullContact::nearest_within_radius(const Vec3& q, Hit& hit) const { return search(q, hit, true); }
 
-bool HullContact::search(const Vec3& q, Hit& hit, bool within_radius_only) const {
+bool HullContact::search(const Vec3& q, Hit& hit, bool within_radius_only, double* room) const {
+  const double skin = reach_ - radius_;
+  if (room) *room = skin;  // outside the grid or in an empty cell: no triangle within reach_
   long idx[3];
   for (int d = 0; d < 3; ++d) {
     const double u = (q[d] - grid_min_[d]) / cell_;
@@ -143,6 +149,10 @@ bool HullContact::search(const Vec3& q, Hit& hit, bool within_radius_only) const
     if (d2 < best) { best = d2; best_point = c; best_t = t; best_feature = feature; }
   }
   if (best_t < 0) return false;
+  // Every triangle within reach_ of q is binned in its cell and, in the within-radius search,
+  // passes the box test: so none is nearer than min(best, reach_). The room lost to the
+  // distance's rounding is in room_margin_.
+  if (room) *room = std::max(0.0, std::min(std::sqrt(best), reach_) - radius_);
   // Beyond the radius, a subset's nearest triangle need not be the hull's, and its normal could
   // call an outside point inside: only contacts within the radius are answered.
   if (within_radius_only && best >= radius_ * radius_) return false;
@@ -162,6 +172,7 @@ bool HullContact::search(const Vec3& q, Hit& hit, bool within_radius_only) const
   const bool inside = away.dot(pseudo) < 0.0;
   hit.distance = inside ? -r : r;
   hit.normal = (inside || r < 1e-12 * cell_) ? Vec3(pseudo.normalized()) : Vec3(away / r);
+  if (inside && room) *room = 0.0;
   return hit.distance < radius_;
 }
 
@@ -179,7 +190,10 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
   };
   std::vector<std::vector<Contact>> found(static_cast<std::size_t>(omp_get_max_threads()));
   const bool first_call = was_in_contact_.size() != p.size();
-  if (first_call) was_in_contact_.assign(p.size(), 0);
+  if (first_call) {
+    was_in_contact_.assign(p.size(), 0);
+    clearance_.assign(p.size(), Clearance{});  // room 0: every point is searched once
+  }
 #pragma omp parallel
   {
     // Each thread takes its static share of the points; the broad phase drops, in one
@@ -194,8 +208,26 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
       const Vec3 world(p.x[i], p.y[i], p.z[i]);
       Hit hit;
       const Vec3 q = to_body * (world - pose.translation);
-      const bool touching = search(q, hit, /*within_radius_only=*/!first_call && !was_in_contact_[i]);
+      Clearance& seen = clearance_[static_cast<std::size_t>(i)];
+      const Vec3 from_grid = q - grid_min_;
+      if (!was_in_contact_[i] && seen.room > 0.0f) {
+        // Moved less than its room relative to the hull since its last search: no triangle
+        // can be within the radius, so that search would say "not touching".
+        const Vec3 moved = from_grid - Vec3(seen.x, seen.y, seen.z);
+        const double room = static_cast<double>(seen.room);
+        if (moved.squaredNorm() < room * room) continue;
+      }
+      double room = 0.0;
+      // The search within the radius first, even for a point that touched the step before: it
+      // tests a few triangles, not the cell's every one, and when it finds a contact that is
+      // the full search's answer (see nearest_within_radius). Only a point it misses that
+      // touched before (now deep inside, or just let go) needs the full search.
+      bool touching = search(q, hit, /*within_radius_only=*/!first_call, &room);
+      if (!touching && !first_call && was_in_contact_[i]) touching = search(q, hit, false, &room);
       was_in_contact_[i] = touching;
+      room = touching ? 0.0 : room - room_margin_;
+      seen = {static_cast<float>(from_grid.x()), static_cast<float>(from_grid.y()), static_cast<float>(from_grid.z()),
+              room > 0.0 ? static_cast<float>(room) : 0.0f};
       if (!touching) continue;
       const Vec3 normal = pose.rotation * hit.normal;
       const double volume = p.volume[i];

@@ -75,11 +75,17 @@ class HullContact {
   };
   bool nearest(const ship::Vec3& q, Hit& hit) const;
   // The same answer for every q that is not deeper inside the hull than the contact radius,
-  // faster: a triangle is tested only when q lies in its box grown by the radius, as every
-  // triangle nearer than the radius must. A q deep inside is then missed (no triangle that
-  // near), so add_forces asks this only of points that were not in contact the step before:
-  // no point crosses the radius in one step (it moves ~1e-3 of it).
+  // faster: a triangle is tested only when q lies in its box grown by the radius and the skin,
+  // as every triangle nearer than the radius must. A q deep inside is then missed (no triangle
+  // that near), so add_forces gives the full search to a point this misses that was in contact
+  // the step before: no point crosses the radius in one step (it moves ~1e-3 of it).
   bool nearest_within_radius(const ship::Vec3& q, Hit& hit) const;
+
+  // The skin, in contact radii: triangles are binned, and their boxes grown, by the radius plus
+  // the skin, so a search also tells how far (up to the skin) a point that does not touch is
+  // from touching. A point then skips the search until it has moved that far relative to
+  // the hull; in case 5.1 most points near the bow are seen once in ~100 steps, not every step.
+  static constexpr double kSkinRadii = 1.0;
 
   double contact_radius() const { return radius_; }
   double stiffness() const { return c_sh_; }
@@ -87,7 +93,9 @@ class HullContact {
   const HullBroadPhase& broad_phase() const { return broad_; }
 
  private:
-  bool search(const ship::Vec3& q, Hit& hit, bool within_radius_only) const;
+  // room (when given): a lower bound on how far q may move before it could touch, m (0 when
+  // it touches; at most the skin).
+  bool search(const ship::Vec3& q, Hit& hit, bool within_radius_only, double* room = nullptr) const;
 
   ship::HullMesh mesh_;
   std::vector<ship::Vec3> face_normal_;
@@ -95,6 +103,7 @@ class HullContact {
   std::vector<std::array<ship::Vec3, 3>> edge_normal_;   // per triangle: edges ab, bc, ca
   HullContactOptions options_;
   double c_sh_, radius_, density_;
+  double reach_;  // radius + skin: how far from a triangle it is binned and its box grown
   // Triangles binned in the body frame: a uniform grid over the hull's bounds grown by the
   // contact radius; a triangle sits in every cell its grown box touches.
   ship::Vec3 grid_min_ = ship::Vec3::Zero();
@@ -102,16 +111,24 @@ class HullContact {
   std::array<long, 3> dims_{1, 1, 1};
   std::vector<std::int64_t> cell_start_;
   std::vector<std::int32_t> cell_triangles_;
-  // Per slot of cell_triangles_: that triangle's box grown by the contact radius (and a
-  // rounding margin), in slot order so that a cell's boxes are read in one stream.
+  // Per slot of cell_triangles_: that triangle's box grown by reach_ (and a rounding margin), in slot order so that a cell's boxes are read in one stream.
   struct GrownBox {
     double lo[3], hi[3];
   };
   std::vector<GrownBox> slot_box_;
   std::size_t max_per_cell_ = 0;
-  // Per ice point: 1 if it was in contact at the last call (it gets the full search, which
-  // also finds a point deep inside). Empty before the first call: every point then gets it.
+  // Per ice point: 1 if it was in contact at the last call (when the search within the radius
+  // misses it, it gets the full search, which also finds a point deep inside). Empty before
+  // the first call: every point then gets the full search.
   std::vector<std::uint8_t> was_in_contact_;
+  // Per ice point: where it was (body frame, from grid_min_) when last searched, and how far it
+  // could then move without touching, less the rounding of these floats (room_margin_).
+  // Points whose body-frame move since is shorter skip the search. Floats: 16 bytes a point.
+  struct Clearance {
+    float x = 0.0f, y = 0.0f, z = 0.0f, room = 0.0f;
+  };
+  std::vector<Clearance> clearance_;
+  double room_margin_ = 0.0;
   HullBroadPhase broad_;
 };
 

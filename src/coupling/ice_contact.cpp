@@ -30,18 +30,34 @@ IceContact::IceContact(const ContactOptions& o, double micromodulus, double max_
                                 " dx, or a pair whose bond breaks could touch before the list is rebuilt");
 }
 
+std::size_t IceContact::PairSearch::bytes() const {
+  std::size_t listed = 0;
+  for (const auto& l : part) listed += l.capacity() * sizeof(std::int32_t);
+  return cells.bytes() + (xs.capacity() + ys.capacity() + zs.capacity()) * sizeof(double) + listed;
+}
+
 void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
                                  std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other) {
+  PairSearch work;
+  candidate_pairs(p, b, reach_factor, offset, other, work);
+}
+
+void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
+                                 std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other, PairSearch& work) {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   offset.assign(static_cast<std::size_t>(n) + 1, 0);
   other.clear();
   if (n == 0) return;
   const double max_dx = *std::max_element(p.spacing.begin(), p.spacing.end());
-  const peri::CellList cells(p.x, p.y, p.z, reach_factor * max_dx);
+  work.cells.build(p.x, p.y, p.z, reach_factor * max_dx);
+  const peri::CellList& cells = work.cells;
   // The positions in the grid's bucket order, so each of a point's (at most 18) candidate
   // ranges is read contiguously; gathering them from p.x by point index cost most of a build.
   const auto order = cells.sorted();
-  std::vector<double> xs(static_cast<std::size_t>(n)), ys(xs.size()), zs(xs.size());
+  std::vector<double>&xs = work.xs, &ys = work.ys, &zs = work.zs;
+  xs.resize(static_cast<std::size_t>(n));
+  ys.resize(xs.size());
+  zs.resize(xs.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < n; ++s) {
     const auto j = static_cast<std::size_t>(order[static_cast<std::size_t>(s)]);
@@ -52,20 +68,24 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
   // A first test against the widest reach (exact where the spacing is uniform: 0.5 (s + s) is
   // s), then the pair's own reach, as before, for the few that pass.
   const double widest2 = (reach_factor * max_dx) * (reach_factor * max_dx);
-  // Each thread lists the pairs of its static share of the points; the shares are joined in
-  // thread order, so the list is the same for any thread count.
-  std::vector<std::vector<std::int32_t>> part(static_cast<std::size_t>(omp_get_max_threads()));
-  std::vector<std::int64_t> part_first(part.size() + 1, n);
+  // Each thread takes a static share of the points in the grid's order (neighbours in space,
+  // so the grid and positions it reads stay in cache; in index order a late, scattered field
+  // missed them) and lists their pairs in that order, each point with pairs as [i, pairs...];
+  // then they are copied into place, each point's pairs at its own offset. The list is the
+  // same for any thread count.
+  std::vector<std::vector<std::int32_t>>& part = work.part;
+  part.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  for (auto& l : part) l.clear();
 #pragma omp parallel
   {
     const std::int64_t threads = omp_get_num_threads(), me = omp_get_thread_num();
     const std::int64_t first = n * me / threads, last = n * (me + 1) / threads;
-    part_first[static_cast<std::size_t>(me)] = first;
     auto& list = part[static_cast<std::size_t>(me)];
     std::vector<std::int32_t> mine;
-    for (std::int64_t i = first; i < last; ++i) {
+    for (std::int64_t si = first; si < last; ++si) {
+      const std::int32_t i = order[static_cast<std::size_t>(si)];
       mine.clear();
-      const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
+      const double xi = xs[si], yi = ys[si], zi = zs[si];
       cells.for_each_candidate_range(xi, yi, zi, [&](std::int32_t lo, std::int32_t hi) {
         for (std::int32_t s = lo; s < hi; ++s) {
           const double dx = xs[s] - xi, dy = ys[s] - yi, dz = zs[s] - zi;
@@ -78,25 +98,32 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
         const std::int32_t j = order[static_cast<std::size_t>(s)];
         if (j == i) continue;
         const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
-        const double dx = p.x[j] - xi, dy = p.y[j] - yi, dz = p.z[j] - zi;
+        const double dx = xs[s] - xi, dy = ys[s] - yi, dz = zs[s] - zi;
         if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
         if (p.body[i] == p.body[j] && intact_bond(b, static_cast<std::size_t>(i), j)) continue;
         mine[kept++] = j;
       }
+      if (kept == 0) continue;  // most points: nothing to write (offset holds 0)
       mine.resize(kept);
       std::sort(mine.begin(), mine.end());
+      list.push_back(i);  // [i, pairs...] for the copy below
       list.insert(list.end(), mine.begin(), mine.end());
-      offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int64_t>(mine.size());  // a count for now
+      offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int64_t>(kept);  // a count for now
     }
   }
   for (std::int64_t i = 0; i < n; ++i) offset[static_cast<std::size_t>(i) + 1] += offset[static_cast<std::size_t>(i)];
   other.resize(static_cast<std::size_t>(offset.back()));
-  for (std::size_t t = 0; t < part.size(); ++t)
-    if (!part[t].empty()) std::copy(part[t].begin(), part[t].end(), other.begin() + offset[static_cast<std::size_t>(part_first[t])]);
+  for (const auto& list : part)
+    for (std::size_t k = 0; k < list.size();) {
+      const auto i = static_cast<std::size_t>(list[k]);
+      const auto count = static_cast<std::size_t>(offset[i + 1] - offset[i]);
+      std::copy_n(list.begin() + static_cast<std::ptrdiff_t>(k + 1), count, other.begin() + offset[i]);
+      k += 1 + count;
+    }
 }
 
 void IceContact::rebuild(const peri::Particles& p, const peri::Bonds& b) {
-  candidate_pairs(p, b, options_.distance_factor + options_.skin_factor, offset_, other_);
+  candidate_pairs(p, b, options_.distance_factor + options_.skin_factor, offset_, other_, search_);
   x_built_ = p.x;
   y_built_ = p.y;
   z_built_ = p.z;

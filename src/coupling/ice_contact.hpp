@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "peri/bonds.hpp"
+#include "peri/cell_list.hpp"
 #include "peri/particles.hpp"
 
 namespace periship::coupling {
@@ -77,7 +78,7 @@ class IceContact {
   // Memory the list holds, bytes (summary.json memory), without copying it.
   std::size_t list_bytes() const {
     return offset_.capacity() * sizeof(std::int64_t) + (other_.capacity() + listed_.capacity()) * sizeof(std::int32_t) +
-           (x_built_.capacity() + y_built_.capacity() + z_built_.capacity()) * sizeof(double);
+           (x_built_.capacity() + y_built_.capacity() + z_built_.capacity()) * sizeof(double) + search_.bytes();
   }
   ListState list_state() const { return {offset_, other_, x_built_, y_built_, z_built_, rebuilds_}; }
   void restore_list(ListState s) {
@@ -97,10 +98,19 @@ class IceContact {
     return kContactsPerPoint * c_sh_ * p.volume[i] / (options_.distance_factor * p.spacing[i]);
   }
 
+  // The working arrays of a list build, kept from one build to the next (see CellList::build).
+  struct PairSearch {
+    peri::CellList cells;
+    std::vector<double> xs, ys, zs;                 // positions in the grid's bucket order
+    std::vector<std::vector<std::int32_t>> part;    // per thread: its points' pairs
+    std::size_t bytes() const;
+  };
   // All pairs i != j within `reach` that share no intact bond, per point in ascending j: the
   // list's content (public so the tests can compare it with a brute-force search).
   static void candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
                               std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other);
+  static void candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
+                              std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other, PairSearch& work);
 
  private:
   void rebuild(const peri::Particles& p, const peri::Bonds& b);
@@ -114,6 +124,7 @@ class IceContact {
   std::vector<double> x_built_, y_built_, z_built_;  // positions at the last build
   std::vector<std::int32_t> listed_;  // the points with at least one candidate, ascending
   std::int64_t rebuilds_ = 0;
+  PairSearch search_;
 };
 
 }  // namespace periship::coupling

@@ -6,12 +6,13 @@
 #include <stdexcept>
 
 namespace periship::peri {
-CellList::CellList(std::span<const double> x, std::span<const double> y,
-                   std::span<const double> z, double cell_side)
-    : side_(cell_side * (1.0 + 1e-12)) {  // a hair wider: two points one side apart, rounded, stay in adjacent cells
+void CellList::build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+                     double cell_side) {
   if (!(cell_side > 0.0)) throw std::invalid_argument("cell side must be > 0");
+  side_ = cell_side * (1.0 + 1e-12);  // a hair wider: two points one side apart, rounded, stay in adjacent cells
   const std::size_t n = x.size();
-  if (n >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  // 8 n buckets must fit the 32-bit bucket indices too.
+  if (n >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / 8))
     throw std::invalid_argument("cell list: too many points for 32-bit indices");
   const std::span<const double> c[3] = {x, y, z};
   double cells[3];
@@ -41,20 +42,24 @@ CellList::CellList(std::span<const double> x, std::span<const double> y,
     }
   }
   const long buckets = fold_[0] * fold_[1] * fold_[2];
-  std::vector<long> bucket_of(n);
-  std::vector<std::int32_t> count(static_cast<std::size_t>(buckets) + 1, 0);
+  bucket_of_.resize(n);
   // The buckets in parallel (three floors and divisions a point: most of a build); the
   // counting sort after it in order, so the grid is the same for any thread count.
   const auto points = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < points; ++i)
-    bucket_of[i] = (bucket_coord(z[i], 2) * fold_[1] + bucket_coord(y[i], 1)) * fold_[0] + bucket_coord(x[i], 0);
-  for (std::size_t i = 0; i < n; ++i) ++count[static_cast<std::size_t>(bucket_of[i]) + 1];
-  for (long b = 0; b < buckets; ++b) count[b + 1] += count[b];
-  start_ = count;
+    bucket_of_[i] = static_cast<std::int32_t>((bucket_coord(z[i], 2) * fold_[1] + bucket_coord(y[i], 1)) * fold_[0] +
+                                              bucket_coord(x[i], 0));
+  // Counting sort in start_ itself: the counts at b + 1, summed into starts; start_[b] then
+  // walks through bucket b as it fills (ascending point index within a bucket) and ends at
+  // the bucket's end, the next one's start, so the array is shifted back by one at the end.
+  start_.assign(static_cast<std::size_t>(buckets) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++start_[static_cast<std::size_t>(bucket_of_[i]) + 1];
+  for (long b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
   sorted_.resize(n);
-  // Counting sort: ascending point index within each bucket.
-  for (std::size_t i = 0; i < n; ++i) sorted_[count[bucket_of[i]]++] = static_cast<std::int32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) sorted_[start_[static_cast<std::size_t>(bucket_of_[i])]++] = static_cast<std::int32_t>(i);
+  for (long b = buckets; b > 0; --b) start_[b] = start_[b - 1];
+  start_[0] = 0;
 }
 
 }  // namespace periship::peri

@@ -21,7 +21,19 @@ namespace periship::peri {
 class CellList {
  public:
   CellList(std::span<const double> x, std::span<const double> y, std::span<const double> z,
-           double cell_side);
+           double cell_side) {
+    build(x, y, z, cell_side);
+  }
+  CellList() = default;
+  // (Re)builds the grid over these points, keeping the arrays' memory: a ship run rebuilds
+  // the ice-ice pair list every ~25 steps, and fresh megabyte arrays cost their page faults
+  // each time (on this KVM guest about 7 of a late build's 9 ms, docs/performance.md).
+  void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+             double cell_side);
+  // Memory held, bytes.
+  std::size_t bytes() const {
+    return (start_.capacity() + sorted_.capacity() + bucket_of_.capacity()) * sizeof(std::int32_t);
+  }
 
   // Calls visit(j) once for every point j in the buckets of the 27 cells around (px, py, pz)
   // (a superset of the points of those cells), in a fixed order that depends only on the
@@ -59,7 +71,7 @@ class CellList {
   std::span<const std::int32_t> sorted() const { return sorted_; }
 
   // Buckets held: at most max(8 n, 4096) for n points, however far the cloud spreads.
-  std::size_t buckets() const { return start_.size() - 1; }
+  std::size_t buckets() const { return start_.empty() ? 0 : start_.size() - 1; }
 
  private:
   // The cell of v along an axis, saturated far outside any real box (a NaN gives cell 0).
@@ -98,12 +110,13 @@ class CellList {
     return 3;
   }
 
-  double side_;
-  double origin_[3];
-  long dims_[3];  // cells the box needs along each axis
-  long fold_[3];  // buckets along each axis (= dims_ if not folded, else >= 3)
-  std::vector<std::int32_t> start_;   // CSR offsets into sorted_, one per bucket (+1)
-  std::vector<std::int32_t> sorted_;  // point indices grouped by bucket, ascending within one
+  double side_ = 1.0;
+  double origin_[3] = {0, 0, 0};
+  long dims_[3] = {1, 1, 1};  // cells the box needs along each axis
+  long fold_[3] = {1, 1, 1};  // buckets along each axis (= dims_ if not folded, else >= 3)
+  std::vector<std::int32_t> start_;      // CSR offsets into sorted_, one per bucket (+1)
+  std::vector<std::int32_t> sorted_;     // point indices grouped by bucket, ascending within one
+  std::vector<std::int32_t> bucket_of_;  // per point: its bucket (kept for the next build)
 };
 
 }  // namespace periship::peri

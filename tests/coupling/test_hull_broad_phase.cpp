@@ -130,3 +130,78 @@ TEST(HullContact, SearchWithinTheRadiusMatchesTheFullSearchExceptDeepInside) {
   EXPECT_GT(hits, 40000u);
   EXPECT_GT(deep, 1000u);
 }
+
+// Points that skip the search while they have room (kSkinRadii) touch exactly when the search
+// without skipping says they do: the hull moves and turns over a cloud of points near its
+// surface in 60 steps of 4 mm, so rooms run out and are renewed, and at every step the points
+// add_forces pushes are those the step-by-step search finds among the points the broad phase
+// keeps (the full search for a point that touched when last searched, as add_forces does).
+TEST(HullContact, PointsThatSkipTheSearchTouchExactlyWhenTheSearchSaysSo) {
+  const ship::HullMesh mesh = container_bow();
+  coupling::HullContact contact(mesh, {}, kC, kDx, kRho);
+  const coupling::HullContact reference = contact;
+  const std::vector<Vec3> probes = probe_points(mesh, 40000, 3);
+  ship::Pose pose;
+  pose.translation = Vec3(-60.0, 1.0, -10.8);
+  peri::Particles p;
+  for (const Vec3& q : probes) {
+    const Vec3 w = pose.apply(q);
+    p.add(w.x(), w.y(), w.z(), kDx, 0);
+  }
+  std::vector<std::uint8_t> was(p.size(), 0);
+  std::size_t not_touching = 0, touching_total = 0;
+  for (int step = 0; step < 60; ++step) {
+    pose.translation += Vec3(0.004, 0.001, 0.0);
+    pose.rotation = Eigen::AngleAxisd(2e-4 * step, Vec3(0.1, 0.2, 1.0).normalized()).toRotationMatrix();
+    std::fill(p.fx.begin(), p.fx.end(), 0.0);
+    std::fill(p.fy.begin(), p.fy.end(), 0.0);
+    std::fill(p.fz.begin(), p.fz.end(), 0.0);
+    const auto result = contact.add_forces(p, pose, Vec3::Zero(), Vec3::Zero());
+    std::vector<std::int32_t> kept;
+    reference.broad_phase().keep(p, 0, static_cast<std::int64_t>(p.size()), pose, kept);
+    std::vector<std::uint8_t> is_kept(p.size(), 0);
+    for (const std::int32_t i : kept) is_kept[static_cast<std::size_t>(i)] = 1;
+    const Eigen::Matrix3d to_body = pose.rotation.transpose();
+    std::size_t touching = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      bool expected = false;
+      if (is_kept[i]) {
+        const Vec3 q = to_body * (Vec3(p.x[i], p.y[i], p.z[i]) - pose.translation);
+        coupling::HullContact::Hit hit;
+        expected = (step == 0 || was[i]) ? reference.nearest(q, hit) : reference.nearest_within_radius(q, hit);
+        was[i] = expected;
+      }
+      const bool pushed = p.fx[i] != 0.0 || p.fy[i] != 0.0 || p.fz[i] != 0.0;
+      ASSERT_EQ(pushed, expected) << "step " << step << ", point " << i;
+      touching += expected;
+      not_touching += is_kept[i] && !expected;
+    }
+    EXPECT_EQ(result.points_in_contact, touching);
+    touching_total += touching;
+  }
+  EXPECT_GT(touching_total, 60u * 5000u);  // a cloud that touches, not a vacuous check
+  EXPECT_GT(not_touching, 60u * 5000u);    // and many kept points that may skip their search
+}
+
+// Whole blocks dropped by their bounds lose no point the point-by-point filter keeps: on a
+// lattice field around the bow (blocks of 256 points are short rows, so many blocks are far
+// from the hull and some straddle it), the points kept from the whole array are exactly those
+// kept one point at a time (a one-point range has the point's own bounds).
+TEST(HullBroadPhase, DroppingFarBlocksKeepsWhatThePointByPointFilterKeeps) {
+  const ship::HullMesh mesh = container_bow();
+  const coupling::HullContact contact(mesh, {}, kC, kDx, kRho);
+  ship::Pose pose;
+  pose.rotation = Eigen::AngleAxisd(0.02, Vec3(0.0, 0.3, 1.0).normalized()).toRotationMatrix();
+  pose.translation = Vec3(-100.0, 0.0, -10.8);
+  peri::Particles p;
+  for (double z = -0.375; z < 0.2; z += kDx)
+    for (double y = -25.0; y < 25.0; y += kDx)
+      for (double x = -10.0; x < 30.0; x += kDx) p.add(x, y, z, kDx, 0);
+  const coupling::HullBroadPhase& broad = contact.broad_phase();
+  std::vector<std::int32_t> kept, one_by_one;
+  broad.keep(p, 0, static_cast<std::int64_t>(p.size()), pose, kept);
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(p.size()); ++i) broad.keep(p, i, i + 1, pose, one_by_one);
+  EXPECT_EQ(kept, one_by_one);
+  EXPECT_GT(kept.size(), 1000u);            // the bow is in the field
+  EXPECT_LT(kept.size(), p.size() / 4);     // and most of the field is far from it
+}
