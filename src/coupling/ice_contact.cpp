@@ -33,7 +33,7 @@ IceContact::IceContact(const ContactOptions& o, double micromodulus, double max_
 std::size_t IceContact::PairSearch::bytes() const {
   std::size_t listed = 0;
   for (const auto& l : part) listed += l.capacity() * sizeof(std::int32_t);
-  return cells.bytes() + (xs.capacity() + ys.capacity() + zs.capacity()) * sizeof(double) + listed;
+  return cells.bytes() + xyz.capacity() * sizeof(double) + listed;
 }
 
 void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
@@ -54,16 +54,15 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
   // The positions in the grid's bucket order, so each of a point's (at most 18) candidate
   // ranges is read contiguously; gathering them from p.x by point index cost most of a build.
   const auto order = cells.sorted();
-  std::vector<double>&xs = work.xs, &ys = work.ys, &zs = work.zs;
-  xs.resize(static_cast<std::size_t>(n));
-  ys.resize(xs.size());
-  zs.resize(xs.size());
+  // Interleaved (x, y, z): a point's nine ranges are then nine streams through memory, not 27.
+  std::vector<double>& xyz = work.xyz;
+  xyz.resize(3 * static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < n; ++s) {
     const auto j = static_cast<std::size_t>(order[static_cast<std::size_t>(s)]);
-    xs[static_cast<std::size_t>(s)] = p.x[j];
-    ys[static_cast<std::size_t>(s)] = p.y[j];
-    zs[static_cast<std::size_t>(s)] = p.z[j];
+    xyz[3 * s] = p.x[j];
+    xyz[3 * s + 1] = p.y[j];
+    xyz[3 * s + 2] = p.z[j];
   }
   // A first test against the widest reach (exact where the spacing is uniform: 0.5 (s + s) is
   // s), then the pair's own reach, as before, for the few that pass.
@@ -85,10 +84,10 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
     for (std::int64_t si = first; si < last; ++si) {
       const std::int32_t i = order[static_cast<std::size_t>(si)];
       mine.clear();
-      const double xi = xs[si], yi = ys[si], zi = zs[si];
+      const double xi = xyz[3 * si], yi = xyz[3 * si + 1], zi = xyz[3 * si + 2];
       cells.for_each_candidate_range(xi, yi, zi, [&](std::int32_t lo, std::int32_t hi) {
         for (std::int32_t s = lo; s < hi; ++s) {
-          const double dx = xs[s] - xi, dy = ys[s] - yi, dz = zs[s] - zi;
+          const double dx = xyz[3 * s] - xi, dy = xyz[3 * s + 1] - yi, dz = xyz[3 * s + 2] - zi;
           if (dx * dx + dy * dy + dz * dz < widest2) mine.push_back(s);
         }
       });
@@ -98,7 +97,7 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
         const std::int32_t j = order[static_cast<std::size_t>(s)];
         if (j == i) continue;
         const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
-        const double dx = xs[s] - xi, dy = ys[s] - yi, dz = zs[s] - zi;
+        const double dx = xyz[3 * s] - xi, dy = xyz[3 * s + 1] - yi, dz = xyz[3 * s + 2] - zi;
         if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
         if (p.body[i] == p.body[j] && intact_bond(b, static_cast<std::size_t>(i), j)) continue;
         mine[kept++] = j;

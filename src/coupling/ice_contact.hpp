@@ -101,7 +101,7 @@ class IceContact {
   // The working arrays of a list build, kept from one build to the next (see CellList::build).
   struct PairSearch {
     peri::CellList cells;
-    std::vector<double> xs, ys, zs;                 // positions in the grid's bucket order
+    std::vector<double> xyz;                        // positions (x, y, z) in the grid's bucket order
     std::vector<std::vector<std::int32_t>> part;    // per thread: its points' pairs
     std::size_t bytes() const;
   };

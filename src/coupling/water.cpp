@@ -34,6 +34,13 @@ constexpr Face kFaces[6] = {{0, -1}, {0, 1}, {1, -1}, {1, 1}, {2, -1}, {2, 1}};
 
 WaterForces::WaterForces(const peri::Particles& p, const peri::Bonds& b, const WaterSpec& spec, double ice_density)
     : spec_(spec), ice_density_(ice_density) {
+  const std::size_t count = p.size();
+  if (count > 0 && std::all_of(p.spacing.begin(), p.spacing.end(), [&](double s) { return s == p.spacing[0]; }) &&
+      std::all_of(p.volume.begin(), p.volume.end(), [&](double v) { return v == p.volume[0]; })) {
+    uniform_spacing_ = p.spacing[0];
+    uniform_volume_ = p.volume[0];
+    uniform_points_ = count;
+  }
   if (!spec_.drag) return;
   const std::size_t n = p.size();
   face_bond_.assign(n, {kNoFace, kNoFace, kNoFace, kNoFace, kNoFace, kNoFace});
@@ -65,7 +72,7 @@ std::uint8_t WaterForces::exposed_faces(const peri::Bonds& b, std::size_t i) con
   return mask;
 }
 
-template <bool Gravity, bool Buoyancy, bool Drag>
+template <bool Gravity, bool Buoyancy, bool Drag, bool Uniform>
 void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which) const {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const double g = spec_.gravity_accel, rho_w = spec_.density, level = spec_.level;
@@ -83,7 +90,9 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
     double power = 0.0;
     for (std::int64_t i = blk * kBlock; i < std::min(n, (blk + 1) * kBlock); ++i) {
       if (!which.visits(static_cast<std::size_t>(i))) continue;
-      const double d = p.spacing[i];
+      // One size for every point (a lattice of one spacing): the two arrays are not read, a
+      // sixth less of the stage's memory traffic, which is what bounds it.
+      const double d = Uniform ? uniform_spacing_ : p.spacing[i];
       const double lw = immersed_length(p.z[i], d, level);
       double f[3] = {0.0, 0.0, 0.0};
       if constexpr (Gravity) f[2] -= weight;                 // eq 14
@@ -116,7 +125,7 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
             force[0] -= skin * d * d * u[0];
             force[1] -= skin * d * d * u[1];
           }
-          const double inv_volume = 1.0 / p.volume[i];
+          const double inv_volume = 1.0 / (Uniform ? uniform_volume_ : p.volume[i]);
           for (int a = 0; a < 3; ++a) f[a] += force[a] * inv_volume;
           power += force[0] * p.vx[i] + force[1] * p.vy[i] + force[2] * p.vz[i];
         }
@@ -133,7 +142,13 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
 }
 
 void WaterForces::add_forces(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which) const {
-  with_effects(spec_.gravity, spec_.buoyancy, spec_.drag, [&]<bool G, bool B, bool D>() { add<G, B, D>(p, b, which); });
+  const bool uniform = uniform_spacing_ > 0.0 && p.size() == uniform_points_;
+  with_effects(spec_.gravity, spec_.buoyancy, spec_.drag, [&]<bool G, bool B, bool D>() {
+    if (uniform)
+      add<G, B, D, true>(p, b, which);
+    else
+      add<G, B, D, false>(p, b, which);
+  });
 }
 
 Vec3 WaterForces::net_force(const peri::Particles& p, const peri::Bonds& b) const {

@@ -71,7 +71,7 @@ class WaterForces {
   static constexpr std::uint16_t kNoFace = 0xFFFF;
 
  private:
-  template <bool Gravity, bool Buoyancy, bool Drag>
+  template <bool Gravity, bool Buoyancy, bool Drag, bool Uniform>
   void add(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which) const;
 
   WaterSpec spec_;
@@ -86,6 +86,10 @@ class WaterForces {
   mutable std::vector<std::uint32_t> exposed_at_;
   std::uint8_t exposed_faces(const peri::Bonds& b, std::size_t i) const;
   mutable double last_drag_power_ = 0.0;
+  // When every point has the same spacing and volume (read at construction; points are fixed
+  // in size), those two, else 0; and the point count they were read for.
+  double uniform_spacing_ = 0.0, uniform_volume_ = 0.0;
+  std::size_t uniform_points_ = 0;
 };
 
 }  // namespace periship::coupling
