@@ -122,7 +122,7 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
 }
 
 void IceContact::rebuild(const peri::Particles& p, const peri::Bonds& b) {
-  candidate_pairs(p, b, options_.distance_factor + options_.skin_factor, offset_, other_, search_);
+  candidate_pairs(p, b, options_.distance_factor + options_.skin_factor, offset_, other_);
   x_built_ = p.x;
   y_built_ = p.y;
   z_built_ = p.z;

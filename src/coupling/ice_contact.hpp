@@ -78,7 +78,7 @@ class IceContact {
   // Memory the list holds, bytes (summary.json memory), without copying it.
   std::size_t list_bytes() const {
     return offset_.capacity() * sizeof(std::int64_t) + (other_.capacity() + listed_.capacity()) * sizeof(std::int32_t) +
-           (x_built_.capacity() + y_built_.capacity() + z_built_.capacity()) * sizeof(double) + search_.bytes();
+           (x_built_.capacity() + y_built_.capacity() + z_built_.capacity()) * sizeof(double);
   }
   ListState list_state() const { return {offset_, other_, x_built_, y_built_, z_built_, rebuilds_}; }
   void restore_list(ListState s) {
@@ -98,7 +98,11 @@ class IceContact {
     return kContactsPerPoint * c_sh_ * p.volume[i] / (options_.distance_factor * p.spacing[i]);
   }
 
-  // The working arrays of a list build, kept from one build to the next (see CellList::build).
+  // The working arrays of a list build. A caller that builds again and again may keep them
+  // (the benchmark does: fresh megabyte arrays cost their page faults on each build there);
+  // IceContact does not, as in a run the freed arrays come back from the heap without faults
+  // (5.1's ice-ice stage took the same time either way) and kept they would cost about 35
+  // bytes a point for good, over the memory target (docs/performance.md).
   struct PairSearch {
     peri::CellList cells;
     std::vector<double> xyz;                        // positions (x, y, z) in the grid's bucket order
@@ -124,7 +128,6 @@ class IceContact {
   std::vector<double> x_built_, y_built_, z_built_;  // positions at the last build
   std::vector<std::int32_t> listed_;  // the points with at least one candidate, ascending
   std::int64_t rebuilds_ = 0;
-  PairSearch search_;
 };
 
 }  // namespace periship::coupling

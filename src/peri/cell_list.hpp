@@ -25,9 +25,9 @@ class CellList {
     build(x, y, z, cell_side);
   }
   CellList() = default;
-  // (Re)builds the grid over these points, keeping the arrays' memory: a ship run rebuilds
-  // the ice-ice pair list every ~25 steps, and fresh megabyte arrays cost their page faults
-  // each time (on this KVM guest about 7 of a late build's 9 ms, docs/performance.md).
+  // (Re)builds the grid over these points, keeping the arrays' memory (fresh megabyte arrays
+  // can cost their page faults at each build: on this KVM guest, in a fresh process, about
+  // 7 of a late 5.1 field's 9 ms).
   void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
              double cell_side);
   // Memory held, bytes.
