@@ -187,6 +187,8 @@ void save_coupled(io::StateWriter& w, const coupling::ShipIceCoupling& c, const 
   v.push_back(s.time);
   v.push_back(static_cast<double>(s.steps));
   w.put("coupling", std::span<const double>(v));
+  const std::vector<std::int64_t> touched(s.touched.begin(), s.touched.end());
+  if (!touched.empty()) w.put("hull_touched", std::span<const std::int64_t>(touched));
 }
 
 void restore_coupled(const io::StateReader& r, coupling::ShipIceCoupling& c, ship::ShipBody& body) {
@@ -217,6 +219,10 @@ void restore_coupled(const io::StateReader& r, coupling::ShipIceCoupling& c, shi
     *x = k.next();
   s.time = k.next();
   s.steps = static_cast<std::int64_t>(k.next());
+  if (r.has("hull_touched")) {
+    const auto touched = r.int64s("hull_touched");
+    s.touched.assign(touched.begin(), touched.end());
+  }
   c.restore(s);
 }
 

@@ -87,6 +87,15 @@ class HullContact {
   // the hull; in case 5.1 most points near the bow are seen once in ~100 steps, not every step.
   static constexpr double kSkinRadii = 1.0;
 
+  // Checkpoints: per ice point, whether it touched at the last call (empty before the first).
+  // Restoring it makes the next call search as the uninterrupted run's would: the rooms
+  // restart at 0, so every point is searched once, and skipping is exact.
+  const std::vector<std::uint8_t>& touched() const { return was_in_contact_; }
+  void restore_touched(std::vector<std::uint8_t> touched) {
+    was_in_contact_ = std::move(touched);
+    clearance_.assign(was_in_contact_.size(), Clearance{});
+  }
+
   double contact_radius() const { return radius_; }
   double stiffness() const { return c_sh_; }
   std::size_t triangles_per_cell_max() const { return max_per_cell_; }

@@ -81,6 +81,7 @@ void ShipIceCoupling::restore(const State& s) {
   ledger_ = s.ledger;
   verlet_.resume_at(s.time);
   steps_ = s.steps;
+  if (!s.touched.empty()) hull_.restore_touched(s.touched);
   read_ship_kinematics();
 }
 

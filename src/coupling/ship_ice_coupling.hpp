@@ -78,14 +78,17 @@ class ShipIceCoupling {
   const peri::VerletIntegrator& ice_integrator() const { return verlet_; }
 
   // For checkpoints: the last contact result (its wrench is the next step's first ship kick),
-  // the ledger and the clock. restore() goes after the ice points and the ship body.
+  // the ledger, the clock, and which points touched the hull at the last step (they get the
+  // full search next; without it a resumed run's first step searches every point in full).
+  // restore() goes after the ice points and the ship body.
   struct State {
     HullContactResult contact;
     Ledger ledger;
     double time = 0.0;
     std::int64_t steps = 0;
+    std::vector<std::uint8_t> touched;  // empty: not known (a checkpoint of an older build)
   };
-  State state() const { return {contact_, ledger_, verlet_.time(), steps_}; }
+  State state() const { return {contact_, ledger_, verlet_.time(), steps_, hull_.touched()}; }
   void restore(const State& s);
 
  private:

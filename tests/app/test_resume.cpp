@@ -22,11 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A coupled run (ship in rubble, ice-ice contact, water) of 0.4 s with the bow at the field's
+// A coupled run (ship in rubble, ice-ice contact, water) of 0.8 s with the bow at the field's
 // edge from the start, so hull contact and fracture happen on both sides of the kill;
-// checkpointed every 0.2 s of wall time.
+// checkpointed every 0.2 s of wall time. About 2 s of wall time on 2 threads: the later kill
+// comes 0.7 s after the first checkpoint (0.4 s of it did not always leave room for that).
 const std::string kCoupled = source_path("cases/coupling/rubble_transit.yaml") +
-                             " --quiet --set solver.end_time=0.4s --set bodies[0].channel.x_min=5.0m"
+                             " --quiet --set solver.end_time=0.8s --set bodies[0].channel.x_min=5.0m"
                              " --set output.checkpoint_interval=0.2s";
 // An ice-only Verlet run with fracture (the compression test at 0.2 m/s).
 const std::string kVerlet = source_path("cases/calibration/compression.yaml") +

@@ -205,3 +205,35 @@ TEST(HullBroadPhase, DroppingFarBlocksKeepsWhatThePointByPointFilterKeeps) {
   EXPECT_GT(kept.size(), 1000u);            // the bow is in the field
   EXPECT_LT(kept.size(), p.size() / 4);     // and most of the field is far from it
 }
+
+// Who touched at the last call is state: a point that did not touch and is then found deep
+// inside (a step that drives it in) gets no full search and no force, and a contact restored
+// from a checkpoint's flags does the same, while a fresh one (its first call searches every
+// point in full) pushes it. A checkpoint without the flags would resume differently.
+TEST(HullContact, TheTouchedFlagsRestoredGiveTheSameNextCallAsTheUninterruptedContact) {
+  const ship::HullMesh mesh = container_bow();
+  coupling::HullContact running(mesh, {}, kC, kDx, kRho);
+  const coupling::HullContact fresh = running;
+  const auto& t = mesh.triangles[mesh.triangles.size() / 2];
+  const Vec3 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
+  const Vec3 centre = (a + b + c) / 3.0, n = (b - a).cross(c - a).normalized();
+  const Vec3 outside = centre + 0.5 * n, deep = centre - 0.2 * n;  // r_sh = 0.125 m
+  coupling::HullContact::Hit hit;
+  ASSERT_FALSE(fresh.nearest(outside, hit));
+  ASSERT_TRUE(fresh.nearest(deep, hit));
+  ASSERT_LT(hit.distance, -fresh.contact_radius());
+  const ship::Pose pose;  // body frame = world
+  peri::Particles p;
+  p.add(outside.x(), outside.y(), outside.z(), kDx, 0);
+  running.add_forces(p, pose, Vec3::Zero(), Vec3::Zero());
+  coupling::HullContact resumed = fresh;
+  resumed.restore_touched(running.touched());
+  coupling::HullContact unrestored = fresh;
+  p.x[0] = deep.x();
+  p.y[0] = deep.y();
+  p.z[0] = deep.z();
+  EXPECT_EQ(running.add_forces(p, pose, Vec3::Zero(), Vec3::Zero()).points_in_contact, 0u);
+  EXPECT_EQ(resumed.add_forces(p, pose, Vec3::Zero(), Vec3::Zero()).points_in_contact, 0u);
+  EXPECT_EQ(unrestored.add_forces(p, pose, Vec3::Zero(), Vec3::Zero()).points_in_contact, 1u);
+  EXPECT_EQ(resumed.touched(), running.touched());
+}
