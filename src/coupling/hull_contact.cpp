@@ -127,7 +127,9 @@ bool HullContact::search(const Vec3& q, Hit& hit, bool within_radius_only, doubl
   long idx[3];
   for (int d = 0; d < 3; ++d) {
     const double u = (q[d] - grid_min_[d]) / cell_;
-    if (u < 0.0 || u >= static_cast<double>(dims_[d])) return false;  // outside the grown hull box
+    // Outside the grown hull box, or not a number (the broad phase keeps NaN points for this
+    // search to drop; written so that a NaN fails, rather than cast to a cell index).
+    if (!(u >= 0.0 && u < static_cast<double>(dims_[d]))) return false;
     idx[d] = static_cast<long>(u);
   }
   const std::size_t cell = static_cast<std::size_t>((idx[2] * dims_[1] + idx[1]) * dims_[0] + idx[0]);

@@ -237,3 +237,18 @@ TEST(HullContact, TheTouchedFlagsRestoredGiveTheSameNextCallAsTheUninterruptedCo
   EXPECT_EQ(unrestored.add_forces(p, pose, Vec3::Zero(), Vec3::Zero()).points_in_contact, 1u);
   EXPECT_EQ(resumed.touched(), running.touched());
 }
+
+// A point with a NaN coordinate (the run guard stops the run after the step) is kept by the
+// broad phase and dropped by the search, not looked up at a cell index made of NaN.
+TEST(HullContact, APointWithANaNCoordinateIsDroppedBySearchAndAddForces) {
+  const ship::HullMesh mesh = container_bow();
+  coupling::HullContact contact(mesh, {}, kC, kDx, kRho);
+  coupling::HullContact::Hit hit;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(contact.nearest(Vec3(nan, 0.0, 0.0), hit));
+  EXPECT_FALSE(contact.nearest_within_radius(Vec3(0.0, nan, 0.0), hit));
+  peri::Particles p;
+  p.add(nan, 0.0, 0.0, kDx, 0);
+  for (int call = 0; call < 2; ++call)
+    EXPECT_EQ(contact.add_forces(p, ship::Pose{}, Vec3::Zero(), Vec3::Zero()).points_in_contact, 0u);
+}
