@@ -5,8 +5,9 @@
 // and released energies, the ice-ice pair list, the water's last drag power, the ship body,
 // the coupling's last contact wrench and ledger and which points touched the hull, the run's
 // own statistics, and where the history tables and snapshots of results.h5 stood. It is
-// written to checkpoint.h5.tmp and renamed into place, after results.h5 has been flushed. A resumed run continues from it and
-// reaches bitwise the final state of an uninterrupted run, for any thread count.
+// written to checkpoint.h5.tmp and renamed into place, after results.h5 has been flushed. A
+// resumed run continues from it and reaches bitwise the final state of an uninterrupted run,
+// for any thread count.
 #include <chrono>
 #include <cstdint>
 #include <filesystem>

@@ -40,9 +40,8 @@ HullBroadPhase::HullBroadPhase(const ship::Vec3& grid_min, double cell, const st
           for (long c1 = std::max(j - 1, 0L); c1 <= std::min(j + 1, dims_[1] - 1); ++c1)
             for (long c0 = std::max(i - 1, 0L); c0 <= std::min(i + 1, dims_[0] - 1); ++c0) near_[index(c0, c1, c2)] |= kNextToOne;
       }
-  const long s0 = dims_[0] + 1, s1 = dims_[1] + 1;
-  holding_sum_.assign(static_cast<std::size_t>(s0 * s1 * (dims_[2] + 1)), 0);
-  auto sum = [&](long i, long j, long k) -> std::int32_t& { return holding_sum_[static_cast<std::size_t>((k * s1 + j) * s0 + i)]; };
+  holding_sum_.assign(static_cast<std::size_t>((dims_[0] + 1) * (dims_[1] + 1) * (dims_[2] + 1)), 0);
+  auto sum = [&](long i, long j, long k) -> std::int32_t& { return holding_sum_[sum_index(i, j, k)]; };
   for (long k = 1; k <= dims_[2]; ++k)
     for (long j = 1; j <= dims_[1]; ++j)
       for (long i = 1; i <= dims_[0]; ++i)
@@ -58,8 +57,7 @@ bool HullBroadPhase::any_holds(const long lo[3], const long hi[3]) const {
     b[d] = std::clamp(hi[d] + 1, 0L, dims_[d]);
     if (a[d] >= b[d]) return false;
   }
-  const long s0 = dims_[0] + 1, s1 = dims_[1] + 1;
-  auto sum = [&](long i, long j, long k) { return holding_sum_[static_cast<std::size_t>((k * s1 + j) * s0 + i)]; };
+  auto sum = [&](long i, long j, long k) { return holding_sum_[sum_index(i, j, k)]; };
   return sum(b[0], b[1], b[2]) - sum(a[0], b[1], b[2]) - sum(b[0], a[1], b[2]) - sum(b[0], b[1], a[2]) + sum(a[0], a[1], b[2]) +
              sum(a[0], b[1], a[2]) + sum(b[0], a[1], a[2]) - sum(a[0], a[1], a[2]) >
          0;

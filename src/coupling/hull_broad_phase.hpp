@@ -46,6 +46,9 @@ class HullBroadPhase {
   // Summed-volume table of the cells holding triangles: entry (i, j, k) of a (dims + 1)^3
   // array counts them over cells [0, i) x [0, j) x [0, k), so any box of cells is 8 reads.
   std::vector<std::int32_t> holding_sum_;
+  std::size_t sum_index(long i, long j, long k) const {
+    return static_cast<std::size_t>((k * (dims_[1] + 1) + j) * (dims_[0] + 1) + i);
+  }
   // Whether cells [lo, hi] (inclusive, per axis, clamped to the grid) hold any triangle.
   bool any_holds(const long lo[3], const long hi[3]) const;
   // Whether no point of x, y, z [first, first + len) can be kept (see above).

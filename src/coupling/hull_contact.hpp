@@ -84,7 +84,8 @@ class HullContact {
   // The skin, in contact radii: triangles are binned, and their boxes grown, by the radius plus
   // the skin, so a search also tells how far (up to the skin) a point that does not touch is
   // from touching. A point then skips the search until it has moved that far relative to
-  // the hull; in case 5.1 most points near the bow are seen once in ~100 steps, not every step.
+  // the hull: on 5.1, a point two radii or more from the hull, passed by the bow at 3.6 m/s,
+  // skips about 430 steps.
   static constexpr double kSkinRadii = 1.0;
 
   // Checkpoints: per ice point, whether it touched at the last call (empty before the first).
@@ -113,14 +114,15 @@ class HullContact {
   HullContactOptions options_;
   double c_sh_, radius_, density_;
   double reach_;  // radius + skin: how far from a triangle it is binned and its box grown
-  // Triangles binned in the body frame: a uniform grid over the hull's bounds grown by the
-  // contact radius; a triangle sits in every cell its grown box touches.
+  // Triangles binned in the body frame: a uniform grid over the hull's bounds grown by reach_;
+  // a triangle sits in every cell its grown box touches.
   ship::Vec3 grid_min_ = ship::Vec3::Zero();
   double cell_ = 1.0;
   std::array<long, 3> dims_{1, 1, 1};
   std::vector<std::int64_t> cell_start_;
   std::vector<std::int32_t> cell_triangles_;
-  // Per slot of cell_triangles_: that triangle's box grown by reach_ (and a rounding margin), in slot order so that a cell's boxes are read in one stream.
+  // Per slot of cell_triangles_: that triangle's box grown by reach_ (and a rounding margin),
+  // in slot order so that a cell's boxes are read in one stream.
   struct GrownBox {
     double lo[3], hi[3];
   };

@@ -30,12 +30,6 @@ IceContact::IceContact(const ContactOptions& o, double micromodulus, double max_
                                 " dx, or a pair whose bond breaks could touch before the list is rebuilt");
 }
 
-std::size_t IceContact::PairSearch::bytes() const {
-  std::size_t listed = 0;
-  for (const auto& l : part) listed += l.capacity() * sizeof(std::int32_t);
-  return cells.bytes() + xyz.capacity() * sizeof(double) + listed;
-}
-
 void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
                                  std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other) {
   PairSearch work;
@@ -65,7 +59,7 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
     xyz[3 * s + 2] = p.z[j];
   }
   // A first test against the widest reach (exact where the spacing is uniform: 0.5 (s + s) is
-  // s), then the pair's own reach, as before, for the few that pass.
+  // s), then, for the few that pass, the pair's own reach and its bond.
   const double widest2 = (reach_factor * max_dx) * (reach_factor * max_dx);
   // Each thread takes a static share of the points in the grid's order (neighbours in space,
   // so the grid and positions it reads stay in cache; in index order a late, scattered field
@@ -88,22 +82,18 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
       cells.for_each_candidate_range(xi, yi, zi, [&](std::int32_t lo, std::int32_t hi) {
         for (std::int32_t s = lo; s < hi; ++s) {
           const double dx = xyz[3 * s] - xi, dy = xyz[3 * s + 1] - yi, dz = xyz[3 * s + 2] - zi;
-          if (dx * dx + dy * dy + dz * dz < widest2) mine.push_back(s);
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 >= widest2) continue;
+          const std::int32_t j = order[static_cast<std::size_t>(s)];
+          if (j == i) continue;
+          const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
+          if (r2 >= reach * reach) continue;
+          if (p.body[i] == p.body[j] && intact_bond(b, static_cast<std::size_t>(i), j)) continue;
+          mine.push_back(j);
         }
       });
-      // mine holds sorted-order slots; keep the pairs within their own reach and unbonded.
-      std::size_t kept = 0;
-      for (const std::int32_t s : mine) {
-        const std::int32_t j = order[static_cast<std::size_t>(s)];
-        if (j == i) continue;
-        const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
-        const double dx = xyz[3 * s] - xi, dy = xyz[3 * s + 1] - yi, dz = xyz[3 * s + 2] - zi;
-        if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
-        if (p.body[i] == p.body[j] && intact_bond(b, static_cast<std::size_t>(i), j)) continue;
-        mine[kept++] = j;
-      }
+      const std::size_t kept = mine.size();
       if (kept == 0) continue;  // most points: nothing to write (offset holds 0)
-      mine.resize(kept);
       std::sort(mine.begin(), mine.end());
       list.push_back(i);  // [i, pairs...] for the copy below
       list.insert(list.end(), mine.begin(), mine.end());

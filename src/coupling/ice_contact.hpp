@@ -107,7 +107,6 @@ class IceContact {
     peri::CellList cells;
     std::vector<double> xyz;                        // positions (x, y, z) in the grid's bucket order
     std::vector<std::vector<std::int32_t>> part;    // per thread: its points' pairs
-    std::size_t bytes() const;
   };
   // All pairs i != j within `reach` that share no intact bond, per point in ascending j: the
   // list's content (public so the tests can compare it with a brute-force search).

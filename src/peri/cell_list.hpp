@@ -30,10 +30,6 @@ class CellList {
   // 7 of a late 5.1 field's 9 ms).
   void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
              double cell_side);
-  // Memory held, bytes.
-  std::size_t bytes() const {
-    return (start_.capacity() + sorted_.capacity() + bucket_of_.capacity()) * sizeof(std::int32_t);
-  }
 
   // Calls visit(j) once for every point j in the buckets of the 27 cells around (px, py, pz)
   // (a superset of the points of those cells), in a fixed order that depends only on the
