@@ -3,30 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "peri/measures.hpp"
 
 namespace periship::coupling {
-
-std::vector<std::int32_t> pieces_of(const peri::Bonds& b) {
-  const auto n = static_cast<std::int32_t>(b.points());
-  std::vector<std::int32_t> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::int32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (std::int32_t i = 0; i < n; ++i)
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
-      const std::int32_t j = b.neighbour[k];
-      if (j <= i || !b.intact(k)) continue;
-      const std::int32_t ri = find(i), rj = find(j);
-      if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);  // a root is its set's least index
-    }
-  for (std::int32_t i = 0; i < n; ++i) parent[i] = find(i);
-  return parent;
-}
 
 SleepingFloes::SleepingFloes(const SleepOptions& options, const peri::Solid& ice,
                              const std::vector<peri::BoundaryCondition>& conditions, HullFootprint footprint,
@@ -37,6 +17,7 @@ SleepingFloes::SleepingFloes(const SleepOptions& options, const peri::Solid& ice
       held_(ice.points.size(), 0),
       quiet_(ice.points.size(), 0),
       floe_of_(ice.points.size(), -1),
+      pieces_(ice.bonds),
       density_(ice.material.density),
       total_(ice.points.size()),
       awake_count_(ice.points.size()),
@@ -48,8 +29,17 @@ SleepingFloes::SleepingFloes(const SleepOptions& options, const peri::Solid& ice
 void SleepingFloes::rebuild_active(peri::Solid& ice) {
   auto& a = ice.active;
   a.awake.clear();
-  for (std::size_t i = 0; i < floe_of_.size(); ++i)
-    if (floe_of_[i] < 0) a.awake.push_back(static_cast<std::int32_t>(i));
+  a.awake_ranges.clear();
+  for (std::size_t i = 0; i < floe_of_.size(); ++i) {
+    if (floe_of_[i] >= 0) continue;
+    const auto point = static_cast<std::int32_t>(i);
+    a.awake.push_back(point);
+    auto& r = a.awake_ranges;
+    if (!r.empty() && r.back().second == point && point - r.back().first < a.kMaxRange)
+      r.back().second = point + 1;
+    else
+      r.emplace_back(point, point + 1);
+  }
   a.some_asleep = !floes_.empty();
   a.asleep_flag.assign(a.some_asleep ? floe_of_.size() : 0, 0);
   for (const auto& floe : floes_)
@@ -133,7 +123,7 @@ SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const IceContact*
   out.drag_work = advance(ice, static_cast<double>(options_.check_every) * dt);  // the floes to now
   peri::Particles& p = ice.points;
   const std::size_t n = p.size();
-  const std::vector<std::int32_t> piece = pieces_of(ice.bonds);
+  const std::vector<std::int32_t>& piece = pieces_.update(ice.bonds);
   // Per piece (indexed by its label): stays or becomes awake, and its size.
   std::vector<std::uint8_t> near(n, 0), busy(n, 0);
   const auto count = static_cast<std::int64_t>(n);
@@ -203,6 +193,7 @@ void SleepingFloes::restore(const State& s, peri::Solid& ice) {
   std::fill(floe_of_.begin(), floe_of_.end(), -1);
   for (std::size_t f = 0; f < floes_.size(); ++f)
     for (const std::int32_t i : floes_[f].points) floe_of_[i] = static_cast<std::int32_t>(f);
+  pieces_.reset(ice.bonds);
   rebuild_active(ice);
 }
 

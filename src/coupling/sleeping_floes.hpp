@@ -24,6 +24,7 @@
 
 #include "coupling/hull_footprint.hpp"
 #include "coupling/ice_contact.hpp"
+#include "coupling/piece_labels.hpp"
 #include "coupling/rigid_floe.hpp"
 #include "coupling/water.hpp"
 #include "peri/boundary.hpp"
@@ -96,15 +97,12 @@ class SleepingFloes {
   std::vector<std::int64_t> quiet_;    // per point: decisions in a row its piece was quiet
   std::vector<std::int32_t> floe_of_;  // per point: its sleeping floe, or -1
   std::vector<RigidFloe> floes_;
+  PieceLabels pieces_;  // the pieces of ice, updated where bonds broke
   double density_;
   std::size_t total_ = 0, awake_count_ = 0;
   double awake_bonds_ = 0;  // directed bonds of the awake points
   Record record_;
   std::int64_t sleeps_ = 0, wakes_ = 0;
 };
-
-// Pieces of ice: the connected components of the intact bonds, as a label per point (the
-// smallest point index of its piece). Union-find with path halving.
-std::vector<std::int32_t> pieces_of(const peri::Bonds& b);
 
 }  // namespace periship::coupling

@@ -2,6 +2,7 @@
 // A peridynamic solid: its points, their bonds, the material and the modelling options.
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "peri/bond_forces.hpp"
@@ -20,11 +21,17 @@ struct Solid {
   bool fracture = true;  // false: elastic bonds that never break (no test in the loop)
   std::size_t initial_bonds = 0;
   // Sleeping floes (coupling/sleeping_floes.hpp): when `some_asleep`, the step's passes visit
-  // only the awake points (the bond loop the `awake` list, ascending; the others test
-  // `asleep_flag`); the sleeping floes move as rigid bodies on their own clock.
+  // only the awake points (the bond loop the `awake` list, ascending; the integrator the
+  // `awake_ranges`; the others test `asleep_flag`); the sleeping floes move as rigid bodies
+  // on their own clock.
   struct ActivePoints {
     bool some_asleep = false;
     std::vector<std::int32_t> awake;
+    // The awake points as ranges [first, last) of consecutive indices, at most
+    // kMaxRange long so that threads can share them out evenly. A floe's points are
+    // consecutive, so there are about as many ranges as awake pieces.
+    static constexpr std::int32_t kMaxRange = 1024;
+    std::vector<std::pair<std::int32_t, std::int32_t>> awake_ranges;
     std::vector<std::uint8_t> asleep_flag;  // per point while some_asleep, else empty
     PointFilter awake_points() const { return {some_asleep ? asleep_flag.data() : nullptr, false}; }
     PointFilter asleep_points() const { return {some_asleep ? asleep_flag.data() : nullptr, true}; }

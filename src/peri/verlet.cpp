@@ -1,5 +1,7 @@
 #include "peri/verlet.hpp"
 
+#include <omp.h>
+
 namespace periship::peri {
 
 VerletIntegrator::VerletIntegrator(Solid& solid, const std::vector<BoundaryCondition>& bcs)
@@ -30,29 +32,57 @@ void VerletIntegrator::evaluate_forces() {
 }
 
 namespace {
-// A sleeping point (scale 0) is moved by its rigid floe instead.
+// Calls pass(first, last) on every range of awake points: all of them at once, or, while
+// floes sleep, the awake ranges (a sleeping point is moved by its rigid floe instead). Only
+// the awake points' data is read: testing every point's flag streamed the sleeping half of
+// the field through the cache twice a step (0.17 ms a step of 5.1 against 0.10 with no floe
+// asleep).
+template <class Pass>
+void over_awake(const Particles& p, const Solid::ActivePoints& active, Pass pass) {
+  if (!active.some_asleep) {
+    const auto n = static_cast<std::int64_t>(p.size());
+    const int threads = omp_get_max_threads();
+#pragma omp parallel for schedule(static)
+    for (int t = 0; t < threads; ++t) pass(n * t / threads, n * (t + 1) / threads);
+    return;
+  }
+  const auto& ranges = active.awake_ranges;
+  const auto count = static_cast<std::int64_t>(ranges.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t r = 0; r < count; ++r) pass(ranges[r].first, ranges[r].second);
+}
 void half_kick(Particles& p, double dt, double density, const Solid::ActivePoints& active) {
   const double h = 0.5 * dt / density;
-  const std::size_t n = p.size();
-  const std::uint8_t* asleep = active.some_asleep ? active.asleep_flag.data() : nullptr;
-#pragma omp parallel for simd schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double s = asleep && asleep[i] ? 0.0 : h;
-    p.vx[i] += s * p.fx[i];
-    p.vy[i] += s * p.fy[i];
-    p.vz[i] += s * p.fz[i];
-  }
+  over_awake(p, active, [&p, h](std::int64_t first, std::int64_t last) {
+    double* __restrict vx = p.vx.data();
+    double* __restrict vy = p.vy.data();
+    double* __restrict vz = p.vz.data();
+    const double* __restrict fx = p.fx.data();
+    const double* __restrict fy = p.fy.data();
+    const double* __restrict fz = p.fz.data();
+#pragma omp simd
+    for (std::int64_t i = first; i < last; ++i) {
+      vx[i] += h * fx[i];
+      vy[i] += h * fy[i];
+      vz[i] += h * fz[i];
+    }
+  });
 }
 void drift(Particles& p, double dt, const Solid::ActivePoints& active) {
-  const std::size_t n = p.size();
-  const std::uint8_t* asleep = active.some_asleep ? active.asleep_flag.data() : nullptr;
-#pragma omp parallel for simd schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double s = asleep && asleep[i] ? 0.0 : dt;
-    p.x[i] += s * p.vx[i];
-    p.y[i] += s * p.vy[i];
-    p.z[i] += s * p.vz[i];
-  }
+  over_awake(p, active, [&p, dt](std::int64_t first, std::int64_t last) {
+    double* __restrict x = p.x.data();
+    double* __restrict y = p.y.data();
+    double* __restrict z = p.z.data();
+    const double* __restrict vx = p.vx.data();
+    const double* __restrict vy = p.vy.data();
+    const double* __restrict vz = p.vz.data();
+#pragma omp simd
+    for (std::int64_t i = first; i < last; ++i) {
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+      z[i] += dt * vz[i];
+    }
+  });
 }
 }  // namespace
 
