@@ -126,22 +126,57 @@ void IceContact::list_points() {
     if (offset_[i + 1] > offset_[i]) listed_.push_back(static_cast<std::int32_t>(i));
 }
 
-bool IceContact::needs_rebuild(const peri::Particles& p) const {
+bool IceContact::needs_rebuild(const peri::Particles& p,
+                               const std::vector<std::pair<std::int32_t, std::int32_t>>* ranges) const {
   if (x_built_.size() != p.size()) return true;
   const double limit = 0.5 * options_.skin_factor * *std::min_element(p.spacing.begin(), p.spacing.end());
   const double limit2 = limit * limit;
-  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict z = p.z.data();
+  const double* __restrict x0 = x_built_.data();
+  const double* __restrict y0 = y_built_.data();
+  const double* __restrict z0 = z_built_.data();
+  auto moved_far = [&](std::int64_t first, std::int64_t last) {
+    int far = 0;
+#pragma omp simd reduction(| : far)
+    for (std::int64_t i = first; i < last; ++i) {
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+      far |= dx * dx + dy * dy + dz * dz > limit2;
+    }
+    return far;
+  };
   int far = 0;
+  if (!ranges) {
+    const auto n = static_cast<std::int64_t>(p.size());
+    const int threads = omp_get_max_threads();
 #pragma omp parallel for reduction(| : far) schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const double dx = p.x[i] - x_built_[i], dy = p.y[i] - y_built_[i], dz = p.z[i] - z_built_[i];
-    far |= dx * dx + dy * dy + dz * dz > limit2;
+    for (int t = 0; t < threads; ++t) far |= moved_far(n * t / threads, n * (t + 1) / threads);
+  } else {
+    const auto count = static_cast<std::int64_t>(ranges->size());
+#pragma omp parallel for reduction(| : far) schedule(static)
+    for (std::int64_t r = 0; r < count; ++r) far |= moved_far((*ranges)[r].first, (*ranges)[r].second);
   }
   return far != 0;
 }
 
+void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b, const peri::Solid::ActivePoints& active) {
+  if (!active.some_asleep) {
+    add_forces(p, b);
+    return;
+  }
+  if (needs_rebuild(p, test_all_ ? nullptr : &active.awake_ranges)) rebuild(p, b);
+  test_all_ = false;
+  add_listed_forces(p, active.awake_points());
+}
+
 void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which) {
-  if (needs_rebuild(p)) rebuild(p, b);
+  if (needs_rebuild(p, nullptr)) rebuild(p, b);
+  test_all_ = false;
+  add_listed_forces(p, which);
+}
+
+void IceContact::add_listed_forces(peri::Particles& p, peri::PointFilter which) const {
   // Only the points with candidates: adding a zero sum to the others would change nothing
   // (their force, a bond sum started from +0, is never -0).
   const std::int64_t listed = static_cast<std::int64_t>(listed_.size());

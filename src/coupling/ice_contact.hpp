@@ -15,11 +15,13 @@
 // close: an intact bond (length >= dx) is longer than dx (1 - s0c), i.e. dx (1 - s0c - 0.9)
 // = 0.097 dx beyond the contact distance; the default skin is 0.09 dx (checked at set-up).
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "peri/bonds.hpp"
 #include "peri/cell_list.hpp"
 #include "peri/particles.hpp"
+#include "peri/solid.hpp"
 
 namespace periship::coupling {
 
@@ -44,6 +46,12 @@ class IceContact {
   // pairs of two points `which` visits (all by default; a pair with a sleeping point has no
   // force until the floe wakes, which its nearness does at the next decision).
   void add_forces(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which = {});
+  // The same while floes sleep: the awake points only, and the test of whether the list must
+  // be rebuilt reads only the awake points' positions (a sleeping point moves only when the
+  // sleeping floes catch up, which calls sleepers_moved()).
+  void add_forces(peri::Particles& p, const peri::Bonds& b, const peri::Solid::ActivePoints& active);
+  // The sleeping floes were moved outside the step: the next call tests every point.
+  void sleepers_moved() { test_all_ = true; }
   // Contact potential energy, J, of the current list.
   double potential_energy(const peri::Particles& p) const;
   // Pairs (i < j) within the contact distance now, from the current list.
@@ -89,6 +97,9 @@ class IceContact {
     z_built_ = std::move(s.z);
     rebuilds_ = s.rebuilds;
     list_points();
+    // Every point, as after a move of the sleeping floes: the same answer the run would give
+    // (since the last full test only the awake points moved, or it was this test itself).
+    test_all_ = true;
   }
 
   // Stiffness (N/m^4, as in the stable-step sum) that contacts can add to point i: a budget
@@ -117,8 +128,11 @@ class IceContact {
 
  private:
   void rebuild(const peri::Particles& p, const peri::Bonds& b);
-  bool needs_rebuild(const peri::Particles& p) const;
+  // ranges: the points that moved since the last test (null: all of them).
+  bool needs_rebuild(const peri::Particles& p, const std::vector<std::pair<std::int32_t, std::int32_t>>* ranges) const;
   void list_points();  // listed_ from offset_
+  // The forces of the listed pairs of two points `which` visits.
+  void add_listed_forces(peri::Particles& p, peri::PointFilter which) const;
 
   ContactOptions options_;
   double c_sh_;
@@ -127,6 +141,7 @@ class IceContact {
   std::vector<double> x_built_, y_built_, z_built_;  // positions at the last build
   std::vector<std::int32_t> listed_;  // the points with at least one candidate, ascending
   std::int64_t rebuilds_ = 0;
+  bool test_all_ = true;  // the next rebuild test reads every point, not only the awake ones
 };
 
 }  // namespace periship::coupling

@@ -20,7 +20,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
       verlet_(ice, conditions) {
   // Stage 5's list, assembled once from what the scene asked for (DESIGN.md: no per-point if).
   if (ice_contact_)
-    verlet_.add_force_stage([this](peri::Particles& p, double) { ice_contact_->add_forces(p, ice_.bonds, ice_.active.awake_points()); },
+    verlet_.add_force_stage([this](peri::Particles& p, double) { ice_contact_->add_forces(p, ice_.bonds, ice_.active); },
                             "ice-ice contact");
   verlet_.add_force_stage([this](peri::Particles& p, double) {
     contact_ = hull_.add_forces(p, pose_, velocity_, angular_velocity_, ice_.active.awake_points());

@@ -112,7 +112,7 @@ double SleepingFloes::advance(peri::Solid& ice, double dt) {
   return work;
 }
 
-SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const IceContact* contact, const ship::Pose& pose,
+SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, IceContact* contact, const ship::Pose& pose,
                                              std::int64_t step, double dt) {
   record_.steps += 1;
   record_.fraction_sum += awake_fraction();
@@ -121,6 +121,7 @@ SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const IceContact*
   Outcome out;
   if (!options_.enabled || step % options_.check_every != 0) return out;
   out.drag_work = advance(ice, static_cast<double>(options_.check_every) * dt);  // the floes to now
+  if (contact && !floes_.empty()) contact->sleepers_moved();  // their points moved outside the step
   peri::Particles& p = ice.points;
   const std::size_t n = p.size();
   const std::vector<std::int32_t>& piece = pieces_.update(ice.bonds);

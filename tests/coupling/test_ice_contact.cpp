@@ -143,6 +143,51 @@ TEST(IceContact, PairListEqualsBruteForceAndSkipsIntactBonds) {
   EXPECT_GT(with_five, 0u) << "the broken point must have candidates";
 }
 
+// While floes sleep the test of whether to rebuild reads only the awake points: a sleeping
+// point moves only when the sleeping floes catch up, and they say so (sleepers_moved).
+TEST(IceContact, WhileFloesSleepTheRebuildTestReadsTheAwakePointsAndAllOnceTheSleepersMoved) {
+  peri::Solid s = two_floes(0.5);  // farther apart than the list's reach
+  const std::size_t half = s.points.size() / 2;  // floe A: [0, half), floe B (asleep): the rest
+  auto& a = s.active;
+  a.some_asleep = true;
+  for (std::size_t i = 0; i < half; ++i) a.awake.push_back(static_cast<std::int32_t>(i));
+  a.awake_ranges = {{0, static_cast<std::int32_t>(half)}};
+  a.asleep_flag.assign(s.points.size(), 0);
+  for (std::size_t i = half; i < s.points.size(); ++i) a.asleep_flag[i] = 1;
+  const double micromodulus = micromodulus_of(s, 0.25);
+  coupling::IceContact contact({}, micromodulus, 0.003);
+  contact.add_forces(s.points, s.bonds, a);
+  ASSERT_EQ(contact.rebuilds(), 1);
+  auto pairs_across = [&] {
+    std::size_t n = 0;
+    contact.for_each_pair_within_reach(s.points, [&](std::int32_t i, std::int32_t j) { n += (i < static_cast<std::int32_t>(half)) != (j < static_cast<std::int32_t>(half)); });
+    return n;
+  };
+  EXPECT_EQ(pairs_across(), 0u);
+  // The sleeping floe B jumps to 0.22 m from A (nearest points), as a catch-up of the sleeping
+  // floes moves it.
+  for (std::size_t i = half; i < s.points.size(); ++i) s.points.x[i] -= 0.53;
+  contact.add_forces(s.points, s.bonds, a);
+  EXPECT_EQ(contact.rebuilds(), 1) << "only the awake points are read between catch-ups";
+  contact.sleepers_moved();
+  contact.add_forces(s.points, s.bonds, a);
+  EXPECT_EQ(contact.rebuilds(), 2) << "after a catch-up every point is read";
+  // The list now holds what a search from scratch finds across the gap (within reach: the
+  // contact distance plus half the skin, 0.9 + 0.045 dx by default).
+  const coupling::ContactOptions o;
+  const double reach = (o.distance_factor + 0.5 * o.skin_factor) * 0.25;
+  std::size_t brute = 0;
+  for (std::size_t i = 0; i < half; ++i)
+    for (std::size_t j = half; j < s.points.size(); ++j)
+      brute += std::hypot(s.points.x[j] - s.points.x[i], s.points.y[j] - s.points.y[i], s.points.z[j] - s.points.z[i]) < reach;
+  EXPECT_GT(brute, 0u);
+  EXPECT_EQ(pairs_across(), brute);
+  // An awake point that moves more than half the skin is seen at once.
+  s.points.y[3] += 0.6 * o.skin_factor * 0.25;
+  contact.add_forces(s.points, s.bonds, a);
+  EXPECT_EQ(contact.rebuilds(), 3);
+}
+
 TEST(IceContact, PairForceIsRepulsiveEqualAndOppositeAndMatchesItsFormula) {
   peri::Solid s;
   s.points.add(0.0, 0.0, 0.0, 0.25, 0);
