@@ -20,7 +20,13 @@ foreach(area peri scene io ship coupling app hard input free_running)
     add_dependencies(test_${area} periship)
     # TIMEOUT: the two longest calibration runs take ~4-7 min when they share 2 cores.
     # Each program's tests carry its folder's name as a label: ctest -L hard, ctest -L input.
+    # OMP_WAIT_POLICY=PASSIVE: tools/test.sh runs one OpenMP thread per test, but the tests
+    # that set two threads themselves, and a plain `ctest -j2`, put two busy processes of two
+    # threads on two cores, and a thread spinning at a barrier while its partner waits for a
+    # core wastes its slice (plain ctest -j2: the suite took 610 s, the longest test 395 s
+    # against 100 s alone; passive: 298 s; passive waiting costs that test 14 % alone).
     set(area_labels ${area})
-    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS "${area_labels}")
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 1200 LABELS "${area_labels}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
   endif()
 endforeach()

@@ -35,8 +35,8 @@ namespace {
 // Calls pass(first, last) on every range of awake points: all of them at once, or, while
 // floes sleep, the awake ranges (a sleeping point is moved by its rigid floe instead). Only
 // the awake points' data is read: testing every point's flag streamed the sleeping half of
-// the field through the cache twice a step (0.17 ms a step of 5.1 against 0.10 with no floe
-// asleep).
+// the field through the cache twice a step (5.1 with sleeping floes: 0.157 ms a step, 0.071
+// over the ranges).
 template <class Pass>
 void over_awake(const Particles& p, const Solid::ActivePoints& active, Pass pass) {
   if (!active.some_asleep) {
@@ -51,37 +51,25 @@ void over_awake(const Particles& p, const Solid::ActivePoints& active, Pass pass
 #pragma omp parallel for schedule(static)
   for (std::int64_t r = 0; r < count; ++r) pass(ranges[r].first, ranges[r].second);
 }
+// u += c w, component by component, over the points [first, last).
+void add_scaled(double* __restrict ux, double* __restrict uy, double* __restrict uz, const double* __restrict wx,
+                const double* __restrict wy, const double* __restrict wz, double c, std::int64_t first, std::int64_t last) {
+#pragma omp simd
+  for (std::int64_t i = first; i < last; ++i) {
+    ux[i] += c * wx[i];
+    uy[i] += c * wy[i];
+    uz[i] += c * wz[i];
+  }
+}
 void half_kick(Particles& p, double dt, double density, const Solid::ActivePoints& active) {
   const double h = 0.5 * dt / density;
   over_awake(p, active, [&p, h](std::int64_t first, std::int64_t last) {
-    double* __restrict vx = p.vx.data();
-    double* __restrict vy = p.vy.data();
-    double* __restrict vz = p.vz.data();
-    const double* __restrict fx = p.fx.data();
-    const double* __restrict fy = p.fy.data();
-    const double* __restrict fz = p.fz.data();
-#pragma omp simd
-    for (std::int64_t i = first; i < last; ++i) {
-      vx[i] += h * fx[i];
-      vy[i] += h * fy[i];
-      vz[i] += h * fz[i];
-    }
+    add_scaled(p.vx.data(), p.vy.data(), p.vz.data(), p.fx.data(), p.fy.data(), p.fz.data(), h, first, last);
   });
 }
 void drift(Particles& p, double dt, const Solid::ActivePoints& active) {
   over_awake(p, active, [&p, dt](std::int64_t first, std::int64_t last) {
-    double* __restrict x = p.x.data();
-    double* __restrict y = p.y.data();
-    double* __restrict z = p.z.data();
-    const double* __restrict vx = p.vx.data();
-    const double* __restrict vy = p.vy.data();
-    const double* __restrict vz = p.vz.data();
-#pragma omp simd
-    for (std::int64_t i = first; i < last; ++i) {
-      x[i] += dt * vx[i];
-      y[i] += dt * vy[i];
-      z[i] += dt * vz[i];
-    }
+    add_scaled(p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(), dt, first, last);
   });
 }
 }  // namespace
