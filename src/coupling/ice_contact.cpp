@@ -165,8 +165,10 @@ void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b, const peri
     add_forces(p, b);
     return;
   }
-  if (needs_rebuild(p, test_all_ ? nullptr : &active.awake_ranges)) rebuild(p, b);
+  const bool all = test_all_ || active.sleeper_moves != sleeper_moves_seen_;
+  if (needs_rebuild(p, all ? nullptr : &active.awake_ranges)) rebuild(p, b);
   test_all_ = false;
+  sleeper_moves_seen_ = active.sleeper_moves;
   add_listed_forces(p, active.awake_points());
 }
 

@@ -47,11 +47,9 @@ class IceContact {
   // force until the floe wakes, which its nearness does at the next decision).
   void add_forces(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which = {});
   // The same while floes sleep: the awake points only, and the test of whether the list must
-  // be rebuilt reads only the awake points' positions (a sleeping point moves only when the
-  // sleeping floes catch up, which calls sleepers_moved()).
+  // be rebuilt reads only the awake points' positions, unless active.sleeper_moves changed
+  // since the last call (a sleeping point moves only when the sleeping floes catch up).
   void add_forces(peri::Particles& p, const peri::Bonds& b, const peri::Solid::ActivePoints& active);
-  // The sleeping floes were moved outside the step: the next call tests every point.
-  void sleepers_moved() { test_all_ = true; }
   // Contact potential energy, J, of the current list.
   double potential_energy(const peri::Particles& p) const;
   // Pairs (i < j) within the contact distance now, from the current list.
@@ -128,7 +126,7 @@ class IceContact {
 
  private:
   void rebuild(const peri::Particles& p, const peri::Bonds& b);
-  // ranges: the points that moved since the last test (null: all of them).
+  // ranges: the points that may have moved since the last full test (null: all of them).
   bool needs_rebuild(const peri::Particles& p, const std::vector<std::pair<std::int32_t, std::int32_t>>* ranges) const;
   void list_points();  // listed_ from offset_
   // The forces of the listed pairs of two points `which` visits.
@@ -142,6 +140,7 @@ class IceContact {
   std::vector<std::int32_t> listed_;  // the points with at least one candidate, ascending
   std::int64_t rebuilds_ = 0;
   bool test_all_ = true;  // the next rebuild test reads every point, not only the awake ones
+  std::uint64_t sleeper_moves_seen_ = 0;  // ActivePoints::sleeper_moves at the last call
 };
 
 }  // namespace periship::coupling

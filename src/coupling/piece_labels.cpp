@@ -13,10 +13,13 @@ std::vector<std::int32_t> pieces_of(const peri::Bonds& b) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
+  // Both halves of each bond: an intact half joins, as in PieceLabels::update's search (the
+  // bond loop breaks both halves in the same pass, so they agree unless a stretch sits on
+  // the limit to the last bit).
   for (std::int32_t i = 0; i < n; ++i)
     for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
       const std::int32_t j = b.neighbour[k];
-      if (j <= i || !b.intact(k)) continue;
+      if (!b.intact(k)) continue;
       const std::int32_t ri = find(i), rj = find(j);
       if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);  // a root is its set's least index
     }
@@ -32,7 +35,7 @@ void PieceLabels::reset(const peri::Bonds& b) {
 
 const std::vector<std::int32_t>& PieceLabels::update(const peri::Bonds& b) {
   const std::size_t n = b.points();
-  if (label_.size() != n || b.break_count.size() != n) {
+  if (label_.size() != n || b.break_count.size() != n || seen_.size() != n) {
     reset(b);
     return label_;
   }

@@ -29,17 +29,9 @@ SleepingFloes::SleepingFloes(const SleepOptions& options, const peri::Solid& ice
 void SleepingFloes::rebuild_active(peri::Solid& ice) {
   auto& a = ice.active;
   a.awake.clear();
-  a.awake_ranges.clear();
-  for (std::size_t i = 0; i < floe_of_.size(); ++i) {
-    if (floe_of_[i] >= 0) continue;
-    const auto point = static_cast<std::int32_t>(i);
-    a.awake.push_back(point);
-    auto& r = a.awake_ranges;
-    if (!r.empty() && r.back().second == point && point - r.back().first < a.kMaxRange)
-      r.back().second = point + 1;
-    else
-      r.emplace_back(point, point + 1);
-  }
+  for (std::size_t i = 0; i < floe_of_.size(); ++i)
+    if (floe_of_[i] < 0) a.awake.push_back(static_cast<std::int32_t>(i));
+  a.awake_ranges = peri::ranges_of(a.awake, a.kMaxRange);
   a.some_asleep = !floes_.empty();
   a.asleep_flag.assign(a.some_asleep ? floe_of_.size() : 0, 0);
   for (const auto& floe : floes_)
@@ -101,6 +93,7 @@ double SleepingFloes::advance(peri::Solid& ice, double dt) {
     write_positions(floe, p);
     write_velocities(floe, p);  // at the half step, as the drag sees them in a Verlet step
   }
+  ++ice.active.sleeper_moves;  // their points moved outside the step
   const double power = evaluate(ice);
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::int64_t f = 0; f < n; ++f) {
@@ -112,7 +105,7 @@ double SleepingFloes::advance(peri::Solid& ice, double dt) {
   return work;
 }
 
-SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, IceContact* contact, const ship::Pose& pose,
+SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const IceContact* contact, const ship::Pose& pose,
                                              std::int64_t step, double dt) {
   record_.steps += 1;
   record_.fraction_sum += awake_fraction();
@@ -121,7 +114,6 @@ SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, IceContact* conta
   Outcome out;
   if (!options_.enabled || step % options_.check_every != 0) return out;
   out.drag_work = advance(ice, static_cast<double>(options_.check_every) * dt);  // the floes to now
-  if (contact && !floes_.empty()) contact->sleepers_moved();  // their points moved outside the step
   peri::Particles& p = ice.points;
   const std::size_t n = p.size();
   const std::vector<std::int32_t>& piece = pieces_.update(ice.bonds);
@@ -196,6 +188,7 @@ void SleepingFloes::restore(const State& s, peri::Solid& ice) {
     for (const std::int32_t i : floes_[f].points) floe_of_[i] = static_cast<std::int32_t>(f);
   pieces_.reset(ice.bonds);
   rebuild_active(ice);
+  ++ice.active.sleeper_moves;  // the restored floes' points
 }
 
 }  // namespace periship::coupling

@@ -53,8 +53,9 @@ class SleepingFloes {
   };
   // Call at the end of every step of length dt: counts the awake points and bonds of the step
   // just taken; every check_every steps, brings the sleeping floes up to now and decides.
-  // contact may be null (no ice-ice contact); it is told when the sleeping floes move.
-  Outcome update(peri::Solid& ice, IceContact* contact, const ship::Pose& hull_pose, std::int64_t step, double dt);
+  // contact may be null (no ice-ice contact). Moving the sleeping floes bumps
+  // ice.active.sleeper_moves.
+  Outcome update(peri::Solid& ice, const IceContact* contact, const ship::Pose& hull_pose, std::int64_t step, double dt);
 
   std::size_t awake_points() const { return awake_count_; }
   double awake_fraction() const { return total_ > 0 ? static_cast<double>(awake_count_) / static_cast<double>(total_) : 1.0; }

@@ -144,8 +144,8 @@ TEST(IceContact, PairListEqualsBruteForceAndSkipsIntactBonds) {
 }
 
 // While floes sleep the test of whether to rebuild reads only the awake points: a sleeping
-// point moves only when the sleeping floes catch up, and they say so (sleepers_moved).
-TEST(IceContact, WhileFloesSleepTheRebuildTestReadsTheAwakePointsAndAllOnceTheSleepersMoved) {
+// point moves only when the sleeping floes catch up, and they say so (ActivePoints::sleeper_moves).
+TEST(IceContact, WhileFloesSleepTheRebuildTestReadsTheAwakePointsAndAllOnceTheSleepersMove) {
   peri::Solid s = two_floes(0.5);  // farther apart than the list's reach
   const std::size_t half = s.points.size() / 2;  // floe A: [0, half), floe B (asleep): the rest
   auto& a = s.active;
@@ -169,7 +169,7 @@ TEST(IceContact, WhileFloesSleepTheRebuildTestReadsTheAwakePointsAndAllOnceTheSl
   for (std::size_t i = half; i < s.points.size(); ++i) s.points.x[i] -= 0.53;
   contact.add_forces(s.points, s.bonds, a);
   EXPECT_EQ(contact.rebuilds(), 1) << "only the awake points are read between catch-ups";
-  contact.sleepers_moved();
+  ++a.sleeper_moves;  // what the sleeping floes' catch-up does
   contact.add_forces(s.points, s.bonds, a);
   EXPECT_EQ(contact.rebuilds(), 2) << "after a catch-up every point is read";
   // The list now holds what a search from scratch finds across the gap (within reach: the

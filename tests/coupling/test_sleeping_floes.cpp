@@ -252,6 +252,9 @@ TEST(SleepingFloes, ASleepingFloatingFloeHeavesAndSpinsAsFullPeridynamicsMovesIt
     full.coupling->substep(full.dt);
     ASSERT_EQ(sleeping.awake_points(), k < 20 ? 32u : 0u) << "at step " << k;
   }
+  // Each catch-up after the first decision moved the sleeping points and said so (the ice-ice
+  // list's rebuild test reads every point after one).
+  EXPECT_EQ(sleepy.ice.active.sleeper_moves, static_cast<std::uint64_t>(steps / 20 - 1));
   const double rho = full.ice.material.density;
   const V3 c(start.x() + 0.5, start.y() + 0.5, 0.0);
   const Momenta ms = momenta(sleepy.ice.points, rho, c), mf = momenta(full.ice.points, rho, c);

@@ -150,3 +150,64 @@ TEST(Adr, BitwiseIdenticalForOneAndTwoThreads) {
   omp_set_num_threads(omp_get_num_procs());
   EXPECT_EQ(one, two);
 }
+
+TEST(ActivePoints, RangesHoldExactlyTheListedPointsAndSplitAtTheLongestRange) {
+  // Gaps, a run longer than the longest range, single points.
+  std::vector<std::int32_t> awake;
+  for (std::int32_t i = 0; i < 10; ++i) awake.push_back(i);
+  for (std::int32_t i = 12; i < 37; ++i) awake.push_back(i);  // 25 points: 10 + 10 + 5
+  awake.push_back(40);
+  awake.push_back(42);
+  const auto r = ranges_of(awake, 10);
+  const std::vector<std::pair<std::int32_t, std::int32_t>> expected = {{0, 10}, {12, 22}, {22, 32}, {32, 37}, {40, 41}, {42, 43}};
+  EXPECT_EQ(r, expected);
+  EXPECT_TRUE(ranges_of({}, 10).empty());
+}
+
+// While points sleep the integrator moves only the awake ones, as the full step moves them;
+// the sleeping ones keep their positions and velocities to the bit (their floes move them).
+TEST(Verlet, WhilePointsSleepOnlyTheAwakeOnesMoveAndExactlyAsWithNoneAsleep) {
+  auto cloud = [] {  // 3,000 unbonded points (spacing 1 cm, 0.1 m apart: no bonds)
+    Solid s;
+    for (int i = 0; i < 3000; ++i) s.points.add(0.1 * i, 0.0, 0.0, 0.01, 0);
+    s.build_bonds();
+    for (std::size_t i = 0; i < s.points.size(); ++i) s.points.vx[i] = 0.01 * static_cast<double>(i % 7);
+    return s;
+  };
+  Solid all = cloud(), some = cloud();
+  // Asleep: [500, 1800) and every 10th point after 2000; awake ranges then split at 1024.
+  auto& a = some.active;
+  a.some_asleep = true;
+  a.asleep_flag.assign(some.points.size(), 0);
+  for (std::int32_t i = 0; i < 3000; ++i) {
+    const bool asleep = (i >= 500 && i < 1800) || (i >= 2000 && i % 10 == 0);
+    a.asleep_flag[static_cast<std::size_t>(i)] = asleep;
+    if (!asleep) a.awake.push_back(i);
+  }
+  a.awake_ranges = ranges_of(a.awake, a.kMaxRange);
+  const std::vector<BoundaryCondition> none;
+  VerletIntegrator vi_all(all, none), vi_some(some, none);
+  for (auto* v : {&vi_all, &vi_some})  // a uniform body force, so every point is pushed
+    v->add_force_stage([](Particles& p, double) { for (auto& f : p.fz) f -= 9000.0; });
+  const Particles before = some.points;
+  vi_all.start(0.0);
+  vi_some.start(0.0);
+  for (int k = 0; k < 5; ++k) {
+    vi_all.step(1e-3);
+    vi_some.step(1e-3);
+  }
+  std::size_t awake_moved = 0;
+  for (std::size_t i = 0; i < some.points.size(); ++i) {
+    if (a.asleep_flag[i]) {
+      ASSERT_EQ(some.points.z[i], before.z[i]) << i;
+      ASSERT_EQ(some.points.vx[i], before.vx[i]) << i;
+      ASSERT_EQ(some.points.x[i], before.x[i]) << i;
+    } else {
+      ASSERT_EQ(some.points.z[i], all.points.z[i]) << i;
+      ASSERT_EQ(some.points.vz[i], all.points.vz[i]) << i;
+      ASSERT_EQ(some.points.x[i], all.points.x[i]) << i;
+      awake_moved += some.points.z[i] < 0.0;
+    }
+  }
+  EXPECT_EQ(awake_moved, a.awake.size());
+}
