@@ -10,6 +10,7 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "temp_files.hpp"
 
 namespace periship::test {
 
@@ -32,15 +33,14 @@ inline Outcome run_periship(const std::string& args) {
 
 // A temp folder unique to this test process (two test runs on one machine must not share).
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("periship_test_" + std::to_string(getpid()) + "_" + name);
+  const auto dir = temp_path("periship_test_", name);
   std::filesystem::remove_all(dir);
   return dir;
 }
 
 // Writes a case file into the temp folder, under a name unique to this test process.
 inline std::filesystem::path write_case(const std::string& name, const std::string& text) {
-  const auto path =
-      std::filesystem::temp_directory_path() / ("periship_case_" + std::to_string(getpid()) + "_" + name + ".yaml");
+  const auto path = temp_path("periship_case_", name + ".yaml");
   std::ofstream(path) << text;
   return path;
 }

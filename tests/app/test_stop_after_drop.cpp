@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "temp_files.hpp"
 
 using namespace periship::test;
 namespace fs = std::filesystem;
@@ -15,7 +16,7 @@ TEST(StopAfterDrop, WaitsForFracture) {
   // A small beam in three-point bending: the load at the loader rises, then falls to under
   // 30 % of that first peak as the stress wave spreads along the beam, long before any bond
   // breaks (before the fix the run stopped there, after 155 steps with no damage).
-  const auto file = fs::temp_directory_path() / ("periship_case_stop_" + std::to_string(getpid()) + ".yaml");
+  const auto file = periship::test::temp_path("periship_case_stop_", "case.yaml");
   std::ofstream(file) << R"(name: stop_after_drop
 bodies:
   - shape: box

@@ -43,7 +43,9 @@ TEST_P(HardCase, StaysStableAndPhysical) {
   EXPECT_GE(damage, 0.0);
   EXPECT_LE(damage, 1.0);
   EXPECT_GT(summary_value(dir, "ice_force_peak_N.total"), 0.0) << "the case must bring hull and ice into contact";
-  if (sleeping) EXPECT_GE(summary_value(dir, "sleeps"), 1.0) << "floes must sleep for the variant to test them";
+  if (sleeping) {
+    EXPECT_GE(summary_value(dir, "sleeps"), 1.0) << "floes must sleep for the variant to test them";
+  }
   if (name == "overlap_start") {
     // How the overlap was resolved: the points the bow started inside were cut away (said on
     // stderr and counted), and none is inside the hull at the end.

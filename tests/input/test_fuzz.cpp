@@ -21,6 +21,7 @@
 #include "ship/mesh_io_stl.hpp"
 #include "ship/mesh_validation.hpp"
 #include "ship/wigley_hull.hpp"
+#include "temp_files.hpp"
 
 using namespace periship;
 namespace fs = std::filesystem;
@@ -42,7 +43,7 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("periship_fuzz_" + std::to_string(getpid()) + "_" + name); }
+fs::path temp(const std::string& name) { return periship::test::temp_path("periship_fuzz_", name); }
 
 enum class Kind { Case, Stl, Obj };
 

@@ -16,13 +16,14 @@
 #include "ship/mesh_limits.hpp"
 #include "ship/mesh_validation.hpp"
 #include "ship/wigley_hull.hpp"
+#include "temp_files.hpp"
 
 using namespace periship::ship;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("periship_hull_" + std::to_string(getpid()) + "_" + name); }
+fs::path temp(const std::string& name) { return periship::test::temp_path("periship_hull_", name); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

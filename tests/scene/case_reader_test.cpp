@@ -10,6 +10,7 @@
 #include <string>
 
 #include <unistd.h>  // getpid: a temp file name unique to this run
+#include "temp_files.hpp"
 
 namespace periship::scene {
 namespace {
@@ -270,8 +271,7 @@ TEST(CaseReader, SyntaxErrorsAndBadRoots) {
 TEST(CaseReader, LoadFile) {
   EXPECT_EQ(error_of([] { Section::load_file("/nonexistent/dir/case.yaml"); }),
             "/nonexistent/dir/case.yaml: cannot open case file: No such file or directory");
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("periship_case_reader_test_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = periship::test::temp_path("periship_case_reader_test_", "case.yaml");
   {
     std::ofstream out(path);
     out << "# comment\nsolver:\n  dt: 2 ms\n  dtt: 1\n";

@@ -13,6 +13,7 @@
 #include "ship/mesh_validation.hpp"
 #include "ship/parametric_hull.hpp"
 #include "tolerance.hpp"
+#include "temp_files.hpp"
 
 using namespace periship::ship;
 using periship::test::near_rel;
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("periship_mesh_" + std::to_string(getpid()) + "_" + name); }
+fs::path temp(const std::string& name) { return periship::test::temp_path("periship_mesh_", name); }
 
 Hydrostatics level(const HullMesh& m, double draft) {
   Pose p;

@@ -15,6 +15,7 @@
 #include "ship/mesh_io_stl.hpp"
 #include "ship/parametric_hull.hpp"
 #include "tolerance.hpp"
+#include "temp_files.hpp"
 
 using namespace periship;
 using periship::test::near_rel;
@@ -41,7 +42,7 @@ std::vector<double> history(const std::filesystem::path& dir, const std::string&
 }
 
 std::string write_case(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("periship_ship_" + std::to_string(getpid()) + "_" + name + ".yaml");
+  const auto path = test::temp_path("periship_ship_", name + ".yaml");
   std::ofstream(path) << text;
   return path.string();
 }
@@ -106,10 +107,12 @@ TEST(ShipCase, BowSegmentAndGyrationRadiiThroughTheScene) {
 }
 
 TEST(ShipCase, FileHullGivesTheSameShipAsTheGeneratedOne) {
-  ship::write_stl_binary(ship::container_hull(ship::ContainerHullParams::table1(4.3671, 0.05)),
-                         std::filesystem::temp_directory_path() / ("periship_ship_hull_" + std::to_string(getpid()) + ".stl"));
-  const std::string file_case = "ship:\n  hull: {kind: file, path: periship_ship_hull.stl}\n  draft: 0.2050638260869565 m\n"
-                                "  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
+  // The case names the file this process wrote (beside the case, in the temp folder): a fixed
+  // name once read a stale file an earlier run had left, and failed on a clean machine.
+  const auto hull = test::temp_path("periship_ship_hull_", "hull.stl");
+  ship::write_stl_binary(ship::container_hull(ship::ContainerHullParams::table1(4.3671, 0.05)), hull);
+  const std::string file_case = "ship:\n  hull: {kind: file, path: " + hull.filename().string() +
+                                "}\n  draft: 0.2050638260869565 m\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
   const std::string gen_case = "ship:\n  hull: {kind: container, triangle_size: 50 mm}\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
   const auto a = ship::derive_ship(*scene::read_scene(write_case("file", file_case), {}).ship);
   const auto b = ship::derive_ship(*scene::read_scene_string(gen_case, "gen.yaml", {}).ship);
@@ -140,14 +143,14 @@ TEST(ShipCase, InputErrorsNameFileLineAndKey) {
 }
 
 TEST(ShipCase, BrokenHullFileExitsWithCode2AndSaysWhere) {
-  const auto dir = std::filesystem::temp_directory_path();
-  std::ofstream(dir / "periship_ship_hole.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
-                                                    "f 1 3 2\nf 1 4 3\nf 1 2 5\nf 2 3 5\nf 3 4 5\n";
-  const std::string c = write_case("hole", "ship:\n  hull:\n    kind: file\n    path: periship_ship_hole.obj\n  draft: 0.2 m\n"
-                                           "  speed: 1 m/s\nsolver: {end_time: 1 s}\n");
+  const auto hole = test::temp_path("periship_ship_hole_", "hole.obj");
+  std::ofstream(hole) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
+                         "f 1 3 2\nf 1 4 3\nf 1 2 5\nf 2 3 5\nf 3 4 5\n";
+  const std::string c = write_case("hole", "ship:\n  hull:\n    kind: file\n    path: " + hole.filename().string() +
+                                           "\n  draft: 0.2 m\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n");
   const test::Outcome o = test::run_periship("run " + c + " --out " + test::fresh_dir("hole").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find("_hole.yaml:4: key 'ship.hull.path': bad hull mesh: periship_ship_hole.obj:"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("_hole.yaml:4: key 'ship.hull.path': bad hull mesh: " + hole.filename().string() + ":"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("not closed (a hole)"), std::string::npos) << o.output;
   const test::Outcome missing = test::run_periship("check " + write_case("missing", "ship:\n  hull: {kind: file, path: nothing.stl}\n  draft: 1 m\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n"));
   EXPECT_EQ(missing.exit_code, 2);
