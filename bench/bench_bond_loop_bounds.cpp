@@ -1,9 +1,9 @@
 // How much faster any rewrite of the bond loop's arithmetic could make it, on the paper's
 // field (51,200 points, 47 directed bonds a point, docs/performance.md "Session 8"): the
 // production loop against two loops that are not the model, only bounds:
-//  - full_groups: the same arithmetic over each point's bonds in whole groups of 8 only (its
-//    remainder of 0-7 bonds, which the compiler does one at a time, left out), counted by the
-//    bonds it does: the rate with no per-point remainder;
+//  - full_groups: the production loop itself on families cut to whole groups of 8 bonds (each
+//    point's remainder of 0-7 bonds, which the compiler does one at a time, left out),
+//    counted by the bonds it does: the rate with no per-point remainder;
 //  - positions_only: reads each neighbour's position and the bond's stiffness and sums
 //    stiffness x |xi|^2, no square root, division or fracture test: the rate of the gathers
 //    and streams alone, a floor no arithmetic change can pass.
@@ -14,10 +14,8 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include <cmath>
-#include <limits>
-
 #include "app/model.hpp"
+#include "peri/bond_forces.hpp"
 #include "scene/scene.hpp"
 
 using namespace periship;
@@ -45,62 +43,46 @@ Field& field() {
   return f;
 }
 
-enum class Variant { FullGroups, PositionsOnly };
+// Each point's first bonds in whole groups of 8, as a family of their own.
+peri::Bonds whole_groups_of(const peri::Bonds& b) {
+  peri::Bonds out;
+  out.offset.push_back(0);
+  for (std::size_t i = 0; i < b.points(); ++i) {
+    const std::int64_t first = b.offset[i], keep = (b.offset[i + 1] - first) & ~std::int64_t{7};
+    for (std::int64_t k = first; k < first + keep; ++k) {
+      out.neighbour.push_back(b.neighbour[k]);
+      out.length.push_back(b.length[k]);
+      out.stiffness.push_back(b.stiffness[k]);
+    }
+    out.offset.push_back(static_cast<std::int64_t>(out.neighbour.size()));
+  }
+  return out;
+}
 
-// Returns the bonds done; `breaking` counts the points with a bond past its limit (none here),
-// which keeps the fracture test's result in use.
-template <Variant V>
-double bound_loop(peri::Solid& s, double& breaking) {
+// Reads each neighbour's position and the bond's stiffness and sums stiffness x |xi|^2.
+void positions_only(peri::Solid& s) {
   auto& p = s.points;
   const auto& b = s.bonds;
-  const auto& law = s.material.law;
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict z = p.z.data();
   double* __restrict fx = p.fx.data();
-  double* __restrict fy = p.fy.data();
-  double* __restrict fz = p.fz.data();
   const std::int64_t* __restrict offset = b.offset.data();
   const std::int32_t* __restrict nbr = b.neighbour.data();
-  const double* __restrict length = b.length.data();
   const peri::BondStiffness* __restrict stiffness = b.stiffness.data();
   const auto n = static_cast<std::int64_t>(p.size());
-  double done = 0, broke = 0;
-#pragma omp parallel for schedule(static) reduction(+ : done, broke)
+#pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], zi = z[i];
-    double sx = 0, sy = 0, sz = 0, worst = -std::numeric_limits<double>::infinity();
-    const std::int64_t first = offset[i];
-    const std::int64_t last = V == Variant::FullGroups ? first + ((offset[i + 1] - first) & ~std::int64_t{7}) : offset[i + 1];
-#pragma omp simd reduction(+ : sx, sy, sz) reduction(max : worst)
-    for (std::int64_t k = first; k < last; ++k) {
+    double sum = 0;
+#pragma omp simd reduction(+ : sum)
+    for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
       const std::int32_t j = nbr[k];
       const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if constexpr (V == Variant::PositionsOnly) {
-        sx += stiffness[k] * r2;
-      } else {  // the production loop's body (peri/bond_forces.hpp)
-        const double r = std::sqrt(r2);
-        const double s_ = (r - length[k]) / length[k];
-        double kb = stiffness[k];
-        const double over = law.excess(s_);
-        const double live_over = kb != 0.0 ? over : -std::numeric_limits<double>::infinity();
-        kb = over > 0.0 ? 0.0 : kb;
-        worst = live_over > worst ? live_over : worst;
-        const double f = law.force(s_, kb) / r;
-        sx += f * dx;
-        sy += f * dy;
-        sz += f * dz;
-      }
+      sum += stiffness[k] * (dx * dx + dy * dy + dz * dz);
     }
-    done += static_cast<double>(last - first);
-    broke += worst > 0.0 ? 1.0 : 0.0;
-    fx[i] = sx;
-    fy[i] = sy;
-    fz[i] = sz;
+    fx[i] = sum;
   }
-  breaking = broke;
-  return done;
 }
 
 void BM_Production(benchmark::State& state) {
@@ -114,22 +96,32 @@ void BM_Production(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(m.solid.bonds.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-template <Variant V>
-void BM_Bound(benchmark::State& state) {
+void BM_FullGroups(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  auto& m = field().m;
-  double done = 0, breaking = 0;
+  auto& solid = field().m.solid;
+  peri::Bonds groups = whole_groups_of(solid.bonds);
   for (auto _ : state) {
-    done = bound_loop<V>(m.solid, breaking);
+    peri::compute_bond_forces<true>(solid.material.law, solid.points, groups);
     benchmark::ClobberMemory();
   }
-  state.counters["bond_updates_per_s"] = benchmark::Counter(done, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["breaking_points"] = breaking;
+  state.counters["bond_updates_per_s"] =
+      benchmark::Counter(static_cast<double>(groups.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_PositionsOnly(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto& solid = field().m.solid;
+  for (auto _ : state) {
+    positions_only(solid);
+    benchmark::ClobberMemory();
+  }
+  state.counters["bond_updates_per_s"] =
+      benchmark::Counter(static_cast<double>(solid.bonds.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 }  // namespace
 
 BENCHMARK(BM_Production)->Name("BondLoopBound/production")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
-BENCHMARK(BM_Bound<Variant::FullGroups>)->Name("BondLoopBound/full_groups")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
-BENCHMARK(BM_Bound<Variant::PositionsOnly>)->Name("BondLoopBound/positions_only")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
+BENCHMARK(BM_FullGroups)->Name("BondLoopBound/full_groups")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
+BENCHMARK(BM_PositionsOnly)->Name("BondLoopBound/positions_only")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
 BENCHMARK_MAIN();

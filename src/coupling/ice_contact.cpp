@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -126,8 +127,7 @@ void IceContact::list_points() {
     if (offset_[i + 1] > offset_[i]) listed_.push_back(static_cast<std::int32_t>(i));
 }
 
-bool IceContact::needs_rebuild(const peri::Particles& p,
-                               const std::vector<std::pair<std::int32_t, std::int32_t>>* ranges) const {
+bool IceContact::needs_rebuild(const peri::Particles& p, const peri::PointRanges* ranges) const {
   if (x_built_.size() != p.size()) return true;
   const double limit = 0.5 * options_.skin_factor * *std::min_element(p.spacing.begin(), p.spacing.end());
   const double limit2 = limit * limit;
@@ -146,18 +146,11 @@ bool IceContact::needs_rebuild(const peri::Particles& p,
     }
     return far;
   };
-  int far = 0;
-  if (!ranges) {
-    const auto n = static_cast<std::int64_t>(p.size());
-    const int threads = omp_get_max_threads();
-#pragma omp parallel for reduction(| : far) schedule(static)
-    for (int t = 0; t < threads; ++t) far |= moved_far(n * t / threads, n * (t + 1) / threads);
-  } else {
-    const auto count = static_cast<std::int64_t>(ranges->size());
-#pragma omp parallel for reduction(| : far) schedule(static)
-    for (std::int64_t r = 0; r < count; ++r) far |= moved_far((*ranges)[r].first, (*ranges)[r].second);
-  }
-  return far != 0;
+  std::atomic<bool> far{false};
+  peri::for_each_range(static_cast<std::int64_t>(p.size()), ranges, [&](std::int64_t first, std::int64_t last) {
+    if (moved_far(first, last)) far.store(true, std::memory_order_relaxed);
+  });
+  return far.load();
 }
 
 void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b, const peri::Solid::ActivePoints& active) {
@@ -165,16 +158,14 @@ void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b, const peri
     add_forces(p, b);
     return;
   }
-  const bool all = test_all_ || active.sleeper_moves != sleeper_moves_seen_;
+  const bool all = active.sleeper_moves != sleeper_moves_seen_;
   if (needs_rebuild(p, all ? nullptr : &active.awake_ranges)) rebuild(p, b);
-  test_all_ = false;
   sleeper_moves_seen_ = active.sleeper_moves;
   add_listed_forces(p, active.awake_points());
 }
 
 void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which) {
   if (needs_rebuild(p, nullptr)) rebuild(p, b);
-  test_all_ = false;
   add_listed_forces(p, which);
 }
 

@@ -15,7 +15,6 @@
 // close: an intact bond (length >= dx) is longer than dx (1 - s0c), i.e. dx (1 - s0c - 0.9)
 // = 0.097 dx beyond the contact distance; the default skin is 0.09 dx (checked at set-up).
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "peri/bonds.hpp"
@@ -97,7 +96,7 @@ class IceContact {
     list_points();
     // Every point, as after a move of the sleeping floes: the same answer the run would give
     // (since the last full test only the awake points moved, or it was this test itself).
-    test_all_ = true;
+    sleeper_moves_seen_ = kMovesUnknown;
   }
 
   // Stiffness (N/m^4, as in the stable-step sum) that contacts can add to point i: a budget
@@ -127,7 +126,7 @@ class IceContact {
  private:
   void rebuild(const peri::Particles& p, const peri::Bonds& b);
   // ranges: the points that may have moved since the last full test (null: all of them).
-  bool needs_rebuild(const peri::Particles& p, const std::vector<std::pair<std::int32_t, std::int32_t>>* ranges) const;
+  bool needs_rebuild(const peri::Particles& p, const peri::PointRanges* ranges) const;
   void list_points();  // listed_ from offset_
   // The forces of the listed pairs of two points `which` visits.
   void add_listed_forces(peri::Particles& p, peri::PointFilter which) const;
@@ -139,8 +138,10 @@ class IceContact {
   std::vector<double> x_built_, y_built_, z_built_;  // positions at the last build
   std::vector<std::int32_t> listed_;  // the points with at least one candidate, ascending
   std::int64_t rebuilds_ = 0;
-  bool test_all_ = true;  // the next rebuild test reads every point, not only the awake ones
-  std::uint64_t sleeper_moves_seen_ = 0;  // ActivePoints::sleeper_moves at the last call
+  // ActivePoints::sleeper_moves at the last call; when the count differs, the rebuild test
+  // reads every point. kMovesUnknown (after a restore) differs from any count.
+  static constexpr std::uint64_t kMovesUnknown = ~std::uint64_t{0};
+  std::uint64_t sleeper_moves_seen_ = 0;
 };
 
 }  // namespace periship::coupling

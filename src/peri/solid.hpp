@@ -2,29 +2,15 @@
 // A peridynamic solid: its points, their bonds, the material and the modelling options.
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "peri/bond_forces.hpp"
 #include "peri/bonds.hpp"
 #include "peri/material.hpp"
 #include "peri/particles.hpp"
+#include "peri/point_ranges.hpp"
 
 namespace periship::peri {
-
-// Ranges [first, last) of consecutive indices that together hold exactly the ascending
-// list `sorted`, each at most max_length long.
-inline std::vector<std::pair<std::int32_t, std::int32_t>> ranges_of(const std::vector<std::int32_t>& sorted,
-                                                                     std::int32_t max_length) {
-  std::vector<std::pair<std::int32_t, std::int32_t>> r;
-  for (const std::int32_t i : sorted) {
-    if (!r.empty() && r.back().second == i && i - r.back().first < max_length)
-      r.back().second = i + 1;
-    else
-      r.emplace_back(i, i + 1);
-  }
-  return r;
-}
 
 struct Solid {
   Particles points;
@@ -45,7 +31,7 @@ struct Solid {
     // kMaxRange long so that threads can share them out evenly. A floe's points are
     // consecutive, so there are about as many ranges as awake pieces.
     static constexpr std::int32_t kMaxRange = 1024;
-    std::vector<std::pair<std::int32_t, std::int32_t>> awake_ranges;  // ranges_of(awake, kMaxRange)
+    PointRanges awake_ranges;  // ranges_of(awake, kMaxRange)
     std::vector<std::uint8_t> asleep_flag;  // per point while some_asleep, else empty
     // Bumped whenever sleeping points move (the sleeping floes catch up only at decisions), so
     // a pass that follows only the awake points' motion (the ice-ice list's rebuild test)

@@ -1,7 +1,5 @@
 #include "peri/verlet.hpp"
 
-#include <omp.h>
-
 namespace periship::peri {
 
 VerletIntegrator::VerletIntegrator(Solid& solid, const std::vector<BoundaryCondition>& bcs)
@@ -39,17 +37,7 @@ namespace {
 // over the ranges).
 template <class Pass>
 void over_awake(const Particles& p, const Solid::ActivePoints& active, Pass pass) {
-  if (!active.some_asleep) {
-    const auto n = static_cast<std::int64_t>(p.size());
-    const int threads = omp_get_max_threads();
-#pragma omp parallel for schedule(static)
-    for (int t = 0; t < threads; ++t) pass(n * t / threads, n * (t + 1) / threads);
-    return;
-  }
-  const auto& ranges = active.awake_ranges;
-  const auto count = static_cast<std::int64_t>(ranges.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t r = 0; r < count; ++r) pass(ranges[r].first, ranges[r].second);
+  for_each_range(static_cast<std::int64_t>(p.size()), active.some_asleep ? &active.awake_ranges : nullptr, pass);
 }
 // u += c w, component by component, over the points [first, last).
 void add_scaled(double* __restrict ux, double* __restrict uy, double* __restrict uz, const double* __restrict wx,
