@@ -1,18 +1,22 @@
-// How much faster any rewrite of the bond loop's arithmetic could make it, on the paper's
-// field (51,200 points, 47 directed bonds a point, docs/performance.md "Session 8"): the
-// production loop against two loops that are not the model, only bounds:
-//  - full_groups: the production loop itself on families cut to whole groups of 8 bonds (each
-//    point's remainder of 0-7 bonds, which the compiler does one at a time, left out),
-//    counted by the bonds it does: the rate with no per-point remainder;
-//  - positions_only: reads each neighbour's position and the bond's stiffness and sums
-//    stiffness x |xi|^2, no square root, division or fracture test: the rate of the gathers
-//    and streams alone, a floor no arithmetic change can pass.
+// The bond loop against what it replaced and against a bound, on the paper's field (51,200
+// points, 47 directed bonds a point; docs/performance.md, sessions 8 and 9):
+//  - production: the sliced loop (peri/bond_forces.hpp; AVX2 where the build has it);
+//  - slices_one_at_a_time: the same layout and arithmetic one bond at a time (the loop on a
+//    machine without AVX2, and the reference the tests hold the vector loop to);
+//  - rows: the loop of session 8, on each point's bonds as one row (the old layout), which
+//    vectorised over the bonds of one point and did each point's remainder of 0-3 bonds one
+//    at a time;
+//  - positions_only: reads each bond's neighbour position and stiffness and sums
+//    stiffness x |xi|^2, no square root, division or fracture test: a floor for the gathers.
 // Rates in directed bond updates per second (one thread, then two); the machine drifts, so
 // interleave repetitions and read the medians:
 //   ./build/bench/bench_bond_loop_bounds --benchmark_counters_tabular=true
 //       --benchmark_repetitions=6 --benchmark_enable_random_interleaving=true
 #include <benchmark/benchmark.h>
 #include <omp.h>
+
+#include <cstdlib>
+#include <limits>
 
 #include "app/model.hpp"
 #include "peri/bond_forces.hpp"
@@ -43,23 +47,66 @@ Field& field() {
   return f;
 }
 
-// Each point's first bonds in whole groups of 8, as a family of their own.
-peri::Bonds whole_groups_of(const peri::Bonds& b) {
-  peri::Bonds out;
-  out.offset.push_back(0);
-  for (std::size_t i = 0; i < b.points(); ++i) {
-    const std::int64_t first = b.offset[i], keep = (b.offset[i + 1] - first) & ~std::int64_t{7};
-    for (std::int64_t k = first; k < first + keep; ++k) {
-      out.neighbour.push_back(b.neighbour[k]);
-      out.length.push_back(b.length[k]);
-      out.stiffness.push_back(b.stiffness[k]);
+// The bonds as rows, point after point (session 8's layout).
+struct Rows {
+  std::vector<std::int64_t> offset{0};
+  std::vector<std::int32_t> neighbour;
+  std::vector<double> length;
+  std::vector<peri::BondStiffness> stiffness;
+  explicit Rows(const peri::Bonds& b) {
+    for (std::size_t i = 0; i < b.points(); ++i) {
+      for (const std::int64_t k : b.of(i)) {
+        neighbour.push_back(b.neighbour[k]);
+        length.push_back(b.length[k]);
+        stiffness.push_back(b.stiffness[k]);
+      }
+      offset.push_back(static_cast<std::int64_t>(neighbour.size()));
     }
-    out.offset.push_back(static_cast<std::int64_t>(out.neighbour.size()));
   }
-  return out;
+};
+
+// Session 8's production loop (fracture test kept, breaking left out: nothing breaks here).
+void rows_loop(const peri::PmbLaw& law, peri::Particles& p, const Rows& b) {
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict z = p.z.data();
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict fz = p.fz.data();
+  const std::int64_t* __restrict offset = b.offset.data();
+  const std::int32_t* __restrict nbr = b.neighbour.data();
+  const double* __restrict length = b.length.data();
+  const peri::BondStiffness* __restrict stiffness = b.stiffness.data();
+  const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double xi = x[i], yi = y[i], zi = z[i];
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    double worst = -std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(+ : sx, sy, sz) reduction(max : worst)
+    for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const std::int32_t j = nbr[k];
+      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double s = (r - length[k]) / length[k];
+      double kb = stiffness[k];
+      const double over = law.excess(s);
+      const double live_over = kb != 0.0 ? over : -std::numeric_limits<double>::infinity();
+      kb = over > 0.0 ? 0.0 : kb;
+      worst = live_over > worst ? live_over : worst;
+      const double f = law.force(s, kb) / r;
+      sx += f * dx;
+      sy += f * dy;
+      sz += f * dz;
+    }
+    fx[i] = sx;
+    fy[i] = sy;
+    fz[i] = sz;
+    if (worst > 0.0) std::abort();  // nothing breaks at this strain; production broke bonds here
+  }
 }
 
-// Reads each neighbour's position and the bond's stiffness and sums stiffness x |xi|^2.
+// Reads each bond's neighbour position and stiffness and sums stiffness x |xi|^2.
 void positions_only(peri::Solid& s) {
   auto& p = s.points;
   const auto& b = s.bonds;
@@ -67,22 +114,28 @@ void positions_only(peri::Solid& s) {
   const double* __restrict y = p.y.data();
   const double* __restrict z = p.z.data();
   double* __restrict fx = p.fx.data();
-  const std::int64_t* __restrict offset = b.offset.data();
   const std::int32_t* __restrict nbr = b.neighbour.data();
   const peri::BondStiffness* __restrict stiffness = b.stiffness.data();
-  const auto n = static_cast<std::int64_t>(p.size());
+  const std::int64_t* __restrict start = b.slice_start.data();
+  const std::int64_t slices = b.slices(), n = static_cast<std::int64_t>(p.size());
+  constexpr std::int64_t W = peri::kSliceWidth;
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const double xi = x[i], yi = y[i], zi = z[i];
-    double sum = 0;
-#pragma omp simd reduction(+ : sum)
-    for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
-      const std::int32_t j = nbr[k];
-      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-      sum += stiffness[k] * (dx * dx + dy * dy + dz * dz);
-    }
-    fx[i] = sum;
+  for (std::int64_t sl = 0; sl < slices; ++sl) {
+    double sum[W] = {};
+    const std::int64_t i0 = std::min(sl * W, n - W);
+    for (std::int64_t k = start[sl]; k < start[sl + 1]; k += W)
+#pragma omp simd
+      for (std::int64_t l = 0; l < W; ++l) {
+        const std::int32_t j = nbr[k + l];
+        const double dx = x[j] - x[i0 + l], dy = y[j] - y[i0 + l], dz = z[j] - z[i0 + l];
+        sum[l] += stiffness[k + l] * (dx * dx + dy * dy + dz * dz);
+      }
+    for (std::int64_t l = 0; l < W && sl * W + l < n; ++l) fx[sl * W + l] = sum[l];
   }
+}
+
+void count(benchmark::State& state, double bonds) {
+  state.counters["bond_updates_per_s"] = benchmark::Counter(bonds, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_Production(benchmark::State& state) {
@@ -92,36 +145,47 @@ void BM_Production(benchmark::State& state) {
     m.solid.compute_bond_forces();
     benchmark::ClobberMemory();
   }
-  state.counters["bond_updates_per_s"] =
-      benchmark::Counter(static_cast<double>(m.solid.bonds.size()), benchmark::Counter::kIsIterationInvariantRate);
+  count(state, static_cast<double>(m.solid.bonds.size()));
 }
 
-void BM_FullGroups(benchmark::State& state) {
+void BM_OneAtATime(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  auto& solid = field().m.solid;
-  peri::Bonds groups = whole_groups_of(solid.bonds);
+  auto& s = field().m.solid;
+  const auto n = static_cast<std::int64_t>(s.points.size());
   for (auto _ : state) {
-    peri::compute_bond_forces<true>(solid.material.law, solid.points, groups);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t sl = 0; sl < s.bonds.slices(); ++sl)
+      peri::bond_forces_of_slice<true>(s.material.law, s.points, s.bonds, sl, peri::lanes_in_slice(sl, n));
     benchmark::ClobberMemory();
   }
-  state.counters["bond_updates_per_s"] =
-      benchmark::Counter(static_cast<double>(groups.size()), benchmark::Counter::kIsIterationInvariantRate);
+  count(state, static_cast<double>(s.bonds.size()));
+}
+
+void BM_Rows(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto& s = field().m.solid;
+  static const Rows rows(s.bonds);
+  for (auto _ : state) {
+    rows_loop(s.material.law, s.points, rows);
+    benchmark::ClobberMemory();
+  }
+  count(state, static_cast<double>(s.bonds.size()));
 }
 
 void BM_PositionsOnly(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  auto& solid = field().m.solid;
+  auto& s = field().m.solid;
   for (auto _ : state) {
-    positions_only(solid);
+    positions_only(s);
     benchmark::ClobberMemory();
   }
-  state.counters["bond_updates_per_s"] =
-      benchmark::Counter(static_cast<double>(solid.bonds.size()), benchmark::Counter::kIsIterationInvariantRate);
+  count(state, static_cast<double>(s.bonds.size()));
 }
 
 }  // namespace
 
 BENCHMARK(BM_Production)->Name("BondLoopBound/production")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
-BENCHMARK(BM_FullGroups)->Name("BondLoopBound/full_groups")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
+BENCHMARK(BM_OneAtATime)->Name("BondLoopBound/slices_one_at_a_time")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
+BENCHMARK(BM_Rows)->Name("BondLoopBound/rows")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
 BENCHMARK(BM_PositionsOnly)->Name("BondLoopBound/positions_only")->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.5);
 BENCHMARK_MAIN();

@@ -59,7 +59,7 @@ std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri:
     double sum_x = 0.0, sum_z = 0.0;
     std::size_t count = 0;
     for (std::size_t i = 0; i < m.solid.points.size(); ++i)
-      for (auto k = b.offset[i]; k < b.offset[i + 1]; ++k)
+      for (const std::int64_t k : b.of(i))
         if (!b.intact(k)) { sum_x += m.solid.points.x0[i]; sum_z += m.solid.points.z0[i]; ++count; }
     first_damage_time_ = t;
     first_damage_load_ = P;

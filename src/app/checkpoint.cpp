@@ -83,8 +83,8 @@ void restore_solid(const io::StateReader& r, peri::Solid& s) {
       {"x", &p.x}, {"y", &p.y}, {"z", &p.z}, {"vx", &p.vx}, {"vy", &p.vy}, {"vz", &p.vz},
       {"fx", &p.fx}, {"fy", &p.fy}, {"fz", &p.fz}};
   for (const auto& [name, v] : arrays) *v = r.doubles(std::string("ice_") + name, n);
-  s.bonds.stiffness = r.floats("bond_stiffness", static_cast<std::int64_t>(s.bonds.size()));
-  s.bonds.length = r.doubles("bond_length", static_cast<std::int64_t>(s.bonds.size()));
+  s.bonds.stiffness = r.floats("bond_stiffness", static_cast<std::int64_t>(s.bonds.slots()));
+  s.bonds.length = r.doubles("bond_length", static_cast<std::int64_t>(s.bonds.slots()));
   for (auto& c : s.bonds.break_count) ++c;  // the stiffnesses changed: caches of them look again
   s.bonds.released_energy = r.doubles("bond_released_energy", static_cast<std::int64_t>(s.bonds.released_energy.size()));
 }

@@ -17,7 +17,7 @@ void memory_summary(io::Json& summary, const Model& m) {
   for (const auto* v : {&p.x0, &p.y0, &p.z0, &p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz, &p.volume, &p.spacing})
     points += bytes(*v);
   points += bytes(p.body);
-  const double bonds = bytes(b.offset) + bytes(b.neighbour) + bytes(b.length) + bytes(b.stiffness) + bytes(b.released_energy) +
+  const double bonds = bytes(b.slice_start) + bytes(b.count) + bytes(b.neighbour) + bytes(b.length) + bytes(b.stiffness) + bytes(b.released_energy) +
                        bytes(b.break_count);
   const double contact = m.ice_contact ? static_cast<double>(m.ice_contact->list_bytes()) : 0.0;
   rusage usage{};

@@ -15,9 +15,16 @@ namespace {
 
 // Whether i and j share an intact bond (i's neighbours are sorted ascending).
 bool intact_bond(const peri::Bonds& b, std::size_t i, std::int32_t j) {
-  const auto first = b.neighbour.begin() + b.offset[i], last = b.neighbour.begin() + b.offset[i + 1];
-  const auto it = std::lower_bound(first, last, j);
-  return it != last && *it == j && b.stiffness[static_cast<std::size_t>(it - b.neighbour.begin())] != 0;
+  const peri::BondSlots bonds = b.of(i);
+  std::int64_t lo = 0, hi = bonds.size();  // binary search for the first neighbour >= j
+  while (lo < hi) {
+    const std::int64_t mid = (lo + hi) / 2;
+    if (b.neighbour[bonds[mid]] < j)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo < bonds.size() && b.neighbour[bonds[lo]] == j && b.stiffness[bonds[lo]] != 0;
 }
 
 }  // namespace

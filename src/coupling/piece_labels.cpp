@@ -17,7 +17,7 @@ std::vector<std::int32_t> pieces_of(const peri::Bonds& b) {
   // bond loop breaks both halves in the same pass, so they agree unless a stretch sits on
   // the limit to the last bit).
   for (std::int32_t i = 0; i < n; ++i)
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+    for (const std::int64_t k : b.of(i)) {
       const std::int32_t j = b.neighbour[k];
       if (!b.intact(k)) continue;
       const std::int32_t ri = find(i), rj = find(j);
@@ -66,7 +66,7 @@ const std::vector<std::int32_t>& PieceLabels::update(const peri::Bonds& b) {
     while (!stack.empty()) {
       const std::int32_t i = stack.back();
       stack.pop_back();
-      for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+      for (const std::int64_t k : b.of(i)) {
         const std::int32_t j = b.neighbour[k];
         if (label_[j] < 0 && b.intact(k)) {
           label_[j] = l;

@@ -38,7 +38,7 @@ void SleepingFloes::rebuild_active(peri::Solid& ice) {
     for (const std::int32_t i : floe.points) a.asleep_flag[i] = 1;
   awake_count_ = a.awake.size();
   std::int64_t bonds = 0;
-  for (const std::int32_t i : a.awake) bonds += ice.bonds.offset[i + 1] - ice.bonds.offset[i];
+  for (const std::int32_t i : a.awake) bonds += ice.bonds.count[i];
   awake_bonds_ = static_cast<double>(bonds);
 }
 
@@ -49,11 +49,12 @@ void SleepingFloes::wake(std::size_t f, peri::Solid& ice) {
   for (const std::int32_t i : floe.points) {
     floe_of_[i] = -1;
     quiet_[i] = 0;
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+    for (const std::int64_t k : b.of(i)) {
       if (!b.intact(k)) continue;
       const std::int32_t j = b.neighbour[k];
-      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
-      b.length[k] = std::sqrt(dx * dx + dy * dy + dz * dz);  // the same from both ends
+      // The bond loop's own arithmetic, so the piece wakes with stretch 0 to the bit (and the
+      // same length from both ends).
+      b.length[k] = peri::bond_distance(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]);
     }
   }
   if (f + 1 != floes_.size()) {

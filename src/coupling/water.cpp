@@ -46,14 +46,14 @@ WaterForces::WaterForces(const peri::Particles& p, const peri::Bonds& b, const W
   face_bond_.assign(n, {kNoFace, kNoFace, kNoFace, kNoFace, kNoFace, kNoFace});
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = p.spacing[i];
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(b.neighbour[k]);
+    const peri::BondSlots bonds = b.of(i);
+    for (std::int64_t local = 0; local < bonds.size(); ++local) {
+      const auto j = static_cast<std::size_t>(b.neighbour[bonds[local]]);
       const double xi[3] = {p.x0[j] - p.x0[i], p.y0[j] - p.y0[i], p.z0[j] - p.z0[i]};
       for (int f = 0; f < 6; ++f) {
         const int a = kFaces[f].axis;
         const bool along = std::abs(xi[a] - kFaces[f].sign * dx) < 1e-6 * dx &&
                            std::abs(xi[(a + 1) % 3]) < 1e-6 * dx && std::abs(xi[(a + 2) % 3]) < 1e-6 * dx;
-        const std::int64_t local = k - b.offset[i];
         if (along && local < kNoFace) face_bond_[i][f] = static_cast<std::uint16_t>(local);
       }
     }
@@ -68,7 +68,7 @@ std::uint8_t WaterForces::exposed_faces(const peri::Bonds& b, std::size_t i) con
   const auto& faces = face_bond_[i];
   std::uint8_t mask = 0;
   for (int f = 0; f < 6; ++f)
-    if (faces[f] == kNoFace || b.stiffness[b.offset[i] + faces[f]] == 0) mask |= static_cast<std::uint8_t>(1u << f);
+    if (faces[f] == kNoFace || b.stiffness[b.of(i)[faces[f]]] == 0) mask |= static_cast<std::uint8_t>(1u << f);
   return mask;
 }
 

@@ -1,16 +1,28 @@
 #pragma once
 // The bond loop: the heart of the cost (DESIGN.md). Each point gathers the forces of its own
 // bonds, so no two threads write one point and the sum order never depends on the thread
-// count. The inner loop is branch-free over flat arrays so that `omp simd` vectorises it.
+// count. The loop takes a slice of four points at a time (bonds.hpp): with AVX2 one vector
+// lane per point, so the bonds' arrays are read as whole vectors and no point has a
+// remainder (bond_slices_avx2.hpp); elsewhere the same arithmetic one bond at a time.
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "peri/bonds.hpp"
 #include "peri/particles.hpp"
+#include "peri/pmb_law.hpp"
 
 namespace periship::peri {
+
+// Current length of a bond from its components, with the fused operations of the vector
+// loop, so every pass that must agree with it to the bit (the breaking below) computes it so.
+inline double bond_distance(double dx, double dy, double dz) { return std::sqrt(std::fma(dz, dz, std::fma(dy, dy, dx * dx))); }
+// The divisor of the force along the bond, f / r: a padding slot has r = 0 and stiffness 0,
+// and dividing by the least normal double keeps its force an exact zero (a real bond's r is
+// never that small).
+inline double force_divisor(double r) { return r > std::numeric_limits<double>::min() ? r : std::numeric_limits<double>::min(); }
 
 // Sets the stiffness of the bonds of point i that the law breaks to 0, with the same
 // arithmetic as the bond loop, so exactly the bonds it left out of its sum break (eq 8).
@@ -18,10 +30,9 @@ namespace periship::peri {
 template <class Law>
 [[gnu::noinline]] void break_bonds_of_point(const Law& law, const Particles& p, Bonds& b, std::int64_t i) {
   if (!b.break_count.empty()) ++b.break_count[i];
-  for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+  for (const std::int64_t k : b.of(static_cast<std::size_t>(i))) {
     const std::int32_t j = b.neighbour[k];
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
-    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double r = bond_distance(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]);
     const double s = (r - b.length[k]) / b.length[k];
     if (b.stiffness[k] != 0 && law.breaks(s)) {
       if (!b.released_energy.empty()) b.released_energy[i] += 0.5 * p.volume[i] * law.energy(s, b.stiffness[k], b.length[k]);
@@ -30,64 +41,75 @@ template <class Law>
   }
 }
 
-// Overwrites p.fx/fy/fz with the bond force density on the points point_of(0 .. count-1)
-// (eq 1, first term). With Fracture, a bond whose stretch leaves [-s0c, s0t] gets stiffness 0
-// for ever (eq 8). point_of is the identity for the whole solid (inlined away) or a list of
-// the awake points when floes sleep (coupling/sleeping_floes.hpp).
-template <bool Fracture, class Law, class PointOf>
-void compute_bond_forces_over(const Law& law, Particles& p, Bonds& b, std::int64_t count, PointOf point_of) {
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict z = p.z.data();
-  double* __restrict fx = p.fx.data();
-  double* __restrict fy = p.fy.data();
-  double* __restrict fz = p.fz.data();
-  const std::int64_t* __restrict offset = b.offset.data();
-  const std::int32_t* __restrict nbr = b.neighbour.data();
-  const double* __restrict length = b.length.data();
-  const BondStiffness* __restrict stiffness = b.stiffness.data();
-#pragma omp parallel for schedule(static)
-  for (std::int64_t a = 0; a < count; ++a) {
-    const std::int64_t i = point_of(a);
-    const double xi = x[i], yi = y[i], zi = z[i];
+// One slice, one bond at a time: the lanes (bit l: point first + l) it keeps get their force
+// density overwritten. Any law and any machine; the reference for the vector loop.
+template <bool Fracture, class Law>
+void bond_forces_of_slice(const Law& law, Particles& p, Bonds& b, std::int64_t slice, unsigned lanes) {
+  for (std::int64_t l = 0; l < kSliceWidth; ++l) {
+    if (!((lanes >> l) & 1u)) continue;
+    const std::int64_t i = slice * kSliceWidth + l;
+    const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
     double sx = 0.0, sy = 0.0, sz = 0.0;
-    // Largest excess of a stretch over its limit among the point's intact bonds: > 0 if one
-    // breaks now. Bonds broken earlier are left out, or a cracked point would be rescanned
-    // every step.
-    double worst = -std::numeric_limits<double>::infinity();
-#pragma omp simd reduction(+ : sx, sy, sz) reduction(max : worst)
-    for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) {
-      const std::int32_t j = nbr[k];
-      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double s = (r - length[k]) / length[k];  // eq 5
-      double kb = stiffness[k];
+    bool breaks = false;
+    // Padding slots past the point's count would add exact zeros: left out.
+    for (const std::int64_t k : b.of(static_cast<std::size_t>(i))) {
+      const std::int32_t j = b.neighbour[k];
+      const double dx = p.x[j] - xi, dy = p.y[j] - yi, dz = p.z[j] - zi;
+      const double r = bond_distance(dx, dy, dz);
+      const double s = (r - b.length[k]) / b.length[k];  // eq 5
+      double kb = b.stiffness[k];
       if constexpr (Fracture) {
-        // No store here: a breaking bond only drops out of this sum. The loop streams its
-        // arrays read-only; the rare points with a breaking bond are written after it.
-        const double over = law.excess(s);
-        const double live_over = kb != 0.0 ? over : -std::numeric_limits<double>::infinity();
-        kb = over > 0.0 ? 0.0 : kb;
-        worst = live_over > worst ? live_over : worst;
+        // A breaking bond only drops out of this sum; break_bonds_of_point writes it after.
+        if (kb != 0.0 && law.excess(s) > 0.0) {
+          breaks = true;
+          kb = 0.0;
+        }
       }
-      const double f = law.force(s, kb) / r;  // along the unit deformed bond (dx, dy, dz) / r
-      sx += f * dx;
-      sy += f * dy;
-      sz += f * dz;
+      const double f = law.force(s, kb) / force_divisor(r);  // along the unit deformed bond
+      sx = std::fma(f, dx, sx);
+      sy = std::fma(f, dy, sy);
+      sz = std::fma(f, dz, sz);
     }
-    if constexpr (Fracture) {
-      if (worst > 0.0) break_bonds_of_point(law, p, b, i);
-    }
-    fx[i] = sx;
-    fy[i] = sy;
-    fz[i] = sz;
+    if (breaks) break_bonds_of_point(law, p, b, i);
+    p.fx[i] = sx;
+    p.fy[i] = sy;
+    p.fz[i] = sz;
   }
+}
+
+}  // namespace periship::peri
+
+#include "peri/bond_slices_avx2.hpp"
+
+namespace periship::peri {
+
+// Overwrites p.fx/fy/fz with the bond force density (eq 1, first term) on the points of
+// slices slice_of(0 .. count-1), the lanes lanes_of(a) of each. With Fracture, a bond whose
+// stretch leaves [-s0c, s0t] gets stiffness 0 for ever (eq 8).
+template <bool Fracture, class Law, class SliceOf, class LanesOf>
+void compute_bond_forces_over(const Law& law, Particles& p, Bonds& b, std::int64_t count, SliceOf slice_of, LanesOf lanes_of) {
+#if PERISHIP_BOND_SLICES_AVX2
+  if constexpr (std::is_same_v<Law, PmbLaw>) {
+    bond_forces_avx2<Fracture>(law, p, b, count, slice_of, lanes_of);
+    return;
+  }
+#endif
+#pragma omp parallel for schedule(static)
+  for (std::int64_t a = 0; a < count; ++a) bond_forces_of_slice<Fracture>(law, p, b, slice_of(a), lanes_of(a));
+}
+
+// The lanes of slice s that hold points (all but in a last, partial slice).
+inline unsigned lanes_in_slice(std::int64_t s, std::int64_t points) {
+  const std::int64_t real = points - s * kSliceWidth;
+  return real >= kSliceWidth ? (1u << kSliceWidth) - 1u : (1u << real) - 1u;
 }
 
 // Every point; the number of bond updates is bonds.size().
 template <bool Fracture, class Law>
 void compute_bond_forces(const Law& law, Particles& p, Bonds& b) {
-  compute_bond_forces_over<Fracture>(law, p, b, static_cast<std::int64_t>(p.size()), [](std::int64_t a) { return a; });
+  const auto n = static_cast<std::int64_t>(b.points());
+  compute_bond_forces_over<Fracture>(
+      law, p, b, b.slices(), [](std::int64_t a) { return a; }, [n](std::int64_t a) { return lanes_in_slice(a, n); });
 }
 
 template <class Law>
@@ -98,16 +120,38 @@ void compute_bond_forces(const Law& law, Particles& p, Bonds& b, bool fracture) 
     compute_bond_forces<false>(law, p, b);
 }
 
+// The slices that hold some of the listed points (ascending), each with the lanes it holds.
+struct SliceLanes {
+  std::vector<std::int32_t> slice;
+  std::vector<std::uint8_t> lanes;
+};
+inline void slices_of(const std::vector<std::int32_t>& points, SliceLanes& out) {
+  out.slice.clear();
+  out.lanes.clear();
+  for (const std::int32_t i : points) {
+    const auto s = static_cast<std::int32_t>(i / kSliceWidth);
+    if (out.slice.empty() || out.slice.back() != s) {
+      out.slice.push_back(s);
+      out.lanes.push_back(0);
+    }
+    out.lanes.back() = static_cast<std::uint8_t>(out.lanes.back() | (1u << (i % kSliceWidth)));
+  }
+}
+
 // Only the listed points (ascending); the others' forces are left as they are.
 template <class Law>
 void compute_bond_forces_of(const Law& law, Particles& p, Bonds& b, bool fracture, const std::vector<std::int32_t>& points) {
-  const std::int32_t* list = points.data();
-  const auto count = static_cast<std::int64_t>(points.size());
-  auto point_of = [list](std::int64_t a) { return static_cast<std::int64_t>(list[a]); };
+  thread_local SliceLanes work;  // kept between calls: the awake set changes only at decisions
+  slices_of(points, work);
+  const std::int32_t* slice = work.slice.data();
+  const std::uint8_t* lanes = work.lanes.data();
+  const auto count = static_cast<std::int64_t>(work.slice.size());
+  auto slice_of = [slice](std::int64_t a) { return static_cast<std::int64_t>(slice[a]); };
+  auto lanes_of = [lanes](std::int64_t a) { return static_cast<unsigned>(lanes[a]); };
   if (fracture)
-    compute_bond_forces_over<true>(law, p, b, count, point_of);
+    compute_bond_forces_over<true>(law, p, b, count, slice_of, lanes_of);
   else
-    compute_bond_forces_over<false>(law, p, b, count, point_of);
+    compute_bond_forces_over<false>(law, p, b, count, slice_of, lanes_of);
 }
 
 }  // namespace periship::peri

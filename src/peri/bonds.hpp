@@ -1,7 +1,16 @@
 #pragma once
-// The bond family of every point as flat arrays (CSR): the bonds of point i are the directed
-// bonds k in [offset[i], offset[i+1]). Each pair appears once from each end, so forces can be
-// gathered per point without atomics and results do not depend on the thread count.
+// The bond family of every point, in flat arrays laid out for the bond loop (DESIGN.md). Each
+// pair appears once from each end, so forces can be gathered per point without atomics and
+// results do not depend on the thread count.
+//
+// Layout: sliced rows (SELL-4, Kreutzer et al. 2014, SIAM J Sci Comput 36(5)). The points go
+// in slices of kSliceWidth consecutive indices; slice s holds slots of kSliceWidth elements,
+// one per point, so the m-th bond of point i is element first(i) + kSliceWidth m. The bond
+// loop then takes four points at once with whole-vector loads of their bonds, and no point
+// has a remainder of odd bonds (docs/performance.md, session 9: 1.7x on this machine). A
+// point with fewer bonds than its slice's widest has padding slots past its count: neighbour
+// itself, length 1, stiffness 0, which the loop adds as exact zeros. Readers visit only the
+// real bonds: `for (const std::int64_t k : b.of(i))`, in ascending neighbour index.
 #include <cstdint>
 #include <vector>
 
@@ -16,10 +25,31 @@ namespace periship::peri {
 // volume), so action = reaction stays exact. Lengths and all arithmetic stay double.
 using BondStiffness = float;
 
+inline constexpr std::int64_t kSliceWidth = 4;
+
+// The element indices of one point's bonds: first, first + kSliceWidth, ...
+struct BondSlots {
+  std::int64_t first = 0, count = 0;
+  struct iterator {
+    std::int64_t k;
+    std::int64_t operator*() const { return k; }
+    iterator& operator++() {
+      k += kSliceWidth;
+      return *this;
+    }
+    bool operator!=(const iterator& o) const { return k != o.k; }
+  };
+  iterator begin() const { return {first}; }
+  iterator end() const { return {first + kSliceWidth * count}; }
+  std::int64_t size() const { return count; }
+  std::int64_t operator[](std::int64_t m) const { return first + kSliceWidth * m; }  // the m-th bond
+};
+
 struct Bonds {
-  std::vector<std::int64_t> offset;    // size n + 1
-  std::vector<std::int32_t> neighbour;  // j of directed bond k (i -> j)
-  std::vector<double> length;           // reference length |xi|, m
+  std::vector<std::int64_t> slice_start;  // per slice: its first element; size slices + 1
+  std::vector<std::uint16_t> count;       // per point: its bonds
+  std::vector<std::int32_t> neighbour;    // j of directed bond k (i -> j)
+  std::vector<double> length;             // reference length |xi|, m
   // Bond stiffness k = c * V_j * beta * G, N/m^3 per unit stretch: micromodulus c (eq 7) times
   // the neighbour volume, the partial-volume
   // fraction (Silling & Askari 2005) and the surface correction (Madenci & Oterkus 2014).
@@ -32,11 +62,22 @@ struct Bonds {
   // Per point: how many times some of its bonds broke (bumped once per breaking pass), so a
   // reader that caches which bonds are intact (the water's exposed faces) knows when to look again.
   std::vector<std::uint32_t> break_count;
+  std::int64_t bonds = 0;  // directed bonds, padding not counted
 
-  std::size_t points() const { return offset.empty() ? 0 : offset.size() - 1; }
-  std::size_t size() const { return neighbour.size(); }
-  bool intact(std::size_t k) const { return stiffness[k] != 0.0; }
+  std::size_t points() const { return count.size(); }
+  std::size_t size() const { return static_cast<std::size_t>(bonds); }  // directed bonds
+  std::size_t slots() const { return neighbour.size(); }                 // elements, with padding
+  std::int64_t slices() const { return slice_start.empty() ? 0 : static_cast<std::int64_t>(slice_start.size()) - 1; }
+  BondSlots of(std::size_t i) const {
+    return {slice_start[i / kSliceWidth] + static_cast<std::int64_t>(i % kSliceWidth), count[i]};
+  }
+  bool intact(std::int64_t k) const { return stiffness[k] != 0.0; }
 };
+
+// Lays out bonds listed point by point (the bonds of point i are rows [offset[i], offset[i+1])
+// of the three arrays) in slices. Throws if a point has more than 65,535 bonds.
+Bonds slice_rows(const std::vector<std::int64_t>& offset, const std::vector<std::int32_t>& neighbour,
+                 const std::vector<double>& length, const std::vector<BondStiffness>& stiffness);
 
 struct FamilyOptions {
   double horizon_factor = 3.015;  // delta = m * dx (paper section 4.4)
@@ -70,7 +111,7 @@ inline double bond_volume_fraction(const Particles& p, std::size_t i, std::size_
 // and ADR's fictitious density.
 inline double stiffness_over_length_sum(const Bonds& b, std::size_t i) {
   double sum = 0.0;
-  for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) sum += b.stiffness[k] / b.length[k];
+  for (const std::int64_t k : b.of(i)) sum += b.stiffness[k] / b.length[k];
   return sum;
 }
 

@@ -19,7 +19,7 @@ std::vector<std::array<double, 3>> correction_factors(const Particles& p, const 
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double sum[3] = {0, 0, 0};
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+    for (const std::int64_t k : b.of(i)) {
       const std::size_t j = b.neighbour[k];
       const double len = b.length[k];
       const double nd[3] = {(p.x0[j] - p.x0[i]) / len, (p.y0[j] - p.y0[i]) / len,
@@ -43,7 +43,7 @@ void apply_material(const Particles& p, const FamilyOptions& f, const Material& 
   const std::size_t n = p.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+    for (const std::int64_t k : b.of(i)) {
       const std::size_t j = b.neighbour[k];
       const double delta = std::max(horizon_of(p, i, f), horizon_of(p, j, f));
       double factor = micromodulus(m, delta);

@@ -16,7 +16,7 @@ std::vector<double> damage(const Particles& p, const Bonds& b, const FamilyOptio
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double all = 0.0, intact = 0.0;
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+    for (const std::int64_t k : b.of(i)) {
       const std::size_t j = b.neighbour[k];
       const double v = p.volume[j] * bond_volume_fraction(p, i, j, b.length[k], f);
       all += v;
@@ -35,7 +35,7 @@ double released_energy(const Bonds& b) {
 
 double elastic_energy_of_point(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i) {
   double w = 0.0;
-  for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+  for (const std::int64_t k : b.of(i)) {
     if (!b.intact(k)) continue;
     const double s = current_stretch(p, i, b.neighbour[k], b.length[k]);
     w += law.energy(s, b.stiffness[k], b.length[k]);
@@ -74,7 +74,7 @@ std::array<double, 3> momentum(const Particles& p, double density) {
 
 std::size_t intact_bond_count(const Bonds& b) {
   std::size_t count = 0;
-  for (std::size_t k = 0; k < b.size(); ++k) count += b.intact(k) ? 1 : 0;
+  for (std::size_t k = 0; k < b.slots(); ++k) count += b.intact(static_cast<std::int64_t>(k)) ? 1 : 0;  // padding has stiffness 0
   return count;
 }
 

@@ -47,7 +47,6 @@ struct Solid {
     apply_material(points, family, material, stiffness, bonds);
     // The arrays grew by push_back: give back the slack (up to 44 % of the bond memory).
     points.shrink_to_fit();
-    bonds.offset.shrink_to_fit();
     bonds.neighbour.shrink_to_fit();
     bonds.length.shrink_to_fit();
     bonds.stiffness.shrink_to_fit();

@@ -106,10 +106,10 @@ TEST(IceContact, PairListEqualsBruteForceAndSkipsIntactBonds) {
   std::uniform_real_distribution<double> jiggle(-0.06, 0.06);
   for (std::size_t i = 0; i < s.points.size(); ++i) { s.points.x[i] += jiggle(rng); s.points.y[i] += jiggle(rng); }
   // Break the bonds of point 5 within its floe: its lattice neighbours become candidates.
-  for (std::int64_t k = s.bonds.offset[5]; k < s.bonds.offset[6]; ++k) {
+  for (const std::int64_t k : s.bonds.of(5)) {
     s.bonds.stiffness[k] = 0;
     const auto j = static_cast<std::size_t>(s.bonds.neighbour[k]);
-    for (std::int64_t q = s.bonds.offset[j]; q < s.bonds.offset[j + 1]; ++q)
+    for (const std::int64_t q : s.bonds.of(j))
       if (s.bonds.neighbour[q] == 5) s.bonds.stiffness[q] = 0;
   }
   const double reach_factor = 1.3;
@@ -130,7 +130,7 @@ TEST(IceContact, PairListEqualsBruteForceAndSkipsIntactBonds) {
       if (j == i) continue;
       const double r = std::hypot(s.points.x[j] - s.points.x[i], s.points.y[j] - s.points.y[i], s.points.z[j] - s.points.z[i]);
       bool bonded = false;
-      for (std::int64_t k = s.bonds.offset[i]; k < s.bonds.offset[i + 1]; ++k)
+      for (const std::int64_t k : s.bonds.of(i))
         bonded = bonded || (s.bonds.neighbour[k] == static_cast<std::int32_t>(j) && s.bonds.stiffness[k] != 0);
       if (r < reach_factor * 0.25 && !bonded) brute.push_back(static_cast<std::int32_t>(j));
     }

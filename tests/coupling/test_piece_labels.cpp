@@ -25,7 +25,7 @@ peri::Solid two_blocks() {
 // Breaks the pair (i, j) from both ends and bumps both break counts, as the bond loop does.
 void break_pair(peri::Bonds& b, std::int32_t i, std::int32_t j) {
   for (const auto& [a, c] : {std::pair{i, j}, std::pair{j, i}}) {
-    for (std::int64_t k = b.offset[a]; k < b.offset[a + 1]; ++k)
+    for (const std::int64_t k : b.of(a))
       if (b.neighbour[k] == c) b.stiffness[k] = 0;
     ++b.break_count[a];
   }
@@ -39,13 +39,15 @@ TEST(PieceLabels, EqualTheLabelsFromScratchAfterEveryRoundOfBreaking) {
   coupling::PieceLabels labels(b);
   ASSERT_EQ(labels.labels(), coupling::pieces_of(b));
   std::mt19937 rng(11);
-  std::uniform_int_distribution<std::int64_t> pick(0, static_cast<std::int64_t>(b.size()) - 1);
+  std::uniform_int_distribution<std::int64_t> pick_point(0, static_cast<std::int64_t>(b.points()) - 1);
   std::size_t most_pieces = 0;
   for (int round = 0; round < 200; ++round) {
     for (int cut = 0; cut < 40; ++cut) {  // 40 random bonds a round, some already broken
-      const std::int64_t k = pick(rng);
-      const auto owner = static_cast<std::int32_t>(std::upper_bound(b.offset.begin(), b.offset.end(), k) - b.offset.begin() - 1);
-      if (b.intact(static_cast<std::size_t>(k))) break_pair(b, owner, b.neighbour[k]);
+      const auto owner = static_cast<std::int32_t>(pick_point(rng));
+      const peri::BondSlots bonds = b.of(static_cast<std::size_t>(owner));
+      if (bonds.size() == 0) continue;
+      const std::int64_t k = bonds[std::uniform_int_distribution<std::int64_t>(0, bonds.size() - 1)(rng)];
+      if (b.intact(k)) break_pair(b, owner, b.neighbour[k]);
     }
     const auto reference = coupling::pieces_of(b);
     ASSERT_EQ(labels.update(b), reference) << "round " << round;
@@ -66,12 +68,12 @@ TEST(PieceLabels, SearchOnlyThePiecesWhereBondsBroke) {
   EXPECT_EQ(labels.last_searched(), 0u);
   // One bond in the second block: that block alone is searched, and it stays one piece.
   const auto i = static_cast<std::int32_t>(per_block + 3);
-  break_pair(b, i, b.neighbour[b.offset[i]]);
+  break_pair(b, i, b.neighbour[b.of(i)[0]]);
   EXPECT_EQ(labels.update(b), coupling::pieces_of(b));
   EXPECT_EQ(labels.last_searched(), per_block);
   EXPECT_EQ(labels.labels()[per_block + 3], static_cast<std::int32_t>(per_block));
   // Cut a corner point free from every neighbour of the first block: it becomes its own piece.
-  for (std::int64_t k = b.offset[0]; k < b.offset[1]; ++k)
+  for (const std::int64_t k : b.of(0))
     if (b.intact(static_cast<std::size_t>(k))) break_pair(b, 0, b.neighbour[k]);
   EXPECT_EQ(labels.update(b), coupling::pieces_of(b));
   EXPECT_EQ(labels.last_searched(), per_block);

@@ -115,11 +115,11 @@ TEST(SleepingFloes, PiecesAreTheConnectedComponentsOfTheIntactBonds) {
   std::bernoulli_distribution cut(0.93);
   peri::Bonds& b = s.bonds;
   for (std::size_t i = 0; i < s.points.size(); ++i)  // cut pairs from both ends alike
-    for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+    for (const std::int64_t k : b.of(i)) {
       const std::int32_t j = b.neighbour[k];
       if (static_cast<std::size_t>(j) < i || !cut(rng)) continue;
       b.stiffness[k] = 0;
-      for (std::int64_t m = b.offset[j]; m < b.offset[j + 1]; ++m)
+      for (const std::int64_t m : b.of(j))
         if (b.neighbour[m] == static_cast<std::int32_t>(i)) b.stiffness[m] = 0;
     }
   const auto piece = coupling::pieces_of(b);
@@ -135,7 +135,7 @@ TEST(SleepingFloes, PiecesAreTheConnectedComponentsOfTheIntactBonds) {
     while (!q.empty()) {
       const std::size_t i = q.front();
       q.pop();
-      for (std::int64_t k = b.offset[i]; k < b.offset[i + 1]; ++k)
+      for (const std::int64_t k : b.of(i))
         if (b.intact(k) && ref[b.neighbour[k]] < 0) {
           ref[b.neighbour[k]] = static_cast<std::int32_t>(start);
           q.push(b.neighbour[k]);

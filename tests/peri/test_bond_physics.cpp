@@ -32,7 +32,7 @@ constexpr std::size_t kCentre = 6 + 13 * (6 + 13 * 6);
 // Strain-energy density of one point, J/m^3 (1/2 sum_j w_ij).
 double energy_density(const Solid& s, std::size_t i) {
   double w = 0.0;
-  for (auto k = s.bonds.offset[i]; k < s.bonds.offset[i + 1]; ++k) {
+  for (const std::int64_t k : s.bonds.of(i)) {
     const auto j = s.bonds.neighbour[k];
     const double dx = s.points.x[j] - s.points.x[i], dy = s.points.y[j] - s.points.y[i],
                  dz = s.points.z[j] - s.points.z[i];
@@ -80,7 +80,7 @@ TEST(PmbLaw, IsotropicExpansionEnergyAndZeroForceOnInteriorPoint) {
   EXPECT_TRUE(near_rel(energy_density(s, kCentre), 4.5 * K * eps * eps, 0.05));
   s.compute_bond_forces();
   // Scale of one bond's force: the centre's force must vanish to round-off against it.
-  const double scale = s.bonds.stiffness[s.bonds.offset[kCentre]] * eps;
+  const double scale = s.bonds.stiffness[s.bonds.of(kCentre)[0]] * eps;
   EXPECT_LT(std::abs(s.points.fx[kCentre]), 1e-9 * scale);
   EXPECT_LT(std::abs(s.points.fy[kCentre]), 1e-9 * scale);
   EXPECT_LT(std::abs(s.points.fz[kCentre]), 1e-9 * scale);
@@ -162,13 +162,13 @@ TEST(PmbLaw, DamageCountsBrokenNeighbourVolume) {
   Solid s = cube(false);
   // Break both directed halves of every bond of the centre, as the bond loop does.
   for (std::size_t i = 0; i < s.points.size(); ++i)
-    for (auto k = s.bonds.offset[i]; k < s.bonds.offset[i + 1]; ++k)
+    for (const std::int64_t k : s.bonds.of(i))
       if (i == kCentre || static_cast<std::size_t>(s.bonds.neighbour[k]) == kCentre) s.bonds.stiffness[k] = 0;
   const auto phi = damage(s.points, s.bonds, s.family);
   EXPECT_DOUBLE_EQ(phi[kCentre], 1.0);
   const std::size_t right = kCentre + 1;  // bonded to the centre at distance 1 (beta = 1)
   double all = 0.0;
-  for (auto k = s.bonds.offset[right]; k < s.bonds.offset[right + 1]; ++k)
+  for (const std::int64_t k : s.bonds.of(right))
     all += partial_volume_fraction(s.bonds.length[k], 3.015, 1.0);
   EXPECT_NEAR(phi[right], 1.0 / all, 1e-14);
   EXPECT_EQ(phi[0], 0.0);

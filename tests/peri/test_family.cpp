@@ -11,7 +11,9 @@ using namespace periship::peri;
 
 namespace {
 void expect_same_bonds(const Bonds& a, const Bonds& b) {
-  ASSERT_EQ(a.offset, b.offset);
+  ASSERT_EQ(a.slice_start, b.slice_start);
+  ASSERT_EQ(a.count, b.count);
+  ASSERT_EQ(a.size(), b.size());
   ASSERT_EQ(a.neighbour, b.neighbour);
   ASSERT_EQ(a.length, b.length);
   ASSERT_EQ(a.stiffness, b.stiffness);
@@ -40,7 +42,7 @@ TEST(Family, CellListEqualsBruteForceOnJitteredCloudWithTwoBodies) {
   const Bonds cell = find_families(p, o);
   expect_same_bonds(cell, find_families_brute_force(p, o));
   for (std::size_t i = 0; i < p.size(); ++i)
-    for (auto k = cell.offset[i]; k < cell.offset[i + 1]; ++k)
+    for (const std::int64_t k : cell.of(i))
       EXPECT_EQ(p.body[i], p.body[cell.neighbour[k]]);
 }
 
@@ -50,13 +52,13 @@ TEST(Family, InteriorPointHas122NeighboursAndBondsAreSymmetric) {
   fill_box(p, Box{{0, 0, 0}, {9, 9, 9}}, 1.0, 0);
   const Bonds b = find_families(p, {});
   const std::size_t centre = 4 + 9 * (4 + 9 * 4);
-  EXPECT_EQ(b.offset[centre + 1] - b.offset[centre], 122);
+  EXPECT_EQ(b.count[centre], 122);
   // Every directed bond i -> j has its twin j -> i with the same length.
   for (std::size_t i = 0; i < p.size(); ++i)
-    for (auto k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+    for (const std::int64_t k : b.of(i)) {
       const auto j = static_cast<std::size_t>(b.neighbour[k]);
       bool found = false;
-      for (auto q = b.offset[j]; q < b.offset[j + 1]; ++q)
+      for (const std::int64_t q : b.of(j))
         if (static_cast<std::size_t>(b.neighbour[q]) == i) found = b.length[q] == b.length[k];
       ASSERT_TRUE(found) << i << " -> " << j;
     }
@@ -73,7 +75,7 @@ TEST(Family, PartialVolumeLatticeSumIs089OfContinuum) {
     o.partial_volume = partial;
     const Bonds b = find_families(p, o);
     double sum = 0.0;
-    for (auto k = b.offset[centre]; k < b.offset[centre + 1]; ++k) sum += b.length[k] * b.stiffness[k];
+    for (const std::int64_t k : b.of(centre)) sum += b.length[k] * b.stiffness[k];
     const double continuum = M_PI * std::pow(3.015, 4);
     const double shells[8][2] = {{1, 6}, {std::sqrt(2), 12}, {std::sqrt(3), 8}, {2, 6},
                                  {std::sqrt(5), 24}, {std::sqrt(6), 24}, {std::sqrt(8), 12}, {3, 30}};

@@ -1,0 +1,81 @@
+#pragma once
+// The bond loop with AVX2 and FMA (included by bond_forces.hpp, which holds the scalar
+// reference, bond_forces_of_slice): one 4-wide vector per slice, lane l for point 4s + l,
+// one slot of the slice (a bond of each of the four points) per iteration. The arithmetic is
+// the reference's, operation for operation (fused multiply-adds where it has std::fma), so
+// both give the same bits. Measured against the loop it replaced, which vectorised over the
+// bonds of one point: 1.7x on a Zen 3 core (docs/performance.md, session 9).
+#if defined(__AVX2__) && defined(__FMA__)
+#define PERISHIP_BOND_SLICES_AVX2 1
+#include <immintrin.h>
+
+#include <cstdint>
+#include <limits>
+
+#include "peri/bonds.hpp"
+#include "peri/particles.hpp"
+#include "peri/pmb_law.hpp"
+
+namespace periship::peri {
+
+template <bool Fracture, class SliceOf, class LanesOf>
+void bond_forces_avx2(const PmbLaw& law, Particles& p, Bonds& b, std::int64_t count, SliceOf slice_of, LanesOf lanes_of) {
+  static_assert(kSliceWidth == 4, "one AVX2 vector of doubles per slice");
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict z = p.z.data();
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict fz = p.fz.data();
+  const std::int64_t* __restrict start = b.slice_start.data();
+  const std::int32_t* __restrict nbr = b.neighbour.data();
+  const double* __restrict length = b.length.data();
+  const BondStiffness* __restrict stiffness = b.stiffness.data();
+  const __m256d s0t = _mm256_set1_pd(law.s0_tension), minus_s0c = _mm256_set1_pd(-law.s0_compression);
+  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(std::numeric_limits<double>::min());
+  const __m256d none = _mm256_set1_pd(-std::numeric_limits<double>::infinity());
+  const __m256i lane_bit = _mm256_set_epi64x(8, 4, 2, 1);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t a = 0; a < count; ++a) {
+    const std::int64_t s = slice_of(a);
+    const unsigned lanes = lanes_of(a);
+    const std::int64_t i0 = s * kSliceWidth;
+    // Lanes not kept (a sleeping point, or past the last point) are neither read nor written.
+    const __m256i keep = _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(lanes), lane_bit), lane_bit);
+    const __m256d xi = _mm256_maskload_pd(x + i0, keep), yi = _mm256_maskload_pd(y + i0, keep), zi = _mm256_maskload_pd(z + i0, keep);
+    __m256d sx = zero, sy = zero, sz = zero, worst = none;
+    for (std::int64_t k = start[s]; k < start[s + 1]; k += kSliceWidth) {
+      const std::int32_t j0 = nbr[k], j1 = nbr[k + 1], j2 = nbr[k + 2], j3 = nbr[k + 3];
+      const __m256d dx = _mm256_sub_pd(_mm256_set_pd(x[j3], x[j2], x[j1], x[j0]), xi);
+      const __m256d dy = _mm256_sub_pd(_mm256_set_pd(y[j3], y[j2], y[j1], y[j0]), yi);
+      const __m256d dz = _mm256_sub_pd(_mm256_set_pd(z[j3], z[j2], z[j1], z[j0]), zi);
+      const __m256d r = _mm256_sqrt_pd(_mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx))));
+      const __m256d len = _mm256_loadu_pd(length + k);
+      const __m256d stretch = _mm256_div_pd(_mm256_sub_pd(r, len), len);  // eq 5
+      __m256d kb = _mm256_cvtps_pd(_mm_loadu_ps(stiffness + k));
+      if constexpr (Fracture) {
+        // PmbLaw::excess: the larger of s - s0t and -s0c - s; > 0 breaks (eq 8).
+        const __m256d over = _mm256_max_pd(_mm256_sub_pd(stretch, s0t), _mm256_sub_pd(minus_s0c, stretch));
+        worst = _mm256_max_pd(worst, _mm256_blendv_pd(none, over, _mm256_cmp_pd(kb, zero, _CMP_NEQ_OQ)));
+        kb = _mm256_blendv_pd(kb, zero, _mm256_cmp_pd(over, zero, _CMP_GT_OQ));
+      }
+      const __m256d f = _mm256_div_pd(_mm256_mul_pd(kb, stretch), _mm256_max_pd(r, tiny));  // PmbLaw::force / r
+      sx = _mm256_fmadd_pd(f, dx, sx);
+      sy = _mm256_fmadd_pd(f, dy, sy);
+      sz = _mm256_fmadd_pd(f, dz, sz);
+    }
+    if constexpr (Fracture) {
+      const auto breaking = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(worst, zero, _CMP_GT_OQ))) & lanes;
+      for (std::int64_t l = 0; l < kSliceWidth; ++l)
+        if ((breaking >> l) & 1u) break_bonds_of_point(law, p, b, i0 + l);
+    }
+    _mm256_maskstore_pd(fx + i0, keep, sx);
+    _mm256_maskstore_pd(fy + i0, keep, sy);
+    _mm256_maskstore_pd(fz + i0, keep, sz);
+  }
+}
+
+}  // namespace periship::peri
+#else
+#define PERISHIP_BOND_SLICES_AVX2 0
+#endif

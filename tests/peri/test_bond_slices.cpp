@@ -1,0 +1,208 @@
+// The sliced bond layout (peri/bonds.hpp) and the loop over it (peri/bond_forces.hpp): every
+// point keeps exactly its bonds, in ascending neighbour order; the vector loop gives the bits
+// of the one-bond-at-a-time reference, and both match a plain sum over each point's bonds;
+// the same bonds break; the listed-points pass touches no other point.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "peri/bond_forces.hpp"
+#include "peri/lattice.hpp"
+#include "peri/solid.hpp"
+
+using namespace periship::peri;
+
+namespace {
+
+// A plate two points thick (as the paper's ice) with ragged edges: 10 x 7 x 2 points less a
+// few, so the slices mix points of different bond counts and the last slice is partial.
+Solid ragged_plate() {
+  Solid s;
+  fill_box(s.points, Box{{0, 0, 0}, {10, 7, 2}}, 1.0, 0);
+  Particles kept;
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    if (i % 13 != 5 && i != 3 && i != 7) kept.add(s.points.x0[i], s.points.y0[i], s.points.z0[i], 1.0, 0);
+  s.points = kept;
+  s.build_bonds();
+  EXPECT_NE(s.points.size() % kSliceWidth, 0u);
+  return s;
+}
+
+// Displaces every point by up to `amplitude` at random.
+void jiggle(Solid& s, double amplitude, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(-amplitude, amplitude);
+  auto& p = s.points;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x[i] = p.x0[i] + d(rng);
+    p.y[i] = p.y0[i] + d(rng);
+    p.z[i] = p.z0[i] + d(rng);
+  }
+}
+
+// The plain force on point i: a sum over its bonds in order, the PMB law with no fracture.
+std::array<double, 3> plain_force(const Solid& s, std::size_t i) {
+  std::array<double, 3> f{0, 0, 0};
+  const auto& p = s.points;
+  for (const std::int64_t k : s.bonds.of(i)) {
+    const auto j = static_cast<std::size_t>(s.bonds.neighbour[k]);
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double st = (r - s.bonds.length[k]) / s.bonds.length[k];
+    const double c = s.bonds.stiffness[k] * st / r;
+    f[0] += c * dx;
+    f[1] += c * dy;
+    f[2] += c * dz;
+  }
+  return f;
+}
+
+// The reference loop over every slice, one bond at a time.
+template <bool Fracture>
+void reference_forces(Solid& s) {
+  const auto n = static_cast<std::int64_t>(s.points.size());
+  for (std::int64_t sl = 0; sl < s.bonds.slices(); ++sl)
+    bond_forces_of_slice<Fracture>(s.material.law, s.points, s.bonds, sl, lanes_in_slice(sl, n));
+}
+
+}  // namespace
+
+TEST(BondSlices, EveryPointKeepsItsBondsInOrderAndPaddingIsInert) {
+  Solid s = ragged_plate();
+  const Bonds rows = find_families_brute_force(s.points, s.family);  // the O(N^2) oracle
+  ASSERT_EQ(s.bonds.size(), rows.size());
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const BondSlots mine = s.bonds.of(i);
+    total += static_cast<std::size_t>(mine.size());
+    std::int32_t last = -1;
+    for (const std::int64_t k : mine) {
+      EXPECT_GT(s.bonds.neighbour[k], last) << "point " << i;  // ascending, no repeats
+      last = s.bonds.neighbour[k];
+      const double dx = s.points.x0[last] - s.points.x0[i], dy = s.points.y0[last] - s.points.y0[i],
+                   dz = s.points.z0[last] - s.points.z0[i];
+      EXPECT_DOUBLE_EQ(s.bonds.length[k], std::sqrt(dx * dx + dy * dy + dz * dz));
+    }
+  }
+  EXPECT_EQ(total, s.bonds.size());
+  // Every slot past a point's count, in every slice, is padding: stiffness 0, length 1.
+  std::size_t padding = 0;
+  for (std::int64_t sl = 0; sl < s.bonds.slices(); ++sl)
+    for (std::int64_t k = s.bonds.slice_start[sl]; k < s.bonds.slice_start[sl + 1]; ++k) {
+      const auto i = static_cast<std::size_t>(sl * kSliceWidth + (k - s.bonds.slice_start[sl]) % kSliceWidth);
+      const std::int64_t m = (k - s.bonds.slice_start[sl]) / kSliceWidth;
+      if (i < s.points.size() && m < s.bonds.count[i]) continue;
+      ++padding;
+      EXPECT_EQ(s.bonds.stiffness[k], 0.0f);
+      EXPECT_EQ(s.bonds.length[k], 1.0);
+    }
+  EXPECT_EQ(padding, s.bonds.slots() - s.bonds.size());
+  EXPECT_GT(padding, 0u);  // the ragged plate does need some
+}
+
+TEST(BondSlices, SliceRowsLaysOutRowsAsFindFamiliesDoes) {
+  Solid s = ragged_plate();
+  std::vector<std::int64_t> offset{0};
+  std::vector<std::int32_t> neighbour;
+  std::vector<double> length;
+  std::vector<BondStiffness> stiffness;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    for (const std::int64_t k : s.bonds.of(i)) {
+      neighbour.push_back(s.bonds.neighbour[k]);
+      length.push_back(s.bonds.length[k]);
+      stiffness.push_back(s.bonds.stiffness[k]);
+    }
+    offset.push_back(static_cast<std::int64_t>(neighbour.size()));
+  }
+  const Bonds again = slice_rows(offset, neighbour, length, stiffness);
+  EXPECT_EQ(again.slice_start, s.bonds.slice_start);
+  EXPECT_EQ(again.count, s.bonds.count);
+  EXPECT_EQ(again.neighbour, s.bonds.neighbour);
+  EXPECT_EQ(again.length, s.bonds.length);
+  EXPECT_EQ(again.stiffness, s.bonds.stiffness);
+}
+
+TEST(BondSlices, LoopGivesTheReferenceBitsAndMatchesAPlainSum) {
+  Solid s = ragged_plate();
+  s.material.youngs_modulus = 1.0e9;
+  s.build_bonds();
+  s.fracture = false;
+  jiggle(s, 0.01, 3);
+  // Some bonds broken already (stiffness 0): they must add nothing.
+  for (std::size_t i = 0; i < s.points.size(); i += 7) s.bonds.stiffness[s.bonds.of(i)[0]] = 0;
+  compute_bond_forces<false>(s.material.law, s.points, s.bonds);
+  const auto fx = s.points.fx, fy = s.points.fy, fz = s.points.fz;
+  reference_forces<false>(s);
+  EXPECT_EQ(fx, s.points.fx);  // to the bit: the same operations in the same order
+  EXPECT_EQ(fy, s.points.fy);
+  EXPECT_EQ(fz, s.points.fz);
+  // Against the plain sum (no fused operations): rounding only, 1e-12 of the largest force.
+  double largest = 0.0;
+  for (const double v : fx) largest = std::max(largest, std::abs(v));
+  ASSERT_GT(largest, 0.0);
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const auto f = plain_force(s, i);
+    EXPECT_NEAR(fx[i], f[0], 1e-12 * largest) << i;
+    EXPECT_NEAR(fy[i], f[1], 1e-12 * largest) << i;
+    EXPECT_NEAR(fz[i], f[2], 1e-12 * largest) << i;
+  }
+}
+
+TEST(BondSlices, TheVectorLoopAndTheReferenceBreakTheSameBonds) {
+  // Stretches of about the critical ones (s0t = 6.25e-4 over a unit bond: jiggles of 1e-3),
+  // so many bonds break in one pass and many come within rounding of the limit.
+  Solid a = ragged_plate();
+  jiggle(a, 1.0e-3, 9);
+  Solid b = a;
+  compute_bond_forces<true>(a.material.law, a.points, a.bonds);
+  reference_forces<true>(b);
+  std::size_t broken = 0;
+  for (std::size_t k = 0; k < a.bonds.slots(); ++k) broken += a.bonds.stiffness[k] == 0.0f;
+  EXPECT_GT(broken, a.bonds.slots() - a.bonds.size() + 10);  // some did break
+  EXPECT_EQ(a.bonds.stiffness, b.bonds.stiffness);
+  EXPECT_EQ(a.bonds.released_energy, b.bonds.released_energy);
+  EXPECT_EQ(a.bonds.break_count, b.bonds.break_count);
+  EXPECT_EQ(a.points.fx, b.points.fx);
+  // Each broken bond's stretch lies outside [-s0c, s0t], each intact one's inside.
+  const auto& law = a.material.law;
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    for (const std::int64_t k : a.bonds.of(i)) {
+      const auto j = a.bonds.neighbour[k];
+      const double r = bond_distance(a.points.x[j] - a.points.x[i], a.points.y[j] - a.points.y[i], a.points.z[j] - a.points.z[i]);
+      const double st = (r - a.bonds.length[k]) / a.bonds.length[k];
+      EXPECT_EQ(a.bonds.intact(k), !law.breaks(st)) << i << " -> " << j << " stretch " << st;
+    }
+}
+
+TEST(BondSlices, ListedPointsOnlyAreWritten) {
+  Solid s = ragged_plate();
+  jiggle(s, 0.01, 5);
+  s.fracture = false;
+  compute_bond_forces<false>(s.material.law, s.points, s.bonds);
+  const auto all = s.points.fx;
+  // A list that cuts slices: points 1, 2, 5, then every third from 9, and the very last.
+  std::vector<std::int32_t> listed{1, 2, 5};
+  for (std::int32_t i = 9; i + 1 < static_cast<std::int32_t>(s.points.size()); i += 3) listed.push_back(i);
+  listed.push_back(static_cast<std::int32_t>(s.points.size()) - 1);
+  std::fill(s.points.fx.begin(), s.points.fx.end(), -7.0);
+  compute_bond_forces_of(s.material.law, s.points, s.bonds, false, listed);
+  std::vector<bool> in(s.points.size(), false);
+  for (const auto i : listed) in[static_cast<std::size_t>(i)] = true;
+  for (std::size_t i = 0; i < s.points.size(); ++i) EXPECT_EQ(s.points.fx[i], in[i] ? all[i] : -7.0) << i;
+}
+
+TEST(BondSlices, APointWithNoBondsGetsZeroForce) {
+  Solid s;
+  fill_box(s.points, Box{{0, 0, 0}, {3, 2, 1}}, 1.0, 0);
+  s.points.add(50.0, 50.0, 0.5, 1.0, 1);  // alone in its body
+  s.build_bonds();
+  jiggle(s, 0.01, 2);
+  compute_bond_forces<true>(s.material.law, s.points, s.bonds);
+  const std::size_t lone = s.points.size() - 1;
+  EXPECT_EQ(s.bonds.count[lone], 0);
+  EXPECT_EQ(s.points.fx[lone], 0.0);
+  EXPECT_EQ(s.points.fy[lone], 0.0);
+  EXPECT_EQ(s.points.fz[lone], 0.0);
+  for (std::size_t i = 0; i < lone; ++i) EXPECT_TRUE(std::isfinite(s.points.fx[i]));
+}
