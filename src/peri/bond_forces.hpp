@@ -33,8 +33,8 @@ template <class Law>
   for (const std::int64_t k : b.of(static_cast<std::size_t>(i))) {
     const std::int32_t j = b.neighbour[k];
     const double r = bond_distance(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]);
-    const double s = (r - b.length[k]) / b.length[k];
-    if (b.stiffness[k] != 0 && law.breaks(s)) {
+    if (b.stiffness[k] != 0 && law.excess_of_elongation(r - b.length[k], b.length[k]) > 0.0) {
+      const double s = (r - b.length[k]) / b.length[k];
       if (!b.released_energy.empty()) b.released_energy[i] += 0.5 * p.volume[i] * law.energy(s, b.stiffness[k], b.length[k]);
       b.stiffness[k] = 0;
     }
@@ -56,16 +56,18 @@ void bond_forces_of_slice(const Law& law, Particles& p, Bonds& b, std::int64_t s
       const std::int32_t j = b.neighbour[k];
       const double dx = p.x[j] - xi, dy = p.y[j] - yi, dz = p.z[j] - zi;
       const double r = bond_distance(dx, dy, dz);
-      const double s = (r - b.length[k]) / b.length[k];  // eq 5
+      const double len = b.length[k], elongation = r - len;
       double kb = b.stiffness[k];
       if constexpr (Fracture) {
         // A breaking bond only drops out of this sum; break_bonds_of_point writes it after.
-        if (kb != 0.0 && law.excess(s) > 0.0) {
+        if (kb != 0.0 && law.excess_of_elongation(elongation, len) > 0.0) {
           breaks = true;
           kb = 0.0;
         }
       }
-      const double f = law.force(s, kb) / force_divisor(r);  // along the unit deformed bond
+      // Along the unit deformed bond: g(s) / r with s = elongation / len (eq 5); one division,
+      // as the law is linear in s (PmbLaw::force(s, k) = k s).
+      const double f = law.force(elongation, kb) / (len * force_divisor(r));
       sx = std::fma(f, dx, sx);
       sy = std::fma(f, dy, sy);
       sz = std::fma(f, dz, sz);

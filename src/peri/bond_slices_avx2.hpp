@@ -51,15 +51,16 @@ void bond_forces_avx2(const PmbLaw& law, Particles& p, Bonds& b, std::int64_t co
       const __m256d dz = _mm256_sub_pd(_mm256_set_pd(z[j3], z[j2], z[j1], z[j0]), zi);
       const __m256d r = _mm256_sqrt_pd(_mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx))));
       const __m256d len = _mm256_loadu_pd(length + k);
-      const __m256d stretch = _mm256_div_pd(_mm256_sub_pd(r, len), len);  // eq 5
+      const __m256d elongation = _mm256_sub_pd(r, len);
       __m256d kb = _mm256_cvtps_pd(_mm_loadu_ps(stiffness + k));
       if constexpr (Fracture) {
-        // PmbLaw::excess: the larger of s - s0t and -s0c - s; > 0 breaks (eq 8).
-        const __m256d over = _mm256_max_pd(_mm256_sub_pd(stretch, s0t), _mm256_sub_pd(minus_s0c, stretch));
+        // PmbLaw::excess_of_elongation: the larger of d - s0t L and -s0c L - d; > 0 breaks (eq 8).
+        const __m256d over = _mm256_max_pd(_mm256_fnmadd_pd(s0t, len, elongation), _mm256_fmsub_pd(minus_s0c, len, elongation));
         worst = _mm256_max_pd(worst, _mm256_blendv_pd(none, over, _mm256_cmp_pd(kb, zero, _CMP_NEQ_OQ)));
         kb = _mm256_blendv_pd(kb, zero, _mm256_cmp_pd(over, zero, _CMP_GT_OQ));
       }
-      const __m256d f = _mm256_div_pd(_mm256_mul_pd(kb, stretch), _mm256_max_pd(r, tiny));  // PmbLaw::force / r
+      // PmbLaw::force(d, k) / (L r): the force along the unit deformed bond (eq 5, 7).
+      const __m256d f = _mm256_div_pd(_mm256_mul_pd(kb, elongation), _mm256_mul_pd(len, _mm256_max_pd(r, tiny)));
       sx = _mm256_fmadd_pd(f, dx, sx);
       sy = _mm256_fmadd_pd(f, dy, sy);
       sz = _mm256_fmadd_pd(f, dz, sz);

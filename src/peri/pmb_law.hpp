@@ -2,6 +2,7 @@
 // Prototype micro-elastic brittle law (Silling & Askari 2005; paper eqs 6-8) with separate
 // critical stretches in tension and compression. A small value type called through templates
 // in the bond loop, never through a virtual call.
+#include <cmath>
 #include <limits>
 
 namespace periship::peri {
@@ -22,6 +23,13 @@ struct PmbLaw {
     return over_tension > over_compression ? over_tension : over_compression;
   }
   bool breaks(double s) const { return excess(s) > 0.0; }
+  // The same test on the elongation d = r - |xi| of a bond of reference length L, with no
+  // division (the bond loop's form): > 0 exactly when d leaves [-s0c L, s0t L]. Fused, so the
+  // vector loop's fused operations give the same bits.
+  double excess_of_elongation(double d, double L) const {
+    const double over_tension = std::fma(-s0_tension, L, d), over_compression = std::fma(-s0_compression, L, -d);
+    return over_tension > over_compression ? over_tension : over_compression;
+  }
 };
 
 // The paper's compression test breaks bonds by compression alone (section 3).

@@ -164,14 +164,20 @@ TEST(BondSlices, TheVectorLoopAndTheReferenceBreakTheSameBonds) {
   EXPECT_EQ(a.bonds.released_energy, b.bonds.released_energy);
   EXPECT_EQ(a.bonds.break_count, b.bonds.break_count);
   EXPECT_EQ(a.points.fx, b.points.fx);
-  // Each broken bond's stretch lies outside [-s0c, s0t], each intact one's inside.
+  // Each broken bond's stretch lies outside [-s0c, s0t], each intact one's inside (the test
+  // the loop applies, on the elongation r - L against s0 L).
   const auto& law = a.material.law;
   for (std::size_t i = 0; i < a.points.size(); ++i)
     for (const std::int64_t k : a.bonds.of(i)) {
       const auto j = a.bonds.neighbour[k];
       const double r = bond_distance(a.points.x[j] - a.points.x[i], a.points.y[j] - a.points.y[i], a.points.z[j] - a.points.z[i]);
-      const double st = (r - a.bonds.length[k]) / a.bonds.length[k];
-      EXPECT_EQ(a.bonds.intact(k), !law.breaks(st)) << i << " -> " << j << " stretch " << st;
+      const double L = a.bonds.length[k];
+      EXPECT_EQ(a.bonds.intact(k), law.excess_of_elongation(r - L, L) <= 0.0) << i << " -> " << j << " stretch " << (r - L) / L;
+      // and the stretch test agrees wherever the two are not within rounding of the limit
+      const double st = (r - L) / L;
+      if (std::abs(st - law.s0_tension) > 1e-12 && std::abs(st + law.s0_compression) > 1e-12) {
+        EXPECT_EQ(a.bonds.intact(k), !law.breaks(st));
+      }
     }
 }
 
