@@ -122,12 +122,13 @@ void positions_only(peri::Solid& s) {
 #pragma omp parallel for schedule(static)
   for (std::int64_t sl = 0; sl < slices; ++sl) {
     double sum[W] = {};
-    const std::int64_t i0 = std::min(sl * W, n - W);
+    const std::int64_t i0 = sl * W;
     for (std::int64_t k = start[sl]; k < start[sl + 1]; k += W)
 #pragma omp simd
       for (std::int64_t l = 0; l < W; ++l) {
         const std::int32_t j = nbr[k + l];
-        const double dx = x[j] - x[i0 + l], dy = y[j] - y[i0 + l], dz = z[j] - z[i0 + l];
+        const std::int64_t i = std::min(i0 + l, n - 1);  // a partial last slice repeats its last point
+        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
         sum[l] += stiffness[k + l] * (dx * dx + dy * dy + dz * dz);
       }
     for (std::int64_t l = 0; l < W && sl * W + l < n; ++l) fx[sl * W + l] = sum[l];

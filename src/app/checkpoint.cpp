@@ -71,6 +71,9 @@ void save_solid(io::StateWriter& w, const peri::Solid& s) {
       {"x", &p.x}, {"y", &p.y}, {"z", &p.z}, {"vx", &p.vx}, {"vy", &p.vy}, {"vz", &p.vz},
       {"fx", &p.fx}, {"fy", &p.fy}, {"fz", &p.fz}};
   for (const auto& [name, v] : arrays) w.put(std::string("ice_") + name, std::span<const double>(*v));
+  // The bond arrays' layout (peri/bonds.hpp): slices of this many points. Checkpoints of
+  // builds before session 9 held rows, and have no such entry.
+  w.put("bond_slice_width", static_cast<double>(peri::kSliceWidth));
   w.put("bond_stiffness", std::span<const float>(s.bonds.stiffness));
   w.put("bond_length", std::span<const double>(s.bonds.length));  // waking floes reset lengths
   w.put("bond_released_energy", std::span<const double>(s.bonds.released_energy));
@@ -83,6 +86,9 @@ void restore_solid(const io::StateReader& r, peri::Solid& s) {
       {"x", &p.x}, {"y", &p.y}, {"z", &p.z}, {"vx", &p.vx}, {"vy", &p.vy}, {"vz", &p.vz},
       {"fx", &p.fx}, {"fy", &p.fy}, {"fz", &p.fz}};
   for (const auto& [name, v] : arrays) *v = r.doubles(std::string("ice_") + name, n);
+  if (!r.has("bond_slice_width") || r.scalar("bond_slice_width") != static_cast<double>(peri::kSliceWidth))
+    throw std::runtime_error("the checkpoint was written by an older build of periship, whose bond arrays are laid out "
+                             "otherwise; run the case again without --resume");
   s.bonds.stiffness = r.floats("bond_stiffness", static_cast<std::int64_t>(s.bonds.slots()));
   s.bonds.length = r.doubles("bond_length", static_cast<std::int64_t>(s.bonds.slots()));
   for (auto& c : s.bonds.break_count) ++c;  // the stiffnesses changed: caches of them look again

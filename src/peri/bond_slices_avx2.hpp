@@ -56,7 +56,9 @@ void bond_forces_avx2(const PmbLaw& law, Particles& p, Bonds& b, std::int64_t co
       if constexpr (Fracture) {
         // PmbLaw::excess_of_elongation: the larger of d - s0t L and -s0c L - d; > 0 breaks (eq 8).
         const __m256d over = _mm256_max_pd(_mm256_fnmadd_pd(s0t, len, elongation), _mm256_fmsub_pd(minus_s0c, len, elongation));
-        worst = _mm256_max_pd(worst, _mm256_blendv_pd(none, over, _mm256_cmp_pd(kb, zero, _CMP_NEQ_OQ)));
+        // max_pd returns its second operand when either is NaN: a NaN stretch leaves worst as
+        // it was, as the reference's `excess > 0` ignores it.
+        worst = _mm256_max_pd(_mm256_blendv_pd(none, over, _mm256_cmp_pd(kb, zero, _CMP_NEQ_OQ)), worst);
         kb = _mm256_blendv_pd(kb, zero, _mm256_cmp_pd(over, zero, _CMP_GT_OQ));
       }
       // PmbLaw::force(d, k) / (L r): the force along the unit deformed bond (eq 5, 7).

@@ -198,6 +198,35 @@ TEST(BondSlices, ListedPointsOnlyAreWritten) {
   for (std::size_t i = 0; i < s.points.size(); ++i) EXPECT_EQ(s.points.fx[i], in[i] ? all[i] : -7.0) << i;
 }
 
+TEST(BondSlices, ListedPointsOnlyBreakTheirBonds) {
+  // Stretches about the critical ones: with every point listed many bonds would break; with
+  // every other slice's points only, the others' bonds and forces stay as they were.
+  Solid s = ragged_plate();
+  jiggle(s, 1.0e-3, 9);
+  std::vector<std::int32_t> listed;
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(s.points.size()); ++i)
+    if ((i / kSliceWidth) % 2 == 0 || i == 5) listed.push_back(i);
+  std::fill(s.points.fx.begin(), s.points.fx.end(), -7.0);
+  const Bonds before = s.bonds;
+  compute_bond_forces_of(s.material.law, s.points, s.bonds, true, listed);
+  std::vector<bool> in(s.points.size(), false);
+  for (const auto i : listed) in[static_cast<std::size_t>(i)] = true;
+  std::size_t broken_listed = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    for (const std::int64_t k : s.bonds.of(i)) {
+      if (in[i])
+        broken_listed += before.stiffness[k] != 0 && s.bonds.stiffness[k] == 0;
+      else
+        EXPECT_EQ(s.bonds.stiffness[k], before.stiffness[k]) << "unlisted point " << i;
+    }
+    if (!in[i]) {
+      EXPECT_EQ(s.points.fx[i], -7.0) << i;
+      EXPECT_EQ(s.bonds.break_count[i], before.break_count[i]) << i;
+    }
+  }
+  EXPECT_GT(broken_listed, 10u);
+}
+
 TEST(BondSlices, APointWithNoBondsGetsZeroForce) {
   Solid s;
   fill_box(s.points, Box{{0, 0, 0}, {3, 2, 1}}, 1.0, 0);
