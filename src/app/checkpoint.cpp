@@ -53,6 +53,11 @@ RunPosition restore_position(const io::StateReader& r, const std::string& resolv
     throw scene::InputError(checkpoint.string(), 0, "--resume",
                             "the checkpoint belongs to another case (" + first_difference(saved, resolved_case) +
                                 "); resume with the same case file and --set options, or start a new run");
+  // Bond arrays in slices of kSliceWidth points since session 9; older builds wrote rows.
+  if (r.has("bond_stiffness") && (!r.has("bond_slice_width") || r.scalar("bond_slice_width") != static_cast<double>(peri::kSliceWidth)))
+    throw scene::InputError(checkpoint.string(), 0, "--resume",
+                            "the checkpoint was written by an older build of periship, which laid out the bond arrays "
+                            "otherwise; run the case again with --overwrite");
   RunPosition at;
   at.step = static_cast<std::int64_t>(r.scalar("step"));
   at.snapshots = static_cast<std::int64_t>(r.scalar("snapshots"));
@@ -86,9 +91,6 @@ void restore_solid(const io::StateReader& r, peri::Solid& s) {
       {"x", &p.x}, {"y", &p.y}, {"z", &p.z}, {"vx", &p.vx}, {"vy", &p.vy}, {"vz", &p.vz},
       {"fx", &p.fx}, {"fy", &p.fy}, {"fz", &p.fz}};
   for (const auto& [name, v] : arrays) *v = r.doubles(std::string("ice_") + name, n);
-  if (!r.has("bond_slice_width") || r.scalar("bond_slice_width") != static_cast<double>(peri::kSliceWidth))
-    throw std::runtime_error("the checkpoint was written by an older build of periship, whose bond arrays are laid out "
-                             "otherwise; run the case again without --resume");
   s.bonds.stiffness = r.floats("bond_stiffness", static_cast<std::int64_t>(s.bonds.slots()));
   s.bonds.length = r.doubles("bond_length", static_cast<std::int64_t>(s.bonds.slots()));
   for (auto& c : s.bonds.break_count) ++c;  // the stiffnesses changed: caches of them look again

@@ -3,6 +3,7 @@
 // summary.json), also on another thread count; results.h5 stays readable after the kill; and
 // --resume refuses what it cannot continue (exit 2).
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -141,6 +142,20 @@ TEST(Resume, RefusesWhatItCannotContinue) {
   EXPECT_NE(o.output.find("another case"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("youngs_modulus"), std::string::npos) << o.output;
   EXPECT_TRUE(before == read_all_datasets((dir / "checkpoint.h5").string()));
+  // A checkpoint of a build before the sliced bond layout (no bond_slice_width): refused, and
+  // left as it was.
+  {
+    const hid_t file = H5Fopen((dir / "checkpoint.h5").string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    ASSERT_GE(H5Ldelete(file, "bond_slice_width", H5P_DEFAULT), 0);
+    H5Fclose(file);
+  }
+  const auto older = read_all_datasets((dir / "checkpoint.h5").string());
+  o = run_periship("run " + kVerlet + " --out " + dir.string() + " --resume");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("older build"), std::string::npos) << o.output;
+  EXPECT_TRUE(older == read_all_datasets((dir / "checkpoint.h5").string()));
+  fs::remove(dir / "checkpoint.h5");
   // Finished: nothing to resume, and the results stay.
   ASSERT_EQ(run_periship("run " + kVerlet + " --out " + dir.string() + " --resume").exit_code, 0);
   o = run_periship("run " + kVerlet + " --out " + dir.string() + " --resume");
