@@ -143,7 +143,7 @@ inline void slices_of(const std::vector<std::int32_t>& points, SliceLanes& out) 
 // Only the listed points (ascending); the others' forces are left as they are.
 template <class Law>
 void compute_bond_forces_of(const Law& law, Particles& p, Bonds& b, bool fracture, const std::vector<std::int32_t>& points) {
-  thread_local SliceLanes work;  // kept between calls: the awake set changes only at decisions
+  thread_local SliceLanes work;  // rebuilt each call (O(points listed)), its storage kept
   slices_of(points, work);
   const std::int32_t* slice = work.slice.data();
   const std::uint8_t* lanes = work.lanes.data();

@@ -42,7 +42,6 @@ void check_size(const Particles& p) {
     throw std::invalid_argument("too many points for 32-bit neighbour indices");
 }
 
-
 // Sizes the sliced arrays for the per-point counts and fills every slot with padding: a
 // self-bond of length 1 and stiffness 0 (bonds.hpp).
 void lay_out(Bonds& b, const std::vector<std::int64_t>& counts) {
@@ -73,25 +72,6 @@ void lay_out(Bonds& b, const std::vector<std::int64_t>& counts) {
 }
 
 }  // namespace
-
-Bonds slice_rows(const std::vector<std::int64_t>& offset, const std::vector<std::int32_t>& neighbour,
-                 const std::vector<double>& length, const std::vector<BondStiffness>& stiffness) {
-  Bonds b;
-  const std::size_t n = offset.empty() ? 0 : offset.size() - 1;
-  std::vector<std::int64_t> counts(n);
-  for (std::size_t i = 0; i < n; ++i) counts[i] = offset[i + 1] - offset[i];
-  lay_out(b, counts);
-  for (std::size_t i = 0; i < n; ++i) {
-    const BondSlots slots = b.of(i);
-    for (std::int64_t m = 0; m < slots.count; ++m) {
-      const std::int64_t k = slots[m], row = offset[i] + m;
-      b.neighbour[k] = neighbour[row];
-      b.length[k] = length[row];
-      b.stiffness[k] = stiffness[row];
-    }
-  }
-  return b;
-}
 
 Bonds find_families(const Particles& p, const FamilyOptions& o) {
   check_size(p);

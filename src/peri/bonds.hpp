@@ -74,11 +74,6 @@ struct Bonds {
   bool intact(std::int64_t k) const { return stiffness[k] != 0.0; }
 };
 
-// Lays out bonds listed point by point (the bonds of point i are rows [offset[i], offset[i+1])
-// of the three arrays) in slices. Throws if a point has more than 65,535 bonds.
-Bonds slice_rows(const std::vector<std::int64_t>& offset, const std::vector<std::int32_t>& neighbour,
-                 const std::vector<double>& length, const std::vector<BondStiffness>& stiffness);
-
 struct FamilyOptions {
   double horizon_factor = 3.015;  // delta = m * dx (paper section 4.4)
   bool partial_volume = true;     // linear volume fraction at the horizon edge

@@ -45,13 +45,10 @@ struct Solid {
   void build_bonds() {
     bonds = find_families(points, family);
     apply_material(points, family, material, stiffness, bonds);
-    // The arrays grew by push_back: give back the slack (up to 44 % of the bond memory).
+    // The point arrays and the slice starts grew by push_back: give back the slack (the bond
+    // arrays are allocated at their size by find_families).
     points.shrink_to_fit();
-    bonds.neighbour.shrink_to_fit();
-    bonds.length.shrink_to_fit();
-    bonds.stiffness.shrink_to_fit();
-    bonds.released_energy.shrink_to_fit();
-    bonds.break_count.shrink_to_fit();
+    bonds.slice_start.shrink_to_fit();
     initial_bonds = bonds.size();
   }
   // Bond force density on every point (overwrites the force arrays).

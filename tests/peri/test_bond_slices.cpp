@@ -101,28 +101,6 @@ TEST(BondSlices, EveryPointKeepsItsBondsInOrderAndPaddingIsInert) {
   EXPECT_GT(padding, 0u);  // the ragged plate does need some
 }
 
-TEST(BondSlices, SliceRowsLaysOutRowsAsFindFamiliesDoes) {
-  Solid s = ragged_plate();
-  std::vector<std::int64_t> offset{0};
-  std::vector<std::int32_t> neighbour;
-  std::vector<double> length;
-  std::vector<BondStiffness> stiffness;
-  for (std::size_t i = 0; i < s.points.size(); ++i) {
-    for (const std::int64_t k : s.bonds.of(i)) {
-      neighbour.push_back(s.bonds.neighbour[k]);
-      length.push_back(s.bonds.length[k]);
-      stiffness.push_back(s.bonds.stiffness[k]);
-    }
-    offset.push_back(static_cast<std::int64_t>(neighbour.size()));
-  }
-  const Bonds again = slice_rows(offset, neighbour, length, stiffness);
-  EXPECT_EQ(again.slice_start, s.bonds.slice_start);
-  EXPECT_EQ(again.count, s.bonds.count);
-  EXPECT_EQ(again.neighbour, s.bonds.neighbour);
-  EXPECT_EQ(again.length, s.bonds.length);
-  EXPECT_EQ(again.stiffness, s.bonds.stiffness);
-}
-
 TEST(BondSlices, LoopGivesTheReferenceBitsAndMatchesAPlainSum) {
   Solid s = ragged_plate();
   s.material.youngs_modulus = 1.0e9;
