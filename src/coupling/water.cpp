@@ -1,7 +1,10 @@
 #include "coupling/water.hpp"
 
+#include "coupling/water_lanes.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 namespace periship::coupling {
@@ -72,69 +75,92 @@ std::uint8_t WaterForces::exposed_faces(const peri::Bonds& b, std::size_t i) con
   return mask;
 }
 
-template <bool Gravity, bool Buoyancy, bool Drag, bool Uniform>
+void WaterForces::refresh_exposed(const peri::Bonds& b, std::size_t lo, std::size_t hi) const {
+  // Most steps break no bond: one comparison of the two ranges settles that.
+  if (std::memcmp(&exposed_at_[lo], &b.break_count[lo], (hi - lo) * sizeof(std::uint32_t)) == 0) return;
+  for (std::size_t i = lo; i < hi; ++i)
+    if (exposed_at_[i] != b.break_count[i]) {  // some of its bonds broke: look again
+      exposed_[i] = exposed_faces(b, i);
+      exposed_at_[i] = b.break_count[i];
+    }
+}
+
+template <bool Gravity, bool Buoyancy, bool Drag, bool Uniform, bool Filtered>
 void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which) const {
+  using namespace lanes;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
-  const double g = spec_.gravity_accel, rho_w = spec_.density, level = spec_.level;
-  const double weight = ice_density_ * g;
-  const double form = 0.25 * rho_w * spec_.form_drag_coefficient;
-  const double skin = rho_w * spec_.skin_drag_velocity;
+  const double rho_w = spec_.density;
+  const WaterConstants c{spec_.level,
+                         ice_density_ * spec_.gravity_accel,
+                         rho_w * spec_.gravity_accel,
+                         0.25 * rho_w * spec_.form_drag_coefficient,
+                         rho_w * spec_.skin_drag_velocity,
+                         {spec_.current[0], spec_.current[1], spec_.current[2]}};
+  const bool cached = exposed_.size() == static_cast<std::size_t>(n) && b.break_count.size() == exposed_.size();
+  // One size for every point (a lattice of one spacing): the spacing and volume arrays are not
+  // read, a sixth less of the stage's memory traffic.
+  const double spacing = uniform_spacing_, inv_volume = 1.0 / uniform_volume_;
+  const i64x4 visit_flag = splat(std::int64_t{which.visit_asleep ? -1 : 0});
+  // Four points from index i on; past `valid` the lanes are inert copies (visited 0).
+  auto gather = [&](std::int64_t i, const std::uint8_t* faces, int valid) {
+    if (valid == 4) {
+      return PointsX4{load(&p.z[i]), load(&p.vx[i]), load(&p.vy[i]), load(&p.vz[i]),
+                      Uniform ? splat(spacing) : load(&p.spacing[i]), Uniform ? splat(inv_volume) : 1.0 / load(&p.volume[i]),
+                      Drag ? load_bytes(faces + i) : splat(std::int64_t{0}),
+                      Filtered ? (load_bytes(which.asleep + i) != 0) == visit_flag : splat(std::int64_t{-1})};
+    }
+    PointsX4 x{splat(0.0), splat(0.0), splat(0.0), splat(0.0), splat(1.0), splat(1.0), splat(std::int64_t{0}),
+               splat(std::int64_t{0})};
+    for (int l = 0; l < valid; ++l) {
+      const auto at = static_cast<std::size_t>(i + l);
+      x.z[l] = p.z[at];
+      x.vx[l] = p.vx[at];
+      x.vy[l] = p.vy[at];
+      x.vz[l] = p.vz[at];
+      x.spacing[l] = Uniform ? spacing : p.spacing[at];
+      x.inv_volume[l] = Uniform ? inv_volume : 1.0 / p.volume[at];
+      x.faces[l] = Drag ? faces[at] : 0;
+      x.visited[l] = !Filtered || (which.asleep[at] != 0) == which.visit_asleep ? -1 : 0;
+    }
+    return x;
+  };
   // The drag power (W, for the energy ledger) is summed per fixed block of points and the
   // blocks in order, so it is bitwise the same for any thread count (a resumed run on another
   // thread count must reproduce the ledger).
-  constexpr std::int64_t kBlock = 256;
   const std::int64_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<double> block_power(static_cast<std::size_t>(blocks), 0.0);
 #pragma omp parallel for schedule(static)
   for (std::int64_t blk = 0; blk < blocks; ++blk) {
-    double power = 0.0;
-    for (std::int64_t i = blk * kBlock; i < std::min(n, (blk + 1) * kBlock); ++i) {
-      if (!which.visits(static_cast<std::size_t>(i))) continue;
-      // One size for every point (a lattice of one spacing): the two arrays are not read, a
-      // sixth less of the stage's memory traffic, which is what bounds it.
-      const double d = Uniform ? uniform_spacing_ : p.spacing[i];
-      const double lw = immersed_length(p.z[i], d, level);
-      double f[3] = {0.0, 0.0, 0.0};
-      if constexpr (Gravity) f[2] -= weight;                 // eq 14
-      if constexpr (Buoyancy) f[2] += rho_w * g * lw / d;    // eqs 15-16
-      if constexpr (Drag) {
-        if (lw > 0.0) {
-          const double u[3] = {p.vx[i] - spec_.current[0], p.vy[i] - spec_.current[1], p.vz[i] - spec_.current[2]};
-          const auto at = static_cast<std::size_t>(i);
-          std::uint8_t mask;
-          if (exposed_.size() == static_cast<std::size_t>(n) && b.break_count.size() == exposed_.size()) {
-            if (exposed_at_[at] != b.break_count[at]) {  // some of its bonds broke: look again
-              exposed_[at] = exposed_faces(b, at);
-              exposed_at_[at] = b.break_count[at];
-            }
-            mask = exposed_[at];
-          } else {
-            mask = exposed_faces(b, at);
-          }
-          auto exposed = [mask](int face) { return ((mask >> face) & 1u) != 0; };
-          double force[3] = {0.0, 0.0, 0.0};
-          // Side faces are wet over l_w; the lower face once the point touches water; the upper
-          // face only when the point is fully under.
-          const double area[6] = {d * lw, d * lw, d * lw, d * lw, d * d, lw >= d ? d * d : 0.0};
-          for (int face = 0; face < 6; ++face) {
-            if (area[face] == 0.0 || !exposed(face)) continue;
-            const int a = kFaces[face].axis;
-            force[a] -= form * area[face] * std::abs(u[a]) * u[a];
-          }
-          if (exposed(4)) {
-            force[0] -= skin * d * d * u[0];
-            force[1] -= skin * d * d * u[1];
-          }
-          const double inv_volume = 1.0 / (Uniform ? uniform_volume_ : p.volume[i]);
-          for (int a = 0; a < 3; ++a) f[a] += force[a] * inv_volume;
-          power += force[0] * p.vx[i] + force[1] * p.vy[i] + force[2] * p.vz[i];
+    const std::int64_t lo = blk * kBlock, hi = std::min(n, lo + kBlock);
+    std::uint8_t own_faces[kBlock];
+    const std::uint8_t* faces = own_faces - lo;  // indexed by point
+    if constexpr (Drag) {
+      if (cached) {
+        refresh_exposed(b, static_cast<std::size_t>(lo), static_cast<std::size_t>(hi));
+        faces = exposed_.data();
+      } else {  // bonds without a break count: read the mask every time
+        for (std::int64_t i = lo; i < hi; ++i) own_faces[i - lo] = exposed_faces(b, static_cast<std::size_t>(i));
+      }
+    }
+    f64x4 power = splat(0.0);
+    for (std::int64_t i = lo; i < hi; i += 4) {
+      const int valid = static_cast<int>(std::min<std::int64_t>(4, hi - i));
+      const ForcesX4 f = water_forces<Gravity, Buoyancy, Drag>(c, gather(i, faces, valid));
+      power += f.drag_power;
+      if (valid == 4) {
+        store(&p.fx[i], load(&p.fx[i]) + f.fx);
+        store(&p.fy[i], load(&p.fy[i]) + f.fy);
+        store(&p.fz[i], load(&p.fz[i]) + f.fz);
+      } else {
+        for (int l = 0; l < valid; ++l) {
+          const auto at = static_cast<std::size_t>(i + l);
+          p.fx[at] += f.fx[l];
+          p.fy[at] += f.fy[l];
+          p.fz[at] += f.fz[l];
         }
       }
-      p.fx[i] += f[0];
-      p.fy[i] += f[1];
-      p.fz[i] += f[2];
     }
-    block_power[static_cast<std::size_t>(blk)] = power;
+    block_power[static_cast<std::size_t>(blk)] = (power[0] + power[1]) + (power[2] + power[3]);
   }
   double power = 0.0;
   for (const double b_power : block_power) power += b_power;
@@ -143,11 +169,20 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
 
 void WaterForces::add_forces(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which) const {
   const bool uniform = uniform_spacing_ > 0.0 && p.size() == uniform_points_;
+  if (!which.asleep && which.visit_asleep) {  // the asleep points when none sleeps: nothing to add
+    last_drag_power_ = 0.0;
+    return;
+  }
+  const bool filtered = which.asleep != nullptr;
   with_effects(spec_.gravity, spec_.buoyancy, spec_.drag, [&]<bool G, bool B, bool D>() {
-    if (uniform)
-      add<G, B, D, true>(p, b, which);
+    if (uniform && filtered)
+      add<G, B, D, true, true>(p, b, which);
+    else if (uniform)
+      add<G, B, D, true, false>(p, b, which);
+    else if (filtered)
+      add<G, B, D, false, true>(p, b, which);
     else
-      add<G, B, D, false>(p, b, which);
+      add<G, B, D, false, false>(p, b, which);
   });
 }
 

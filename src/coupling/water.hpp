@@ -71,8 +71,10 @@ class WaterForces {
   static constexpr std::uint16_t kNoFace = 0xFFFF;
 
  private:
-  template <bool Gravity, bool Buoyancy, bool Drag, bool Uniform>
+  // Filtered: `which` has a per-point flag to test (some floes asleep).
+  template <bool Gravity, bool Buoyancy, bool Drag, bool Uniform, bool Filtered>
   void add(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which) const;
+  static constexpr std::int64_t kBlock = 256;  // points per block of the drag-power sum
 
   WaterSpec spec_;
   double ice_density_;
@@ -85,6 +87,8 @@ class WaterForces {
   mutable std::vector<std::uint8_t> exposed_;
   mutable std::vector<std::uint32_t> exposed_at_;
   std::uint8_t exposed_faces(const peri::Bonds& b, std::size_t i) const;
+  // Re-reads the mask of points lo..hi-1 whose bonds broke since it was read.
+  void refresh_exposed(const peri::Bonds& b, std::size_t lo, std::size_t hi) const;
   mutable double last_drag_power_ = 0.0;
   // When every point has the same spacing and volume (read at construction; points are fixed
   // in size), those two, else 0; and the point count they were read for.
