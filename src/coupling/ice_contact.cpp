@@ -87,12 +87,14 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
       const std::int32_t i = order[static_cast<std::size_t>(si)];
       mine.clear();
       const double xi = xyz[3 * si], yi = xyz[3 * si + 1], zi = xyz[3 * si + 2];
-      cells.for_each_candidate_range(xi, yi, zi, [&](std::int32_t lo, std::int32_t hi) {
+      // The arrays and the bound by value: captured by reference they were read again after
+      // every candidate, as push_back might have changed them (a third of a build).
+      cells.for_each_candidate_range(xi, yi, zi, [&, pts = xyz.data(), sorted = order.data(), widest2](std::int32_t lo, std::int32_t hi) {
         for (std::int32_t s = lo; s < hi; ++s) {
-          const double dx = xyz[3 * s] - xi, dy = xyz[3 * s + 1] - yi, dz = xyz[3 * s + 2] - zi;
+          const double dx = pts[3 * s] - xi, dy = pts[3 * s + 1] - yi, dz = pts[3 * s + 2] - zi;
           const double r2 = dx * dx + dy * dy + dz * dz;
           if (r2 >= widest2) continue;
-          const std::int32_t j = order[static_cast<std::size_t>(s)];
+          const std::int32_t j = sorted[s];
           if (j == i) continue;
           const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
           if (r2 >= reach * reach) continue;
@@ -110,8 +112,11 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
   }
   for (std::int64_t i = 0; i < n; ++i) offset[static_cast<std::size_t>(i) + 1] += offset[static_cast<std::size_t>(i)];
   other.resize(static_cast<std::size_t>(offset.back()));
-  for (const auto& list : part)
-    for (std::size_t k = 0; k < list.size();) {
+  const auto parts = static_cast<std::int64_t>(part.size());
+#pragma omp parallel for schedule(static, 1)
+  for (std::int64_t t = 0; t < parts; ++t)
+    for (std::size_t k = 0, size = part[static_cast<std::size_t>(t)].size(); k < size;) {
+      const auto& list = part[static_cast<std::size_t>(t)];
       const auto i = static_cast<std::size_t>(list[k]);
       const auto count = static_cast<std::size_t>(offset[i + 1] - offset[i]);
       std::copy_n(list.begin() + static_cast<std::ptrdiff_t>(k + 1), count, other.begin() + offset[i]);
@@ -136,8 +141,12 @@ void IceContact::list_points() {
 
 bool IceContact::needs_rebuild(const peri::Particles& p, const peri::PointRanges* ranges) const {
   if (x_built_.size() != p.size()) return true;
-  const double limit = 0.5 * options_.skin_factor * *std::min_element(p.spacing.begin(), p.spacing.end());
-  const double limit2 = limit * limit;
+  if (move_limit_points_ != p.size()) {  // points keep their spacing: read it once, not every step
+    const double limit = 0.5 * options_.skin_factor * *std::min_element(p.spacing.begin(), p.spacing.end());
+    move_limit2_ = limit * limit;
+    move_limit_points_ = p.size();
+  }
+  const double limit2 = move_limit2_;
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict z = p.z.data();

@@ -142,6 +142,9 @@ class IceContact {
   // reads every point. kMovesUnknown (after a restore) differs from any count.
   static constexpr std::uint64_t kMovesUnknown = ~std::uint64_t{0};
   std::uint64_t sleeper_moves_seen_ = 0;
+  // (Half the skin times the least spacing)^2, read for move_limit_points_ points.
+  mutable double move_limit2_ = 0.0;
+  mutable std::size_t move_limit_points_ = 0;
 };
 
 }  // namespace periship::coupling

@@ -50,16 +50,15 @@ void CellList::build(std::span<const double> x, std::span<const double> y, std::
   for (std::int64_t i = 0; i < points; ++i)
     bucket_of_[i] = static_cast<std::int32_t>((bucket_coord(z[i], 2) * fold_[1] + bucket_coord(y[i], 1)) * fold_[0] +
                                               bucket_coord(x[i], 0));
-  // Counting sort in start_ itself: the counts at b + 1, summed into starts; start_[b] then
-  // walks through bucket b as it fills (ascending point index within a bucket) and ends at
-  // the bucket's end, the next one's start, so the array is shifted back by one at the end.
+  // Counting sort in start_ itself: the counts at b, summed into each bucket's end; filling
+  // from the last point down, start_[b] steps back through bucket b (so ascending point index
+  // within a bucket) and ends at the bucket's start. No pass to shift the array afterwards:
+  // the sort runs on one thread, and with up to 8 n buckets each pass over them counts.
   start_.assign(static_cast<std::size_t>(buckets) + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++start_[static_cast<std::size_t>(bucket_of_[i]) + 1];
-  for (long b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
+  for (std::size_t i = 0; i < n; ++i) ++start_[static_cast<std::size_t>(bucket_of_[i])];
+  for (long b = 1; b <= buckets; ++b) start_[b] += start_[b - 1];
   sorted_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) sorted_[start_[static_cast<std::size_t>(bucket_of_[i])]++] = static_cast<std::int32_t>(i);
-  for (long b = buckets; b > 0; --b) start_[b] = start_[b - 1];
-  start_[0] = 0;
+  for (std::size_t i = n; i-- > 0;) sorted_[--start_[static_cast<std::size_t>(bucket_of_[i])]] = static_cast<std::int32_t>(i);
 }
 
 }  // namespace periship::peri
