@@ -190,7 +190,13 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
     Vec3 force;   // on the ice point, N
     double energy, penetration;
   };
-  std::vector<std::vector<Contact>> found(static_cast<std::size_t>(omp_get_max_threads()));
+  // The points in chunks handed out as threads come free: the ice near the hull is a few
+  // floes, whose points a static half each would leave mostly to one thread (5.1: the first
+  // thread searched 1.6x what the second did). Contacts are kept per chunk and summed in
+  // chunk order, so the result is the same for any thread count.
+  constexpr std::int64_t kChunk = 1024;
+  const std::int64_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::vector<Contact>> found(static_cast<std::size_t>(chunks));
   const bool first_call = was_in_contact_.size() != p.size();
   if (first_call) {
     was_in_contact_.assign(p.size(), 0);
@@ -198,60 +204,63 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
   }
 #pragma omp parallel
   {
-    // Each thread takes its static share of the points; the broad phase drops, in one
-    // vectorised pass, those the exact search would drop at once (hull_broad_phase.hpp).
-    const std::int64_t threads = omp_get_num_threads(), me = omp_get_thread_num();
-    const std::int64_t first = n * me / threads, last = n * (me + 1) / threads;
-    auto& mine = found[static_cast<std::size_t>(me)];
     std::vector<std::int32_t> kept;
-    broad_.keep(p, first, last, pose, kept);
-    for (const std::int32_t i : kept) {
-      if (!which.visits(static_cast<std::size_t>(i))) continue;
-      const Vec3 world(p.x[i], p.y[i], p.z[i]);
-      Hit hit;
-      const Vec3 q = to_body * (world - pose.translation);
-      Clearance& seen = clearance_[static_cast<std::size_t>(i)];
-      const Vec3 from_grid = q - grid_min_;
-      if (!was_in_contact_[i] && seen.room > 0.0f) {
-        // Moved less than its room relative to the hull since its last search: no triangle
-        // can be within the radius, so that search would say "not touching".
-        const Vec3 moved = from_grid - Vec3(seen.x, seen.y, seen.z);
-        const double room = static_cast<double>(seen.room);
-        if (moved.squaredNorm() < room * room) continue;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t chunk = 0; chunk < chunks; ++chunk) {
+      // The broad phase drops, in one vectorised pass, the points the exact search would drop
+      // at once (hull_broad_phase.hpp).
+      const std::int64_t first = chunk * kChunk, last = std::min(n, first + kChunk);
+      auto& mine = found[static_cast<std::size_t>(chunk)];
+      kept.clear();
+      broad_.keep(p, first, last, pose, kept);
+      for (const std::int32_t i : kept) {
+        if (!which.visits(static_cast<std::size_t>(i))) continue;
+        const Vec3 world(p.x[i], p.y[i], p.z[i]);
+        Hit hit;
+        const Vec3 q = to_body * (world - pose.translation);
+        Clearance& seen = clearance_[static_cast<std::size_t>(i)];
+        const Vec3 from_grid = q - grid_min_;
+        if (!was_in_contact_[i] && seen.room > 0.0f) {
+          // Moved less than its room relative to the hull since its last search: no triangle
+          // can be within the radius, so that search would say "not touching".
+          const Vec3 moved = from_grid - Vec3(seen.x, seen.y, seen.z);
+          const double room = static_cast<double>(seen.room);
+          if (moved.squaredNorm() < room * room) continue;
+        }
+        double room = 0.0;
+        // The search within the radius first, even for a point that touched the step before: it
+        // tests a few triangles, not the cell's every one, and when it finds a contact that is
+        // the full search's answer (see nearest_within_radius). Only a point it misses that
+        // touched before (now deep inside, or just let go) needs the full search.
+        bool touching = search(q, hit, /*within_radius_only=*/!first_call, &room);
+        if (!touching && !first_call && was_in_contact_[i]) touching = search(q, hit, false, &room);
+        was_in_contact_[i] = touching;
+        room = touching ? 0.0 : room - room_margin_;
+        seen = {static_cast<float>(from_grid.x()), static_cast<float>(from_grid.y()), static_cast<float>(from_grid.z()),
+                room > 0.0 ? static_cast<float>(room) : 0.0f};
+        if (!touching) continue;
+        const Vec3 normal = pose.rotation * hit.normal;
+        const double volume = p.volume[i];
+        const double overlap = 1.0 - hit.distance / radius_;
+        // Eq 23 up to kMaxOverlap, a constant force beyond: a point deep inside the hull (a case
+        // that starts overlapping) is pushed out gently instead of by a force that grows with depth.
+        const double pushed = std::min(overlap, kMaxOverlap);
+        Vec3 f = c_sh_ * pushed * volume * normal;  // force density, N/m^3 (eq 23, repulsive)
+        const Vec3 u = Vec3(p.vx[i], p.vy[i], p.vz[i]) - (velocity + angular_velocity.cross(world - pose.translation));
+        const double un = u.dot(normal);
+        if (zeta > 0.0) f -= 2.0 * zeta * std::sqrt(density_ * c_sh_ * volume / radius_) * un * normal;
+        if (mu > 0.0) {
+          const Vec3 ut = u - un * normal;
+          const double fn = std::max(0.0, f.dot(normal));
+          f -= mu * fn / std::max(ut.norm(), 1e-3) * ut;
+        }
+        p.fx[i] += f.x();
+        p.fy[i] += f.y();
+        p.fz[i] += f.z();
+        // The potential of that force: quadratic, then linear in depth beyond kMaxOverlap.
+        const double shape = overlap <= kMaxOverlap ? overlap * overlap : kMaxOverlap * (2.0 * overlap - kMaxOverlap);
+        mine.push_back({i, volume * f, 0.5 * c_sh_ * volume * volume * radius_ * shape, radius_ - hit.distance});
       }
-      double room = 0.0;
-      // The search within the radius first, even for a point that touched the step before: it
-      // tests a few triangles, not the cell's every one, and when it finds a contact that is
-      // the full search's answer (see nearest_within_radius). Only a point it misses that
-      // touched before (now deep inside, or just let go) needs the full search.
-      bool touching = search(q, hit, /*within_radius_only=*/!first_call, &room);
-      if (!touching && !first_call && was_in_contact_[i]) touching = search(q, hit, false, &room);
-      was_in_contact_[i] = touching;
-      room = touching ? 0.0 : room - room_margin_;
-      seen = {static_cast<float>(from_grid.x()), static_cast<float>(from_grid.y()), static_cast<float>(from_grid.z()),
-              room > 0.0 ? static_cast<float>(room) : 0.0f};
-      if (!touching) continue;
-      const Vec3 normal = pose.rotation * hit.normal;
-      const double volume = p.volume[i];
-      const double overlap = 1.0 - hit.distance / radius_;
-      // Eq 23 up to kMaxOverlap, a constant force beyond: a point deep inside the hull (a case
-      // that starts overlapping) is pushed out gently instead of by a force that grows with depth.
-      const double pushed = std::min(overlap, kMaxOverlap);
-      Vec3 f = c_sh_ * pushed * volume * normal;  // force density, N/m^3 (eq 23, repulsive)
-      const Vec3 u = Vec3(p.vx[i], p.vy[i], p.vz[i]) - (velocity + angular_velocity.cross(world - pose.translation));
-      const double un = u.dot(normal);
-      if (zeta > 0.0) f -= 2.0 * zeta * std::sqrt(density_ * c_sh_ * volume / radius_) * un * normal;
-      if (mu > 0.0) {
-        const Vec3 ut = u - un * normal;
-        const double fn = std::max(0.0, f.dot(normal));
-        f -= mu * fn / std::max(ut.norm(), 1e-3) * ut;
-      }
-      p.fx[i] += f.x();
-      p.fy[i] += f.y();
-      p.fz[i] += f.z();
-      // The potential of that force: quadratic, then linear in depth beyond kMaxOverlap.
-      const double shape = overlap <= kMaxOverlap ? overlap * overlap : kMaxOverlap * (2.0 * overlap - kMaxOverlap);
-      mine.push_back({i, volume * f, 0.5 * c_sh_ * volume * volume * radius_ * shape, radius_ - hit.distance});
     }
   }
   HullContactResult r;
