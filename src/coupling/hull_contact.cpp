@@ -1,7 +1,5 @@
 #include "coupling/hull_contact.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -183,8 +181,7 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const Eigen::Matrix3d to_body = pose.rotation.transpose();
   const double mu = options_.friction, zeta = options_.damping_ratio;
-  // Contacts found by each thread over its static chunk, concatenated in thread order: the
-  // list is in point order whatever the thread count, and so is the sum below.
+  // A contact found: summed below in point order, whatever the thread count.
   struct Contact {
     std::int64_t i;
     Vec3 force;   // on the ice point, N

@@ -93,6 +93,7 @@ class IceContact {
     y_built_ = std::move(s.y);
     z_built_ = std::move(s.z);
     rebuilds_ = s.rebuilds;
+    move_limit_points_ = 0;  // read the spacings again
     list_points();
     // Every point, as after a move of the sleeping floes: the same answer the run would give
     // (since the last full test only the awake points moved, or it was this test itself).

@@ -101,12 +101,12 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
   // read, a sixth less of the stage's memory traffic.
   const double spacing = uniform_spacing_, inv_volume = 1.0 / uniform_volume_;
   const i64x4 visit_flag = splat(std::int64_t{which.visit_asleep ? -1 : 0});
-  // Four points from index i on; past `valid` the lanes are inert copies (visited 0).
+  // Four points from index i on (faces: theirs); past `valid` the lanes are inert (visited 0).
   auto gather = [&](std::int64_t i, const std::uint8_t* faces, int valid) {
     if (valid == 4) {
       return PointsX4{load(&p.z[i]), load(&p.vx[i]), load(&p.vy[i]), load(&p.vz[i]),
                       Uniform ? splat(spacing) : load(&p.spacing[i]), Uniform ? splat(inv_volume) : 1.0 / load(&p.volume[i]),
-                      Drag ? load_bytes(faces + i) : splat(std::int64_t{0}),
+                      Drag ? load_bytes(faces) : splat(std::int64_t{0}),
                       Filtered ? (load_bytes(which.asleep + i) != 0) == visit_flag : splat(std::int64_t{-1})};
     }
     PointsX4 x{splat(0.0), splat(0.0), splat(0.0), splat(0.0), splat(1.0), splat(1.0), splat(std::int64_t{0}),
@@ -119,7 +119,7 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
       x.vz[l] = p.vz[at];
       x.spacing[l] = Uniform ? spacing : p.spacing[at];
       x.inv_volume[l] = Uniform ? inv_volume : 1.0 / p.volume[at];
-      x.faces[l] = Drag ? faces[at] : 0;
+      x.faces[l] = Drag ? faces[l] : 0;
       x.visited[l] = !Filtered || (which.asleep[at] != 0) == which.visit_asleep ? -1 : 0;
     }
     return x;
@@ -133,11 +133,11 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
   for (std::int64_t blk = 0; blk < blocks; ++blk) {
     const std::int64_t lo = blk * kBlock, hi = std::min(n, lo + kBlock);
     std::uint8_t own_faces[kBlock];
-    const std::uint8_t* faces = own_faces - lo;  // indexed by point
+    const std::uint8_t* faces = own_faces;  // the block's exposed faces, from point lo on
     if constexpr (Drag) {
       if (cached) {
         refresh_exposed(b, static_cast<std::size_t>(lo), static_cast<std::size_t>(hi));
-        faces = exposed_.data();
+        faces = exposed_.data() + lo;
       } else {  // bonds without a break count: read the mask every time
         for (std::int64_t i = lo; i < hi; ++i) own_faces[i - lo] = exposed_faces(b, static_cast<std::size_t>(i));
       }
@@ -145,20 +145,22 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
     f64x4 power = splat(0.0);
     for (std::int64_t i = lo; i < hi; i += 4) {
       const int valid = static_cast<int>(std::min<std::int64_t>(4, hi - i));
-      const ForcesX4 f = water_forces<Gravity, Buoyancy, Drag>(c, gather(i, faces, valid));
+      const PointsX4 in = gather(i, faces + (i - lo), valid);
+      const ForcesX4 f = water_forces<Gravity, Buoyancy, Drag>(c, in);
       power += f.drag_power;
-      if (valid == 4) {
-        store(&p.fx[i], load(&p.fx[i]) + f.fx);
-        store(&p.fy[i], load(&p.fy[i]) + f.fy);
-        store(&p.fz[i], load(&p.fz[i]) + f.fz);
-      } else {
-        for (int l = 0; l < valid; ++l) {
-          const auto at = static_cast<std::size_t>(i + l);
-          p.fx[at] += f.fx[l];
-          p.fy[at] += f.fy[l];
-          p.fz[at] += f.fz[l];
+      // A point the pass does not visit keeps its force to the bit (even a -0).
+      auto add = [&](double* a, f64x4 df) {
+        if (valid == 4) {
+          const f64x4 old = load(a);
+          store(a, Filtered ? select(in.visited, old + df, old) : old + df);
+        } else {
+          for (int l = 0; l < valid; ++l)
+            if (in.visited[l]) a[l] += df[l];
         }
-      }
+      };
+      add(&p.fx[i], f.fx);
+      add(&p.fy[i], f.fy);
+      add(&p.fz[i], f.fz);
     }
     block_power[static_cast<std::size_t>(blk)] = (power[0] + power[1]) + (power[2] + power[3]);
   }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -72,13 +73,20 @@ Reference reference(const peri::Particles& p, const peri::Bonds& b, const coupli
   return r;
 }
 
-// Two blocks of different spacing (or one), 3 x 3 x 3 and 5 x 3 x 2 cells: 27 + 30 = 57
-// points, so the last group of four is partial. Heights from 0.6 m above to 0.6 m below the
-// waterline; velocities up to 2 m/s; a few face bonds broken.
-peri::Solid scattered_points(bool two_spacings, std::mt19937& rng) {
+enum class Field { kSmall, kTwoSpacings, kManyBlocks };
+
+// kSmall: a block of 3 x 3 x 3 cells; kTwoSpacings: and one of 5 x 3 x 2 at another spacing
+// (27 + 30 = 57 points, so the last group of four is partial); kManyBlocks: 9 x 7 x 5 cells,
+// 315 points, more than one block of the drag-power sum, with a partial group at the end.
+// Heights from 0.6 m above to 0.6 m below the waterline; velocities up to 2 m/s; a few face
+// bonds broken.
+peri::Solid scattered_points(Field field, std::mt19937& rng) {
   peri::Solid s;
-  peri::fill_box(s.points, peri::Box{{0, 0, 0}, {0.75, 0.75, 0.75}}, 0.25, 0);
-  if (two_spacings) peri::fill_box(s.points, peri::Box{{2, 0, 0}, {2.5, 0.3, 0.2}}, 0.1, 1);
+  if (field == Field::kManyBlocks)
+    peri::fill_box(s.points, peri::Box{{0, 0, 0}, {2.25, 1.75, 1.25}}, 0.25, 0);
+  else
+    peri::fill_box(s.points, peri::Box{{0, 0, 0}, {0.75, 0.75, 0.75}}, 0.25, 0);
+  if (field == Field::kTwoSpacings) peri::fill_box(s.points, peri::Box{{2, 0, 0}, {2.5, 0.3, 0.2}}, 0.1, 1);
   s.build_bonds();
   std::uniform_real_distribution<double> height(-0.6, 0.6), speed(-2.0, 2.0);
   auto& p = s.points;
@@ -128,39 +136,45 @@ void expect_same_forces(const Reference& actual, const Reference& expected) {
 }  // namespace
 
 TEST(WaterLanes, MatchesTheFaceByFaceReferenceOnOneSpacingAndTwo) {
-  for (const bool two_spacings : {false, true}) {
-    std::mt19937 rng(two_spacings ? 11 : 7);
-    peri::Solid s = scattered_points(two_spacings, rng);
+  for (const Field field : {Field::kSmall, Field::kTwoSpacings, Field::kManyBlocks}) {
+    std::mt19937 rng(7 + static_cast<int>(field));
+    peri::Solid s = scattered_points(field, rng);
     const auto spec = moving_water();
     const coupling::WaterForces water(s.points, s.bonds, spec, s.material.density);
     const Reference expected = reference(s.points, s.bonds, spec, s.material.density, {}, forces_of(s.points));
     water.add_forces(s.points, s.bonds);
     expect_same_forces(forces_of(s.points), expected);
-    EXPECT_TRUE(near_rel(water.last_drag_power(), expected.drag_power, 1e-12)) << "two spacings " << two_spacings;
+    EXPECT_TRUE(near_rel(water.last_drag_power(), expected.drag_power, 1e-12)) << "field " << static_cast<int>(field);
     EXPECT_LT(expected.drag_power, 0.0);  // drag takes energy out
   }
 }
 
+// On one spacing (the stage's uniform path) and two; a point not visited keeps its force to
+// the bit, a -0 included.
 TEST(WaterLanes, AFilteredPassAddsToTheVisitedPointsOnly) {
-  std::mt19937 rng(3);
-  peri::Solid s = scattered_points(true, rng);
-  const auto spec = moving_water();
-  const coupling::WaterForces water(s.points, s.bonds, spec, s.material.density);
-  std::vector<std::uint8_t> asleep(s.points.size());
-  for (std::size_t i = 0; i < asleep.size(); ++i) asleep[i] = (i * 7 + 3) % 5 < 2;
-  for (const bool visit_asleep : {false, true}) {
-    const peri::PointFilter which{asleep.data(), visit_asleep};
-    const Reference before = forces_of(s.points);
-    const Reference expected = reference(s.points, s.bonds, spec, s.material.density, which, before);
-    water.add_forces(s.points, s.bonds, which);
-    const Reference after = forces_of(s.points);
-    expect_same_forces(after, expected);
-    EXPECT_TRUE(near_rel(water.last_drag_power(), expected.drag_power, 1e-12));
-    for (std::size_t i = 0; i < asleep.size(); ++i)
-      if (!which.visits(i)) {  // untouched to the bit
-        EXPECT_EQ(after.fx[i], before.fx[i]);
-        EXPECT_EQ(after.fz[i], before.fz[i]);
-      }
+  for (const Field field : {Field::kTwoSpacings, Field::kManyBlocks}) {
+    std::mt19937 rng(3);
+    peri::Solid s = scattered_points(field, rng);
+    const auto spec = moving_water();
+    const coupling::WaterForces water(s.points, s.bonds, spec, s.material.density);
+    std::vector<std::uint8_t> asleep(s.points.size());
+    for (std::size_t i = 0; i < asleep.size(); ++i) asleep[i] = (i * 7 + 3) % 5 < 2;
+    for (std::size_t i = 0; i < asleep.size(); i += 3) s.points.fy[i] = -0.0;
+    for (const bool visit_asleep : {false, true}) {
+      const peri::PointFilter which{asleep.data(), visit_asleep};
+      const Reference before = forces_of(s.points);
+      const Reference expected = reference(s.points, s.bonds, spec, s.material.density, which, before);
+      water.add_forces(s.points, s.bonds, which);
+      const Reference after = forces_of(s.points);
+      expect_same_forces(after, expected);
+      EXPECT_TRUE(near_rel(water.last_drag_power(), expected.drag_power, 1e-12));
+      for (std::size_t i = 0; i < asleep.size(); ++i)
+        if (!which.visits(i)) {  // untouched to the bit
+          EXPECT_EQ(std::memcmp(&after.fx[i], &before.fx[i], sizeof(double)), 0) << "point " << i;
+          EXPECT_EQ(std::memcmp(&after.fy[i], &before.fy[i], sizeof(double)), 0) << "point " << i;
+          EXPECT_EQ(std::memcmp(&after.fz[i], &before.fz[i], sizeof(double)), 0) << "point " << i;
+        }
+    }
   }
 }
 
@@ -170,7 +184,7 @@ TEST(WaterLanes, AFilteredPassAddsToTheVisitedPointsOnly) {
 TEST(WaterLanes, AFaceBondBrokenBetweenPassesExposesItsFace) {
   for (const bool cached : {true, false}) {
     std::mt19937 rng(5);
-    peri::Solid s = scattered_points(false, rng);
+    peri::Solid s = scattered_points(Field::kManyBlocks, rng);
     if (!cached) s.bonds.break_count.clear();
     const auto spec = moving_water();
     const coupling::WaterForces water(s.points, s.bonds, spec, s.material.density);
