@@ -1,7 +1,8 @@
-// periship run --profile (issue 7): per-stage wall time on stderr and in summary.json; the
-// stages a scene does not call for are not in the pipeline at all, so they have no row.
+// periship run --profile: per-stage wall time on stderr and in summary.json; the stages a scene
+// does not call for are not in the pipeline at all, so they have no row.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -22,21 +23,51 @@ TEST(Profile, AnIceOnlyRunTimesOnlyTheStagesItHas) {
     EXPECT_EQ(s.find(absent), std::string::npos) << absent << " in a compression test";
 }
 
-TEST(Profile, ACoupledRunTimesEveryStageAndTheSharesAddUp) {
+namespace {
+// The "seconds" of a stage's row in summary.json's profile; NaN if the row is absent.
+double stage_seconds(const std::string& summary, const std::string& stage) {
+  const auto at = summary.find("\"" + stage + "\": {");
+  if (at == std::string::npos) return NAN;
+  return std::stod(summary.substr(summary.find("\"seconds\":", at) + 10));
+}
+const char* const kCoupledStages[] = {"bonds and fracture", "ice-ice contact", "ship-ice contact", "water",
+                                      "integration", "ship (Bullet)", "ledger", "guard and output"};
+}  // namespace
+
+TEST(Profile, ACoupledRunTimesEveryStageOnceWithinTheWallTime) {
   const auto dir = fresh_dir("profile_coupled");
+  const auto start = std::chrono::steady_clock::now();
   const Outcome o = run_periship("run " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
                                  " --quiet --profile --set solver.end_time=0.05s");
+  const double process_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const std::string s = summary_text(dir);
-  double shares = 0.0;
-  for (const char* stage : {"bonds and fracture", "ice-ice contact", "ship-ice contact", "water", "integration",
-                            "ship (Bullet)", "ledger", "guard and output", "untimed"}) {
-    const auto at = s.find("\"" + std::string(stage) + "\"");
-    ASSERT_NE(at, std::string::npos) << stage;
-    const auto share = s.find("\"share\":", at);
-    shares += std::stod(s.substr(share + 8));
+  double timed = 0.0;
+  for (const char* stage : kCoupledStages) {
+    const double t = stage_seconds(s, stage);
+    ASSERT_FALSE(std::isnan(t)) << stage << " has no row";
+    EXPECT_GE(t, 0.0) << stage;
+    timed += t;
   }
-  // Every stage plus the untimed rest is the whole wall time (the boundary-condition row,
-  // empty here, rounds to 0).
-  EXPECT_NEAR(shares, 1.0, 0.02);
+  // A stage timed twice (a timer nested in another, or started twice) would make the timed
+  // stages add up to more than the run's wall time, and the untimed rest negative.
+  const double wall = summary_value(dir, "wall_time_s");
+  EXPECT_LE(timed, wall);
+  EXPECT_GE(stage_seconds(s, "untimed"), 0.0);
+  // The run's own wall clock lies within the process's, measured from outside.
+  EXPECT_LE(wall, process_wall);
+  EXPECT_GT(wall, 0.0);
+}
+
+TEST(Profile, AStageTheCaseSwitchesOffLeavesThePipeline) {
+  const auto dir = fresh_dir("profile_no_ice_ice");
+  const Outcome o = run_periship("run " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
+                                 " --quiet --profile --set solver.end_time=0.02s --set contact.ice_ice=false");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::string s = summary_text(dir);
+  EXPECT_TRUE(std::isnan(stage_seconds(s, "ice-ice contact"))) << s;
+  for (const char* stage : kCoupledStages) {
+    if (std::string(stage) == "ice-ice contact") continue;
+    EXPECT_FALSE(std::isnan(stage_seconds(s, stage))) << stage;
+  }
 }

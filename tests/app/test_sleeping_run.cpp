@@ -1,10 +1,12 @@
-// Sleeping floes in a whole run (issue 7): on a ship-in-rubble transit, the ice load with
-// sleeping floes matches full peridynamics (the oracle: the same case run with every floe
-// awake), while part of the ice sleeps and only the awake points' bonds are computed; the
-// awake fraction is in summary.json and results.h5; the energy balance still closes.
+// Sleeping floes in a whole run. The oracle is full peridynamics: the same case run with every
+// floe awake. A floe that slept and was woken by the approaching bow loads the hull as the
+// floe that never slept does; on a ship-in-rubble transit part of the ice sleeps, only the
+// awake points' bonds are computed, the awake fraction is in summary.json and results.h5, and
+// the energy balance still closes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "cli_support.hpp"
 #include "h5_compare.hpp"
@@ -22,10 +24,12 @@ TEST(SleepingRun, AShipInRubbleFeelsTheSameIceLoadWithSleepingFloesAndComputesFe
   ASSERT_EQ(run_periship(kTransit + full.string()).exit_code, 0);
   const Outcome o = run_periship(kTransit + sleepy.string() + " --set sleeping.enabled=true");
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  // The floes the hull meets are awake when it meets them (woken 2 m ahead): their load is the
-  // same to within what the sleeping pieces' dropped vibration can change, 2 % here.
+  // No floe that slept reaches the hull in these 1.2 s (those it meets are within the 2 m
+  // activation distance from the start), so the load is that of full peridynamics: identical to
+  // the bit, measured; 1e-9 allows a summation order that follows the awake set. The load of a
+  // floe that slept and woke is tested on its own below.
   for (const char* figure : {"ice_force_peak_N.total", "ice_force_mean_N.total", "ice_force_mean_N.x"})
-    EXPECT_TRUE(near_rel(summary_value(sleepy, figure), summary_value(full, figure), 0.02)) << figure;
+    EXPECT_TRUE(near_rel(summary_value(sleepy, figure), summary_value(full, figure), 1e-9)) << figure;
   const double awake = summary_value(sleepy, "mean_awake_fraction");
   EXPECT_GT(awake, 0.05);
   EXPECT_LT(awake, 0.8) << "most of the field is away from the bow and should sleep";
@@ -48,6 +52,67 @@ TEST(SleepingRun, AShipInRubbleFeelsTheSameIceLoadWithSleepingFloesAndComputesFe
   EXPECT_EQ(f.front(), 1.0);
   EXPECT_LT(*std::min_element(f.begin(), f.end()), 0.5);
   EXPECT_LE(*std::max_element(f.begin(), f.end()), 1.0);
+}
+
+namespace {
+// The bow meets one floating floe (cases/coupling/bow_pushes_floe.yaml) placed 1.5 m farther
+// ahead, so that it falls asleep at once, drifts as a rigid body under the water's forces, and
+// is woken 0.5 m before the bow reaches it (woken at 1.43 s, first contact at 2.16 s).
+std::string floe_ahead(double x_min) {
+  const double x_max = x_min + 2.0;
+  return "run " + source_path("cases/coupling/bow_pushes_floe.yaml") + " --quiet --threads 1" +
+         " --set solver.end_time=3s --set output.history_every=10" +
+         " --set bodies[0].min=[" + std::to_string(x_min) + ",-1,-0.43902] --set bodies[0].max=[" + std::to_string(x_max) +
+         ",1,0.06098] --out ";
+}
+const std::string kWakeEarly = " --set sleeping.enabled=true --set sleeping.activation_distance=0.5m";
+
+// The largest difference between two load histories, over the larger history's peak.
+double load_history_gap(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const auto fa = read_all_datasets((a / "results.h5").string()).at("history/ice_load/force_x_N");
+  const auto fb = read_all_datasets((b / "results.h5").string()).at("history/ice_load/force_x_N");
+  EXPECT_EQ(fa.size(), fb.size());
+  double gap = 0.0, peak = 0.0;
+  for (std::size_t k = 0; k < std::min(fa.size(), fb.size()); ++k) {
+    gap = std::max(gap, std::abs(fa[k] - fb[k]));
+    peak = std::max({peak, std::abs(fa[k]), std::abs(fb[k])});
+  }
+  return gap / peak;
+}
+}  // namespace
+
+TEST(SleepingRun, AFloeThatSleptAndWokeLoadsTheHullAsAFloeThatNeverSlept) {
+  const auto full = fresh_dir("woken_full"), woken = fresh_dir("woken_on"), shifted = fresh_dir("woken_shifted");
+  ASSERT_EQ(run_periship(floe_ahead(6.8) + full.string()).exit_code, 0);
+  const Outcome o = run_periship(floe_ahead(6.8) + woken.string() + kWakeEarly);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  // It slept, woke, and was awake when the hull first touched it.
+  EXPECT_EQ(summary_value(woken, "sleeps"), 1.0);
+  EXPECT_EQ(summary_value(woken, "wakes"), 1.0);
+  const H5Contents h = read_all_datasets((woken / "results.h5").string());
+  const auto& awake = h.at("history/coupled/awake_fraction");
+  const auto& t_state = h.at("history/coupled/time_s");
+  const auto& load = h.at("history/ice_load/force_x_N");
+  const auto& t_load = h.at("history/ice_load/time_s");
+  const auto first_contact = std::find_if(load.begin(), load.end(), [](double f) { return f != 0.0; });
+  ASSERT_NE(first_contact, load.end()) << "the bow must reach the floe";
+  const double contact_time = t_load[static_cast<std::size_t>(first_contact - load.begin())];
+  double asleep_time = 0.0, woke_time = -1.0;
+  for (std::size_t k = 1; k < awake.size(); ++k) {
+    if (awake[k] == 0.0) asleep_time += t_state[k] - t_state[k - 1];
+    if (awake[k] == 1.0 && awake[k - 1] == 0.0) woke_time = t_state[k];
+  }
+  EXPECT_GT(asleep_time, 1.0) << "the floe must sleep for most of the approach";
+  EXPECT_GT(woke_time, 0.0);
+  EXPECT_LT(woke_time, contact_time);
+  // Its load history is full peridynamics' to 4.3e-5 of the 67 kN peak, measured (the dropped
+  // vibration, 7e-5 J); 1e-3 leaves room for rounding while staying far below the control's 0.26.
+  EXPECT_LT(load_history_gap(full, woken), 1e-3);
+  EXPECT_TRUE(near_rel(summary_value(woken, "ice_force_mean_N.x"), summary_value(full, "ice_force_mean_N.x"), 1e-4));  // 4e-8 measured
+  // The negative control: the floe that never slept, started 1 mm farther ahead, is told apart
+  // by the same check (0.26 measured), so a woken floe 1 mm out of place would fail it.
+  ASSERT_EQ(run_periship(floe_ahead(6.801) + shifted.string()).exit_code, 0);
+  EXPECT_GT(load_history_gap(full, shifted), 1e-2);
 }
 
 TEST(SleepingRun, IsRefusedWithoutAShipNamingTheKey) {

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -27,6 +28,20 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
     rows.push_back(row);
   }
   return rows;
+}
+// The folder of variant k: DIR/vNNN.
+fs::path variant(const fs::path& dir, std::size_t k) {
+  char name[8];
+  std::snprintf(name, sizeof name, "v%03zu", k);
+  return dir / name;
+}
+
+// A key of a variant's resolved case, as text (the setting the run really used).
+std::string resolved(const fs::path& dir, const std::vector<std::string>& path) {
+  YAML::Node n = YAML::LoadFile((dir / "case.resolved.yaml").string());
+  for (const auto& key : path)  // reset, not =: a yaml-cpp assignment would write into the tree
+    n.reset(std::isdigit(static_cast<unsigned char>(key[0])) ? n[std::stoi(key)] : n[key]);
+  return n.as<std::string>();
 }
 }  // namespace
 
@@ -106,8 +121,9 @@ TEST(Study, MovesOneSettingAtATimeAndComparesWithTheFinestRun) {
   // periship study over a short coupled case: the reference is the case at half its spacing,
   // the bow starts in the field (the overlapped ice is cut away), so all meet ice at once;
   // every other row moves one setting (spacing x 2, half the safety factor, horizon 4.0,
-  // contact stiffness x 1/2 and x 2, no ice-ice contact, no drag, sleeping floes) and its deviations are its
-  // figures over the reference's, recomputed here from the table itself.
+  // contact stiffness x 1/2 and x 2, no ice-ice contact, no drag, sleeping floes). The oracles
+  // are the variants' own outputs: each ran with its setting (its resolved case), and its
+  // deviation is its own summary.json's mean over the reference run's.
   const auto dir = fresh_dir("study");
   const Outcome o = run_periship("study " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
                                  " --jobs 2 --threads 1 --set solver.end_time=0.1s --set bodies[0].channel.x_min=4.8m --set ship.ramp_time=0s");
@@ -121,22 +137,34 @@ TEST(Study, MovesOneSettingAtATimeAndComparesWithTheFinestRun) {
   ASSERT_LT(col("mean_vs_reference"), head.size());
   EXPECT_NE(rows[1][col("setting")].find("reference: dx 0.125"), std::string::npos);
   EXPECT_EQ(std::stod(rows[1][col("mean_vs_reference")]), 0.0);
-  const double ref_mean = std::stod(rows[1][col("ice_force_mean_N")]);
+  const double ref_mean = summary_value(variant(dir, 0), "ice_force_mean_N.total");
   ASSERT_GT(ref_mean, 0.0);
   for (std::size_t r = 2; r < rows.size(); ++r) {
     ASSERT_EQ(rows[r][col("exit_code")], "0") << rows[r][col("setting")];
-    EXPECT_NEAR(std::stod(rows[r][col("mean_vs_reference")]), std::stod(rows[r][col("ice_force_mean_N")]) / ref_mean - 1.0,
-                1e-5);
+    const double mean = summary_value(variant(dir, r - 1), "ice_force_mean_N.total");
+    // The table keeps 6 significant digits: 1e-5 of a deviation of order 1.
+    EXPECT_NEAR(std::stod(rows[r][col("mean_vs_reference")]), mean / ref_mean - 1.0, 1e-5) << rows[r][col("setting")];
   }
+  // Each variant ran with its own setting and only that (spacing of the case: 0.25 m).
+  EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 0), {"bodies", "0", "spacing"})), 0.125);
+  EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 1), {"bodies", "0", "spacing"})), 0.25);
+  EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 2), {"bodies", "0", "spacing"})), 0.5);
+  EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 3), {"solver", "safety_factor"})), 0.4);
+  EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 3), {"bodies", "0", "spacing"})), 0.25);
   EXPECT_EQ(rows[8][col("setting")], "approximation: no ice-ice contact");
+  EXPECT_EQ(resolved(variant(dir, 7), {"contact", "ice_ice"}), "false");
   EXPECT_EQ(rows[9][col("setting")], "approximation: no water drag");
+  EXPECT_EQ(resolved(variant(dir, 8), {"water", "drag"}), "false");
   EXPECT_EQ(rows[10][col("setting")], "approximation: sleeping floes (2 m)");
+  EXPECT_EQ(resolved(variant(dir, 9), {"sleeping", "enabled"}), "true");
+  EXPECT_EQ(resolved(variant(dir, 9), {"water", "drag"}), "true");
 }
 
 TEST(Study, WithSeedsRepeatsEverySettingOnEachFieldAgainstThatFieldsReference) {
   // periship study --seeds 1,2: the ten settings once per rubble seed. Each seed's rows are
-  // compared with that seed's own finest run, so the deviations are recomputed here per seed
-  // from the table; the two fields differ (another Voronoi draw), so their references do too.
+  // compared with that seed's own finest run: each deviation is the variant's own summary.json
+  // mean over its seed's reference run's; the two fields differ (another Voronoi draw), so their
+  // references do too.
   const auto dir = fresh_dir("study_seeds");
   const Outcome o = run_periship("study " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
                                  " --seeds 1,2 --jobs 2 --threads 1 --set solver.end_time=0.1s" +
@@ -153,20 +181,18 @@ TEST(Study, WithSeedsRepeatsEverySettingOnEachFieldAgainstThatFieldsReference) {
     const std::string seed = rows[first][col("seed")];
     EXPECT_EQ(seed, first == 1 ? "1" : "2");
     EXPECT_NE(rows[first][col("setting")].find("reference: dx 0.125"), std::string::npos);
-    const double ref_mean = std::stod(rows[first][col("ice_force_mean_N")]);
+    const double ref_mean = summary_value(variant(dir, first - 1), "ice_force_mean_N.total");
     ASSERT_GT(ref_mean, 0.0);
     for (std::size_t r = first; r < first + 10; ++r) {
       ASSERT_EQ(rows[r][col("exit_code")], "0") << rows[r][col("setting")];
       EXPECT_EQ(rows[r][col("seed")], seed);
+      EXPECT_EQ(resolved(variant(dir, r - 1), {"bodies", "0", "seed"}), seed);
       EXPECT_EQ(rows[r][col("setting")], rows[r - first + 1][col("setting")]);
-      EXPECT_NEAR(std::stod(rows[r][col("mean_vs_reference")]), std::stod(rows[r][col("ice_force_mean_N")]) / ref_mean - 1.0,
-                  1e-5);
+      const double mean = summary_value(variant(dir, r - 1), "ice_force_mean_N.total");
+      EXPECT_NEAR(std::stod(rows[r][col("mean_vs_reference")]), mean / ref_mean - 1.0, 1e-5);  // 6 digits kept
     }
   }
-  EXPECT_NE(rows[1][col("ice_force_mean_N")], rows[11][col("ice_force_mean_N")]);
-  // The seed reached the run: the variant's resolved case holds it.
-  const YAML::Node resolved = YAML::LoadFile((dir / "v011" / "case.resolved.yaml").string());
-  EXPECT_EQ(resolved["bodies"][0]["seed"].as<int>(), 2);
+  EXPECT_NE(summary_value(variant(dir, 0), "ice_force_mean_N.total"), summary_value(variant(dir, 10), "ice_force_mean_N.total"));
 }
 
 TEST(Study, SeedsOnACaseWithoutRubbleAreRefusedNamingTheOption) {
