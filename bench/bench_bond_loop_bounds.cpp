@@ -1,9 +1,9 @@
 // The bond loop against what it replaced and against a bound, on the paper's field (51,200
-// points, 47 directed bonds a point; docs/performance.md, sessions 8 and 9):
+// points, 47 directed bonds a point; docs/performance.md):
 //  - production: the sliced loop (peri/bond_forces.hpp; AVX2 where the build has it);
 //  - slices_one_at_a_time: the same layout and arithmetic one bond at a time (the loop on a
 //    machine without AVX2, and the reference the tests hold the vector loop to);
-//  - rows: the loop of session 8, on each point's bonds as one row (the old layout), which
+//  - rows: the earlier loop, on each point's bonds as one row (the previous layout), which
 //    vectorised over the bonds of one point and did each point's remainder of 0-3 bonds one
 //    at a time;
 //  - positions_only: reads each bond's neighbour position and stiffness and sums
@@ -47,7 +47,7 @@ Field& field() {
   return f;
 }
 
-// The bonds as rows, point after point (session 8's layout).
+// The bonds as rows, point after point (the previous layout).
 struct Rows {
   std::vector<std::int64_t> offset{0};
   std::vector<std::int32_t> neighbour;
@@ -65,7 +65,7 @@ struct Rows {
   }
 };
 
-// Session 8's production loop (fracture test kept, breaking left out: nothing breaks here).
+// The previous production loop over rows (fracture test kept, breaking left out: nothing breaks here).
 void rows_loop(const peri::PmbLaw& law, peri::Particles& p, const Rows& b) {
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();

@@ -6,8 +6,8 @@ if(NOT PERISHIP_MPIRUN_PROGRAM)
 endif()
 include(GoogleTest)
 # One test program per source folder (tests mirror src/), plus `hard` (the hard cases of
-# issue 8), `input` (bad input across them: case checks, hull files, the fuzz test) and
-# `free_running` (issue 6's check of free-running against prescribed-speed resistance).
+# cases/hard), `input` (bad input across them: case checks, hull files, the fuzz test) and
+# `free_running` (the check of free-running against prescribed-speed resistance).
 foreach(area peri scene io ship coupling app hard input free_running)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(area_sources)

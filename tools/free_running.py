@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Free-running resistance study (issue 6, docs/free-running.md): the table.
+"""Free-running resistance study (docs/free-running.md): the table.
 
   /usr/bin/python3 tools/free_running.py OUT_DIR
       Collects every OUT_DIR/<case>/free_<k>/ with its partner prescribed_<k>/ into
@@ -19,7 +19,7 @@ from pathlib import Path
 import yaml
 
 STEADY_INERTIA_FRACTION = 0.05  # |(m + a_x) dV/dt| / R_ice below this: the speed is steady
-CHECK_A_TOLERANCE = 0.15        # issue 6's check (a)
+CHECK_A_TOLERANCE = 0.15        # the check of free running against prescribed speed
 
 
 def resistance_block(run_dir):

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Cost per substep against the number of points (issue 7, docs/performance.md): the paper's
+# Cost per substep against the number of points (docs/performance.md): the paper's
 # rubble field (C 0.8, 30 m^2 floes, dx 0.25 m, ice-ice contact, water) on four channel
 # sizes spanning 16x in points, 400 steps each with --profile; prints points, the timed
 # seconds per step and the log-log slope between the smallest and the largest, and the peak
 # process memory split by a least-squares line into a fixed part (libraries, buffers) and
-# bytes per point (issue 7's memory target is per point).
+# bytes per point (the memory target is per point).
 #   bash tools/measure_scaling.sh [THREADS]    (default 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The free-running resistance study (issue 6, docs/free-running.md) as one command:
+# The free-running resistance study (docs/free-running.md) as one command:
 #
 #   bash tools/run_free_running.sh OUT_DIR [--overwrite | --continue] [CASE.yaml ...]
 #

@@ -35,7 +35,7 @@ conditions:
   - region: indenter
     kind: velocity
     velocity: [0, 0, -0.02 m/s]
-    ramp_time: 2 ms                # a smooth start: a jump sends a stress wave (DESIGN.md)
+    ramp_time: 2 ms                # a smooth start: a jump in velocity sends a stress wave
 solver:
   method: verlet
   safety_factor: 0.8

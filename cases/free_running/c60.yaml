@@ -1,4 +1,4 @@
-# Free-running resistance (issue 6, docs/free-running.md): a 10 m Wigley hull of 2.5 m beam
+# Free-running resistance (docs/free-running.md): a 10 m Wigley hull of 2.5 m beam
 # pushed by a constant thrust through rubble of concentration 0.6 (mean floe 1 m^2, 0.5 m
 # thick, dx = 0.25 m: about 2,500 points in a 22 m x 6 m channel). The ship starts at `speed`
 # (near where it will settle) with its bow 0.3 m short of the field; the `resistance` analysis

@@ -1,4 +1,4 @@
-# Hard case (issue 8): 9 kn in 0.8 concentration: the fastest speed and the densest field of the paper's sweeps, on a
+# Hard case: 9 kn in 0.8 concentration: the fastest speed and the densest field of the paper's sweeps, on a
 # 10 m Wigley hull whose bow starts at the field's edge.
 # Checked by tests/hard (ctest -L hard): no NaN, bounded point speeds, energy within the work
 # put in, hull penetration under r_sh, finite damage.

@@ -1,4 +1,4 @@
-# Hard case (issue 8): The finest spacing of the accuracy study (docs/accuracy-cost.md), dx = 0.125 m (4 layers),
+# Hard case: The finest spacing of the accuracy study (docs/accuracy-cost.md), dx = 0.125 m (4 layers),
 # on a small field.
 # Checked by tests/hard (ctest -L hard): no NaN, bounded point speeds, energy within the work
 # put in, hull penetration under r_sh, finite damage.

@@ -1,4 +1,4 @@
-# Hard case (issue 8): 40 m^2 floes, the largest of the paper's section 5.4, in 0.8 concentration at 7 kn.
+# Hard case: 40 m^2 floes, the largest of the paper's section 5.4, in 0.8 concentration at 7 kn.
 # Checked by tests/hard (ctest -L hard): no NaN, bounded point speeds, energy within the work
 # put in, hull penetration under r_sh, finite damage.
 #   ./build/periship run cases/hard/large_floes.yaml --out out/hard_large_floes

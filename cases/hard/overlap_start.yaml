@@ -1,4 +1,4 @@
-# Hard case (issue 8): The bow starts 1 m deep inside the field, through floes: the overlap must be resolved gently
+# Hard case: The bow starts 1 m deep inside the field, through floes: the overlap must be resolved gently
 # (hull contact force capped one contact radius inside the hull, coupling/hull_contact.hpp),
 # not by an explosion.
 # Checked by tests/hard (ctest -L hard): no NaN, bounded point speeds, energy within the work

@@ -1,4 +1,4 @@
-# Hard case (issue 8): Floes pushed into a pile against the hull: the far end of a dense field is held fixed (a
+# Hard case: Floes pushed into a pile against the hull: the far end of a dense field is held fixed (a
 # wall of ice), so the floes ahead of the bow have nowhere to go but onto and under each other.
 # Checked by tests/hard (ctest -L hard): no NaN, bounded point speeds, energy within the work
 # put in, hull penetration under r_sh, finite damage.

@@ -1,4 +1,4 @@
-# Hard case (issue 8): Contact stiffness 10x the default, ice-ice and hull (the stable step shrinks with it).
+# Hard case: Contact stiffness 10x the default, ice-ice and hull (the stable step shrinks with it).
 # Checked by tests/hard (ctest -L hard): no NaN, bounded point speeds, energy within the work
 # put in, hull penetration under r_sh, finite damage.
 #   ./build/periship run cases/hard/stiff_contact.yaml --out out/hard_stiff_contact

@@ -1,4 +1,4 @@
-# Hard case (issue 8): Single-layer thin ice: dx = h = 0.25 m, one point through the thickness.
+# Hard case: Single-layer thin ice: dx = h = 0.25 m, one point through the thickness.
 # Checked by tests/hard (ctest -L hard): no NaN, bounded point speeds, energy within the work
 # put in, hull penetration under r_sh, finite damage.
 #   ./build/periship run cases/hard/thin_ice.yaml --out out/hard_thin_ice

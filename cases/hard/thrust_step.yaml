@@ -1,4 +1,4 @@
-# Hard case (issue 8): A thrust step from zero to full: no ramp, the ship (free in surge, 5 % added mass) starts at rest
+# Hard case: A thrust step from zero to full: no ramp, the ship (free in surge, 5 % added mass) starts at rest
 # against the field's edge.
 # Checked by tests/hard (ctest -L hard): no NaN, bounded point speeds, energy within the work
 # put in, hull penetration under r_sh, finite damage.

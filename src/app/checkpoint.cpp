@@ -53,7 +53,7 @@ RunPosition restore_position(const io::StateReader& r, const std::string& resolv
     throw scene::InputError(checkpoint.string(), 0, "--resume",
                             "the checkpoint belongs to another case (" + first_difference(saved, resolved_case) +
                                 "); resume with the same case file and --set options, or start a new run");
-  // Bond arrays in slices of kSliceWidth points since session 9; older builds wrote rows.
+  // Bond arrays in slices of kSliceWidth points; older builds wrote rows and no slice width.
   if (r.has("bond_stiffness") && (!r.has("bond_slice_width") || r.scalar("bond_slice_width") != static_cast<double>(peri::kSliceWidth)))
     throw scene::InputError(checkpoint.string(), 0, "--resume",
                             "the checkpoint was written by an older build of periship, which laid out the bond arrays "
@@ -77,7 +77,7 @@ void save_solid(io::StateWriter& w, const peri::Solid& s) {
       {"fx", &p.fx}, {"fy", &p.fy}, {"fz", &p.fz}};
   for (const auto& [name, v] : arrays) w.put(std::string("ice_") + name, std::span<const double>(*v));
   // The bond arrays' layout (peri/bonds.hpp): slices of this many points. Checkpoints of
-  // builds before session 9 held rows, and have no such entry.
+  // older builds held rows, and have no such entry.
   w.put("bond_slice_width", static_cast<double>(peri::kSliceWidth));
   w.put("bond_stiffness", std::span<const float>(s.bonds.stiffness));
   w.put("bond_length", std::span<const double>(s.bonds.length));  // waking floes reset lengths

@@ -1,5 +1,5 @@
 #pragma once
-// Checkpoints of Verlet and coupled runs (`periship run ... --resume`, issue 8, "Nothing lost").
+// Checkpoints of Verlet and coupled runs (`periship run ... --resume`: nothing is lost).
 // DIR/checkpoint.h5 holds everything the next step depends on: the ice points (positions,
 // velocities and the forces f(t) the next half kick uses), the bond stiffnesses (0 = broken)
 // and released energies, the ice-ice pair list, the water's last drag power, the ship body,
@@ -57,21 +57,42 @@ struct Continuation {
   std::filesystem::path checkpoint;        // DIR/checkpoint.h5
   std::string resolved_case;               // the run's identity (case.resolved.yaml)
   double interval = 0.0;                   // wall seconds between checkpoints, 0: none
+  std::int64_t every = 0;                  // steps between checkpoints, 0: none
+  std::int64_t abort_at_step = 0;          // PERISHIP_ABORT_AT_STEP (a testing aid), 0: none
   std::unique_ptr<io::StateReader> from;   // set when resuming from a checkpoint
   RunPosition at;                          // where that checkpoint stood
 };
 
-// When the next checkpoint is due: every `interval` seconds of wall time (0: never).
+// PERISHIP_ABORT_AT_STEP as a step number (unset or empty: 0); anything but a whole number
+// >= 1 throws InputError naming the variable.
+std::int64_t abort_at_step_from_environment();
+
+// What the run loops do at the end of each step, after everything the step writes: a
+// checkpoint when one is due (every `every` steps or every `interval` seconds of wall time,
+// whichever comes first; none after the last step, which the summary follows), then, if the
+// step is cont.abort_at_step, SIGKILL on itself: tests kill a run at a known step this way.
 class CheckpointClock {
  public:
-  explicit CheckpointClock(double interval_s) : interval_(interval_s) {}
-  bool due() const {
-    return interval_ > 0.0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= interval_;
+  CheckpointClock(const Continuation& cont, std::int64_t last_step)
+      : interval_(cont.interval), every_(cont.every), abort_at_(cont.abort_at_step), last_step_(last_step) {}
+  template <class Save>
+  void end_of_step(std::int64_t step, Save&& save) {
+    if (due(step)) {
+      save();
+      last_ = std::chrono::steady_clock::now();
+    }
+    if (step == abort_at_) abort_run();
   }
-  void reset() { last_ = std::chrono::steady_clock::now(); }
 
  private:
+  bool due(std::int64_t step) const {
+    if (step >= last_step_) return false;
+    if (every_ > 0 && step % every_ == 0) return true;
+    return interval_ > 0.0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= interval_;
+  }
+  [[noreturn]] static void abort_run();
   double interval_;
+  std::int64_t every_, abort_at_, last_step_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 

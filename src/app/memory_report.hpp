@@ -1,6 +1,6 @@
 #pragma once
 // summary.json "memory": bytes per point of the simulation state (points, bonds, contact
-// list) and of the whole process at its peak (issue 7: at most 1 KB per point with bonds).
+// list) and of the whole process at its peak (the target: at most 1 KB per point with bonds).
 #include "app/model.hpp"
 #include "io/json_writer.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Resistance in ice over a window of the ship's track (analysis kind `resistance`, issue 6's
+// Resistance in ice over a window of the ship's track (analysis kind `resistance`, the
 // free-running study, docs/free-running.md). Every coupled step whose end finds the hull frame's
 // origin at world x in [from_x, to_x) is a sample of the time t, the surge speed V, the ice load
 // F_x on the ship (eq 24, x component), the thrust T and the open-water resistance R_ow(V).

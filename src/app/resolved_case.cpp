@@ -33,7 +33,7 @@ void rubble_keys(YAML::Emitter& e, const peri::RubbleSpec& r) {
     << YAML::Key << "contact_radius" << YAML::Value << r.contact_radius;
 }
 
-// The field as realised, measured from the points (issue 3: written with the resolved case).
+// The field as realised, measured from the points (written with the resolved case).
 void rubble_derived(YAML::Emitter& e, const RubbleRecord& r) {
   const auto& st = r.stats;
   e << YAML::Key << "floes" << YAML::Value << st.floes

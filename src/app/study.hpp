@@ -1,6 +1,6 @@
 #pragma once
 // `periship study CASE.yaml --out DIR [--seeds 1,2,3] [--jobs N] [--threads N] [--set ...]`: what accuracy
-// costs in time (issue 6), as one command over a given case. One setting at a time is moved
+// costs in time, as one command over a given case. One setting at a time is moved
 // from the case's own: the lattice spacing (x 2, and x 1/2, the finest and the reference),
 // the time-step safety factor (halved), the horizon factor (4.0), the contact stiffness
 // (x 1/2, x 2), and each approximation the code offers (no ice-ice contact, no water drag,

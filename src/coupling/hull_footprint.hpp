@@ -1,5 +1,5 @@
 #pragma once
-// Where the hull is near enough to wake a sleeping floe (issue 7): the part of the hull at
+// Where the hull is near enough to wake a sleeping floe: the part of the hull at
 // the height of the ice, seen from above in the ship's body frame and grown by the
 // activation distance, on a grid of square cells.
 //

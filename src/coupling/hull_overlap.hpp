@@ -3,7 +3,7 @@
 // than the contact radius. A run that starts with the bow in the field would otherwise release
 // each such point's contact energy at once (1/2 c_sh V^2 r_sh at full overlap: hundreds of m/s
 // for a 0.25 m point), an explosion; build_model removes them instead, as ice the bow has
-// already cut its way through (issue 8, "the bow starting already overlapping floes").
+// already cut its way through (the bow starting inside the field).
 #include <vector>
 
 #include "peri/particles.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// A sleeping floe (issue 7): a connected piece of ice moved as one rigid body. Its points
+// A sleeping floe: a connected piece of ice moved as one rigid body. Its points
 // keep their forces from the water and from contacts; their sum and moment drive the body
 // by the same velocity-Verlet kicks and drift the points take, and the points are then put
 // where the body is, x_i = c + R r_i, moving at v_i = v + w x (R r_i).

@@ -1,5 +1,5 @@
 #pragma once
-// Sleeping floes (issue 7): a floe that nothing touches and that is farther than an
+// Sleeping floes: a floe that nothing touches and that is farther than an
 // activation distance from the hull moves as a rigid body under the water's forces
 // (coupling/rigid_floe.hpp), and its bonds are not computed. It wakes, back to full
 // peridynamics, when the hull comes within the activation distance or a point of any other

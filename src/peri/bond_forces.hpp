@@ -1,5 +1,5 @@
 #pragma once
-// The bond loop: the heart of the cost (DESIGN.md). Each point gathers the forces of its own
+// The bond loop: the heart of the cost (docs/performance.md). Each point gathers the forces of its own
 // bonds, so no two threads write one point and the sum order never depends on the thread
 // count. The loop takes a slice of four points at a time (bonds.hpp): with AVX2 one vector
 // lane per point, so the bonds' arrays are read as whole vectors and no point has a

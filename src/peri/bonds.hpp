@@ -1,5 +1,5 @@
 #pragma once
-// The bond family of every point, in flat arrays laid out for the bond loop (DESIGN.md). Each
+// The bond family of every point, in flat arrays laid out for the bond loop. Each
 // pair appears once from each end, so forces can be gathered per point without atomics and
 // results do not depend on the thread count.
 //
@@ -7,7 +7,7 @@
 // in slices of kSliceWidth consecutive indices; slice s holds slots of kSliceWidth elements,
 // one per point, so the m-th bond of point i is element first(i) + kSliceWidth m. The bond
 // loop then takes four points at once with whole-vector loads of their bonds, and no point
-// has a remainder of odd bonds (docs/performance.md, session 9: 1.7x on this machine). A
+// has a remainder of odd bonds (docs/performance.md). A
 // point with fewer bonds than its slice's widest has padding slots past its count: neighbour
 // itself, length 1, stiffness 0, which the loop adds as exact zeros. Readers visit only the
 // real bonds: `for (const std::int64_t k : b.of(i))`, in ascending neighbour index.
@@ -85,7 +85,7 @@ inline double horizon_of(const Particles& p, std::size_t i, const FamilyOptions&
 }
 
 // Volume fraction of neighbour at reference distance r inside a horizon delta for lattice
-// spacing dx: 1 up to delta - dx/2, then falls linearly to 0 at delta + dx/2 (DESIGN.md).
+// spacing dx: 1 up to delta - dx/2, then falls linearly to 0 at delta + dx/2 (Silling & Askari 2005).
 inline double partial_volume_fraction(double r, double delta, double dx) {
   const double inner = delta - 0.5 * dx;
   if (r <= inner) return 1.0;

@@ -1,6 +1,6 @@
 #pragma once
 // Material points of the peridynamic solid, stored as struct-of-arrays so the bond loop reads
-// contiguous coordinates and vectorises (DESIGN.md, "Habits": CabanaPD Particles).
+// contiguous coordinates and vectorises (as CabanaPD's Particles).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -57,7 +57,7 @@ struct Particles {
     return out;
   }
 
-  // Gives back the slack the fills' push_back left (memory per point, issue 7).
+  // Gives back the slack the fills' push_back left (memory per point).
   void shrink_to_fit() {
     for (auto* v : {&x0, &y0, &z0, &x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz, &volume, &spacing}) v->shrink_to_fit();
     body.shrink_to_fit();

@@ -1,5 +1,5 @@
 #pragma once
-// Wall time per stage of a step, for `periship run --profile` (issue 7): which stage takes what
+// Wall time per stage of a step, for `periship run --profile`: which stage takes what
 // share of a substep. Off unless a run asks for it; then two clock reads per stage per step.
 #include <chrono>
 #include <string>

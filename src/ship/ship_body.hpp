@@ -3,7 +3,7 @@
 // own dynamics world: z up, gravity set explicitly along -z, no deactivation. The body frame
 // is the hull frame (x forward, y port, z up) moved to the centre of mass.
 //
-// Call order, once per coupling substep (the coupling of issue 5 relies on it):
+// Call order, once per coupling substep (the ship-ice coupling relies on it):
 //   1. read the kinematics: pose(), linear_velocity(), angular_velocity(), velocity_at(p),
 //      hull_triangles_world() -- the state at the start of the step (the body's own transform
 //      and velocities, never the interpolated motion state);
