@@ -1,15 +1,21 @@
 // The sliced bond layout (peri/bonds.hpp) and the loop over it (peri/bond_forces.hpp): every
 // point keeps exactly its bonds, in ascending neighbour order; the vector loop gives the bits
 // of the one-bond-at-a-time reference, and both match a plain sum over each point's bonds;
-// the same bonds break; the listed-points pass touches no other point.
+// the same bonds break; the listed-points pass touches no other point; and the fallback loop,
+// as the solver dispatches it, steps a breaking plate to the vector loop's bits.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <random>
 
 #include "peri/bond_forces.hpp"
+#include "peri/boundary.hpp"
 #include "peri/lattice.hpp"
+#include "peri/measures.hpp"
 #include "peri/solid.hpp"
+#include "peri/stable_time_step.hpp"
+#include "peri/verlet.hpp"
 
 using namespace periship::peri;
 
@@ -218,4 +224,95 @@ TEST(BondSlices, APointWithNoBondsGetsZeroForce) {
   EXPECT_EQ(s.points.fy[lone], 0.0);
   EXPECT_EQ(s.points.fz[lone], 0.0);
   for (std::size_t i = 0; i < lone; ++i) EXPECT_TRUE(std::isfinite(s.points.fx[i]));
+}
+
+namespace {
+
+// A law the vector loop does not take (compute_bond_forces_over hands it PmbLaw only), so the
+// dispatch runs the fallback: the threaded one-bond-at-a-time loop over the slices, the
+// production path of a build without AVX2, which an AVX2 build otherwise never runs.
+struct FallbackPmbLaw : PmbLaw {};
+
+// A ragged plate fixed at its x = 0 layer and pulled at x = 10 at 5 m/s, its right half moving
+// off at 3 m/s: bonds break near the middle and the pulled end over many steps.
+Solid pulled_plate(std::vector<BoundaryCondition>& bcs) {
+  Solid s = ragged_plate();
+  for (std::size_t i = 0; i < s.points.size(); ++i) s.points.vx[i] = s.points.x0[i] > 5.0 ? 3.0 : 0.0;
+  bcs.assign(2, BoundaryCondition{});
+  bcs[0].points = points_in_box(s.points, Box{{0, 0, 0}, {1, 7, 2}});
+  bcs[1].kind = ConditionKind::Velocity;
+  bcs[1].value = {5.0, 0, 0};
+  bcs[1].points = points_in_box(s.points, Box{{9, 0, 0}, {10, 7, 2}});
+  return s;
+}
+
+// Steps the plate with the production integrator on two threads, recording after each step
+// how many bonds have broken. With `fallback`, its bond forces come from the fallback: the
+// solid's own (vector) pass is told not to break bonds, and a force stage right after it
+// overwrites the forces of the points it computed with the fallback's, which breaks bonds as
+// the vector pass would. Fixed and velocity conditions act on positions, so they see only the
+// stage's forces; a body force would be overwritten (there is none).
+Solid run_pulled_plate(bool fallback, bool some_asleep, std::vector<std::size_t>& broken_after) {
+  std::vector<BoundaryCondition> bcs;
+  Solid s = pulled_plate(bcs);
+  if (some_asleep) {  // two points in five asleep: slices with some lanes listed, some not
+    auto& a = s.active;
+    a.some_asleep = true;
+    a.asleep_flag.assign(s.points.size(), 0);
+    for (std::int32_t i = 0; i < static_cast<std::int32_t>(s.points.size()); ++i) {
+      const bool asleep = i % 5 == 1 || i % 5 == 2;
+      a.asleep_flag[static_cast<std::size_t>(i)] = asleep;
+      if (!asleep) a.awake.push_back(i);
+    }
+    a.awake_ranges = ranges_of(a.awake, a.kMaxRange);
+  }
+  VerletIntegrator verlet(s, bcs);
+  if (fallback) {
+    s.fracture = false;
+    verlet.add_force_stage([&s](Particles& p, double) {
+      const FallbackPmbLaw law{s.material.law};
+      if (s.active.some_asleep)
+        compute_bond_forces_of(law, p, s.bonds, true, s.active.awake);
+      else
+        compute_bond_forces(law, p, s.bonds, true);
+    });
+  }
+  omp_set_num_threads(2);
+  verlet.start(0.0);
+  const double dt = 0.8 * stable_time_step(s.points, s.bonds, s.material.density);
+  broken_after.clear();
+  for (int n = 0; n < 300; ++n) {
+    verlet.step(dt);
+    broken_after.push_back(s.bonds.size() - intact_bond_count(s.bonds));
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  return s;
+}
+
+}  // namespace
+
+TEST(BondSlices, TheFallbackLoopAsDispatchedStepsAPlateThroughFractureToTheVectorLoopsBits) {
+  // On an AVX2 build the vector loop against the fallback over whole steps with fracture, all
+  // points awake and some asleep (the listed-points pass); elsewhere both runs take the
+  // fallback, and the check still holds.
+  for (const bool some_asleep : {false, true}) {
+    std::vector<std::size_t> vector_broken, fallback_broken;
+    const Solid v = run_pulled_plate(false, some_asleep, vector_broken);
+    const Solid f = run_pulled_plate(true, some_asleep, fallback_broken);
+    // The runs do break bonds, and at many steps, not all at once.
+    std::size_t breaking_steps = 0;
+    for (std::size_t n = 1; n < vector_broken.size(); ++n) breaking_steps += vector_broken[n] > vector_broken[n - 1];
+    EXPECT_GT(vector_broken.back(), 100u) << some_asleep;
+    EXPECT_GT(breaking_steps, 20u) << some_asleep;
+    EXPECT_EQ(vector_broken, fallback_broken) << some_asleep;
+    EXPECT_EQ(v.bonds.stiffness, f.bonds.stiffness) << some_asleep;
+    EXPECT_EQ(v.bonds.released_energy, f.bonds.released_energy) << some_asleep;
+    EXPECT_EQ(v.bonds.break_count, f.bonds.break_count) << some_asleep;
+    EXPECT_EQ(v.points.x, f.points.x) << some_asleep;
+    EXPECT_EQ(v.points.y, f.points.y) << some_asleep;
+    EXPECT_EQ(v.points.z, f.points.z) << some_asleep;
+    EXPECT_EQ(v.points.vx, f.points.vx) << some_asleep;
+    EXPECT_EQ(v.points.vz, f.points.vz) << some_asleep;
+    EXPECT_EQ(v.points.fx, f.points.fx) << some_asleep;
+  }
 }
