@@ -91,8 +91,10 @@ TEST(HullBroadPhase, KeepsEveryPointInContactAndDropsMostOthers) {
     }
     field_kept += i >= 100000 && is_kept[i];
   }
-  EXPECT_GT(touching, 30000u);
-  EXPECT_LT(field_kept, 15000u);  // the grid's empty cells and the field outside it are dropped
+  EXPECT_GT(touching, 30000u);  // measured 57669 of the 100000 probes: the check is not vacuous
+  // measured 7304 of the field's 100000 kept (the grid's empty cells and the field outside it
+  // are dropped); 15000 (2x): a filter that drops nothing keeps all 100000
+  EXPECT_LT(field_kept, 15000u);
   // A part of the array: only its own points, in order.
   std::vector<std::int32_t> part;
   broad.keep(p, 1000, 2000, pose, part);
@@ -127,8 +129,8 @@ TEST(HullContact, SearchWithinTheRadiusMatchesTheFullSearchExceptDeepInside) {
     EXPECT_EQ(full.distance, fast.distance);
     EXPECT_EQ(full.normal, fast.normal);
   }
-  EXPECT_GT(hits, 40000u);
-  EXPECT_GT(deep, 1000u);
+  EXPECT_GT(hits, 40000u);  // measured 52825 of 200000: the ties between triangles are exercised
+  EXPECT_GT(deep, 1000u);   // measured 54085: the deep probes the fast search must miss
 }
 
 // Points that skip the search while they have room (kSkinRadii) touch exactly when the search
@@ -179,8 +181,8 @@ TEST(HullContact, PointsThatSkipTheSearchTouchExactlyWhenTheSearchSaysSo) {
     EXPECT_EQ(result.points_in_contact, touching);
     touching_total += touching;
   }
-  EXPECT_GT(touching_total, 60u * 5000u);  // a cloud that touches, not a vacuous check
-  EXPECT_GT(not_touching, 60u * 5000u);    // and many kept points that may skip their search
+  EXPECT_GT(touching_total, 60u * 5000u);  // measured 1.08e6: a cloud that touches, not a vacuous check
+  EXPECT_GT(not_touching, 60u * 5000u);    // measured 8.07e5: many kept points that may skip their search
 }
 
 // Whole blocks dropped by their bounds lose no point the point-by-point filter keeps: on a
@@ -202,8 +204,8 @@ TEST(HullBroadPhase, DroppingFarBlocksKeepsWhatThePointByPointFilterKeeps) {
   broad.keep(p, 0, static_cast<std::int64_t>(p.size()), pose, kept);
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(p.size()); ++i) broad.keep(p, i, i + 1, pose, one_by_one);
   EXPECT_EQ(kept, one_by_one);
-  EXPECT_GT(kept.size(), 1000u);            // the bow is in the field
-  EXPECT_LT(kept.size(), p.size() / 4);     // and most of the field is far from it
+  EXPECT_GT(kept.size(), 1000u);            // measured 6764: the bow is in the field
+  EXPECT_LT(kept.size(), p.size() / 4);     // of 96000: most of the field is far from it
 }
 
 // Who touched at the last call is state: a point that did not touch and is then found deep

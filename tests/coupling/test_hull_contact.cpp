@@ -1,12 +1,12 @@
 // Ship-ice contact geometry and forces: closest points against brute force, no jump across
 // edges, the force law of eq 23 (repulsive), equal and opposite wrench, thread independence.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 #include <random>
 
 #include "coupling/hull_contact.hpp"
+#include "thread_count.hpp"
 #include "tolerance.hpp"
 
 using namespace periship;
@@ -52,8 +52,10 @@ TEST(HullContact, ClosestPointOnATriangleMatchesADenseSearch) {
     const int n = 400;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) brute = std::min(brute, (p - (a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n))).norm());
-    EXPECT_LE(exact, brute + 1e-12);
-    EXPECT_NEAR(exact, brute, 3e-3);  // the grid's resolution
+    EXPECT_LE(exact, brute + 1e-12);  // the exact minimum; 1e-12 for the round-off of two distances of up to 2.4 m
+    // A priori: distance is 1-Lipschitz and each point of the triangle lies within 2.5e-3 of a
+    // node of the grid (steps of 2.5e-3 along both edges); measured at most 1.8e-5
+    EXPECT_NEAR(exact, brute, 3e-3);
   }
 }
 
@@ -67,10 +69,14 @@ TEST(HullContact, TheForceFollowsTheShortRangeLawAndTheShipTakesTheReaction) {
     const ship::Pose pose;  // body frame = world
     const auto res = contact.add_forces(p, pose, Vec3::Zero(), Vec3::Zero());
     EXPECT_EQ(res.points_in_contact, 1u);
+    // measured 3.3e-15 (1 - s/r rounds near s = r); 1e-12 for another machine's rounding of it
     EXPECT_TRUE(near_rel(p.fz[0], 5 * kC * (1 - s / r) * v, 1e-12)) << "s = " << s;
+    // measured 0 (the face normal is exact here); 1e-9 allows a normal with rounding in it
     EXPECT_NEAR(p.fx[0], 0.0, 1e-9 * std::abs(p.fz[0]));
+    // measured 0: one product, rounded once; 1e-14 is a few roundings
     EXPECT_TRUE(near_rel(res.on_ship.force.z(), -v * p.fz[0], 1e-14));
-    // Torque about the centre of mass (the origin here) of the reaction at the point.
+    // Torque about the centre of mass (the origin here) of the reaction at the point; measured
+    // 0, 1e-12 for a cross product evaluated in another order.
     EXPECT_TRUE(near_rel(res.on_ship.torque.x(), 0.7 * res.on_ship.force.z(), 1e-12));
     EXPECT_TRUE(near_rel(res.on_ship.torque.y(), -1.3 * res.on_ship.force.z(), 1e-12));
   }
@@ -89,14 +95,17 @@ TEST(HullContact, NoJumpAcrossTriangleEdgesOrRoundAConvexEdge) {
     peri::Particles p = one_point(Vec3(1.0, 0.02 * k, 1.0 + s));
     contact.add_forces(p, ship::Pose{}, Vec3::Zero(), Vec3::Zero());
     if (k == 0) reference = p.fz[0];
+    // measured 0 (both triangles give the same plane distance); 1e-12 for rounding
     EXPECT_TRUE(near_rel(std::hypot(p.fx[0], p.fy[0], p.fz[0]), reference, 1e-12)) << k;
   }
   for (int k = 0; k <= 90; ++k) {  // an arc of radius s about the edge x = 4, z = 1
     const double th = k * M_PI / 180.0;
     peri::Particles p = one_point(Vec3(4.0 + s * std::sin(th), 1.0, 1.0 + s * std::cos(th)));
     contact.add_forces(p, ship::Pose{}, Vec3::Zero(), Vec3::Zero());
-    EXPECT_TRUE(near_rel(std::hypot(p.fx[0], p.fy[0], p.fz[0]), reference, 1e-9)) << k;
-    EXPECT_NEAR(p.fx[0] * std::cos(th) - p.fz[0] * std::sin(th), 0.0, 1e-6 * reference);  // radial from the edge
+    // measured 6.9e-15 (the arc's points come from sin and cos); 1e-12 for another libm's rounding
+    EXPECT_TRUE(near_rel(std::hypot(p.fx[0], p.fy[0], p.fz[0]), reference, 1e-12)) << k;
+    // radial from the edge: measured 7e-15 of the force; 1e-12 as above
+    EXPECT_NEAR(p.fx[0] * std::cos(th) - p.fz[0] * std::sin(th), 0.0, 1e-12 * reference);
   }
 }
 
@@ -126,12 +135,9 @@ TEST(HullContact, BinnedSearchEqualsAllTrianglesAndIsThreadIndependent) {
     p.add(w.x(), w.y(), w.z(), kDx, 0);
     expected.push_back(inside || best < r);
   }
-  omp_set_num_threads(1);
+  const test::ThreadCount restore(1);
   peri::Particles one = p;
   const auto r1 = contact.add_forces(one, pose, Vec3(1, 0, 0), Vec3(0, 0, 0.1));
-  omp_set_num_threads(2);
-  peri::Particles two = p;
-  const auto r2 = contact.add_forces(two, pose, Vec3(1, 0, 0), Vec3(0, 0, 0.1));
   std::size_t expected_count = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const bool touched = one.fx[i] != 0.0 || one.fy[i] != 0.0 || one.fz[i] != 0.0;
@@ -139,13 +145,20 @@ TEST(HullContact, BinnedSearchEqualsAllTrianglesAndIsThreadIndependent) {
     expected_count += expected[i];
   }
   EXPECT_EQ(r1.points_in_contact, expected_count);
-  EXPECT_GT(expected_count, 1000u);
+  EXPECT_GT(expected_count, 1000u);  // measured 3037 of the 5000 points: the shell is mostly in contact
   Vec3 sum = Vec3::Zero();
   for (std::size_t i = 0; i < p.size(); ++i) sum += p.volume[i] * Vec3(one.fx[i], one.fy[i], one.fz[i]);
-  EXPECT_LT((sum + r1.on_ship.force).norm(), 1e-12 * sum.norm());
-  EXPECT_EQ(one.fx, two.fx);
-  EXPECT_EQ(r1.on_ship.force, r2.on_ship.force);
-  EXPECT_EQ(r1.on_ship.torque, r2.on_ship.torque);
+  EXPECT_LT((sum + r1.on_ship.force).norm(), 1e-12 * sum.norm());  // measured 0 (same sum, same order); 1e-12 if the order differs
+  for (const int threads : {2, 3}) {
+    restore.set(threads);
+    peri::Particles other = p;
+    const auto r = contact.add_forces(other, pose, Vec3(1, 0, 0), Vec3(0, 0, 0.1));
+    EXPECT_EQ(one.fx, other.fx) << threads << " threads";
+    EXPECT_EQ(one.fy, other.fy) << threads << " threads";
+    EXPECT_EQ(one.fz, other.fz) << threads << " threads";
+    EXPECT_EQ(r1.on_ship.force, r.on_ship.force) << threads << " threads";
+    EXPECT_EQ(r1.on_ship.torque, r.on_ship.torque) << threads << " threads";
+  }
 }
 
 // Friction along the hull: a point sliding over the top face at 0.5 m/s relative to a hull
@@ -163,6 +176,7 @@ TEST(HullContact, FrictionAndDampingAct) {
   const double v = kDx * kDx * kDx, r = 0.125;
   const double spring = 5 * kC * (1 - 0.05 / r) * v;
   const double damping = 2 * 0.5 * std::sqrt(kRho * 5 * kC * v / r) * 0.1;
+  // measured 6.5e-16 and 6.1e-16; 1e-12 for the rounding of sqrt and the sums on another machine
   EXPECT_TRUE(near_rel(p.fz[0], spring + damping, 1e-12));
   EXPECT_TRUE(near_rel(p.fx[0], -0.2 * (spring + damping), 1e-12));  // sliding at 0.5 m/s, above 1 mm/s
 }

@@ -51,12 +51,13 @@ TEST(HullOverlap, MatchesTheAnalyticBoxOnAGridAtATurnedPose) {
     overlapping += expected[i];
   }
   EXPECT_EQ(wrong, 0u);
-  EXPECT_GT(overlapping, 1000u);  // the test means something
+  EXPECT_GT(overlapping, 1000u);  // measured 10848 of 76626 points: the test means something
 }
 
 TEST(HullOverlap, TheWigleyHullOverlapsItsOwnVolume) {
   // Points of a fine lattice inside the closed Wigley hull (clearance 0) fill its volume:
-  // count x h^3 against the mesh volume, to the lattice's surface error (about 3 %).
+  // count x h^3 against the mesh volume, to the lattice's surface error: measured 2.0 %, 3 %
+  // (1.5x; the lattice is fixed, so the figure is repeatable up to points on the surface).
   const ship::HullMesh hull = ship::wigley_hull({});
   const double h = 0.005;
   Vec3 lo = hull.vertices.front(), hi = lo;

@@ -1,7 +1,6 @@
 // Ice-ice contact: the pair list against a brute-force search, the pair force against its
 // formula, and a head-on collision of two floes against the conservation laws.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
@@ -13,6 +12,7 @@
 #include "peri/measures.hpp"
 #include "peri/stable_time_step.hpp"
 #include "peri/verlet.hpp"
+#include "thread_count.hpp"
 #include "tolerance.hpp"
 
 using namespace periship;
@@ -57,6 +57,8 @@ struct Collision {
   double worst_energy = 0.0;    // max |E(t) - E(0)| / E(0)
   double least_distance = 1e9;  // between points of the two floes, m
   double va_end = 0, vb_end = 0;
+  double vibration = 0.0;  // energy left in the floes beyond their translation, / E(0)
+  double rigid_overlap = 0.0;  // the rigid floes' deepest overlap d - r (closed form), m
   std::int64_t rebuilds = 0;
 };
 
@@ -95,6 +97,15 @@ Collision collide(double dt_fraction) {
   c.va_end = va;
   c.vb_end = vb;
   c.rebuilds = contact.rebuilds();
+  // What the floes keep beyond their translation (vibration and rotation, elastic and contact
+  // energy), as a fraction of E(0): E(end) less 1/2 M (va^2 + vb^2), M = rho * 0.5 m^3 each.
+  const double floe_mass = s.material.density * 0.5;
+  c.vibration = (energy() - 0.5 * floe_mass * (va * va + vb * vb)) / e0;
+  // Rigid floes would meet on their 4 x 2 facing points at once and stop with all of E(0) in
+  // those 8 pairs: 8 * 1/2 c_sh V^2 d (1 - r/d)^2 = E(0), c_sh = 5 c, V = dx^3, d = 0.9 dx.
+  const double c_sh = coupling::ContactOptions{}.stiffness_factor * micromodulus_of(s, 0.25), v = 0.25 * 0.25 * 0.25;
+  const double d = coupling::ContactOptions{}.distance_factor * 0.25;
+  c.rigid_overlap = d * std::sqrt(2.0 * e0 / (8.0 * c_sh * v * v * d));
   return c;
 }
 
@@ -114,15 +125,19 @@ TEST(IceContact, PairListEqualsBruteForceAndSkipsIntactBonds) {
   }
   const double reach_factor = 1.3;
   // Built by two threads (each lists its share of the points), then checked point by point;
-  // one thread must give the same list.
-  std::vector<std::int64_t> offset, offset_one;
-  std::vector<std::int32_t> other, other_one;
-  omp_set_num_threads(2);
+  // one and three threads must give the same list.
+  std::vector<std::int64_t> offset;
+  std::vector<std::int32_t> other;
+  const test::ThreadCount restore(2);
   coupling::IceContact::candidate_pairs(s.points, s.bonds, reach_factor, offset, other);
-  omp_set_num_threads(1);
-  coupling::IceContact::candidate_pairs(s.points, s.bonds, reach_factor, offset_one, other_one);
-  EXPECT_EQ(offset, offset_one);
-  EXPECT_EQ(other, other_one);
+  for (const int threads : {1, 3}) {
+    restore.set(threads);
+    std::vector<std::int64_t> offset_n;
+    std::vector<std::int32_t> other_n;
+    coupling::IceContact::candidate_pairs(s.points, s.bonds, reach_factor, offset_n, other_n);
+    EXPECT_EQ(offset, offset_n) << threads << " threads";
+    EXPECT_EQ(other, other_n) << threads << " threads";
+  }
   std::size_t expected_total = 0, with_five = 0;
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     std::vector<std::int32_t> brute;
@@ -140,7 +155,7 @@ TEST(IceContact, PairListEqualsBruteForceAndSkipsIntactBonds) {
     if (i == 5) with_five = brute.size();
   }
   EXPECT_EQ(other.size(), expected_total);
-  EXPECT_GT(with_five, 0u) << "the broken point must have candidates";
+  EXPECT_GT(with_five, 0u) << "the broken point must have candidates";  // measured 7
 }
 
 // While floes sleep the test of whether to rebuild reads only the awake points: a sleeping
@@ -180,7 +195,7 @@ TEST(IceContact, WhileFloesSleepTheRebuildTestReadsTheAwakePointsAndAllOnceTheSl
   for (std::size_t i = 0; i < half; ++i)
     for (std::size_t j = half; j < s.points.size(); ++j)
       brute += std::hypot(s.points.x[j] - s.points.x[i], s.points.y[j] - s.points.y[i], s.points.z[j] - s.points.z[i]) < reach;
-  EXPECT_GT(brute, 0u);
+  EXPECT_GT(brute, 0u);  // measured 8 pairs across the gap
   EXPECT_EQ(pairs_across(), brute);
   // An awake point that moves more than half the skin is seen at once.
   s.points.y[3] += 0.6 * o.skin_factor * 0.25;
@@ -198,6 +213,7 @@ TEST(IceContact, PairForceIsRepulsiveEqualAndOppositeAndMatchesItsFormula) {
   contact.add_forces(s.points, s.bonds);
   const double v = 0.25 * 0.25 * 0.25, d = 0.225, r = 0.1;
   const double magnitude = 5 * c * (1 - r / d) * v;  // force density, N/m^3
+  // measured 1.5e-16 and 0; 1e-14: a few roundings of the same formula in another order
   EXPECT_TRUE(near_rel(s.points.fx[0], -magnitude * 0.6, 1e-14));
   EXPECT_TRUE(near_rel(s.points.fy[0], -magnitude * 0.8, 1e-14));
   EXPECT_EQ(s.points.fx[1], -s.points.fx[0]);
@@ -212,21 +228,39 @@ TEST(IceContact, ASkinTooWideForTheBreakingStretchIsRefused) {
   EXPECT_THROW(coupling::IceContact(o, 1.0, 0.003133), std::invalid_argument);
 }
 
-// The test 4: two floes head-on conserve momentum, separate, and do not pass through
-// each other; without fracture or damping the energy is conserved within 1 %. (The order of
-// the energy error is not clean here: the force has a kink at r = d, and over 0.2, 0.1, 0.05 of
-// the stable step the error fell 4.4x then 2.3x.)
+// Two floes head-on conserve momentum, separate, and do not pass through each other; without
+// fracture or damping the energy is conserved within 0.25 %. (The order of the energy error is
+// not clean here: the force has a kink at r = d, and over 0.2, 0.1, 0.05 of the stable step
+// the error fell 4.4x then 2.3x.) The contact law is conservative (no damping, friction 0), so
+// for equal masses the closed form is an exchange of speeds, +-0.5 m/s, less what the floes
+// keep as vibration: they leave at 0.5 sqrt(1 - E_vib / E(0)) m/s, E_vib measured 5.3 % of
+// E(0) at 0.5, 0.25 and 0.125 of the stable step alike (so not a step error): the speed after
+// is 0.4865 m/s, 2.7 % below 0.5, because the PD floes ring after the impact.
 TEST(IceContact, TwoFloesCollidingHeadOnConserveMomentumAndEnergyAndSeparate) {
-  const Collision coarse = collide(0.5);
-  std::printf("[measured] head-on: momentum %.2e, energy %.2e at 0.5 dt_stable; least distance %.4f m, "
-              "v after %.4f / %.4f m/s, %lld list builds\n",
-              coarse.worst_momentum, coarse.worst_energy, coarse.least_distance, coarse.va_end, coarse.vb_end,
-              static_cast<long long>(coarse.rebuilds));
-  EXPECT_LT(coarse.worst_momentum, 1e-10);
-  EXPECT_LT(coarse.worst_energy, 0.01);
-  EXPECT_LT(coarse.va_end, 0.0);  // they bounced and move apart
-  EXPECT_GT(coarse.vb_end, 0.0);
-  EXPECT_GT(coarse.least_distance, 0.3 * 0.225);  // deep in the repulsion, never through
+  const Collision coarse = collide(0.5), fine = collide(0.25);
+  std::printf("[measured] head-on: momentum %.2e, energy %.2e at 0.5 dt_stable; least distance %.4f m (rigid %.4f m), "
+              "v after %.5f / %.5f m/s, vibration %.4f of E0 (%.4f at dt/2), %lld list builds\n",
+              coarse.worst_momentum, coarse.worst_energy, coarse.least_distance, 0.225 - coarse.rigid_overlap,
+              coarse.va_end, coarse.vb_end, coarse.vibration, fine.vibration, static_cast<long long>(coarse.rebuilds));
+  // measured 1.6e-15; 1e-13 leaves 60x for round-off summed in another order (SIMD width, FMA)
+  EXPECT_LT(coarse.worst_momentum, 1e-13);
+  // measured 1.24e-3; 2.5e-3 (2x): the error is the step's, repeatable; the margin covers the
+  // kink's erratic order should the step move by its last bits on another machine
+  EXPECT_LT(coarse.worst_energy, 2.5e-3);
+  const double exchanged = 0.5 * std::sqrt(1.0 - coarse.vibration);
+  // measured 8.4e-5 (2.3e-4 at dt/2); 1e-3: a relative energy error e moves the speed by e/2,
+  // and the energy's worst error over the run is 1.24e-3 (bound 2.5e-3 above)
+  EXPECT_TRUE(near_rel(coarse.vb_end, exchanged, 1e-3));
+  EXPECT_TRUE(near_rel(-coarse.va_end, exchanged, 1e-3));
+  // Negative control: the rigid closed form without the vibration (0.5 m/s) is 2.7 % off, far
+  // outside that tolerance, so the check sees the energy the floes keep.
+  EXPECT_FALSE(near_rel(coarse.vb_end, 0.5, 1e-3));
+  // measured 0.34 % apart at 0.5 and 0.25 of the stable step; 2 %: the vibration is physical,
+  // a step error would change with the step (the energy error fell 4x here)
+  EXPECT_TRUE(near_rel(fine.vibration, coarse.vibration, 0.02));
+  // Deepest overlap d - r against the rigid floes' closed form: measured 0.0038 m, 0.77 of it
+  // (the floes' own compression takes part of the energy); never deeper than rigid floes go.
+  EXPECT_LT(0.225 - coarse.least_distance, coarse.rigid_overlap);
 }
 
 // Friction: a point sliding past another at 0.2 m/s while pressed feels mu times the normal
@@ -242,6 +276,7 @@ TEST(IceContact, FrictionOpposesSlidingWithMuTimesTheNormalForce) {
   coupling::IceContact contact(o, 1e12, 0.003);
   contact.add_forces(s.points, s.bonds);
   const double normal = 5e12 * (1 - 0.1 / 0.225) * 0.25 * 0.25 * 0.25;
+  // measured 0; 1e-12 for the rounding of the formula in another order
   EXPECT_TRUE(near_rel(s.points.fx[0], -normal, 1e-12));
   EXPECT_TRUE(near_rel(s.points.fy[0], -0.3 * normal, 1e-12));
   EXPECT_EQ(s.points.fy[1], -s.points.fy[0]);

@@ -1,4 +1,4 @@
-// Sleeping floes (issue 7): the rigid body a piece of ice becomes keeps its momenta, moves as
+// Sleeping floes: the rigid body a piece of ice becomes keeps its momenta, moves as
 // full peridynamics moves an intact floe, wakes before the hull touches it, and books the
 // energy its transitions drop; the hull's footprint misses no point within the distance; the
 // pieces are the connected components of the intact bonds.
@@ -79,12 +79,15 @@ TEST(RigidFloe, TakingTheRigidMotionKeepsBothMomentaAndDropsOnlyTheVibration) {
   const double beyond = coupling::kinetic_energy_beyond_rigid(s.points, rho, f);
   coupling::write_velocities(f, s.points);
   const Momenta after = momenta(s.points, rho, f.centre);
+  // measured 3.6e-15 (1e-16 of the momenta); 1e-12 for the round-off of the 24-point sums
   for (int d = 0; d < 3; ++d) {
     EXPECT_NEAR(after.linear[d], before.linear[d], 1e-12 * before.linear.norm());
     EXPECT_NEAR(after.angular[d], before.angular[d], 1e-12 * before.angular.norm());
   }
   // Pythagoras: the rigid field is the mass-weighted projection of the velocities.
-  EXPECT_TRUE(near_rel(after.kinetic + beyond, before.kinetic, 1e-12));
+  EXPECT_TRUE(near_rel(after.kinetic + beyond, before.kinetic, 1e-12));  // measured 2.0e-16
+  // Independent random velocities put 1 - 6/72 = 0.92 of their energy beyond the 6 rigid dofs
+  // of 24 points on average; measured 0.97
   EXPECT_GT(beyond, 0.5 * before.kinetic) << "random velocities are mostly not rigid";
 }
 
@@ -104,7 +107,9 @@ TEST(RigidFloe, ATorqueFreeSpinningFloeKeepsItsEnergyAndItsShape) {
     coupling::half_kick(f, 1e-3);
   }
   coupling::write_positions(f, s.points);
-  EXPECT_TRUE(near_rel(energy(), e0, 1e-6)) << "rotational energy of a free body";
+  // measured 1.4e-9 after 20000 steps; 1e-8: the integrator's error, repeatable, with 7x
+  EXPECT_TRUE(near_rel(energy(), e0, 1e-8)) << "rotational energy of a free body";
+  // measured 1.2e-14 and 3.5e-14: round-off of 20000 rotations; 1e-12 for another machine's
   EXPECT_TRUE(near_rel((point(s.points, 0) - point(s.points, s.points.size() - 1)).norm(), d0, 1e-12)) << "rigid";
   EXPECT_NEAR((f.rotation.transpose() * f.rotation - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
 }
@@ -143,7 +148,7 @@ TEST(SleepingFloes, PiecesAreTheConnectedComponentsOfTheIntactBonds) {
     }
   }
   EXPECT_EQ(piece, ref);
-  EXPECT_GT(pieces, 2u) << "the cuts must split the block for the test to mean something";
+  EXPECT_GT(pieces, 2u) << "the cuts must split the block for the test to mean something";  // measured 12
 }
 
 TEST(HullFootprint, MissesNoPointWithinTheActivationDistanceAndMarksNoneFarBeyond) {
@@ -169,7 +174,7 @@ TEST(HullFootprint, MissesNoPointWithinTheActivationDistanceAndMarksNoneFarBeyon
     missed += gap.norm() <= distance && !near;
     far_marked += gap.norm() > distance + slack && near;
   }
-  EXPECT_GT(within, 1000);
+  EXPECT_GT(within, 1000);  // measured 7770 of 20000
   EXPECT_EQ(missed, 0) << "a point within the distance must always wake its floe";
   EXPECT_EQ(far_marked, 0);
 }
@@ -201,20 +206,25 @@ TEST(SleepingFloes, AFloeDriftingAtTheHullSleepsWhileFarWakesBeforeItTouchesAndB
   }
   EXPECT_TRUE(slept);
   EXPECT_GE(sleeping.wakes(), 1);
-  EXPECT_GT(gap_at_wake, 0.0);
+  // Decided every check_every steps at 2 m/s, it may close at most that far past the distance
+  // before it wakes; and the footprint errs by at most a cell's diagonal outward. Measured 0.548 m.
+  EXPECT_GT(gap_at_wake, 0.5 - o.check_every * sleepy.dt * 2.0);
   EXPECT_LT(gap_at_wake, 0.5 + 2 * std::sqrt(2.0) * 0.05) << "woken within the activation distance (and a cell)";
   sleepy.coupling->update_energies();
   full.coupling->update_energies();
   const auto& a = sleepy.coupling->ledger();
   const auto& b = full.coupling->ledger();
-  EXPECT_GT(b.ice_momentum.x(), 0.0) << "the floe must have bounced";
+  EXPECT_GT(b.ice_momentum.x(), 0.0) << "the floe must have bounced";  // measured +880 from -900 kg m/s
   // An undeformed floe, moved rigidly, wakes with its own reference lengths: the same bounce.
-  EXPECT_TRUE(near_rel(a.ice_momentum.x(), b.ice_momentum.x(), 1e-6));
+  // measured 8.6e-13: rigid and peridynamic drift differ by round-off; 1e-9 lets it grow through the bounce
+  EXPECT_TRUE(near_rel(a.ice_momentum.x(), b.ice_momentum.x(), 1e-9));
+  // measured 0; 1e-9 of E0 for the round-off of a uniform motion's vibration energy
   EXPECT_NEAR(loss_at_wake, 0.0, 1e-9 * a.initial_energy) << "it slept moving uniformly and undeformed: nothing to drop";
   // Once bounced away it sleeps again, dropping its vibration; the ledger books that, so the
   // energy balance closes as well as in full peridynamics, whose residual (the integration
-  // error of the bounce) is 3.5e-4 of the floe's kinetic energy here.
-  EXPECT_GT(a.sleep_loss, 0.0);
+  // error of the bounce) is 3.2e-4 of the floe's kinetic energy here, 6.3e-4 with sleeping
+  // (the sleeping run's rigid moves on a clock of 5 steps); 1e-3 is 1.6x the larger.
+  EXPECT_GT(a.sleep_loss, 0.0);  // measured 20.1 J
   EXPECT_LT(std::abs(b.residual()), 1e-3 * b.initial_energy);
   EXPECT_LT(std::abs(a.residual()), 1e-3 * a.initial_energy);
 }
@@ -259,10 +269,12 @@ TEST(SleepingFloes, ASleepingFloatingFloeHeavesAndSpinsAsFullPeridynamicsMovesIt
   const V3 c(start.x() + 0.5, start.y() + 0.5, 0.0);
   const Momenta ms = momenta(sleepy.ice.points, rho, c), mf = momenta(full.ice.points, rho, c);
   const double heave_full = centre_z(full.ice.points) - z0, heave_sleepy = centre_z(sleepy.ice.points) - z0;
-  EXPECT_LT(heave_full, -0.03) << "the floe must have sunk toward and past its draft";
-  // The peridynamic floe flexes a little (E = 18 MPa) where the rigid one cannot: 2 % of the heave.
-  EXPECT_TRUE(near_rel(heave_sleepy, heave_full, 0.02));
-  EXPECT_TRUE(near_rel(ms.angular.z(), mf.angular.z(), 0.02)) << "yaw momentum under the drag";
+  EXPECT_LT(heave_full, -0.03) << "the floe must have sunk toward and past its draft";  // measured -0.083 m
+  // The peridynamic floe flexes a little (E = 18 MPa) where the rigid one cannot: measured
+  // 5.4e-4 of the heave and 5.2e-5 of the yaw momentum; 3e-3 and 5e-4 (5x and 10x: the rigid
+  // floe moves on a clock of 20 steps).
+  EXPECT_TRUE(near_rel(heave_sleepy, heave_full, 3e-3));
+  EXPECT_TRUE(near_rel(ms.angular.z(), mf.angular.z(), 5e-4)) << "yaw momentum under the drag";
 }
 
 TEST(SleepingFloes, WakingTakesTheCurrentShapeAsUndeformedAndBooksTheStrainEnergyItDrops) {
@@ -281,10 +293,12 @@ TEST(SleepingFloes, WakingTakesTheCurrentShapeAsUndeformedAndBooksTheStrainEnerg
                                    coupling::HullFootprint(box.ship->body().body_mesh(), -1, 1, 0.5, 0.05), nullptr);
   ship::Pose far, on_it;
   on_it.translation = V3(20.5, 0.5, 0.25);  // the hull's centre in the floe
+  // measured 0 (all velocities are 0); 1e-15 J, far below the strain's 1.04 J
   EXPECT_NEAR(sleeping.update(box.ice, nullptr, far, 1, 1e-4).energy_dropped, 0.0, 1e-15) << "at rest: no vibration to drop";
   ASSERT_EQ(sleeping.awake_points(), 0u);
+  // measured 0 and 4.9e-15 (the same bond sum); 1e-12 for the sums in another order
   EXPECT_TRUE(near_rel(peri::elastic_energy(p, box.ice.bonds, box.ice.material.law), strain, 1e-12)) << "kept while asleep";
-  EXPECT_TRUE(near_rel(sleeping.update(box.ice, nullptr, on_it, 2, 1e-4).energy_dropped, strain, 1e-9)) << "dropped on waking";
+  EXPECT_TRUE(near_rel(sleeping.update(box.ice, nullptr, on_it, 2, 1e-4).energy_dropped, strain, 1e-12)) << "dropped on waking";
   EXPECT_EQ(sleeping.awake_points(), p.size());
-  EXPECT_NEAR(peri::elastic_energy(p, box.ice.bonds, box.ice.material.law), 0.0, 1e-12 * strain);
+  EXPECT_NEAR(peri::elastic_energy(p, box.ice.bonds, box.ice.material.law), 0.0, 1e-12 * strain);  // measured 5e-26 J
 }

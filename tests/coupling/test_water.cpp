@@ -60,7 +60,7 @@ HeaveRecord heave(int layers, bool drag, double periods, double dt_fraction = 0.
 
 }  // namespace
 
-// The check: the floe settles at draft h rho_i / rho_w within 2 % for dx = h/2, h/4.
+// The floe settles at draft h rho_i / rho_w (required within 2 %) for dx = h/2, h/4.
 // Drag damps the heave as quadratic damping must: only the wet lower face of area S drags,
 // F = -c |w| w with c = 1/4 rho_w C_d S, and the energy balance over a cycle gives
 // da/dt = -(4 / 3 pi) (c / m) omega a^2, so a(t) = a0 / (1 + kappa a0 t).
@@ -75,10 +75,12 @@ TEST(Water, AReleasedFloeSettlesAtTheEquilibriumDraftAndItsHeaveDecays) {
     SCOPED_TRACE("layers " + std::to_string(layers));
     std::printf("[measured] layers %d: draft error %.2e, late amplitude %.5f m vs decay law %.5f m\n", layers,
                 -r.mean_bottom_late / draft - 1, r.amplitude_late, 0.04 / (1 + kappa * 0.04 * r.late_time));
-    EXPECT_TRUE(near_rel(-r.mean_bottom_late, draft, 0.02));
-    // 5 %: the cycle-averaged decay law is approximate while a changes within a cycle.
-    EXPECT_TRUE(near_rel(r.amplitude_late, 0.04 / (1 + kappa * 0.04 * r.late_time), 0.05));
-    EXPECT_LT(r.amplitude_late, 0.7 * r.amplitude_early);
+    // measured 4.3e-5 and 2.2e-5 (the mean over two periods of a heave still decaying from
+    // 0.024 m); 5e-4 (12x) is 2e-4 m, well inside the 2 % a case needs
+    EXPECT_TRUE(near_rel(-r.mean_bottom_late, draft, 5e-4));
+    // measured 0.90 % for both; 2 %: the cycle-averaged decay law is approximate while a changes within a cycle.
+    EXPECT_TRUE(near_rel(r.amplitude_late, 0.04 / (1 + kappa * 0.04 * r.late_time), 0.02));
+    EXPECT_LT(r.amplitude_late, 0.7 * r.amplitude_early);  // measured 0.60: the drag does damp it
   }
 }
 
@@ -87,15 +89,19 @@ TEST(Water, AReleasedFloeSettlesAtTheEquilibriumDraftAndItsHeaveDecays) {
 TEST(Water, WithoutDragTheHeaveKeepsItsEnergyToSecondOrder) {
   const HeaveRecord coarse = heave(2, false, 3.0, 0.8);
   const HeaveRecord fine = heave(2, false, 3.0, 0.4);
-  EXPECT_TRUE(near_rel(coarse.amplitude_late, coarse.amplitude_early, 0.01));
-  EXPECT_TRUE(near_rel(coarse.amplitude_early, 0.04, 0.02));
-  // The heave energy is 1/2 rho_w g A_wp a^2 = 8 J; the error is a tiny fraction of it.
+  // measured 2.4e-6; 1e-4: an energy error of 4e-5 of the heave energy (below) is 2e-5 in amplitude, 5x
+  EXPECT_TRUE(near_rel(coarse.amplitude_late, coarse.amplitude_early, 1e-4));
+  // measured 4.7e-5: released 4 cm above the rest draft; 1e-3 allows the floe's elastic
+  // settling under its weight (~1e-5 m, 2.5e-4 of 4 cm) with 4x
+  EXPECT_TRUE(near_rel(coarse.amplitude_early, 0.04, 1e-3));
+  // The heave energy is 1/2 rho_w g A_wp a^2 = 8 J; measured 3.9e-5 of it, 1e-4 (2.6x).
   const double heave_energy = 0.5 * 1025 * 9.81 * 1.0 * 0.04 * 0.04;
   EXPECT_LT(coarse.worst_energy_error, 1e-4 * heave_energy);
   const double order = std::log2(coarse.worst_energy_error / fine.worst_energy_error);
   std::printf("[measured] heave energy error %.3e J (dt) and %.3e J (dt/2): order %.2f; amplitude %.5f -> %.5f m\n",
               coarse.worst_energy_error, fine.worst_energy_error, order, coarse.amplitude_early, coarse.amplitude_late);
-  EXPECT_NEAR(order, 2.0, 0.3) << coarse.worst_energy_error << " vs " << fine.worst_energy_error;
+  // measured 1.99; +-0.1 (20x the deviation) still fails a first-order error by far
+  EXPECT_NEAR(order, 2.0, 0.1) << coarse.worst_energy_error << " vs " << fine.worst_energy_error;
 }
 
 TEST(Water, AFloeAtRestInCalmWaterFeelsNoHorizontalForceAndDoesNotDrift) {
@@ -104,13 +110,16 @@ TEST(Water, AFloeAtRestInCalmWaterFeelsNoHorizontalForceAndDoesNotDrift) {
   const auto force = f.water->net_force(f.solid.points, f.solid.bonds);
   EXPECT_EQ(force[0], 0.0);
   EXPECT_EQ(force[1], 0.0);
-  // At the equilibrium draft the vertical force balances to round-off (weight 4414.5 N).
+  // At the equilibrium draft the vertical force balances to round-off (weight 4414.5 N):
+  // measured 0, 1e-9 of the weight for another order of the sums.
   EXPECT_NEAR(force[2], 0.0, 1e-9 * f.mass() * 9.81);
   const double x0 = f.mean(f.solid.points.x), y0 = f.mean(f.solid.points.y);
   f.run_for(2.0);
+  // measured 3.3e-16 and 1.1e-16 m (round-off of the mean); 1e-12 m for another machine's
   EXPECT_NEAR(f.mean(f.solid.points.x), x0, 1e-12);
   EXPECT_NEAR(f.mean(f.solid.points.y), y0, 1e-12);
-  // Heave stays within the floe's elastic settling under its own weight (~1e-5 m at E = 18 MPa).
+  // Heave stays within the floe's elastic settling under its own weight (~1e-5 m at E = 18 MPa):
+  // measured 3.5e-6 m, 1e-5 m (3x).
   EXPECT_NEAR(f.bottom(), -equilibrium_draft(spec), 1e-5);
 }
 
@@ -132,9 +141,10 @@ TEST(Water, APushedFloeSlowsDownAsItsDragLawPredicts) {
     t = t_check;
     const double e = std::exp(-alpha * t);
     const double exact = alpha * v0 * e / (alpha + beta * v0 * (1 - e));
-    // 1 %: the floe is not quite rigid and pitches slightly under the drag on its lower face.
+    // measured 1.5e-4 at most; 1e-3 (7x): the floe is not quite rigid and pitches slightly
+    // under the drag on its lower face, which the closed form leaves out.
     std::printf("[measured] pushed floe t = %.0f s: v = %.6f m/s, closed form %.6f m/s\n", t, f.mean(f.solid.points.vx), exact);
-    EXPECT_TRUE(near_rel(f.mean(f.solid.points.vx), exact, 0.01)) << "t = " << t;
+    EXPECT_TRUE(near_rel(f.mean(f.solid.points.vx), exact, 1e-3)) << "t = " << t;
   }
 }
 
@@ -144,11 +154,11 @@ TEST(Water, ASwitchedOffEffectIsAbsent) {
   spec.drag = false;
   FloatingFloe f(2, 0.0, spec);
   const auto force = f.water->net_force(f.solid.points, f.solid.bonds);
-  EXPECT_TRUE(near_rel(force[2], -f.mass() * spec.gravity_accel, 1e-12));  // weight alone
+  EXPECT_TRUE(near_rel(force[2], -f.mass() * spec.gravity_accel, 1e-12));  // weight alone; measured 0, 1e-12 for round-off
   spec.gravity = false;
   spec.buoyancy = true;
   FloatingFloe g(2, -1.0, spec);  // fully under: buoyancy rho_w g V
-  EXPECT_TRUE(near_rel(g.water->net_force(g.solid.points, g.solid.bonds)[2], 1025 * 9.81 * 0.5, 1e-12));
+  EXPECT_TRUE(near_rel(g.water->net_force(g.solid.points, g.solid.bonds)[2], 1025 * 9.81 * 0.5, 1e-12));  // measured 0
 }
 
 // Drag acts on the velocity relative to the current: a floe at rest in a current of 0.3 m/s
@@ -164,6 +174,7 @@ TEST(Water, ACurrentCarriesAFloeAlongAsTheDragLawPredicts) {
   f.run_for(4.0);
   const double e = std::exp(-alpha * 4.0);
   const double lag = alpha * c * e / (alpha + beta * c * (1 - e));
-  EXPECT_TRUE(near_rel(f.mean(f.solid.points.vy), c - lag, 0.01));
-  EXPECT_NEAR(f.mean(f.solid.points.vx), 0.0, 1e-12);  // nothing pushes it across the current
+  // measured 1.1e-4; 1e-3 (9x), as for the pushed floe above
+  EXPECT_TRUE(near_rel(f.mean(f.solid.points.vy), c - lag, 1e-3));
+  EXPECT_NEAR(f.mean(f.solid.points.vx), 0.0, 1e-12);  // nothing pushes it across the current; measured 1e-17
 }

@@ -121,7 +121,8 @@ coupling::WaterSpec moving_water() {
 
 Reference forces_of(const peri::Particles& p) { return {p.fx, p.fy, p.fz, 0.0}; }
 
-// Each component within 1e-12 of the largest force density (sums in another order).
+// Each component within 1e-12 of the largest force density (sums in another order): measured
+// 1.4e-16 of it at worst, one rounding; 1e-12 allows another machine's order and FMA.
 void expect_same_forces(const Reference& actual, const Reference& expected) {
   double scale = 0.0;
   for (std::size_t i = 0; i < expected.fx.size(); ++i)
@@ -144,8 +145,9 @@ TEST(WaterLanes, MatchesTheFaceByFaceReferenceOnOneSpacingAndTwo) {
     const Reference expected = reference(s.points, s.bonds, spec, s.material.density, {}, forces_of(s.points));
     water.add_forces(s.points, s.bonds);
     expect_same_forces(forces_of(s.points), expected);
+    // measured 7e-16 at most (here and below); 1e-12 as for the forces
     EXPECT_TRUE(near_rel(water.last_drag_power(), expected.drag_power, 1e-12)) << "field " << static_cast<int>(field);
-    EXPECT_LT(expected.drag_power, 0.0);  // drag takes energy out
+    EXPECT_LT(expected.drag_power, 0.0);  // measured -851 to -6538 W: speeds of 2 m/s against a 0.36 m/s current
   }
 }
 

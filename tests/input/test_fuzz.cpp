@@ -176,6 +176,7 @@ TEST(Fuzz, MutatedCasesAndHullFilesAreAcceptedOrRefusedCleanly) {
             << " s, slowest input " << slowest * 1e3 << " ms, " << foreign << " foreign exceptions\n";
   RecordProperty("inputs", inputs);
   RecordProperty("seconds", std::to_string(seconds));
+  // 12020 (8 cases x 1000 + 6 hull files x 670): a guard that the seed list has not shrunk
   EXPECT_GE(inputs, 10000);
   EXPECT_EQ(foreign, 0);
 }
@@ -206,5 +207,5 @@ TEST(Fuzz, CorpusReplays) {
       EXPECT_TRUE(r.accepted) << name;
     }
   }
-  EXPECT_GE(files, 10);
+  EXPECT_GE(files, 10);  // 26 corpus files now: a guard that the folder was found and read
 }

@@ -45,6 +45,7 @@ TEST(Units, EveryUnitConvertsToSi) {
       {"200 N/m", D::Stiffness, 200.0},    {"3 kN/m", D::Stiffness, 3000.0},
       {"80 kg", D::Mass, 80.0},            {"2.5 t", D::Mass, 2500.0},
   };
+  // measured 0 ulps for all 36; DOUBLE_EQ's 4 ulps allow a compound unit's factor rounded in another order
   for (const Case& c : cases) EXPECT_DOUBLE_EQ(parse_quantity(c.text, c.dim), c.si) << c.text;
 }
 

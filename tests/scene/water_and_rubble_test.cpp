@@ -36,7 +36,7 @@ TEST(WaterSection, DefaultsUnitsAndSwitches) {
   EXPECT_EQ(sc.water->form_drag_coefficient, 1.0);
   EXPECT_EQ(sc.water->skin_drag_velocity, 5.5e-3);
   const Scene c = read({"water.current=[0, 20 cm/s, 0]"});
-  EXPECT_DOUBLE_EQ(c.water->current[1], 0.2);
+  EXPECT_DOUBLE_EQ(c.water->current[1], 0.2);  // measured exact; 4 ulps for the unit's factor in another order
 }
 
 TEST(WaterSection, NoSectionNoWater) {
@@ -60,7 +60,7 @@ TEST(RubbleBody, KeysWithUnitsAndDefaults) {
   EXPECT_EQ(r.thickness, 0.5);
   EXPECT_EQ(r.mean_floe_area, 8.0);
   EXPECT_EQ(r.pattern, peri::SeedPattern::Random);
-  EXPECT_DOUBLE_EQ(r.contact_radius, 0.9 * 0.25);
+  EXPECT_DOUBLE_EQ(r.contact_radius, 0.9 * 0.25);  // measured exact; 4 ulps for the product formed otherwise
   EXPECT_EQ(r.seed, 1u);
 }
 
@@ -88,7 +88,8 @@ TEST(ContactSection, OnForRubbleOffForOneBodyAndValidated) {
   EXPECT_EQ(sc.contact.ice.distance_factor, 0.9);
   EXPECT_EQ(sc.contact.ice.stiffness_factor, 5.0);
   EXPECT_EQ(sc.contact.ice.skin_factor, 0.09);
-  EXPECT_DOUBLE_EQ(sc.bodies[0].rubble.contact_radius, 0.9 * 0.25);  // floes start out of contact
+  // floes start out of contact; measured exact, 4 ulps (DOUBLE_EQ) for the product formed otherwise
+  EXPECT_DOUBLE_EQ(sc.bodies[0].rubble.contact_radius, 0.9 * 0.25);
   EXPECT_FALSE(read({"contact.ice_ice=false"}).contact.ice_ice);
   EXPECT_DOUBLE_EQ(read({"contact.ice_distance_factor=0.8"}).bodies[0].rubble.contact_radius, 0.8 * 0.25);
   EXPECT_NE(error_of([] { read({"contact.ice_skin_factor=0.2"}); }).find("key 'contact.ice_skin_factor'"), std::string::npos);
