@@ -1,5 +1,8 @@
 #include "app/checkpoint.hpp"
 
+#include <signal.h>
+
+#include <cstdlib>
 #include <sstream>
 
 #include "scene/input_error.hpp"
@@ -9,6 +12,23 @@ namespace fs = std::filesystem;
 using V3 = ship::Vec3;
 
 fs::path checkpoint_path(const fs::path& out_dir) { return out_dir / "checkpoint.h5"; }
+
+std::int64_t abort_at_step_from_environment() {
+  const char* v = std::getenv("PERISHIP_ABORT_AT_STEP");
+  if (!v || !*v) return 0;
+  char* end = nullptr;
+  const long long n = std::strtoll(v, &end, 10);
+  if (*end != '\0' || n < 1)
+    throw scene::InputError("PERISHIP_ABORT_AT_STEP", 0, "",
+                            std::string("must be a step number >= 1 (got '") + v + "'); unset it for a normal run");
+  return n;
+}
+
+void CheckpointClock::abort_run() {
+  // SIGKILL cannot be caught: the run dies as under `kill -9`, with nothing flushed or closed.
+  raise(SIGKILL);
+  std::abort();  // not reached
+}
 
 RunPosition position_of(io::ResultsFile& out, std::int64_t step, const std::vector<std::string>& tables) {
   RunPosition at;

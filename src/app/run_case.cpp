@@ -177,7 +177,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
   guard.check(m.solid, verlet.time(), step, out);  // the last good state to fall back on
   if (cont.from)  // after that check, which the uninterrupted run may not have made:
     guard.restore_max_speed(cont.from->scalar("guard_max_speed"));
-  CheckpointClock clock(cont.interval);
+  CheckpointClock clock(cont, steps);
   if (o.profile) verlet.set_profile(&profile);  // the steps only, not the start-up
   while (step < steps) {
     verlet.step(dt);
@@ -199,10 +199,7 @@ void run_verlet(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json
     if (interior_snapshot_at(step, steps, sc.output.snapshots)) write_snapshot(out, m.solid, verlet.time(), step);
     // After everything this step writes: the checkpoint's position in results.h5 is then
     // exactly the end of this step.
-    if (clock.due()) {
-      save_checkpoint();
-      clock.reset();
-    }
+    clock.end_of_step(step, save_checkpoint);
     progress.update(static_cast<long>(step), static_cast<long>(steps), verlet.time());
   }
   progress.done();
@@ -292,7 +289,10 @@ int run_case(const RunOptions& o) {
     if (is_coupled(sc)) set_coupled_time_step(sc, m);
     cont.checkpoint = checkpoint_path(o.out_dir);
     cont.resolved_case = resolved_case_yaml(sc, &m);
-    cont.interval = sc.solver.method == scene::Method::Verlet ? sc.output.checkpoint_interval : 0.0;
+    const bool verlet = sc.solver.method == scene::Method::Verlet;
+    cont.interval = verlet ? sc.output.checkpoint_interval : 0.0;
+    cont.every = verlet ? sc.output.checkpoint_every : 0;
+    cont.abort_at_step = abort_at_step_from_environment();
     if (o.resume) prepare_resume(o, cont);
   } catch (const scene::InputError& e) {
     std::cerr << "periship: " << e.what() << "\n";

@@ -137,7 +137,12 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
                                  "torque_y_N_m", "torque_z_N_m", "max_penetration_m", "ice_kinetic_J", "elastic_J",
                                  "contact_J", "water_potential_J", "ship_kinetic_J", "energy_residual_J",
                                  "momentum_error_kg_m_per_s", "broken_bond_fraction", "ice_mean_velocity_x_m_per_s",
-                                 "awake_fraction"});
+                                 "awake_fraction",
+                                 // The ice's impulse balance: its momentum, the hull's impulse on it so far,
+                                 // and the water's force now (sum it by the trapezoid rule over every step).
+                                 "ice_momentum_x_kg_m_per_s", "ice_momentum_y_kg_m_per_s", "ice_momentum_z_kg_m_per_s",
+                                 "ice_contact_impulse_x_N_s", "ice_contact_impulse_y_N_s", "ice_contact_impulse_z_N_s",
+                                 "water_force_x_N", "water_force_y_N", "water_force_z_N"});
   auto snapshot = [&](std::int64_t step) { write_snapshot(out, ice, coupled.time(), step); };
   LoadRecord load;
   const bool measure_resistance = sc.analysis.kind == scene::AnalysisKind::Resistance;
@@ -165,7 +170,9 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
         vessel.last_resistance(), r.on_ship.torque.x(), r.on_ship.torque.y(), r.on_ship.torque.z(), r.max_penetration,
         l.ice_kinetic, l.elastic, l.ice_contact + l.hull_contact, l.water_potential, l.ship_kinetic, l.residual(),
         drift.norm(), peri::broken_bond_fraction(ice.bonds, ice.initial_bonds), l.ice_momentum.x() / ice_mass,
-        sleeping ? sleeping->awake_fraction() : 1.0});
+        sleeping ? sleeping->awake_fraction() : 1.0, l.ice_momentum.x(), l.ice_momentum.y(), l.ice_momentum.z(),
+        l.ice_contact_impulse.x(), l.ice_contact_impulse.y(), l.ice_contact_impulse.z(), coupled.water_force().x(),
+        coupled.water_force().y(), coupled.water_force().z()});
   };
   std::cerr << "periship: coupled: ship " << derived.triangles << " triangles, mass " << derived.mass << " kg, "
             << hull.triangles_per_cell_max() << " triangles per contact cell at most, dt = " << dt << " s, " << steps
@@ -216,7 +223,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   guard.check(ice, coupled.time(), step, out);  // the last good state to fall back on
   if (cont.from)  // after that check, which the uninterrupted run may not have made:
     guard.restore_max_speed(cont.from->scalar("guard_max_speed"));
-  CheckpointClock clock(cont.interval);
+  CheckpointClock clock(cont, steps);
   while (step < steps) {
     coupled.substep(dt);
     ++step;
@@ -229,10 +236,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
       guard.check(ice, coupled.time(), step, out);
     }
     if (interior_snapshot_at(step, steps, sc.output.snapshots)) snapshot(step);
-    if (clock.due() && step < steps) {  // after everything this step writes
-      save_checkpoint();
-      clock.reset();
-    }
+    clock.end_of_step(step, save_checkpoint);  // after everything this step writes
     progress.update(static_cast<long>(step), static_cast<long>(steps), coupled.time());
   }
   progress.done();
@@ -265,7 +269,7 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   const double threshold = sc.contact.load_threshold > 0.0 ? sc.contact.load_threshold : 0.5 * load.peak_total;
   summary["ice_load_threshold_N"] = threshold;
   summary["ice_load_events"] = load.events_above(threshold);
-  // Stability figures (issue 8's hard cases): the deepest hull contact over the run and now,
+  // Stability figures (the hard cases): the deepest hull contact over the run and now,
   // against the contact radius (a point past r_sh has crossed the hull's surface), and the
   // fastest point any guard check saw.
   summary["hull_contact_radius_m"] = hull.contact_radius();

@@ -24,7 +24,8 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m);
 
 // Runs the coupled case on the built ice model (after set_coupled_time_step); fills `summary`.
 // Throws on a run failure.
-// Continues from cont.from when it is set and writes checkpoints every cont.interval seconds.
+// Continues from cont.from when it is set and writes checkpoints when cont asks for them
+// (CheckpointClock, app/checkpoint.hpp).
 void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& options,
                  Continuation& cont);
 

@@ -26,7 +26,11 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
     contact_ = hull_.add_forces(p, pose_, velocity_, angular_velocity_, ice_.active.awake_points());
   }, "ship-ice contact");
   if (water_ && water_->any())
-    verlet_.add_force_stage([this](peri::Particles& p, double) { water_->add_forces(p, ice_.bonds, ice_.active.awake_points()); }, "water");
+    verlet_.add_force_stage([this](peri::Particles& p, double) {
+      water_->add_forces(p, ice_.bonds, ice_.active.awake_points());
+      const Vec3 f = water_->last_net_force();  // read here: the sleeping floes' pass overwrites it
+      water_force_ = V3(f[0], f[1], f[2]);
+    }, "water");
 }
 
 void ShipIceCoupling::read_ship_kinematics() {

@@ -65,6 +65,9 @@ class ShipIceCoupling {
   // The ice load of eq 24 at the last evaluation: the force on the hull and its torque.
   const HullContactResult& contact() const { return contact_; }
   const Ledger& ledger() const { return ledger_; }
+  // The water's net force on the awake points at the last force evaluation (gravity, buoyancy,
+  // drag), N: the ice's momentum changes by the trapezoid sum of it and the contact force.
+  const ship::Vec3& water_force() const { return water_force_; }
   // Recomputes the energies and momenta of the ledger (not done every substep: they cost
   // passes over the bonds and points; the impulses and work terms are kept every substep).
   void update_energies();
@@ -106,6 +109,7 @@ class ShipIceCoupling {
   ship::Pose pose_;
   ship::Vec3 velocity_ = ship::Vec3::Zero(), angular_velocity_ = ship::Vec3::Zero();
   HullContactResult contact_;
+  ship::Vec3 water_force_ = ship::Vec3::Zero();
   Ledger ledger_;
   peri::StageProfile* profile_ = nullptr;
 };

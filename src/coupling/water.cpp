@@ -129,6 +129,7 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
   // thread count must reproduce the ledger).
   const std::int64_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<double> block_power(static_cast<std::size_t>(blocks), 0.0);
+  std::vector<Vec3> block_force(static_cast<std::size_t>(blocks), Vec3{0.0, 0.0, 0.0});  // N, the same way
 #pragma omp parallel for schedule(static)
   for (std::int64_t blk = 0; blk < blocks; ++blk) {
     const std::int64_t lo = blk * kBlock, hi = std::min(n, lo + kBlock);
@@ -142,12 +143,17 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
         for (std::int64_t i = lo; i < hi; ++i) own_faces[i - lo] = exposed_faces(b, static_cast<std::size_t>(i));
       }
     }
-    f64x4 power = splat(0.0);
+    f64x4 power = splat(0.0), net[3] = {splat(0.0), splat(0.0), splat(0.0)};
     for (std::int64_t i = lo; i < hi; i += 4) {
       const int valid = static_cast<int>(std::min<std::int64_t>(4, hi - i));
       const PointsX4 in = gather(i, faces + (i - lo), valid);
       const ForcesX4 f = water_forces<Gravity, Buoyancy, Drag>(c, in);
       power += f.drag_power;
+      // Inert lanes add 0 (their forces are 0, their 1 / volume 1).
+      const f64x4 volume = Uniform ? splat(uniform_volume_) : 1.0 / in.inv_volume;
+      net[0] += f.fx * volume;
+      net[1] += f.fy * volume;
+      net[2] += f.fz * volume;
       // A point the pass does not visit keeps its force to the bit (even a -0).
       auto add = [&](double* a, f64x4 df) {
         if (valid == 4) {
@@ -163,16 +169,24 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
       add(&p.fz[i], f.fz);
     }
     block_power[static_cast<std::size_t>(blk)] = (power[0] + power[1]) + (power[2] + power[3]);
+    for (int a = 0; a < 3; ++a)
+      block_force[static_cast<std::size_t>(blk)][a] = (net[a][0] + net[a][1]) + (net[a][2] + net[a][3]);
   }
   double power = 0.0;
-  for (const double b_power : block_power) power += b_power;
+  Vec3 force{0.0, 0.0, 0.0};
+  for (std::int64_t blk = 0; blk < blocks; ++blk) {
+    power += block_power[static_cast<std::size_t>(blk)];
+    for (int a = 0; a < 3; ++a) force[a] += block_force[static_cast<std::size_t>(blk)][a];
+  }
   last_drag_power_ = power;
+  last_net_force_ = force;
 }
 
 void WaterForces::add_forces(peri::Particles& p, const peri::Bonds& b, peri::PointFilter which) const {
   const bool uniform = uniform_spacing_ > 0.0 && p.size() == uniform_points_;
   if (!which.asleep && which.visit_asleep) {  // the asleep points when none sleeps: nothing to add
     last_drag_power_ = 0.0;
+    last_net_force_ = {0.0, 0.0, 0.0};
     return;
   }
   const bool filtered = which.asleep != nullptr;

@@ -64,6 +64,9 @@ class WaterForces {
   double last_drag_power() const { return last_drag_power_; }
   // Checkpoints: the drag power of the last evaluation enters the next step's trapezoid rule.
   void restore_last_drag_power(double power) const { last_drag_power_ = power; }
+  // Net force (sum of V times the force density) the last add_forces added, N: gravity,
+  // buoyancy and drag on the points it visited, for the ice's impulse balance.
+  const Vec3& last_net_force() const { return last_net_force_; }
   const WaterSpec& spec() const { return spec_; }
   // Equilibrium draft of a free floe of thickness h: h rho_i / rho_w.
   double draft(double thickness) const { return thickness * ice_density_ / spec_.density; }
@@ -90,6 +93,7 @@ class WaterForces {
   // Re-reads the mask of points lo..hi-1 whose bonds broke since it was read.
   void refresh_exposed(const peri::Bonds& b, std::size_t lo, std::size_t hi) const;
   mutable double last_drag_power_ = 0.0;
+  mutable Vec3 last_net_force_{0.0, 0.0, 0.0};
   // When every point has the same spacing and volume (read at construction; points are fixed
   // in size), those two, else 0; and the point count they were read for.
   double uniform_spacing_ = 0.0, uniform_volume_ = 0.0;

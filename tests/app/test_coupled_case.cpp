@@ -1,68 +1,118 @@
-// Coupled ship-ice runs through the command line (issue 5, test 5): a prescribed-speed ship
-// through a small rubble field gives a force history with peaks, no NaN, and a ledger that
-// closes; the exchange case moves the floe ahead of the bow.
+// Coupled ship-ice runs through the command line: a prescribed-speed ship through a small
+// rubble field, where the ice's momentum must be the hull's impulse plus the water's, and the
+// exchange case, where the Wigley stem splits the floe it strikes.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include <hdf5.h>
-
+#include <algorithm>
 #include <cmath>
 
 #include "cli_support.hpp"
+#include "impulse_balance.hpp"
 #include "tolerance.hpp"
 
 using namespace periship::test;
 
-TEST(CoupledCase, AShipThroughASmallRubbleFieldLoadsItsHullAndTheLedgerCloses) {
-  const auto out = fresh_dir("rubble_transit");
-  const Outcome o = run_periship("run " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + out.string() +
-                                 " --quiet --set solver.end_time=1.2");
-  ASSERT_EQ(o.exit_code, 0) << o.output;
-  const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
-  EXPECT_GT(s["points"].as<int>(), 1000);
-  const double peak = s["ice_force_peak_N"]["total"].as<double>();
-  EXPECT_GT(peak, 0.0);
-  EXPECT_TRUE(std::isfinite(peak));
-  EXPECT_GE(s["ice_load_events"].as<int>(), 1);
-  EXPECT_GT(s["ice_force_mean_N"]["total"].as<double>(), 0.0);
-  const YAML::Node l = s["ledger"];
-  for (int d = 0; d < 3; ++d) {
-    // The same half kicks on both sides: the contact impulses cancel exactly.
-    EXPECT_EQ(l["ice_contact_impulse_N_s"][d].as<double>(), -l["ship_contact_impulse_N_s"][d].as<double>());
-  }
-  // Energy: E + fracture - E0 - (hull work + drag work) is the integration error; 5 % of the
-  // work put in (1 % measured at 2 s; it halves with the step).
-  EXPECT_LT(l["energy_residual_relative"].as<double>(), 0.05);
-  EXPECT_GT(l["driven_hull_work_J"].as<double>(), 0.0);
-  EXPECT_LT(l["drag_work_J"].as<double>(), 0.0);
-  // Nothing in the history is NaN or infinite.
-  const hid_t f = H5Fopen((out / "results.h5").string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  ASSERT_GE(f, 0);
-  for (const char* name : {"/history/ice_load/force_N", "/history/coupled/energy_residual_J", "/history/coupled/ice_kinetic_J"}) {
-    const hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);
-    ASSERT_GE(ds, 0) << name;
-    const hid_t space = H5Dget_space(ds);
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(space, &n, nullptr);
-    std::vector<double> v(n);
-    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-    H5Sclose(space);
-    H5Dclose(ds);
-    EXPECT_GT(n, 10u) << name;
-    for (const double x : v) ASSERT_TRUE(std::isfinite(x)) << name;
-  }
-  H5Fclose(f);
+namespace {
+
+// Every dataset of results.h5 finite (no NaN or infinity anywhere in the histories).
+void expect_all_finite(const H5Contents& h5) {
+  ASSERT_FALSE(h5.empty());
+  for (const auto& [name, values] : h5)
+    for (const double x : values) ASSERT_TRUE(std::isfinite(x)) << name;
 }
 
-TEST(CoupledCase, TheBowPushesTheFloeAheadAtItsPrescribedSpeed) {
-  const auto out = fresh_dir("bow_pushes_floe");
-  const Outcome o = run_periship("run " + source_path("cases/coupling/bow_pushes_floe.yaml") + " --out " + out.string() + " --quiet");
+// Runs bow_pushes_floe.yaml with a history row at every step; `sets` adds --set options.
+H5Contents run_bow_case(const std::filesystem::path& out, const std::string& sets) {
+  const Outcome o = run_periship("run " + source_path("cases/coupling/bow_pushes_floe.yaml") + " --out " + out.string() +
+                                 " --quiet --set output.history_every=1" + sets);
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  return read_all_datasets((out / "results.h5").string());
+}
+
+// The history row at which the bow's first strike ends: the first row without contact after the first with.
+std::size_t end_of_first_strike(const H5Contents& h5) {
+  const auto n = history_column(h5, "ice_load", "contact_points");
+  const auto first = std::find_if(n.begin(), n.end(), [](double c) { return c > 0; });
+  return static_cast<std::size_t>(std::find(first, n.end(), 0.0) - n.begin());
+}
+
+}  // namespace
+
+TEST(CoupledCase, InARubbleTransitTheIcesMomentumIsTheHullsImpulsePlusTheWaters) {
+  const auto out = fresh_dir("rubble_transit");
+  const Outcome o = run_periship("run " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + out.string() +
+                                 " --quiet --set solver.end_time=1.2 --set output.history_every=1");
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
-  EXPECT_TRUE(near_rel(s["ship"]["final_speed_m_per_s"].as<double>(), 1.0, 1e-9));  // followed whatever the ice does
-  const YAML::Node l = s["ledger"];
-  EXPECT_GT(l["momentum_kg_m_per_s"][0].as<double>(), 100.0);  // the floe moves ahead
-  EXPECT_GT(s["ice_force_peak_N"]["x"].as<double>(), 0.0);
-  EXPECT_LT(s["ice_force_mean_N"]["x"].as<double>(), 0.0);  // the ice resists the ship
-  EXPECT_LT(l["energy_residual_relative"].as<double>(), 0.15);  // fracture events at dt (7 % measured)
+  EXPECT_GT(summary_value(out, "points"), 1000);  // the ~1,800-point field of the case (1,844)
+  const H5Contents h5 = read_all_datasets((out / "results.h5").string());
+  expect_all_finite(h5);
+  // d(ice momentum) = hull impulse + water impulse (gravity, buoyancy, drag); bonds, fracture
+  // and ice-ice contact are internal, no boundary holds the ice.
+  const ImpulseBalance b = impulse_balance(h5, summary_value(out, "time_step_s"));
+  ASSERT_GT(b.rows, 10000u) << "a history row at every step";
+  for (int a = 0; a < 3; ++a) {
+    // Measured 7.8e-12, 8.9e-12, 9.8e-13 kg m/s against the largest gross impulse, 3,891 N s
+    // (2.3e-15 of it): round-off; 1e-12 allows 400x.
+    EXPECT_LE(b.worst[a], 1e-12 * b.scale) << "axis " << a;
+  }
+  // The balance is tested with the hull in the ice: it gave 1,199 N s ahead (a precondition).
+  EXPECT_GT(b.contact[0], 500.0);
+  // Negative control: the water took 224 N s of x momentum; a balance without it misses by that.
+  EXPECT_GT(std::abs(b.momentum_change[0] - b.contact[0]), 100.0);
+  // Energy: E + fracture - E0 - (hull work + drag work) is the integration error at the
+  // fracture events: measured 0.87 % of the work put in, 0.29 % at half the step; 2 %.
+  EXPECT_LT(summary_value(out, "ledger.energy_residual_relative"), 0.02);
+  EXPECT_LT(summary_value(out, "ledger.drag_work_J"), 0.0);  // still water only takes energy (-496 J measured)
+}
+
+TEST(CoupledCase, TheWigleyStemSplitsTheFloeAtItsFirstStrikeAndPassesBetweenTheHalves) {
+  const auto out = fresh_dir("bow_pushes_floe");
+  const H5Contents h5 = run_bow_case(out, "");
+  expect_all_finite(h5);
+  EXPECT_TRUE(near_rel(summary_value(out, "ship.final_speed_m_per_s"), 1.0, 1e-9));  // prescribed, whatever the ice does
+  // The floe's 603 kg m/s (0.34 m/s) at 3 s is the hull's 815 N s less the water's 211 N s.
+  const ImpulseBalance b = impulse_balance(h5, summary_value(out, "time_step_s"));
+  ASSERT_GT(b.rows, 10000u);
+  // Measured 3.1e-12, 2.2e-13, 3.4e-13 kg m/s against a gross 1,629 N s (1.9e-15): round-off; 1e-12.
+  for (int a = 0; a < 3; ++a) EXPECT_LE(b.worst[a], 1e-12 * b.scale) << "axis " << a;
+  const YAML::Node ledger = YAML::LoadFile((out / "summary.json").string())["ledger"];
+  // The summary's figure is that sum (the ship is driven: no momentum of its own).
+  EXPECT_TRUE(near_rel(ledger["momentum_kg_m_per_s"][0].as<double>(), b.contact[0] + b.water[0], 1e-12));
+  // Why 0.34 m/s and not the bow's 1 m/s: the first strike (18 ms) breaks bonds as it loads the
+  // floe, the load stops growing at 67 kN, and the floe leaves at 0.36 m/s (an unbreakable one
+  // at 1.97 m/s: the next test). Measured 16.0 % of the bonds broken by its end (15.9 % at half
+  // the step).
+  const std::size_t strike = end_of_first_strike(h5);
+  ASSERT_LT(strike, b.rows);
+  EXPECT_GT(history_column(h5, "coupled", "broken_bond_fraction")[strike], 0.1);
+  const double strike_speed = history_column(h5, "coupled", "ice_mean_velocity_x_m_per_s")[strike];
+  EXPECT_LT(strike_speed, 0.5);  // measured 0.365 m/s (0.367 at half the step)
+  // The bow then slides between the halves instead of pushing them: at 3 s it is 1.58 m past
+  // the floe's rear (measured), where a pushed floe would stay ahead of it.
+  const auto& last = h5.at("snapshots/000003/position");  // 4 snapshots: the last at 3 s
+  double rear = INFINITY;
+  for (std::size_t i = 0; i < last.size(); i += 3) rear = std::min(rear, last[i]);
+  const double bow = history_column(h5, "coupled", "ship_x_m").back() + 5.0;  // the hull's origin + L/2
+  EXPECT_GT(bow - rear, 1.0);
+  // Energy: the residual is the integration error at the fracture events: measured 7.3 %, 2.8 %
+  // at half the step (1.6e-5 without fracture); 10 %.
+  EXPECT_LT(summary_value(out, "ledger.energy_residual_relative"), 0.10);
+}
+
+TEST(CoupledCase, AnUnbreakableFloeLeavesTheWigleyBowAtAboutTwiceItsSpeed) {
+  // Negative control of the split: the same strike with fracture off is an elastic impact of a
+  // floe on a bow moving at U = 1 m/s, which sends a rigid floe off at 2U.
+  const auto out = fresh_dir("bow_pushes_unbreakable_floe");
+  const H5Contents h5 = run_bow_case(out, " --set material.failure=none --set solver.end_time=0.8");
+  const ImpulseBalance b = impulse_balance(h5, summary_value(out, "time_step_s"));
+  ASSERT_GT(b.rows, 1000u);
+  // Measured 5.1e-12 kg m/s against a gross 7,150 N s (7e-16): round-off; 1e-12.
+  for (int a = 0; a < 3; ++a) EXPECT_LE(b.worst[a], 1e-12 * b.scale) << "axis " << a;
+  const std::size_t strike = end_of_first_strike(h5);
+  ASSERT_LT(strike, b.rows);
+  EXPECT_EQ(history_column(h5, "coupled", "broken_bond_fraction")[strike], 0.0);
+  // Measured 1.973 m/s, 1.35 % short of 2U: the water's 24 N s over the 34 ms contact (-0.66 %)
+  // and the 32 J of vibration the stem leaves in the floe (3.5 % of M U^2 / 2, about -0.9 %); 2 %.
+  EXPECT_TRUE(near_rel(history_column(h5, "coupled", "ice_mean_velocity_x_m_per_s")[strike], 2.0, 0.02));
 }

@@ -1,0 +1,124 @@
+// The ice load against closed forms, on cases/coupling/floe_impact.yaml: a flat bow at a
+// prescribed U = 1 m/s strikes a free, unbreakable floe (128 points, no water, no gravity).
+// The floe's momentum is the impulse of the recorded load; an undamped contact spring sends a
+// rigid floe off at 2U, a spring-dashpot at (1 + e) U; the error shrinks with the step.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "cli_support.hpp"
+#include "impulse_balance.hpp"
+#include "tolerance.hpp"
+
+using namespace periship::test;
+
+namespace {
+
+constexpr double kBowSpeed = 1.0;  // ship.speed of the case
+
+struct Impact {
+  double exit_speed = NAN;       // floe's centre of mass at the end, m/s
+  double internal_energy = NAN;  // kinetic energy about the centre of mass plus elastic energy at the end, J
+  double mass = NAN;             // kg
+  double contact_points = 0;     // most points touching the bow at once
+  double peak_force = 0.0;       // largest |ice load x|, N
+  double contact_time = 0.0;     // steps with a contact times the step, s
+  double points = 0;
+  bool separated = false;        // no contact over the last tenth of the run
+  ImpulseBalance balance;
+};
+
+Impact run_impact(const std::string& name, const std::string& sets) {
+  const auto out = fresh_dir(name);
+  const Outcome o = run_periship("run " + source_path("cases/coupling/floe_impact.yaml") + " --out " + out.string() +
+                                 " --quiet" + sets);
+  Impact r;
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  if (o.exit_code != 0) return r;
+  const H5Contents h5 = read_all_datasets((out / "results.h5").string());
+  r.balance = impulse_balance(h5, summary_value(out, "time_step_s"));
+  const auto px = history_column(h5, "coupled", "ice_momentum_x_kg_m_per_s");
+  const auto py = history_column(h5, "coupled", "ice_momentum_y_kg_m_per_s");
+  const auto pz = history_column(h5, "coupled", "ice_momentum_z_kg_m_per_s");
+  const auto v = history_column(h5, "coupled", "ice_mean_velocity_x_m_per_s");
+  const auto kinetic = history_column(h5, "coupled", "ice_kinetic_J");
+  const auto elastic = history_column(h5, "coupled", "elastic_J");
+  const auto touching = history_column(h5, "ice_load", "contact_points");
+  if (px.empty() || touching.empty()) return r;
+  r.mass = px.back() / v.back();  // the column is p_x / M
+  r.exit_speed = v.back();
+  const double p2 = px.back() * px.back() + py.back() * py.back() + pz.back() * pz.back();
+  r.internal_energy = kinetic.back() - 0.5 * p2 / r.mass + elastic.back();
+  r.contact_points = *std::max_element(touching.begin(), touching.end());
+  const auto fx = history_column(h5, "ice_load", "force_x_N");
+  for (const double f : fx) r.peak_force = std::max(r.peak_force, std::abs(f));
+  const auto steps_touching = std::count_if(touching.begin(), touching.end(), [](double n) { return n > 0; });
+  r.contact_time = summary_value(out, "time_step_s") * static_cast<double>(steps_touching);
+  const auto last_tenth = touching.end() - static_cast<long>(touching.size() / 10);
+  r.separated = std::all_of(last_tenth, touching.end(), [](double n) { return n == 0; });
+  r.points = summary_value(out, "points");
+  return r;
+}
+
+}  // namespace
+
+TEST(LoadOracles, TheFloesMomentumIsTheImpulseOfTheRecordedIceLoad) {
+  const Impact r = run_impact("floe_impact_balance", "");
+  const ImpulseBalance& b = r.balance;
+  ASSERT_GT(b.rows, 100u) << "a history row at every step";
+  EXPECT_NEAR(b.momentum_change[0], 2.0 * kBowSpeed * r.mass, 1e-3 * r.mass) << "the strike happened";
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(b.water[a], 0.0) << "no water in this case";
+    // Measured 4.1e-12 (x), 2.8e-15, 8.6e-16 kg m/s against a gross 7,200 N s (6e-16 of it):
+    // round-off; 1e-12 leaves room for a longer run.
+    EXPECT_LE(b.worst[a], 1e-12 * b.scale) << "axis " << a;
+  }
+}
+
+TEST(LoadOracles, AnElasticStrikeSendsTheFloeOffAtTwiceTheBowSpeedAndTheErrorFallsWithTheStep) {
+  const Impact coarse = run_impact("floe_impact_08", "");
+  const Impact fine = run_impact("floe_impact_04", " --set solver.safety_factor=0.4");
+  for (const Impact* r : {&coarse, &fine}) {
+    ASSERT_TRUE(r->separated) << "the floe must have left the bow";
+    EXPECT_EQ(r->contact_points, 16) << "the floe's whole front face (8 x 2 points) strikes at once";
+  }
+  // The load is the half sine of a linear spring of stiffness K: peak U sqrt(M K) for pi sqrt(M / K),
+  // so peak x duration = pi M U whatever K. Measured +0.054 % (the duration is counted in steps,
+  // 0.47 % of it each); 1 %.
+  EXPECT_TRUE(near_rel(coarse.peak_force * coarse.contact_time, M_PI * coarse.mass * kBowSpeed, 1e-2));
+  const double rigid = 2.0 * kBowSpeed;  // a rigid body struck by a wall at U, elastically
+  // Measured -1.0e-5 (safety 0.8) and -7.4e-6 (0.4) of 2U: the floe keeps 2.5e-5 of the impact
+  // energy as vibration (-6.4e-6) plus the step's error; 3e-5 allows 3x that.
+  EXPECT_TRUE(near_rel(coarse.exit_speed, rigid, 3e-5));
+  EXPECT_TRUE(near_rel(fine.exit_speed, rigid, 3e-5));
+  EXPECT_LT(std::abs(fine.exit_speed - rigid), std::abs(coarse.exit_speed - rigid)) << "the shorter step is closer";
+  // The exact closed form for this floe, energy conserved in the bow's frame: what the floe
+  // keeps as vibration, E_int, is not returned, v = U (1 + e), e = sqrt(1 - E_int / (M U^2 / 2)).
+  auto closed = [](const Impact& r) {
+    return kBowSpeed * (1.0 + std::sqrt(1.0 - r.internal_energy / (0.5 * r.mass * kBowSpeed * kBowSpeed)));
+  };
+  const double err_coarse = coarse.exit_speed - closed(coarse), err_fine = fine.exit_speed - closed(fine);
+  // Measured -7.7e-6 and -2.1e-6 m/s (3.8e-6 and 1.1e-6 of 2U), the step's energy error (the
+  // ledger's residual / (M U)); 2e-5 allows 2.5x.
+  EXPECT_LT(std::abs(err_coarse), 2e-5);
+  // Measured ratio 3.62 (order 1.86): velocity Verlet is second order; 4 +- 1.2 as for the free ship.
+  EXPECT_NEAR(err_coarse / err_fine, 4.0, 1.2);
+}
+
+TEST(LoadOracles, ADampedContactReturnsTheSpringDashpotRestitution) {
+  // Each contact point's dashpot is 2 zeta sqrt(m_i k_i) (hull_contact.hpp); the N_c front points
+  // of a rigid floe of N equal points then act as one spring-dashpot of ratio
+  // zeta sqrt(N_c / N), whose restitution, at the return to zero overlap, is
+  // e = exp(-pi zeta / sqrt(1 - zeta^2)).
+  const double zeta = 0.2;
+  const Impact r = run_impact("floe_impact_damped", " --set contact.hull_damping_ratio=0.2");
+  ASSERT_TRUE(r.separated);
+  const double z = zeta * std::sqrt(r.contact_points / r.points);
+  const double e = std::exp(-M_PI * z / std::sqrt(1.0 - z * z));
+  // Measured +0.16 % (1.8032 against 1.8004 m/s): the floe's own compliance in series with the
+  // contact springs (about 1 % of theirs) and the dashpot's half-step velocity; 0.5 %.
+  EXPECT_TRUE(near_rel(r.exit_speed, (1.0 + e) * kBowSpeed, 5e-3));
+  // Negative control: the undamped figure is 10 % away, far outside the tolerance above.
+  EXPECT_FALSE(near_rel(r.exit_speed, 2.0 * kBowSpeed, 5e-3));
+}
