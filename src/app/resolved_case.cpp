@@ -169,7 +169,12 @@ std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap
     << YAML::Key << "history_every" << YAML::Value << sc.output.history_every
     << YAML::Key << "snapshots" << YAML::Value << sc.output.snapshots
-    << YAML::Key << "checkpoint_interval" << YAML::Value << sc.output.checkpoint_interval << YAML::EndMap;
+    << YAML::Key << "checkpoint_interval" << YAML::Value << sc.output.checkpoint_interval;
+  // Part of the run's identity, as checkpoint_interval is: --resume takes the same options.
+  // Written only when set, so that the checkpoints of runs that did not set it (whose resolved
+  // case has no such line) still resume.
+  if (sc.output.checkpoint_every > 0) e << YAML::Key << "checkpoint_every" << YAML::Value << sc.output.checkpoint_every;
+  e << YAML::EndMap;
   const auto& a = sc.analysis;
   e << YAML::Key << "analysis" << YAML::Value << YAML::BeginMap
     << YAML::Key << "kind" << YAML::Value << std::string(scene::to_string(a.kind));

@@ -303,6 +303,7 @@ void read_output(Section root, Scene& sc) {
   sc.output.history_every = o.integer("history_every", 10, 1, std::int64_t{1} << 40);
   sc.output.snapshots = o.integer("snapshots", 5, 0, 100000);
   sc.output.checkpoint_interval = o.quantity("checkpoint_interval", Dimension::Time, 300.0, Range::non_negative());
+  sc.output.checkpoint_every = o.integer("checkpoint_every", 0, 0, std::int64_t{1} << 40);
   o.finish();
 }
 

@@ -96,6 +96,10 @@ struct OutputSpec {
   // Wall-clock seconds between checkpoints (DIR/checkpoint.h5, for `periship run --resume`);
   // 0: none. Verlet and coupled runs only (ADR runs are short and restart instead).
   double checkpoint_interval = 300.0;
+  // Steps between checkpoints (at every multiple of it), 0: none; with checkpoint_interval
+  // also set, either one triggers. Unlike the wall clock, it checkpoints at the same steps on
+  // every machine.
+  std::int64_t checkpoint_every = 0;
 };
 
 struct AnalysisSpec {

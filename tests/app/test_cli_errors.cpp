@@ -1,8 +1,11 @@
 // Bad input: exit code 2, a message naming file, line and key, and nothing written.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include "cli_support.hpp"
 
@@ -56,17 +59,46 @@ TEST(CliErrors, InconsistentKeysAreRefused) {
   EXPECT_NE(o.output.find("bodies[0].spacing"), std::string::npos) << o.output;
   text = kMinimal;
   text += "conditions:\n  - region: nowhere\n    kind: fixed\n";
-  o = run_periship("check " + write_case("region", text).string());
+  const auto region_case = write_case("region", text);
+  o = run_periship("check " + region_case.string());
   EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find(region_case.string() + ":13: key 'conditions[0].region'"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("no region named 'nowhere'"), std::string::npos) << o.output;
 }
 
 TEST(CliErrors, MissingFileAndBadArguments) {
-  EXPECT_EQ(run_periship("run /nonexistent.yaml --out /tmp/x").exit_code, 2);
-  EXPECT_EQ(run_periship("run").exit_code, 2);
-  EXPECT_EQ(run_periship("frobnicate x.yaml").exit_code, 2);
-  EXPECT_EQ(run_periship("run " + write_case("args", kMinimal).string()).exit_code, 2);  // no --out
-  EXPECT_EQ(run_periship("run " + write_case("args", kMinimal).string() + " --out /tmp/y --threads 0").exit_code, 2);
+  // Each refused with exit 2, a message naming what is wrong, and no --out folder made.
+  const auto out = fresh_dir("bad_args_out");
+  const auto missing = fresh_dir("missing") / "none.yaml";
+  const std::string file = write_case("args", kMinimal).string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"run " + missing.string() + " --out " + out.string(), missing.string() + ": cannot open case file"},
+      {"run", "no case file given"},
+      {"frobnicate " + file, "unknown command 'frobnicate'"},
+      {"run " + file, "run needs --out DIR"},
+      {"run " + file + " --out " + out.string() + " --threads 0", "--threads needs a whole number >= 1"}};
+  for (const auto& [args, message] : cases) {
+    const Outcome o = run_periship(args);
+    EXPECT_EQ(o.exit_code, 2) << args << "\n" << o.output;
+    EXPECT_NE(o.output.find(message), std::string::npos) << args << "\n" << o.output;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliErrors, ABadAbortStepIsRefusedBeforeAnythingIsWritten) {
+  // PERISHIP_ABORT_AT_STEP, the testing aid that kills a run after a given step.
+  const auto out = fresh_dir("bad_abort_out");
+  const std::string args = "run " + write_case("abort", kMinimal).string() + " --out " + out.string();
+  for (const char* value : {"soon", "0", "-3", "2.5"}) {
+    setenv("PERISHIP_ABORT_AT_STEP", value, 1);
+    const Outcome o = run_periship(args);
+    unsetenv("PERISHIP_ABORT_AT_STEP");
+    EXPECT_EQ(o.exit_code, 2) << value << "\n" << o.output;
+    EXPECT_NE(o.output.find("PERISHIP_ABORT_AT_STEP: must be a step number >= 1 (got '" + std::string(value) + "')"),
+              std::string::npos)
+        << o.output;
+    EXPECT_FALSE(fs::exists(out)) << value;
+  }
 }
 
 TEST(CliRun, WritesOutputsAndRefusesToOverwrite) {
@@ -79,7 +111,7 @@ TEST(CliRun, WritesOutputsAndRefusesToOverwrite) {
   const auto written = fs::last_write_time(out / "summary.json");
   o = run_periship("run " + file.string() + " --out " + out.string());
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_NE(o.output.find("not empty"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("'" + out.string() + "' is not empty"), std::string::npos) << o.output;
   EXPECT_EQ(fs::last_write_time(out / "summary.json"), written);  // the earlier run is intact
   EXPECT_EQ(run_periship("run " + file.string() + " --out " + out.string() + " --overwrite").exit_code, 0);
   // The resolved case is itself a valid case that checks clean.

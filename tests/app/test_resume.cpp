@@ -1,58 +1,72 @@
-// Nothing lost (issue 8): a run killed with SIGKILL at any moment and continued with --resume
-// ends bitwise where an uninterrupted run ends (every dataset of results.h5, and the figures of
-// summary.json), also on another thread count; results.h5 stays readable after the kill; and
-// --resume refuses what it cannot continue (exit 2).
+// Nothing lost: a run killed with SIGKILL and continued with --resume ends bitwise where an
+// uninterrupted run ends (every dataset of results.h5, and the figures of summary.json), also
+// on other thread counts and after a second kill; results.h5 stays readable after the kill;
+// and --resume refuses what it cannot continue (exit 2). The runs checkpoint every N steps
+// (output.checkpoint_every) and kill themselves right after a given step
+// (PERISHIP_ABORT_AT_STEP), so every kill falls between the same two checkpoints on any
+// machine.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
-#include <chrono>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
-#include <thread>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "h5_compare.hpp"
-
-extern char** environ;
 
 using namespace periship::test;
 namespace fs = std::filesystem;
 
 namespace {
 
-// A coupled run (ship in rubble, ice-ice contact, water) of 0.8 s with the bow at the field's
-// edge from the start, so hull contact and fracture happen on both sides of the kill;
-// checkpointed every 0.2 s of wall time. About 2 s of wall time on 2 threads: the later kill
-// comes 0.7 s after the first checkpoint (0.4 s of it did not always leave room for that).
+// A coupled run (ship in rubble, ice-ice contact, water) of 0.8 s, 10,127 steps, with the bow
+// at the field's edge from the start, so hull contact and fracture happen on both sides of
+// the kills. No wall-clock checkpoints: the killed runs add output.checkpoint_every.
 const std::string kCoupled = source_path("cases/coupling/rubble_transit.yaml") +
                              " --quiet --set solver.end_time=0.8s --set bodies[0].channel.x_min=5.0m"
-                             " --set output.checkpoint_interval=0.2s";
-// An ice-only Verlet run with fracture (the compression test at 0.2 m/s).
+                             " --set output.checkpoint_interval=0";
+// Its "coupled" history has a row at step 0, every 50 steps and at the last: step s (a
+// multiple of 50) is row s / 50.
+const std::int64_t kCoupledHistoryEvery = 50;
+std::vector<double> coupled_history(const fs::path& dir, const std::string& column) {
+  const H5Contents all = read_all_datasets((dir / "results.h5").string());
+  const std::vector<double> v = all.count("history/coupled/" + column) ? all.at("history/coupled/" + column) : std::vector<double>{};
+  EXPECT_EQ(v.size(), 10127u / kCoupledHistoryEvery + 2) << column;
+  return v;
+}
+// An ice-only Verlet run with fracture (the compression test at 0.2 m/s): 1,861 steps
+// planned, stopped at step 1,400 once the load has halved after its peak (stop_after_drop);
+// history every 20 steps, snapshots at steps 0, 372, 744, 1117 and where it stops.
 const std::string kVerlet = source_path("cases/calibration/compression.yaml") +
                             " --quiet --set conditions[1].velocity=[0,0,-0.2] --set conditions[1].ramp_time=0.5ms"
-                            " --set solver.end_time=4ms --set output.checkpoint_interval=0.2s";
+                            " --set solver.end_time=4ms --set output.checkpoint_interval=0";
+const std::string kVerletCheckpointed = kVerlet + " --set output.checkpoint_every=300";  // 300, 600, 900, 1200
 
-// Starts `periship run CASE --out DIR`, waits until it has written its first checkpoint, lets
-// it run `after` longer and kills it with SIGKILL. Returns false if it finished first.
-bool run_and_kill(const std::string& case_args, const fs::path& dir, std::chrono::milliseconds after) {
-  const std::string cmd = std::string("exec ") + PERISHIP_BINARY + " run " + case_args + " --out " + dir.string() +
-                          " --threads 2 > /dev/null 2>&1";
-  pid_t pid = 0;
-  const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
-  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) return false;
-  int status = 0;
-  while (!fs::exists(dir / "checkpoint.h5")) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  std::this_thread::sleep_for(after);
-  const bool running = waitpid(pid, &status, WNOHANG) == 0;
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return running;
+std::string every(std::int64_t steps) { return " --set output.checkpoint_every=" + std::to_string(steps); }
+std::string threads(int n) { return " --threads " + std::to_string(n); }
+
+// `periship run ARGS --out DIR --threads N` with PERISHIP_ABORT_AT_STEP=STEP, which makes it
+// kill itself with SIGKILL right after that step (after the step's checkpoint, if it has one).
+// True if it died so. With --resume in ARGS it continues DIR first.
+bool run_killed_after(std::int64_t step, const std::string& args, const fs::path& dir, int n) {
+  const std::string cmd = "exec env PERISHIP_ABORT_AT_STEP=" + std::to_string(step) + " " + PERISHIP_BINARY + " run " +
+                          args + " --out " + dir.string() + threads(n) + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());  // `exec`: the status is periship's own
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
+// Resumes DIR to the end on N threads and checks that it continued from step `from`.
+void resume_from(std::int64_t from, const std::string& args, const fs::path& dir, int n) {
+  const Outcome o = run_periship("run " + args + " --out " + dir.string() + " --resume" + threads(n));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("resumed at step " + std::to_string(from) + "\n"), std::string::npos) << o.output;
+  EXPECT_EQ(summary_value(dir, "resumed_at_step"), static_cast<double>(from));
 }
 
 // summary.json without what depends on the wall and CPU clocks and the thread count.
@@ -80,68 +94,148 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(figures_of(a), figures_of(b));
 }
 
+std::size_t differing_datasets(const fs::path& a, const fs::path& b) {
+  const H5Contents ra = read_all_datasets((a / "results.h5").string()), rb = read_all_datasets((b / "results.h5").string());
+  std::size_t n = 0;
+  for (const auto& [name, values] : ra) n += !rb.count(name) || values != rb.at(name);
+  return n;
+}
+
+// Adds `by` to the middle value of a dataset of doubles in an HDF5 file (for the points: one
+// inside the specimen, away from the held and driven ends).
+void add_to_middle(const fs::path& file, const char* dataset, double by) {
+  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0) << file;
+  const hid_t d = H5Dopen2(f, dataset, H5P_DEFAULT);
+  ASSERT_GE(d, 0) << dataset;
+  const hid_t space = H5Dget_space(d);
+  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  ASSERT_FALSE(v.empty());
+  ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+  v[v.size() / 2] += by;
+  ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+}
+
+// What a killed run left: results.h5 readable, no summary.json, a checkpoint if it got that far.
+H5Contents left_by_kill(const fs::path& dir) {
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  const H5Contents left = read_all_datasets((dir / "results.h5").string());
+  EXPECT_FALSE(left.empty()) << "results.h5 readable after kill -9";
+  return left;
+}
+
+std::size_t rows(const H5Contents& c, const std::string& dataset) { return c.count(dataset) ? c.at(dataset).size() : 0; }
+
+// An uninterrupted run on 1 thread, made once per test process (ctest runs each test in its
+// own) and shared by the tests of that process that compare with it.
+const fs::path& uninterrupted(const std::string& name, const std::string& args) {
+  static std::map<std::string, fs::path> done;
+  if (!done.count(name)) {
+    const auto dir = fresh_dir(name);
+    const Outcome o = run_periship("run " + args + " --out " + dir.string() + threads(1));
+    EXPECT_EQ(o.exit_code, 0) << o.output;
+    EXPECT_FALSE(fs::exists(dir / "checkpoint.h5")) << "a complete run leaves no checkpoint";
+    done[name] = dir;
+  }
+  return done.at(name);
+}
+
 }  // namespace
 
-TEST(Resume, AKilledCoupledRunResumesToBitwiseTheUninterruptedResult) {
-  const auto reference = fresh_dir("resume_coupled_ref");
-  ASSERT_EQ(run_periship("run " + kCoupled + " --out " + reference.string() + " --threads 2").exit_code, 0);
-  EXPECT_FALSE(fs::exists(reference / "checkpoint.h5")) << "a complete run leaves no checkpoint";
-  // Killed right after its first checkpoint and at a later moment; resumed on 1 thread.
-  for (const int after_ms : {0, 700}) {
-    const auto dir = fresh_dir("resume_coupled_" + std::to_string(after_ms));
-    ASSERT_TRUE(run_and_kill(kCoupled, dir, std::chrono::milliseconds(after_ms))) << "finished before the kill";
-    EXPECT_FALSE(fs::exists(dir / "summary.json"));
-    EXPECT_FALSE(read_all_datasets((dir / "results.h5").string()).empty()) << "results.h5 readable after kill -9";
-    const Outcome o = run_periship("run " + kCoupled + " --out " + dir.string() + " --resume --threads 1");
-    ASSERT_EQ(o.exit_code, 0) << o.output;
-    EXPECT_NE(o.output.find("resumed at step"), std::string::npos) << o.output;
-    expect_same_results(reference, dir);
-  }
-  EXPECT_GT(summary_value(reference, "damage_fraction"), 0.0) << "the run must include hull contact and fracture";
+TEST(Resume, ACoupledRunKilledTwiceResumesToBitwiseTheUninterruptedResult) {
+  const fs::path& reference = uninterrupted("resume_coupled_ref", kCoupled);
+  const std::string args = kCoupled + every(2500);  // checkpoints at 2500, 5000, 7500, 10000
+  const auto dir = fresh_dir("resume_coupled");
+  // Killed between the first two checkpoints on 2 threads; resumed on 3 and killed between
+  // the next two, after the snapshot at step 5064; resumed to the end on 1.
+  ASSERT_TRUE(run_killed_after(2600, args, dir, 2)) << "the run did not kill itself";
+  left_by_kill(dir);
+  ASSERT_TRUE(run_killed_after(5100, args + " --resume", dir, 3)) << "the resumed run did not kill itself";
+  const H5Contents left = left_by_kill(dir);
+  // The kill left rows and a snapshot past the checkpoint at 5000 (flushed with the snapshot):
+  // the resumed run must cut them. The ice load has a row at step 0 and every step.
+  EXPECT_GT(rows(left, "history/ice_load/time_s"), 5001u);
+  EXPECT_TRUE(left.count("snapshots/000001/damage")) << "the snapshot at step 5064";
+  resume_from(5000, args, dir, 1);
+  expect_same_results(reference, dir);
+  // Fracture on both sides of the last resume.
+  const std::vector<double> broken = coupled_history(reference, "broken_bond_fraction");
+  ASSERT_GT(broken.size(), 5000 / kCoupledHistoryEvery);
+  EXPECT_GT(broken[5000 / kCoupledHistoryEvery], 0.0);
+  EXPECT_GT(broken.back(), broken[5000 / kCoupledHistoryEvery]);
 }
 
 TEST(Resume, AKilledRunWithSleepingFloesResumesToBitwiseTheUninterruptedResult) {
   // The rigid bodies, the decisions' counters and the reset bond lengths are in the checkpoint.
   const std::string sleeping = kCoupled + " --set sleeping.enabled=true --set sleeping.check_every=20";
-  const auto reference = fresh_dir("resume_sleep_ref");
-  ASSERT_EQ(run_periship("run " + sleeping + " --out " + reference.string() + " --threads 2").exit_code, 0);
+  const fs::path& reference = uninterrupted("resume_sleep_ref", sleeping);
+  const std::string args = sleeping + every(3000);
   const auto dir = fresh_dir("resume_sleep");
-  // Killed right after its first checkpoint: with floes asleep the run is fast, and 700 ms
-  // later it can already have finished on an idle machine.
-  ASSERT_TRUE(run_and_kill(sleeping, dir, std::chrono::milliseconds(0))) << "finished before the kill";
-  const Outcome o = run_periship("run " + sleeping + " --out " + dir.string() + " --resume --threads 1");
-  ASSERT_EQ(o.exit_code, 0) << o.output;
+  ASSERT_TRUE(run_killed_after(3100, args, dir, 2)) << "the run did not kill itself";
+  left_by_kill(dir);
+  resume_from(3000, args, dir, 3);
   expect_same_results(reference, dir);
   EXPECT_GE(summary_value(reference, "sleeps"), 1.0);
-  EXPECT_GE(summary_value(reference, "wakes"), 1.0) << "a woken floe's reset lengths must be part of it";
+  // At the checkpoint some floes sleep, and floes woke both before it (their reset bond
+  // lengths are in it) and after it: the awake fraction rises on each side of step 3000.
+  const std::vector<double> awake = coupled_history(reference, "awake_fraction");
+  const std::size_t at = 3000 / kCoupledHistoryEvery;
+  ASSERT_GT(awake.size(), at);
+  EXPECT_LT(awake[at], 1.0);
+  auto rises = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from + 1; k <= to; ++k)
+      if (awake[k] > awake[k - 1]) return true;
+    return false;
+  };
+  EXPECT_TRUE(rises(0, at)) << "a wake before the checkpoint";
+  EXPECT_TRUE(rises(at, awake.size() - 1)) << "a wake after the checkpoint";
 }
 
 TEST(Resume, AKilledIceRunWithFractureResumesToBitwiseTheUninterruptedResult) {
-  const auto reference = fresh_dir("resume_verlet_ref");
-  ASSERT_EQ(run_periship("run " + kVerlet + " --out " + reference.string()).exit_code, 0);
+  const fs::path& reference = uninterrupted("resume_verlet_ref", kVerlet);
   const auto dir = fresh_dir("resume_verlet");
-  ASSERT_TRUE(run_and_kill(kVerlet, dir, std::chrono::milliseconds(300))) << "finished before the kill";
-  const Outcome o = run_periship("run " + kVerlet + " --out " + dir.string() + " --resume");
-  ASSERT_EQ(o.exit_code, 0) << o.output;
-  EXPECT_GT(summary_value(dir, "resumed_at_step"), 0.0);
+  // Between the checkpoints at 600 and 900, after the snapshot at 744.
+  ASSERT_TRUE(run_killed_after(850, kVerletCheckpointed, dir, 2)) << "the run did not kill itself";
+  const H5Contents left = left_by_kill(dir);
+  EXPECT_GT(rows(left, "history/loads/time_s"), 600u / 20 + 1) << "rows past the checkpoint, to be cut";
+  EXPECT_TRUE(left.count("snapshots/000002/damage")) << "the snapshot at step 744, to be cut";
+  // Negative control: the same, with a point's velocity in the checkpoint nudged by 1 mm/s,
+  // ends otherwise: the resumed run goes on from the checkpoint's state (a run that started
+  // again from the top would match the reference all the same).
+  const auto nudged = fresh_dir("resume_verlet_nudged");
+  fs::copy(dir, nudged);
+  add_to_middle(nudged / "checkpoint.h5", "ice_vz", 1e-3);
+  resume_from(600, kVerletCheckpointed, nudged, 1);
+  EXPECT_GT(differing_datasets(reference, nudged), 0u);
+  resume_from(600, kVerletCheckpointed, dir, 1);
   EXPECT_GT(summary_value(dir, "damage_fraction"), 0.0) << "the resumed part must include fracture to test it";
   expect_same_results(reference, dir);
 }
 
 TEST(Resume, RefusesWhatItCannotContinue) {
+  // The Verlet run cut to 466 steps (1 ms), checkpointed every 100.
+  const std::string shorter = kVerlet + " --set solver.end_time=1ms", short_run = shorter + every(100);
   const auto dir = fresh_dir("resume_refusals");
   // Nothing there.
-  Outcome o = run_periship("run " + kVerlet + " --out " + dir.string() + " --resume");
+  Outcome o = run_periship("run " + short_run + " --out " + dir.string() + " --resume");
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("no run to resume"), std::string::npos) << o.output;
   // Another case's checkpoint: refused, naming the first line that differs, and left intact.
-  ASSERT_TRUE(run_and_kill(kVerlet, dir, std::chrono::milliseconds(0)));
+  ASSERT_TRUE(run_killed_after(150, short_run, dir, 1)) << "the run did not kill itself";
   const auto before = read_all_datasets((dir / "checkpoint.h5").string());
-  o = run_periship("run " + kVerlet + " --set material.youngs_modulus=2GPa --out " + dir.string() + " --resume");
+  ASSERT_FALSE(before.empty());
+  o = run_periship("run " + short_run + " --set material.youngs_modulus=2GPa --out " + dir.string() + " --resume");
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("another case"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("youngs_modulus"), std::string::npos) << o.output;
   EXPECT_TRUE(before == read_all_datasets((dir / "checkpoint.h5").string()));
+  // The checkpoint schedule is part of the case: resuming on another one is refused too.
+  o = run_periship("run " + shorter + every(200) + " --out " + dir.string() + " --resume");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("checkpoint_every: 100"), std::string::npos) << o.output;
   // A checkpoint of a build before the sliced bond layout (no bond_slice_width): refused, and
   // left as it was.
   {
@@ -151,31 +245,32 @@ TEST(Resume, RefusesWhatItCannotContinue) {
     H5Fclose(file);
   }
   const auto older = read_all_datasets((dir / "checkpoint.h5").string());
-  o = run_periship("run " + kVerlet + " --out " + dir.string() + " --resume");
+  o = run_periship("run " + short_run + " --out " + dir.string() + " --resume");
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("older build"), std::string::npos) << o.output;
   EXPECT_TRUE(older == read_all_datasets((dir / "checkpoint.h5").string()));
   fs::remove(dir / "checkpoint.h5");
   // Finished: nothing to resume, and the results stay.
-  ASSERT_EQ(run_periship("run " + kVerlet + " --out " + dir.string() + " --resume").exit_code, 0);
-  o = run_periship("run " + kVerlet + " --out " + dir.string() + " --resume");
+  ASSERT_EQ(run_periship("run " + short_run + " --out " + dir.string() + " --resume").exit_code, 0);
+  o = run_periship("run " + short_run + " --out " + dir.string() + " --resume");
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("is complete"), std::string::npos) << o.output;
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
   // --resume with --overwrite is a contradiction.
-  EXPECT_EQ(run_periship("run " + kVerlet + " --out " + dir.string() + " --resume --overwrite").exit_code, 2);
+  o = run_periship("run " + short_run + " --out " + dir.string() + " --resume --overwrite");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("--overwrite"), std::string::npos) << o.output;
 }
 
 TEST(Resume, ARunKilledBeforeItsFirstCheckpointStartsAgainFromTheTop) {
-  const auto reference = fresh_dir("resume_top_ref");
-  const std::string no_checkpoints = kVerlet + " --set output.checkpoint_interval=0";
-  ASSERT_EQ(run_periship("run " + no_checkpoints + " --out " + reference.string()).exit_code, 0);
+  const fs::path& reference = uninterrupted("resume_verlet_ref", kVerlet);
   const auto dir = fresh_dir("resume_top");
-  // A run that got as far as writing its case and some results, then died.
-  fs::create_directories(dir);
-  fs::copy_file(reference / "case.resolved.yaml", dir / "case.resolved.yaml");
-  fs::copy_file(reference / "results.h5", dir / "results.h5");
-  const Outcome o = run_periship("run " + no_checkpoints + " --out " + dir.string() + " --resume");
+  // Killed at step 100, before the first checkpoint (300): case.resolved.yaml and a partial
+  // results.h5, no checkpoint.
+  ASSERT_TRUE(run_killed_after(100, kVerletCheckpointed, dir, 2)) << "the run did not kill itself";
+  ASSERT_TRUE(fs::exists(dir / "case.resolved.yaml"));
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.h5"));
+  const Outcome o = run_periship("run " + kVerletCheckpointed + " --out " + dir.string() + " --resume" + threads(1));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("starts again from the beginning"), std::string::npos) << o.output;
   expect_same_results(reference, dir);

@@ -251,3 +251,21 @@ TEST(CaseChecks, LengthsBeyond1000kmAndSubMicronSpacings) {
   e = read_error(kBoxes, {"bodies[0].spacing=1e-9"});
   EXPECT_TRUE(has(e, "key 'bodies[0].spacing': must be in [1e-06 m")) << e;
 }
+
+TEST(CaseChecks, CheckpointEveryIsAWholeNumberOfStepsFromZero) {
+  const std::string text = std::string(kBoxes) + "output:\n  checkpoint_every: N\n";  // the key on line 26
+  auto with = [&](const std::string& value) { return std::string(text).replace(text.find(": N"), 3, ": " + value); };
+  std::string e = read_error(with("-5"));
+  EXPECT_TRUE(has(e, "case.yaml:26: key 'output.checkpoint_every': must be in [0, ")) << e;
+  EXPECT_TRUE(has(e, "(got -5)")) << e;
+  e = read_error(with("2.5"));
+  EXPECT_TRUE(has(e, "case.yaml:26: key 'output.checkpoint_every': \"2.5\" is not a whole number")) << e;
+  e = read_error(with("300 s"));  // a wall time belongs in checkpoint_interval
+  EXPECT_TRUE(has(e, "case.yaml:26: key 'output.checkpoint_every'")) << e;
+  e = read_error(kBoxes, {"output.checkpoint_every=-1"});
+  EXPECT_TRUE(has(e, "--set output.checkpoint_every=-1: key 'output.checkpoint_every'")) << e;
+  // Accepted: 0 (off, the default) and a step count, read as given.
+  EXPECT_EQ(read_error(with("0")), "(no InputError)");
+  EXPECT_EQ(scene::read_scene_string(with("250"), "case.yaml", {}).output.checkpoint_every, 250);
+  EXPECT_EQ(scene::read_scene_string(kBoxes, "case.yaml", {}).output.checkpoint_every, 0);
+}

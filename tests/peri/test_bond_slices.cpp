@@ -16,6 +16,7 @@
 #include "peri/solid.hpp"
 #include "peri/stable_time_step.hpp"
 #include "peri/verlet.hpp"
+#include "thread_count.hpp"
 
 using namespace periship::peri;
 
@@ -277,7 +278,7 @@ Solid run_pulled_plate(bool fallback, bool some_asleep, std::vector<std::size_t>
         compute_bond_forces(law, p, s.bonds, true);
     });
   }
-  omp_set_num_threads(2);
+  const periship::test::ThreadCount two_threads(2);  // restored on return
   verlet.start(0.0);
   const double dt = 0.8 * stable_time_step(s.points, s.bonds, s.material.density);
   broken_after.clear();
@@ -285,7 +286,6 @@ Solid run_pulled_plate(bool fallback, bool some_asleep, std::vector<std::size_t>
     verlet.step(dt);
     broken_after.push_back(s.bonds.size() - intact_bond_count(s.bonds));
   }
-  omp_set_num_threads(omp_get_num_procs());
   return s;
 }
 
