@@ -66,15 +66,19 @@ TEST(ResistanceWindow, ThrustModeFiguresAgainstClosedForms) {
   const Expected e = expected(7.0, 17.0, steps);
   EXPECT_NE(j.dump(-1).find("\"window_complete\":true"), std::string::npos) << j.dump(-1);
   EXPECT_EQ(number(j, "window_samples"), e.n);
+  // The sums below measure 0 (the same samples summed in the same order, through 17-digit
+  // JSON); 1e-12 allows another summation order over the 6,060 samples.
   EXPECT_TRUE(near_rel(number(j, "window_start_s"), e.first_t, 1e-12));
   EXPECT_TRUE(near_rel(number(j, "window_mean_speed_m_per_s"), e.mean_v, 1e-12));
-  EXPECT_TRUE(near_rel(number(j, "window_speed_slope_m_per_s2"), kSlope, 1e-8));  // exact for linear V(t)
-  EXPECT_TRUE(near_rel(number(j, "inertia_force_N"), kMass * kSlope, 1e-8));
+  // Exact for linear V(t) but for round-off: measured 2.7e-13, the least-squares sums over
+  // t = 4.5 to 10.6 s cancelling about 3 digits; 1e-11.
+  EXPECT_TRUE(near_rel(number(j, "window_speed_slope_m_per_s2"), kSlope, 1e-11));
+  EXPECT_TRUE(near_rel(number(j, "inertia_force_N"), kMass * kSlope, 1e-11));
   const double r_ow = quadratic()(e.mean_v);
   EXPECT_TRUE(near_rel(number(j, "open_water_resistance_N"), r_ow, 1e-12));
   EXPECT_TRUE(near_rel(number(j, "ice_resistance_N"), kThrust - r_ow, 1e-12));  // R_ice = T - R_ow(V)
   EXPECT_TRUE(near_rel(number(j, "window_mean_ice_force_x_N"), e.mean_f, 1e-12));
-  EXPECT_TRUE(near_rel(number(j, "inertia_fraction"), kMass * kSlope / (kThrust - r_ow), 1e-8));
+  EXPECT_TRUE(near_rel(number(j, "inertia_fraction"), kMass * kSlope / (kThrust - r_ow), 1e-11));  // the slope's 2.7e-13
 }
 
 TEST(ResistanceWindow, PrescribedModeIsTheMeanIceLoad) {

@@ -18,22 +18,30 @@ TEST(RubbleCase, TheSmallFieldMeetsItsTargetsAndReportsThem) {
   // yaml-cpp reads JSON: summary.json is a YAML flow document.
   const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
   const YAML::Node r = s["rubble"][0];
-  EXPECT_GE(r["floes"].as<int>(), 20);  // 0.6 x 320 m^2 / 8 m^2 = 24 floes
-  EXPECT_NEAR(r["concentration"].as<double>(), 0.6, 0.02);
-  EXPECT_TRUE(near_rel(r["mean_floe_area_m2"].as<double>(), 8.0, 0.10));
-  EXPECT_GE(r["floe_area_distribution"]["min_m2"].as<double>(), 2.0);  // min_floe_area
+  // 0.6 x 320 m^2 / 8 m^2 = 24 floes: the generator draws again until the count is within 2 %
+  // of that (rubble_field.cpp), which for 24 is 24 itself; measured 24.
+  EXPECT_EQ(r["floes"].as<int>(), 24);
+  // measured +7.8e-4 (3,076 lattice columns for 3,072: the bisected shrink factor stops at a
+  // jump of the count); 3e-3, 12 columns.
+  EXPECT_NEAR(r["concentration"].as<double>(), 0.6, 3e-3);
+  // measured +0.13 %, the same 4 columns over 24 floes of 128; 1 %.
+  EXPECT_TRUE(near_rel(r["mean_floe_area_m2"].as<double>(), 8.0, 0.01));
+  EXPECT_GE(r["floe_area_distribution"]["min_m2"].as<double>(), 2.0);  // min_floe_area, a hard limit: measured 5.06
   EXPECT_EQ(r["points"].as<std::size_t>(), s["points"].as<std::size_t>());
+  // Floes start apart: measured 0.71 m against the 0.225 m contact radius.
   EXPECT_GT(r["min_gap_between_floes_m"].as<double>(), r["contact_radius_m"].as<double>());
   // Floating at the equilibrium draft from the start: the heave momentum stays small against
-  // the floes' weight times the run time (a released field would gain ~ M g t).
+  // the floes' weight times the run time (a released field would gain ~ M g t). Measured 5e-8
+  // of M g t; a draft wrong by d gains rho_w g A d t, 2.3e-3 of M g t per mm, so 1e-5 still
+  // catches a draft 5 um off.
   const double mass = 900.0 * 0.6 * 320.0 * 0.5, t = s["sim_time_s"].as<double>();
-  EXPECT_LT(std::abs(s["ledger"]["momentum_kg_m_per_s"][2].as<double>()), 1e-3 * mass * 9.81 * t);
+  EXPECT_LT(std::abs(s["ledger"]["momentum_kg_m_per_s"][2].as<double>()), 1e-5 * mass * 9.81 * t);
 
   const YAML::Node resolved = YAML::LoadFile((out / "case.resolved.yaml").string());
   const YAML::Node derived = resolved["bodies"][0]["derived"];
   EXPECT_EQ(derived["realised_concentration"].as<double>(), r["concentration"].as<double>());
   EXPECT_EQ(derived["floes"].as<int>(), r["floes"].as<int>());
-  EXPECT_TRUE(near_rel(derived["lower_face_z"].as<double>(), -0.5 * 900.0 / 1025.0, 1e-12));
+  EXPECT_TRUE(near_rel(derived["lower_face_z"].as<double>(), -0.5 * 900.0 / 1025.0, 1e-12));  // measured exact: one division
   // The resolved case is a valid case that builds the same field.
   const Outcome again = run_periship("check " + (out / "case.resolved.yaml").string());
   EXPECT_EQ(again.exit_code, 0) << again.output;

@@ -53,18 +53,21 @@ TEST(RunGuard, EnergyGrowingBeyondTheWorkPutInStopsTheRunBeforeAnyPointIsFast) {
                                   " --quiet --set solver.time_step=6e-6 --set solver.end_time=3e-3 "
                                   "--set solver.energy_growth_limit=0");
   ASSERT_EQ(o2.exit_code, 0) << o2.output;
+  // measured 8.87 J from 1.2e-5 J of work (7.6e5 times it), against 0.049 times it in the
+  // healthy run below: 100 lies orders of magnitude from both.
   EXPECT_GT(summary_value(off, "energy_growth_J"), 100.0 * std::abs(summary_value(off, "boundary_work_J")));
 }
 
 TEST(RunGuard, AHealthyRunWithFractureStaysWellInsideTheEnergyBalance) {
   // The compression test at 0.2 m/s breaks bonds and ends in a brittle collapse; its energy
-  // (kinetic + elastic + fracture) stays within 10 % of the loader's work (measured 4.9 %,
-  // the fracture term being first order in dt), against the guard's 50 %.
+  // (kinetic + elastic + fracture) stays within 10 % of the loader's work, against the guard's
+  // 50 %. Measured 4.93 %: the collapse's fracture term depends on the step (2.4 % at a 1.3 %
+  // shorter one), not on round-off (a 1e-7 change of the step moves it by 1e-5 of itself).
   const auto out = fresh_dir("energy_healthy");
   const Outcome o = run_periship("run " + source_path("cases/calibration/compression.yaml") + " --out " + out.string() +
                                  " --quiet --set conditions[1].velocity=[0,0,-0.2] --set conditions[1].ramp_time=0.5ms");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const double work = summary_value(out, "boundary_work_J"), growth = summary_value(out, "energy_growth_J");
-  EXPECT_GT(work, 1.0);
-  EXPECT_LT(std::abs(growth), 0.10 * work);
+  EXPECT_GT(work, 1.0);  // measured 7.27 J: the run did load the specimen
+  EXPECT_LT(std::abs(growth), 0.10 * work);  // 2x the measured 4.93 %, for that step dependence
 }

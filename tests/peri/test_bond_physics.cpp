@@ -56,8 +56,9 @@ void deform(Solid& s, Field u) {
 
 TEST(PmbLaw, UniaxialStrainEnergyOfInteriorPointMatchesClassical) {
   // u_x = zeta x: classical W = (lambda + 2 mu) zeta^2 / 2 = 0.9 K zeta^2 for nu = 1/4.
-  // The surface correction targets the continuum, so an interior point must match it; the
-  // small-strain PD energy differs from the quadratic form by O(zeta): tolerance 1e-4 at 1e-5.
+  // The surface correction targets the continuum, so an interior point must match it. Measured
+  // 3.1e-6: the stretch's geometric nonlinearity, s = zeta n_x^2 (1 + zeta (1 - n_x^2) / 2),
+  // about 0.3 zeta; 1e-5 = zeta bounds it.
   Solid s = cube(true);
   const double zeta = 1e-5, K = s.material.bulk_modulus();
   for (int axis = 0; axis < 3; ++axis) {
@@ -66,36 +67,59 @@ TEST(PmbLaw, UniaxialStrainEnergyOfInteriorPointMatchesClassical) {
       d[axis] = zeta * (axis == 0 ? x : axis == 1 ? y : z);
       return d;
     });
-    EXPECT_TRUE(near_rel(energy_density(s, kCentre), 0.9 * K * zeta * zeta, 1e-4)) << axis;
+    EXPECT_TRUE(near_rel(energy_density(s, kCentre), 0.9 * K * zeta * zeta, 1e-5)) << axis;
   }
 }
 
 TEST(PmbLaw, IsotropicExpansionEnergyAndZeroForceOnInteriorPoint) {
   // u = eps x: classical W = 9 K eps^2 / 2 and no net force on an interior point. The
-  // correction is fitted to uniaxial strain; on the cubic lattice the isotropic energy then
-  // differs from the continuum by the lattice's anisotropy, measured at 0.8 %: tolerance 2 %.
+  // correction is fitted to uniaxial strain, so on the cubic lattice the isotropic energy is the
+  // continuum's times the lattice's sum |xi| beta over 5 sum n_x^4 |xi| beta (1/5 = <n_x^4> on
+  // the sphere), summed here over the centre's family from its geometry alone.
   Solid s = cube(true);
   const double eps = 1e-5, K = s.material.bulk_modulus();
-  deform(s, [&](double x, double y, double z) { return std::array<double, 3>{eps * x, eps * y, eps * z}; });
-  EXPECT_TRUE(near_rel(energy_density(s, kCentre), 4.5 * K * eps * eps, 0.05));
+  const auto expand = [&](double x, double y, double z) { return std::array<double, 3>{eps * x, eps * y, eps * z}; };
+  deform(s, expand);
+  double sum = 0.0, sum_x4 = 0.0;
+  for (const std::int64_t k : s.bonds.of(kCentre)) {
+    const double len = s.bonds.length[k], n_x = (s.points.x0[s.bonds.neighbour[k]] - s.points.x0[kCentre]) / len;
+    const double beta = partial_volume_fraction(len, 3.015, 1.0);
+    sum += len * beta;
+    sum_x4 += std::pow(n_x, 4) * len * beta;
+  }
+  const double lattice = sum / (5.0 * sum_x4);
+  // measured 2.6e-8 (the stretch is exactly eps here): the stiffness is stored in single
+  // precision (6e-8 per bond); 2e-7.
+  EXPECT_TRUE(near_rel(energy_density(s, kCentre), 4.5 * K * eps * eps * lattice, 2e-7));
+  // Against the continuum: measured +4.17 %, which is that lattice factor (1.0417); 4.5 %.
+  EXPECT_TRUE(near_rel(energy_density(s, kCentre), 4.5 * K * eps * eps, 0.045));
+  // Negative control: with the surface correction off the same point has 0.890 of the
+  // continuum energy (the lattice's sum |xi| beta, Family.PartialVolumeLatticeSumIs089OfContinuum).
+  Solid raw = cube(false);
+  deform(raw, expand);
+  EXPECT_FALSE(near_rel(energy_density(raw, kCentre), 4.5 * K * eps * eps * lattice, 0.045));
   s.compute_bond_forces();
-  // Scale of one bond's force: the centre's force must vanish to round-off against it.
+  // Against one bond's force: measured 7.7e-10 of it. Each stretch differences positions of
+  // ~6 m (ulp 8.9e-16 m) over eps |xi| = 1e-5 m, 1e-10 of the bond's force, and 122 bonds add
+  // those at random (1.1e-9); 1e-8.
   const double scale = s.bonds.stiffness[s.bonds.of(kCentre)[0]] * eps;
-  EXPECT_LT(std::abs(s.points.fx[kCentre]), 1e-9 * scale);
-  EXPECT_LT(std::abs(s.points.fy[kCentre]), 1e-9 * scale);
-  EXPECT_LT(std::abs(s.points.fz[kCentre]), 1e-9 * scale);
+  EXPECT_LT(std::abs(s.points.fx[kCentre]), 1e-8 * scale);
+  EXPECT_LT(std::abs(s.points.fy[kCentre]), 1e-8 * scale);
+  EXPECT_LT(std::abs(s.points.fz[kCentre]), 1e-8 * scale);
 }
 
 TEST(PmbLaw, QuadraticFieldForceMatchesDivergenceOfStress) {
   // u_x = a x^2 (about the centre): classical force density f_x = (lambda + 2 mu) 2a = 3.6 K a.
   // Linearised PD gives a c sum n_x^4 |xi| V beta G, which the correction makes the continuum
-  // pi delta^4 / 5 exactly; the residue is the geometric nonlinearity, O(a delta) = 1e-6.
+  // pi delta^4 / 5 exactly. Measured 2.6e-8: the single-precision stiffness (6e-8 per bond)
+  // and the positions' round-off against bond displacements of ~1e-7 m (1e-8 per bond); 2e-7.
   Solid s = cube(true);
   const double a = 1e-7, K = s.material.bulk_modulus();
   deform(s, [&](double x, double, double) { return std::array<double, 3>{a * (x - 6.5) * (x - 6.5), 0, 0}; });
   s.compute_bond_forces();
-  EXPECT_TRUE(near_rel(s.points.fx[kCentre], 3.6 * K * a, 1e-4));
-  // Without the correction the interior is too soft or too stiff by the lattice sum ratio.
+  EXPECT_TRUE(near_rel(s.points.fx[kCentre], 3.6 * K * a, 2e-7));
+  // Negative control: without the correction the interior is off by the lattice sum ratio
+  // (measured 14.6 %).
   Solid raw = cube(false);
   deform(raw, [&](double x, double, double) { return std::array<double, 3>{a * (x - 6.5) * (x - 6.5), 0, 0}; });
   raw.compute_bond_forces();
@@ -153,7 +177,21 @@ TEST(PmbLaw, InternalForcesSumToZero) {
     mag += v * (std::abs(s.points.fx[i]) + std::abs(s.points.fy[i]) + std::abs(s.points.fz[i]));
   }
   ASSERT_GT(mag, 0.0);
-  for (const double c : sum) EXPECT_LT(std::abs(c), 1e-13 * mag);
+  // measured 5e-18 of mag; summing the terms in any order errs by less than eps = 2.2e-16 of
+  // their absolute sum, so 1e-15.
+  for (const double c : sum) EXPECT_LT(std::abs(c), 1e-15 * mag);
+  // Negative control: one directed bond 1 % stiffer than its twin (reaction no longer equal to
+  // action) must fail the same check.
+  std::int64_t k = 0;
+  while (!s.bonds.intact(k)) ++k;
+  s.bonds.stiffness[k] *= 1.01f;
+  s.compute_bond_forces();
+  double unbalanced[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const double v = s.points.volume[i];
+    unbalanced[0] += v * s.points.fx[i]; unbalanced[1] += v * s.points.fy[i]; unbalanced[2] += v * s.points.fz[i];
+  }
+  EXPECT_GT(std::abs(unbalanced[0]) + std::abs(unbalanced[1]) + std::abs(unbalanced[2]), 1e-15 * mag);
 }
 
 TEST(PmbLaw, DamageCountsBrokenNeighbourVolume) {
@@ -170,6 +208,6 @@ TEST(PmbLaw, DamageCountsBrokenNeighbourVolume) {
   double all = 0.0;
   for (const std::int64_t k : s.bonds.of(right))
     all += partial_volume_fraction(s.bonds.length[k], 3.015, 1.0);
-  EXPECT_NEAR(phi[right], 1.0 / all, 1e-14);
+  EXPECT_NEAR(phi[right], 1.0 / all, 1e-14);  // measured 1.9e-17; a sum of 122 fractions of ~0.01 rounds to ~3e-16
   EXPECT_EQ(phi[0], 0.0);
 }

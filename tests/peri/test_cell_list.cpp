@@ -23,6 +23,8 @@ struct Cloud {
 void expect_neighbours_as_brute_force(const Cloud& c, double r) {
   const CellList cells(c.x, c.y, c.z, r);
   const std::size_t n = c.x.size();
+  // The list's budget (8 buckets a point, 4096 at least; cell_list.cpp): measured 126 to 13,120
+  // buckets here, the deep-and-far cloud at 13,120 of its 13,160.
   EXPECT_LE(cells.buckets(), std::max<std::size_t>(8 * n, 4096));
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -39,7 +41,9 @@ void expect_neighbours_as_brute_force(const Cloud& c, double r) {
     ASSERT_EQ(found, expected) << "point " << i;
     pairs += found.size();
   }
-  EXPECT_GT(pairs, n);  // the clouds are dense enough that points have neighbours besides themselves
+  // The clouds are dense enough that points have neighbours besides themselves: measured 1.7
+  // to 94 pairs a point, so a search that found each point alone would fail.
+  EXPECT_GT(pairs, n);
 }
 
 // A plate two layers thick (spacing 0.25 m, the paper's ice), jittered.

@@ -65,8 +65,8 @@ TEST(Family, InteriorPointHas122NeighboursAndBondsAreSymmetric) {
 }
 
 TEST(Family, PartialVolumeLatticeSumIs089OfContinuum) {
-  // DESIGN.md: sum |xi| beta over an interior family is 0.89 of pi delta^4 / dx^3 with the
-  // linear partial volumes (1.10 without them). Oracle: the hand sum over the 8 shells.
+  // sum |xi| beta over an interior family is 0.89 of pi delta^4 / dx^3 with the linear partial
+  // volumes (1.10 without them; docs/design.md). Oracle: the hand sum over the 8 shells.
   Particles p;
   fill_box(p, Box{{0, 0, 0}, {9, 9, 9}}, 1.0, 0);
   const std::size_t centre = 4 + 9 * (4 + 9 * 4);
@@ -82,7 +82,10 @@ TEST(Family, PartialVolumeLatticeSumIs089OfContinuum) {
     double hand = 0.0;
     for (const auto& s : shells)
       hand += s[1] * s[0] * (partial ? partial_volume_fraction(s[0], 3.015, 1.0) : 1.0);
-    EXPECT_NEAR(sum, hand, 1e-7 * hand);  // stiffness is stored in single precision (6e-8)
+    // measured 9.3e-9 (with) and 6e-16 (without partial volumes, whole-number fractions): the
+    // stiffness is stored in single precision, 6e-8 per bond at most; 1e-7.
+    EXPECT_NEAR(sum, hand, 1e-7 * hand);
+    // The two-digit figures above: measured 0.8896 and 1.0987; +-0.005 is their rounding.
     EXPECT_NEAR(sum / continuum, partial ? 0.89 : 1.10, 0.005);
   }
 }

@@ -1,6 +1,5 @@
 // Time integration: energy conservation at second order, thread-count independence, ADR.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 #include <numbers>
@@ -10,6 +9,7 @@
 #include "peri/measures.hpp"
 #include "peri/stable_time_step.hpp"
 #include "peri/verlet.hpp"
+#include "thread_count.hpp"
 #include "tolerance.hpp"
 
 using namespace periship::peri;
@@ -49,10 +49,13 @@ double max_energy_error(double dt_fraction) {
 }  // namespace
 
 TEST(Verlet, EnergyErrorSmallAndSecondOrderInTimeStep) {
-  // Velocity Verlet's energy error is O(dt^2): halving dt divides it by 4 (tolerance 3.2-4.8).
+  // Velocity Verlet's energy error is O(dt^2): halving dt divides it by 4.
   const double coarse = max_energy_error(0.8), fine = max_energy_error(0.4);
-  EXPECT_LT(coarse, 1e-2);
-  EXPECT_NEAR(coarse / fine, 4.0, 0.8) << coarse << " " << fine;
+  // measured 3.21e-3 at 0.8 of the stable step, deterministic; 5e-3.
+  EXPECT_LT(coarse, 5e-3);
+  // measured 4.14: the O(dt^4) term adds 3 % at this step; +-0.3 excludes first order (2)
+  // and fourth (16).
+  EXPECT_NEAR(coarse / fine, 4.0, 0.3) << coarse << " " << fine;
 }
 
 TEST(Verlet, MomentumOfFreeBodyConserved) {
@@ -66,13 +69,16 @@ TEST(Verlet, MomentumOfFreeBodyConserved) {
   for (int n = 0; n < 200; ++n) verlet.step(dt);
   const auto p1 = momentum(s.points, s.material.density);
   const double scale = std::abs(p0[0]);
-  for (int d = 0; d < 3; ++d) EXPECT_LT(std::abs(p1[d] - p0[d]), 1e-12 * scale) << d;
+  // measured 2.4e-14 of |p| (x; y and z below 1e-15): round-off of 200 steps over 1,024
+  // points, which other summation orders and vector widths change by a few times; 3e-13.
+  for (int d = 0; d < 3; ++d) EXPECT_LT(std::abs(p1[d] - p0[d]), 3e-13 * scale) << d;
 }
 
-TEST(Verlet, BitwiseIdenticalForOneAndTwoThreads) {
+TEST(Verlet, BitwiseIdenticalForOneTwoAndThreeThreads) {
   // A bar pulled apart until bonds break: positions after 300 steps bit for bit equal.
-  auto run = [](int threads) {
-    omp_set_num_threads(threads);
+  const periship::test::ThreadCount restore;
+  auto run = [&restore](int threads) {
+    restore.set(threads);
     Solid s;
     fill_box(s.points, Box{{0, 0, 0}, {0.03, 0.03, 0.1}}, 0.005, 0);
     s.build_bonds();
@@ -88,13 +94,15 @@ TEST(Verlet, BitwiseIdenticalForOneAndTwoThreads) {
     for (int n = 0; n < 300; ++n) verlet.step(dt);
     return s;
   };
-  const Solid one = run(1), two = run(2);
-  omp_set_num_threads(omp_get_num_procs());
+  const Solid one = run(1);
   EXPECT_LT(intact_bond_count(one.bonds), one.initial_bonds);  // fracture happened
-  EXPECT_EQ(one.points.x, two.points.x);
-  EXPECT_EQ(one.points.z, two.points.z);
-  EXPECT_EQ(one.points.vz, two.points.vz);
-  EXPECT_EQ(one.bonds.stiffness, two.bonds.stiffness);
+  for (const int threads : {2, 3}) {  // other splits of the points among the threads
+    const Solid other = run(threads);
+    EXPECT_EQ(one.points.x, other.points.x) << threads;
+    EXPECT_EQ(one.points.z, other.points.z) << threads;
+    EXPECT_EQ(one.points.vz, other.points.vz) << threads;
+    EXPECT_EQ(one.bonds.stiffness, other.bonds.stiffness) << threads;
+  }
 }
 
 namespace {
@@ -119,8 +127,9 @@ struct LoadedBar {
 }  // namespace
 
 TEST(Adr, ElasticBarUnderEndLoadMatchesHookesLaw) {
-  // Away from both ends u_z(z) = F z / (E A). Tolerance 5 % (issue 2; the PD boundary
-  // layers soften the ends, see README).
+  // Away from both ends u_z(z) = F z / (E A). The bar is 4 points across, every point within
+  // a horizon of a side: its middle is stiff (the slope du/dz between 0.3 and 0.7 len is
+  // 8.1 % below F / (E A)) and the ends add an offset that makes up part of it.
   LoadedBar bar;
   Solid& s = bar.solid;
   AdrOptions o;
@@ -135,20 +144,23 @@ TEST(Adr, ElasticBarUnderEndLoadMatchesHookesLaw) {
     const double exact = F * s.points.z0[i] / (E * a * a);
     worst = std::max(worst, std::abs((s.points.z[i] - s.points.z0[i]) / exact - 1.0));
   }
+  // measured 4.525 % (at 0.7 len), deterministic: an ADR tolerance of 1e-10 instead of 1e-6
+  // moves it by 3e-6, so the 0.47 % left is not eaten by the stopping point or round-off; 5 %.
   EXPECT_LT(worst, 0.05);
 }
 
-TEST(Adr, BitwiseIdenticalForOneAndTwoThreads) {
-  auto run = [](int threads) {
-    omp_set_num_threads(threads);
+TEST(Adr, BitwiseIdenticalForOneTwoAndThreeThreads) {
+  const periship::test::ThreadCount restore;
+  auto run = [&restore](int threads) {
+    restore.set(threads);
     LoadedBar bar;
     const AdrResult r = relax(bar.solid, bar.bcs, 0.0, AdrOptions{});
     EXPECT_TRUE(r.converged);
     return bar.solid.points.z;
   };
-  const auto one = run(1), two = run(2);
-  omp_set_num_threads(omp_get_num_procs());
-  EXPECT_EQ(one, two);
+  const auto one = run(1);
+  EXPECT_EQ(one, run(2));
+  EXPECT_EQ(one, run(3));
 }
 
 TEST(ActivePoints, RangesHoldExactlyTheListedPointsAndSplitAtTheLongestRange) {

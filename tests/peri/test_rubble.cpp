@@ -56,12 +56,12 @@ TEST(VoronoiCells, CgalCellsEqualTheBruteForceCellsAndTileTheChannel) {
   double total = 0.0;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     ASSERT_FALSE(fast[i].empty());
-    // Same cell up to round-off in the clipping order (1e-9 of the area).
-    EXPECT_TRUE(near_rel(signed_area(fast[i]), signed_area(slow[i]), 1e-9)) << "cell " << i;
+    // Same cell up to round-off in the clipping order: measured 7e-14 at most; 1e-12.
+    EXPECT_TRUE(near_rel(signed_area(fast[i]), signed_area(slow[i]), 1e-12)) << "cell " << i;
     EXPECT_GT(signed_area(fast[i]), 0.0) << "counter-clockwise";
     total += signed_area(fast[i]);
   }
-  EXPECT_TRUE(near_rel(total, 50.0 * 30.0, 1e-9));  // the cells partition the rectangle
+  EXPECT_TRUE(near_rel(total, 50.0 * 30.0, 1e-12));  // the cells partition the rectangle: measured 3e-16
 }
 
 TEST(VoronoiCells, EveryProbeLiesInTheCellOfItsNearestSeed) {
@@ -81,22 +81,27 @@ TEST(VoronoiCells, EveryProbeLiesInTheCellOfItsNearestSeed) {
 
 TEST(VoronoiCells, TwoSeedsSplitAtTheirBisector) {
   const auto cells = clipped_voronoi_cells({{1, 1}, {3, 1}}, Rect2{0, 0, 4, 2});
-  EXPECT_TRUE(near_rel(signed_area(cells[0]), 4.0, 1e-12));
+  EXPECT_TRUE(near_rel(signed_area(cells[0]), 4.0, 1e-12));  // measured exact: a few operations
   EXPECT_TRUE(near_rel(centroid(cells[1])[0], 3.0, 1e-12));
 }
 
-// The statistics: concentration within +-0.02 of the target and mean area within
-// +-10 %, from the points, for three seeds and three concentrations (every field >= 26 floes).
+// The realised statistics, from the points, for three seeds and three concentrations.
 TEST(RubbleField, RealisedConcentrationAndMeanAreaMeetTheTargets) {
   for (const double c : {0.4, 0.6, 0.8})
     for (const std::uint64_t seed : {1u, 2u, 3u}) {
       const RubbleSpec s = paper_like(c, seed);
       const Built b = build(s);
       SCOPED_TRACE("C = " + std::to_string(c) + ", seed " + std::to_string(seed));
-      EXPECT_GE(b.stats.floes, 20u);
-      EXPECT_NEAR(b.stats.concentration, c, 0.02);
-      EXPECT_TRUE(near_rel(b.stats.mean_area, s.mean_floe_area, 0.10));
-      EXPECT_GT(b.stats.min_gap, s.contact_radius);  // floes start apart
+      // One floe per mean area of ice, C x 2000 m^2 / 30 m^2 rounded (27, 40, 53): measured so.
+      EXPECT_EQ(b.stats.floes, static_cast<std::size_t>(std::lround(c * 50.0 * 40.0 / s.mean_floe_area)));
+      // measured exact: the shrink factor is bisected to the target count of lattice columns,
+      // each 3e-5 of the channel; 1e-3 allows a stop some 30 columns off.
+      EXPECT_NEAR(b.stats.concentration, c, 1e-3);
+      // measured 1.2 % at most: the whole number of floes (27 for 26.7 at C = 0.4), within
+      // 1 / (2 N) = 1.9 %; 2 %.
+      EXPECT_TRUE(near_rel(b.stats.mean_area, s.mean_floe_area, 0.02));
+      // Floes start apart: measured 0.25 m at least (one spacing) against 0.225 m.
+      EXPECT_GT(b.stats.min_gap, s.contact_radius);
     }
 }
 
@@ -109,12 +114,12 @@ TEST(RubbleField, SameSeedSameFieldOtherSeedOtherField) {
   EXPECT_NE(a.points.x, c.points.x);
 }
 
-// Paper section 4.1: C = 0.8, A = 30 m^2, h = 0.5 m, dx = 0.25 m gives 51,200 points, i.e.
-// 1600 m^2 of ice: a 50 m x 40 m channel. The realised count may miss by the lattice's
-// granularity only (0.5 %).
+// Comparison with the paper, section 4.1: C = 0.8, A = 30 m^2, h = 0.5 m, dx = 0.25 m gives
+// 51,200 points, i.e. 1600 m^2 of ice: a 50 m x 40 m channel. Measured 51,200: the count can
+// miss only by whole columns of 2 points; 1e-3 (25 columns).
 TEST(RubbleField, ThePapersFieldHasAbout51200Points) {
   const Built b = build(paper_like(0.8, 1));
-  EXPECT_TRUE(near_rel(static_cast<double>(b.points.size()), 51200.0, 0.005)) << b.points.size();
+  EXPECT_TRUE(near_rel(static_cast<double>(b.points.size()), 51200.0, 1e-3)) << b.points.size();
   EXPECT_EQ(b.field.layers, 2);
 }
 
@@ -142,22 +147,29 @@ TEST(RubbleField, LloydRelaxationMakesTheFieldRegular) {
   s.pattern = SeedPattern::Lloyd;
   s.lloyd_iterations = 20;
   const Built lloyd = build(s);
-  EXPECT_GE(random.stats.floes, 400u);
-  EXPECT_NEAR(coefficient_of_variation(random.stats), 0.53, 0.08);  // sampling error of ~470 cells
-  EXPECT_LT(coefficient_of_variation(lloyd.stats), 0.25);  // 0.19 measured
-  EXPECT_NEAR(lloyd.stats.concentration, 0.7, 0.02);
-  EXPECT_TRUE(near_rel(lloyd.stats.mean_area, 30.0, 0.10));
+  EXPECT_GE(random.stats.floes, 400u);  // measured 467 = 0.7 x 20,000 m^2 / 30 m^2
+  // Comparison with Ferenc & Neda: measured 0.555. For N = 467 cells the sample CV scatters by
+  // CV sqrt((1 + 2 CV^2) / (2 N)) = 0.022 between seeds, and the cells clipped at the channel's
+  // edges add spread; 0.08 is 3.5 of those.
+  EXPECT_NEAR(coefficient_of_variation(random.stats), 0.53, 0.08);
+  // measured 0.185, against the random field's 0.555 (the control: no relaxation fails); 0.25.
+  EXPECT_LT(coefficient_of_variation(lloyd.stats), 0.25);
+  EXPECT_NEAR(lloyd.stats.concentration, 0.7, 1e-3);  // measured exact, as above
+  // measured 7e-4: 467 floes for 466.7; 1 / (2 N) = 1.1e-3 is the rounding of the count, 2e-3.
+  EXPECT_TRUE(near_rel(lloyd.stats.mean_area, 30.0, 2e-3));
 }
 
 TEST(RubbleField, MinimumFloeAreaHoldsAndTheTargetsStillMeet) {
   RubbleSpec s = paper_like(0.8, 4);
   s.min_floe_area = 12.0;
   const Built b = build(s);
-  EXPECT_GE(b.stats.min_area, 12.0);
-  EXPECT_NEAR(b.stats.concentration, 0.8, 0.02);
-  EXPECT_TRUE(near_rel(b.stats.mean_area, 30.0, 0.10));
+  EXPECT_GE(b.stats.min_area, 12.0);  // a hard limit: measured 12.8 m^2
+  EXPECT_NEAR(b.stats.concentration, 0.8, 1e-3);  // measured exact, as above
+  // measured 0.63 %: 53 floes; the generator draws again until the count is within 2 %
+  // (rubble_field.cpp), so 2 %.
+  EXPECT_TRUE(near_rel(b.stats.mean_area, 30.0, 0.02));
   const Built plain = build(paper_like(0.8, 4));
-  EXPECT_LT(plain.stats.min_area, 12.0) << "the option must matter for this seed";
+  EXPECT_LT(plain.stats.min_area, 12.0) << "the option must matter for this seed";  // measured 8.1 m^2
 }
 
 TEST(RubbleField, AnUnreachableConcentrationIsAClearError) {
@@ -171,5 +183,5 @@ TEST(RubbleField, AnUnreachableConcentrationIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("cannot be reached"), std::string::npos) << e.what();
   }
   s.contact_radius = 0.9 * s.spacing;  // a full cover is possible on the lattice
-  EXPECT_NEAR(build(s).stats.concentration, 1.0, 0.02);
+  EXPECT_NEAR(build(s).stats.concentration, 1.0, 1e-3);  // measured exact, as above
 }

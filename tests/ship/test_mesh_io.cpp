@@ -53,10 +53,11 @@ TEST(MeshIo, RoundTripKeepsHydrostatics) {
   write_stl_binary(hull, temp("hull_binary.stl"));
   write_obj(hull, temp("hull.obj"));
   struct Case { HullMesh mesh; double tol; };
-  // ASCII and OBJ carry 17 digits: the same mesh. Binary STL stores float32: 1e-7 relative
-  // per coordinate, so 1e-6 on the integrals.
-  const Case cases[] = {{read_stl(temp("hull_ascii.stl")), 1e-12}, {read_stl(temp("hull_binary.stl")), 1e-6},
-                        {read_obj(temp("hull.obj")), 1e-12}};
+  // ASCII and OBJ carry 17 digits, which give each double back exactly: measured 0; 1e-14
+  // allows a different order of the sums only. Binary STL stores float32 (6e-8 relative per
+  // coordinate): measured 2.6e-7 at most (the LCB, a small difference of coordinates of ~2 m); 1e-6.
+  const Case cases[] = {{read_stl(temp("hull_ascii.stl")), 1e-14}, {read_stl(temp("hull_binary.stl")), 1e-6},
+                        {read_obj(temp("hull.obj")), 1e-14}};
   for (const Case& c : cases) {
     ASSERT_NO_THROW(validate_mesh(c.mesh, "round trip"));
     EXPECT_EQ(c.mesh.triangles.size(), hull.triangles.size());

@@ -12,8 +12,10 @@
 #include "scene/error_of.hpp"
 #include "scene/scene.hpp"
 #include "ship/build_ship.hpp"
+#include "ship/hydrostatics.hpp"
 #include "ship/mesh_io_stl.hpp"
 #include "ship/parametric_hull.hpp"
+#include "ship/wigley_hull.hpp"
 #include "tolerance.hpp"
 #include "temp_files.hpp"
 
@@ -66,9 +68,14 @@ TEST(ShipCase, OpenWaterCaseSettlesWhereThrustEqualsResistance) {
   // The oracle: V where 5 N = R(V), with the hull's wetted area, L = Lpp, k = 0.2, fresh water.
   const double v_bal = ittc_speed(5.0, 1000.0, summary_value(dir, "wetted_area_m2"), 4.3671, 0.2, 1.1386e-6);
   std::printf("open-water case: %.6f m/s against %.6f (T = R): %.2e\n", v, v_bal, v / v_bal - 1);
-  EXPECT_TRUE(near_rel(v, v_bal, 0.005));  // issue: 0.5 %
+  // measured -1.85e-5: what is left of the approach 300 s (9 time constants (m + a) / R'(V) of
+  // 33 s) after the last thrust step, from 4 to 5 N; 5e-5.
+  EXPECT_TRUE(near_rel(v, v_bal, 5e-5));
+  // measured 0: the same bisection of the same line; 1e-9 allows a bisection that stops earlier.
   EXPECT_TRUE(near_rel(summary_value(dir, "target_speed_m_per_s"), v_bal, 1e-9));
-  EXPECT_NEAR(summary_value(dir, "block_coefficient"), 0.65, 0.01);
+  // Comparison with the paper's Table 1, "CB about 0.65": measured 0.6489; +-0.005 is the
+  // rounding of a two-digit figure.
+  EXPECT_NEAR(summary_value(dir, "block_coefficient"), 0.65, 0.005);
   // The history holds the run: thrust on its staircase, the last speed the summary's.
   const auto t = history(dir, "time_s"), speed = history(dir, "surge_speed_m_per_s"), thrust = history(dir, "thrust_N");
   ASSERT_EQ(t.size(), 1800u / 0.5 + 1);  // every 50 steps of 10 ms, and the start
@@ -88,9 +95,17 @@ TEST(ShipCase, WigleyDerivedValuesMatchClosedForm) {
   EXPECT_TRUE(near_rel(sc.ship->draft, 0.0625, 1e-15));  // default T = 0.0625 L
   EXPECT_TRUE(near_rel(sc.ship->speed, 1852.0 / 3600.0, 1e-15));
   const ship::ShipDerived d = ship::derive_ship(*sc.ship);
-  EXPECT_TRUE(near_rel(d.mass, 1000.0 * 4.0 / 9.0 * 1.0 * 0.1 * 0.0625, 0.006));  // 10 mm mesh: 0.5 %
+  // The mass is rho times the 10 mm mesh's own displaced volume (measured 0: the same sum).
+  ship::Pose level;
+  level.translation = ship::Vec3(0, 0, -0.0625);
+  const double mesh_volume = ship::hydrostatics(ship::wigley_hull({1.0, 0.1, 0.0625, 0.09375, 0.01}), level).volume;
+  EXPECT_TRUE(near_rel(d.mass, 1000.0 * mesh_volume, 1e-12));
+  // Against the closed forms: measured -0.520 % on V (so on the mass and CB), the 10 mm mesh's
+  // chords (second order in the triangle size, WigleyHull.ErrorFallsWithTriangleSize); 0.6 %.
+  EXPECT_TRUE(near_rel(d.mass, 1000.0 * 4.0 / 9.0 * 1.0 * 0.1 * 0.0625, 0.006));
   EXPECT_TRUE(near_rel(d.block_coefficient, 4.0 / 9.0, 0.006));
-  EXPECT_TRUE(near_rel(d.design.centre_of_buoyancy.z(), 0.625 * 0.0625, 0.005));
+  // KB = 5/8 T: measured +0.103 %, the same chords; 0.15 %.
+  EXPECT_TRUE(near_rel(d.design.centre_of_buoyancy.z(), 0.625 * 0.0625, 0.0015));
 }
 
 TEST(ShipCase, BowSegmentAndGyrationRadiiThroughTheScene) {
@@ -99,11 +114,16 @@ TEST(ShipCase, BowSegmentAndGyrationRadiiThroughTheScene) {
   const std::string whole = "ship:\n  hull: {kind: container, triangle_size: 50 mm}\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
   const auto b = ship::derive_ship(*scene::read_scene_string(bow, "bow.yaml", {}).ship);
   const auto w = ship::derive_ship(*scene::read_scene_string(whole, "whole.yaml", {}).ship);
-  EXPECT_LT(b.mass, 0.4 * w.mass);  // the fore 40 % of a hull fuller aft
-  EXPECT_GT(b.mass, 0.2 * w.mass);
-  EXPECT_TRUE(near_rel(b.inertia.z(), b.mass * 1.1 * 1.1, 1e-15));  // m k^2
+  // The fore 40 % of a hull whose entrance is finer than its midbody holds less than 40 % of the
+  // displacement (a cut further aft, at 50 %, fails this).
+  EXPECT_LT(b.mass, 0.4 * w.mass);
+  // Regression pin of the hull generator at 50 mm triangles: the bow's share, measured 0.342964
+  // (printed below); 1e-4 catches a change of the lines or of the cut, not round-off (1e-15).
+  std::printf("bow segment: %.5f of the whole hull's displacement\n", b.mass / w.mass);
+  EXPECT_NEAR(b.mass / w.mass, 0.34296, 1e-4);
+  EXPECT_TRUE(near_rel(b.inertia.z(), b.mass * 1.1 * 1.1, 1e-15));  // m k^2: measured 0 (one product)
   EXPECT_EQ(b.centre_of_mass.z(), 0.15);
-  EXPECT_TRUE(near_rel(b.centre_of_mass.x(), b.design.centre_of_buoyancy.x(), 1e-15));  // no trim
+  EXPECT_TRUE(near_rel(b.centre_of_mass.x(), b.design.centre_of_buoyancy.x(), 1e-15));  // no trim: measured 0 (a copy)
 }
 
 TEST(ShipCase, FileHullGivesTheSameShipAsTheGeneratedOne) {
@@ -116,7 +136,9 @@ TEST(ShipCase, FileHullGivesTheSameShipAsTheGeneratedOne) {
   const std::string gen_case = "ship:\n  hull: {kind: container, triangle_size: 50 mm}\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
   const auto a = ship::derive_ship(*scene::read_scene(write_case("file", file_case), {}).ship);
   const auto b = ship::derive_ship(*scene::read_scene_string(gen_case, "gen.yaml", {}).ship);
-  EXPECT_TRUE(near_rel(a.mass, b.mass, 1e-6));  // binary STL: float32 coordinates
+  // Binary STL stores float32 coordinates (6e-8 relative each): measured 5.1e-9 on the mass and
+  // 1.5e-8 on the wetted area; 1e-6, as in MeshIo.RoundTripKeepsHydrostatics.
+  EXPECT_TRUE(near_rel(a.mass, b.mass, 1e-6));
   EXPECT_TRUE(near_rel(a.design.wetted_area, b.design.wetted_area, 1e-6));
 }
 
@@ -167,7 +189,7 @@ TEST(ShipCase, AdrIsRefusedForAShipRun) {
 TEST(ShipCase, HeaveDecayCaseOscillatesWithTheNaturalPeriod) {
   // cases/ship/heave_decay.yaml: the Wigley hull free in six degrees of freedom, released 1 mm
   // high. Period from the upward zero crossings of the heave against 2 pi sqrt(m / (rho g A_wp))
-  // with the closed-form A_wp = 2/3 L B (the issue's 5 %) and with the mesh's (0.5 %).
+  // with the closed-form A_wp = 2/3 L B and with the mesh's (summary.json), m the mesh's.
   const auto dir = test::fresh_dir("heave_decay");
   const test::Outcome o = test::run_periship("run " + test::source_path("cases/ship/heave_decay.yaml") + " --out " + dir.string() + " --quiet");
   ASSERT_EQ(o.exit_code, 0) << o.output;
@@ -180,9 +202,14 @@ TEST(ShipCase, HeaveDecayCaseOscillatesWithTheNaturalPeriod) {
   const double closed = 2 * M_PI * std::sqrt(summary_value(dir, "mass_kg") / (1000.0 * 9.81 * 2.0 / 3.0 * 1.0 * 0.1));
   std::printf("heave decay case: period %.5f s, closed form %.5f (%.2e), mesh %.5f (%.2e)\n", period, closed, period / closed - 1,
               summary_value(dir, "heave_natural_period_s"), period / summary_value(dir, "heave_natural_period_s") - 1);
-  EXPECT_TRUE(near_rel(period, closed, 0.05));
-  EXPECT_TRUE(near_rel(period, summary_value(dir, "heave_natural_period_s"), 0.005));
+  // measured +2.3e-4 against the mesh's: the one-sided softening at the waterline (the mesh's
+  // sections are straight between vertex levels), as in Heave.NaturalPeriodAndEnergy (+1.4e-4
+  // there at 0.625 mm; it goes as the amplitude); 3.5e-4.
+  EXPECT_TRUE(near_rel(period, summary_value(dir, "heave_natural_period_s"), 3.5e-4));
+  // measured +2.8e-4 against the closed form: the same, plus half the mesh's A_wp deficit (1e-4); 4.5e-4.
+  EXPECT_TRUE(near_rel(period, closed, 4.5e-4));
   double max_roll = 0;
   for (const double r : roll) max_roll = std::max(max_roll, std::abs(r));
-  EXPECT_LT(max_roll, 1e-6);  // a pure heave release excites no roll (measured at round-off)
+  // A pure heave release of the symmetric hull excites no roll: measured 2.6e-17 rad, round-off; 1e-12.
+  EXPECT_LT(max_roll, 1e-12);
 }

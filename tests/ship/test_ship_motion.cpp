@@ -140,14 +140,18 @@ TEST(PrescribedSpeed, FollowedToRoundOffWhateverTheForces) {
     EXPECT_EQ(s.body().angular_velocity().norm(), 0.0);
   }
   std::printf("prescribed speed: max |v - mean U| / U = %.2e, max |x - X| = %.2e m\n", worst_v, worst_x);
-  // Round-off: positions of ~10 m differenced over 5 mm steps lose 3 digits (1e-13); the
-  // travel is a difference of positions of ~10 m (1e-15 m each).
-  EXPECT_LT(worst_v, 1e-11);
-  EXPECT_LT(worst_x, 1e-13);
-  EXPECT_TRUE(near_rel(s.body().linear_velocity().x(), 0.5, 1e-11));  // past the ramp: U itself
-  EXPECT_TRUE(near_rel(s.body().velocity_at(Vec3(3, 1, 0)).x(), 0.5, 1e-11));
-  EXPECT_TRUE(near_rel(s.travel(), 0.5 * (10.0 - 1.0), 1e-13));  // U (t - ramp/2)
-  EXPECT_TRUE(near_rel(s.body().last_external_wrench().force.x(), -1e6, 1e-15));  // recorded, not applied
+  // Round-off only: the velocity differences positions of up to 6 m (ulp 8.9e-16 m) over one
+  // step of U dt = 5 mm, 2 ulps / (U dt) = 3.6e-13 of U at most (measured 4.4e-14): 5e-13.
+  EXPECT_LT(worst_v, 5e-13);
+  // A difference of two positions of up to 6 m: a few ulps (measured 2.2e-16 m): 4e-15 m.
+  EXPECT_LT(worst_x, 4e-15);
+  // Past the ramp, U itself: measured 2.1e-14 of U; the round-off bound above, 5e-13.
+  EXPECT_TRUE(near_rel(s.body().linear_velocity().x(), 0.5, 5e-13));
+  EXPECT_TRUE(near_rel(s.body().velocity_at(Vec3(3, 1, 0)).x(), 0.5, 5e-13));
+  // U (t - ramp/2): measured 1.9e-14; t is a sum of 1000 steps of 10 ms, each rounded by up to
+  // ulp(10 s) / 2, so 8.9e-13 s or 1e-13 of the travel at most.
+  EXPECT_TRUE(near_rel(s.travel(), 0.5 * (10.0 - 1.0), 1e-13));
+  EXPECT_EQ(s.body().last_external_wrench().force.x(), -1e6);  // recorded as given, not applied
 }
 
 TEST(Thrust, ApproachFollowsClosedFormForQuadraticResistance) {
@@ -166,9 +170,11 @@ TEST(Thrust, ApproachFollowsClosedFormForQuadraticResistance) {
     return err;
   };
   const double e1 = max_error(0.01), e2 = max_error(0.005);
-  std::printf("thrust, quadratic R: max |V - V_exact| / V_inf = %.3e (dt 10 ms), %.3e (5 ms), ratio %.2f\n", e1, e2, e1 / e2);
-  EXPECT_LT(e1, 1e-3);
-  EXPECT_NEAR(e1 / e2, 2.0, 0.1);  // first order
+  std::printf("thrust, quadratic R: max |V - V_exact| / V_inf = %.3e (dt 10 ms), %.3e (5 ms), ratio %.4f\n", e1, e2, e1 / e2);
+  // measured 1.67e-4: the scheme's first-order error at 10 ms, deterministic; 2e-4 (+20 %).
+  EXPECT_LT(e1, 2e-4);
+  // First order: measured 2.0003, the O(dt^2) remainder 3e-4 of it; 0.01 (second order gives 4).
+  EXPECT_NEAR(e1 / e2, 2.0, 0.01);
 }
 
 TEST(Thrust, SettlesWhereThrustEqualsIttcResistance) {
@@ -182,18 +188,22 @@ TEST(Thrust, SettlesWhereThrustEqualsIttcResistance) {
   Ship s(container_body(355.0, false), thrust_motion(T, r));
   while (s.time() < 600.0 - 1e-9) s.step(0.01);
   std::printf("thrust, ITTC-1957: V = %.6f m/s against %.6f (T = R): %.2e\n", s.surge_speed(), v_bal, s.surge_speed() / v_bal - 1);
-  EXPECT_TRUE(near_rel(s.surge_speed(), v_bal, 0.005));  // issue: 0.5 %
-  EXPECT_TRUE(near_rel(s.last_resistance(), T, 0.01));
+  // measured 7.3e-7: what is left after 600 s of the approach from rest, whose time constant
+  // (m + a) / R'(V) is 39 s (15 of them); the step itself has T = R(V) as its fixed point. 3e-6.
+  EXPECT_TRUE(near_rel(s.surge_speed(), v_bal, 3e-6));
+  // R' V / R = 1.9: measured 1.3e-6, the same tail; 5e-6.
+  EXPECT_TRUE(near_rel(s.last_resistance(), T, 5e-6));
 }
 
 TEST(Resistance, IttcLineValues) {
-  // C_F = 0.075 / (log10 Re - 2)^2: at Re = 1e7, 0.075 / 25 = 0.003.
+  // C_F = 0.075 / (log10 Re - 2)^2: at Re = 1e7, 0.075 / 25 = 0.003. These lines measure 0
+  // (exact); the tolerances allow a few ulps of log10 and pow from another libm.
   EXPECT_TRUE(near_rel(ResistanceModel::ittc1957_cf(1e7), 0.003, 1e-14));
   ResistanceModel r;
   r.wetted_area = 2.0;
   r.length = 1.1386;  // Re = V L / nu = 1e6 at V = 1 m/s
   r.form_factor = 0.5;
-  EXPECT_TRUE(near_rel(r(1.0), 0.5 * 1000 * 2.0 * 1.0 * 1.5 * 0.075 / 16.0, 1e-12));
+  EXPECT_TRUE(near_rel(r(1.0), 0.5 * 1000 * 2.0 * 1.0 * 1.5 * 0.075 / 16.0, 1e-14));
   EXPECT_TRUE(near_rel(r(-1.0), -r(1.0), 1e-15));  // opposes the motion
   ResistanceModel table;
   table.kind = ResistanceKind::Table;
@@ -215,7 +225,8 @@ TEST(Dofs, HeldDegreesOfFreedomStayHeld) {
       b.apply_external_wrench(Vec3(10, 50, 70), Vec3(5, 6, 7));
       b.step(0.01);
     }
-    EXPECT_TRUE(near_rel(b.linear_velocity().x(), 10.0 / 100.0 * 1.0, 1e-12));
+    // F t / m: measured 6.9e-16; 100 additions of F dt / m round to at most 100 ulps, 2e-14.
+    EXPECT_TRUE(near_rel(b.linear_velocity().x(), 10.0 / 100.0 * 1.0, 1e-13));
     EXPECT_EQ(b.linear_velocity().y(), 0.0);
     EXPECT_EQ(b.linear_velocity().z(), 0.0);  // gravity too: no hydrostatics in surge
     EXPECT_EQ(b.angular_velocity().norm(), 0.0);
@@ -226,9 +237,10 @@ TEST(Dofs, HeldDegreesOfFreedomStayHeld) {
       b.apply_external_wrench(Vec3(0, 50, 70), Vec3(5, 6, 0.3));
       b.step(0.01);
     }
-    EXPECT_TRUE(near_rel(b.linear_velocity().y(), 50.0 / 100.0 * 1.0, 1e-12));  // F t / m
+    // F t / m and tau t / I_zz: measured 6.7e-16 and 2.0e-15; 100 steps' round-off, as above.
+    EXPECT_TRUE(near_rel(b.linear_velocity().y(), 50.0 / 100.0 * 1.0, 1e-13));
     EXPECT_EQ(b.linear_velocity().z(), 0.0);
-    EXPECT_TRUE(near_rel(b.angular_velocity().z(), 0.3 / 300.0 * 1.0, 1e-9));  // tau t / I_zz
+    EXPECT_TRUE(near_rel(b.angular_velocity().z(), 0.3 / 300.0 * 1.0, 1e-13));
     EXPECT_EQ(b.angular_velocity().x(), 0.0);
     EXPECT_EQ(b.angular_velocity().y(), 0.0);
   }
@@ -236,7 +248,7 @@ TEST(Dofs, HeldDegreesOfFreedomStayHeld) {
 
 TEST(Heave, FloatsAtTheDraftWhereDisplacementEqualsMass) {
   // Mass rho V(0.8 T) from the closed form, released at T, heave damped (ratio 0.5): it must
-  // come to rest at 0.8 T. The 5 mm mesh's volume is 0.15 % short: 0.3 % on the draft.
+  // come to rest where the mesh displaces its mass, and that is near 0.8 T.
   const WigleyParams p{1.0, 0.1, 0.0625, 0.09375, 0.005};
   ShipBodyConfig c = wigley_body(p, 0.8 * p.draft, p.draft, true);
   const double k = kRho * kG * 2.0 / 3.0 * p.length * p.breadth;
@@ -244,37 +256,67 @@ TEST(Heave, FloatsAtTheDraftWhereDisplacementEqualsMass) {
   ShipBody b(c);
   while (b.time() < 3.0) b.step(0.002);
   const double draft = -b.hull_pose().translation.z();
-  std::printf("floating draft %.6f m against %.6f (closed form): %.2e\n", draft, 0.8 * p.draft, draft / (0.8 * p.draft) - 1);
-  EXPECT_TRUE(near_rel(draft, 0.8 * p.draft, 0.005));
-  EXPECT_LT(std::abs(b.linear_velocity().z()), 1e-6);
-  EXPECT_LT(b.angular_velocity().norm(), 1e-6);
+  double lo = 0.5 * p.draft, hi = p.draft;  // the draft where the mesh displaces m / rho (bisection)
+  for (int i = 0; i < 100; ++i) {
+    Pose level;
+    level.translation = Vec3(0, 0, -0.5 * (lo + hi));
+    (kRho * hydrostatics(c.hull, level).volume < c.mass ? lo : hi) = 0.5 * (lo + hi);
+  }
+  std::printf("floating draft %.10f m against %.10f (mesh): %.2e, %.6f (closed form): %.2e\n", draft, lo, draft / lo - 1,
+              0.8 * p.draft, draft / (0.8 * p.draft) - 1);
+  // measured 8.9e-14: the damping leaves exp(-zeta omega t) = 2e-12 of the 12.5 mm drop after
+  // 3 s, 5e-13 of the draft; 2e-12.
+  EXPECT_TRUE(near_rel(draft, lo, 2e-12));
+  // measured 1.04e-3: the 5 mm mesh's volume deficit (0.15 % at T) on the draft at 0.8 T; 1.5e-3.
+  EXPECT_TRUE(near_rel(draft, 0.8 * p.draft, 1.5e-3));
+  // measured 1.1e-13 m/s: the same decay of the 0.2 m/s peak speed (4e-13); 1e-12.
+  EXPECT_LT(std::abs(b.linear_velocity().z()), 1e-12);
+  // measured 1.6e-15 rad/s: nothing but round-off of the mesh sums turns the symmetric hull; 1e-13.
+  EXPECT_LT(b.angular_velocity().norm(), 1e-13);
 }
 
 TEST(Heave, NaturalPeriodAndEnergy) {
-  // T_n = 2 pi sqrt((m + a) / (rho g A_wp)), A_wp = 2/3 L B (closed form); issue: 5 %.
+  // T_n = 2 pi sqrt((m + a) / (rho g A_wp)): with the mesh's m = rho V and A_wp (the oracle of
+  // the dynamics), and with the closed forms V = 4/9 L B T, A_wp = 2/3 L B (of the hull).
   const WigleyParams p{1.0, 0.1, 0.0625, 0.09375, 0.01};
   const double m = kRho * 4.0 / 9.0 * p.length * p.breadth * p.draft;  // the closed-form mass, for the oracle
   const double k = kRho * kG * 2.0 / 3.0 * p.length * p.breadth;
+  Pose level;
+  level.translation = Vec3(0, 0, -p.draft);
+  const Hydrostatics mesh = hydrostatics(wigley_hull(p), level);
+  const double m_mesh = kRho * mesh.volume, k_mesh = kRho * kG * mesh.waterplane_area;
   for (const double a : {0.0, 1.0}) {
     const double t_n = 2 * std::numbers::pi * std::sqrt(m * (1 + a) / k);
+    const double t_mesh = 2 * std::numbers::pi * std::sqrt(m_mesh * (1 + a) / k_mesh);
     const HeaveRun r = run_heave(p, t_n / 400, a, 10);
-    std::printf("heave (a = %.1f m): period %.5f s against %.5f: %.2e; mean draft error %.2e; energy error %.2e of (1/2) k z0^2\n",
-                a, r.period, t_n, r.period / t_n - 1, r.mean_draft / p.draft - 1, r.energy_error);
-    EXPECT_TRUE(near_rel(r.period, t_n, 0.05));
-    // Oscillates about the design draft (the mass comes from the same mesh): within 1e-3 of the
-    // 1 % amplitude (measured 1.2e-6 T; the sections narrow below the waterline, so the motion
-    // is not exactly symmetric).
-    EXPECT_NEAR(r.mean_draft, p.draft, 1e-5 * p.draft);
-    // No drift: the last period's energy error is no bigger than the first's (plus 20 %).
-    EXPECT_LT(r.last_period_error, 1.2 * r.first_period_error + 1e-12);
+    std::printf("heave (a = %.1f m): period %.5f s against %.5f (mesh): %.2e, %.5f (closed form): %.2e; mean draft error %.2e; "
+                "energy error %.2e of (1/2) k z0^2, last/first period %.5f\n",
+                a, r.period, t_mesh, r.period / t_mesh - 1, t_n, r.period / t_n - 1, r.mean_draft / p.draft - 1, r.energy_error,
+                r.last_period_error / r.first_period_error);
+    // measured +1.4e-4: the mesh's sections are straight between vertex levels, so A_wp falls
+    // linearly below the waterline (wall-sided above), a one-sided softening whose period shift
+    // goes as triangle size x amplitude (halving either halves it); 2e-4.
+    EXPECT_TRUE(near_rel(r.period, t_mesh, 2e-4));
+    // measured -0.241 %: the 10 mm mesh holds 0.52 % less than 4/9 L B T, so the mass and, by
+    // its square root, the period are short by that (-0.26 %); 0.3 %.
+    EXPECT_TRUE(near_rel(r.period, t_n, 3e-3));
+    // Oscillates about the design draft (the mass comes from the same mesh): measured 1.2e-6 T
+    // midway between the extremes, the one-sided softening again (it goes as z0^2); 3e-6 T.
+    EXPECT_NEAR(r.mean_draft, p.draft, 3e-6 * p.draft);
+    // No drift: measured last/first period's energy error 1.00003; 1.01 (a first-order
+    // non-symplectic step would grow the energy every period).
+    EXPECT_LT(r.last_period_error, 1.01 * r.first_period_error);
   }
-  // Symplectic Euler keeps a modified energy within O(omega dt): halving dt halves the error.
+  // Symplectic Euler conserves a modified energy; the true one then swings by the x v dt term,
+  // (1/2) omega dt of (1/2) k z0^2 at its largest.
   const double t_n = 2 * std::numbers::pi * std::sqrt(m / k);
   const HeaveRun coarse = run_heave(p, t_n / 200, 0.0, 5), fine = run_heave(p, t_n / 400, 0.0, 5);
-  std::printf("heave energy error: %.3e (T/200), %.3e (T/400), ratio %.2f\n", coarse.energy_error, fine.energy_error,
-              coarse.energy_error / fine.energy_error);
-  EXPECT_NEAR(coarse.energy_error / fine.energy_error, 2.0, 0.2);
-  EXPECT_LT(fine.energy_error, 2 * std::numbers::pi / 400);  // omega dt
+  std::printf("heave energy error: %.4e (T/200, against %.4e), %.4e (T/400, against %.4e)\n", coarse.energy_error,
+              std::numbers::pi / 200, fine.energy_error, std::numbers::pi / 400);
+  // measured +1.8 % (T/200) and +1.0 % (T/400) over that leading term: the O(dt^2) rest, the
+  // mesh's mass (omega 0.26 % high) and the waterline softening; 3 %.
+  EXPECT_TRUE(near_rel(coarse.energy_error, std::numbers::pi / 200, 0.03));
+  EXPECT_TRUE(near_rel(fine.energy_error, std::numbers::pi / 400, 0.03));
 }
 
 TEST(Thrust, RampStartsTheThrustSmoothly) {
@@ -283,6 +325,8 @@ TEST(Thrust, RampStartsTheThrustSmoothly) {
   Ship s(container_body(100.0, false), m);
   while (s.time() < 5.0 - 1e-9) s.step(0.01);
   s.step(0.01);  // the step from t = 5 s uses T r(5 s) = T / 2
-  EXPECT_TRUE(near_rel(s.last_thrust(), 4.0, 1e-12));
-  EXPECT_TRUE(near_rel(s.thrust_at(20.0), 8.0, 1e-15));
+  // measured 2.0e-14: t = 5 s is a sum of 500 steps of 10 ms, each rounded by at most half an
+  // ulp of 5 s (4.4e-14 of it in all); 1e-13.
+  EXPECT_TRUE(near_rel(s.last_thrust(), 4.0, 1e-13));
+  EXPECT_EQ(s.thrust_at(20.0), 8.0);  // past the ramp: T itself (measured exact)
 }
