@@ -183,8 +183,22 @@ TEST(Thrust, SettlesWhereThrustEqualsIttcResistance) {
   r.wetted_area = 3.2988;
   r.length = 4.3671;
   r.form_factor = 0.2;
-  const double T = 3.0, v_bal = r.balance_speed(T);
-  EXPECT_TRUE(near_rel(r(v_bal), T, 1e-12));
+  const double T = 3.0;
+  // The oracle, written out here from ITTC-1957 in fresh water at 15 C (the model's defaults:
+  // 1000 kg/m^3, 1.1386e-6 m^2/s) and solved by Newton's method, independent of the model's own
+  // bisection: R(V) = rho/2 S V^2 (1 + k) 0.075 / (log10(V L / nu) - 2)^2.
+  auto ittc = [&](double v) {
+    const double l = std::log10(v * 4.3671 / 1.1386e-6) - 2.0;
+    return 0.5 * 1000.0 * 3.2988 * v * v * 1.2 * 0.075 / (l * l);
+  };
+  double v_bal = 0.5;
+  for (int it = 0; it < 50; ++it) {
+    const double h = 1e-7 * v_bal, slope = (ittc(v_bal + h) - ittc(v_bal - h)) / (2.0 * h);
+    v_bal -= (ittc(v_bal) - T) / slope;
+  }
+  EXPECT_TRUE(near_rel(ittc(v_bal), T, 1e-14));  // converged: Newton to round-off
+  // The model's balance speed is the same root: bisection to 1e-15 of the speed; 1e-13.
+  EXPECT_TRUE(near_rel(r.balance_speed(T), v_bal, 1e-13));
   Ship s(container_body(355.0, false), thrust_motion(T, r));
   while (s.time() < 600.0 - 1e-9) s.step(0.01);
   std::printf("thrust, ITTC-1957: V = %.6f m/s against %.6f (T = R): %.2e\n", s.surge_speed(), v_bal, s.surge_speed() / v_bal - 1);
