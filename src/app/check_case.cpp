@@ -4,6 +4,7 @@
 
 #include "app/model.hpp"
 #include "app/resolved_case.hpp"
+#include "app/run_coupled.hpp"
 #include "scene/input_error.hpp"
 #include "ship/mesh_validation.hpp"
 
@@ -16,7 +17,8 @@ int check_case(const std::filesystem::path& file, const std::vector<std::string>
       std::cout << resolved_case_yaml(sc, nullptr);
       return 0;
     }
-    const Model m = build_model(sc);  // regions that hold no point are input errors too
+    Model m = build_model(sc);  // regions that hold no point are input errors too
+    if (is_coupled(sc)) set_coupled_time_step(sc, m);  // the hull's contact spring shortens the step, as in a run
     std::cout << resolved_case_yaml(sc, &m);
     return 0;
   } catch (const scene::InputError& e) {

@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <sstream>
 
@@ -16,9 +17,12 @@ fs::path checkpoint_path(const fs::path& out_dir) { return out_dir / "checkpoint
 std::int64_t abort_at_step_from_environment() {
   const char* v = std::getenv("PERISHIP_ABORT_AT_STEP");
   if (!v || !*v) return 0;
-  char* end = nullptr;
-  const long long n = std::strtoll(v, &end, 10);
-  if (*end != '\0' || n < 1)
+  // Digits only (strtoll alone would take " 5", "+5", and clamp an overflow without a word).
+  bool digits = true;
+  for (const char* c = v; *c; ++c) digits = digits && *c >= '0' && *c <= '9';
+  errno = 0;
+  const long long n = digits ? std::strtoll(v, nullptr, 10) : 0;
+  if (!digits || errno == ERANGE || n < 1)
     throw scene::InputError("PERISHIP_ABORT_AT_STEP", 0, "",
                             std::string("must be a step number >= 1 (got '") + v + "'); unset it for a normal run");
   return n;

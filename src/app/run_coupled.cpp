@@ -14,6 +14,7 @@
 #include "app/progress.hpp"
 #include "app/resistance_window.hpp"
 #include "app/run_guard.hpp"
+#include "app/run_loop.hpp"
 #include "app/snapshot.hpp"
 #include "coupling/ship_ice_coupling.hpp"
 #include "peri/material.hpp"
@@ -115,181 +116,171 @@ coupling::HullFootprint sleeping_footprint(const scene::Scene& sc, const peri::S
 }
 }  // namespace
 
-void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
-                 Continuation& cont) {
-  const bool progress_on = o.progress;
-  peri::StageProfile profile;
-  const scene::ShipSpec& spec = *sc.ship;
-  const ship::ShipDerived& derived = *m.ship;  // build_model
-  ship::Ship vessel(ship::body_config(spec, derived), ship::motion_config(spec, derived));
-  peri::Solid& ice = m.solid;
-  coupling::HullContact hull = hull_contact_for(sc, m, vessel.body().body_mesh());
-  const double dt = m.time_step, stable = m.stable_time_step;  // set_coupled_time_step
-  std::optional<coupling::SleepingFloes> sleeping;
-  if (sc.sleeping.enabled) sleeping.emplace(sc.sleeping, ice, m.conditions, sleeping_footprint(sc, ice, vessel), m.water ? &*m.water : nullptr);
-  coupling::ShipIceCoupling coupled(ice, m.conditions, vessel, hull, m.ice_contact ? &*m.ice_contact : nullptr,
-                                    m.water ? &*m.water : nullptr, sleeping ? &*sleeping : nullptr);
+namespace {
 
-  const std::int64_t steps = sc.solver.max_steps > 0 ? sc.solver.max_steps
-                                                     : static_cast<std::int64_t>(std::ceil(sc.solver.end_time / dt - 1e-9));
-  out.define_history("ice_load", {"time_s", "force_x_N", "force_y_N", "force_z_N", "force_N", "contact_points"});
-  out.define_history("coupled", {"time_s", "ship_x_m", "ship_speed_m_per_s", "thrust_N", "resistance_N", "torque_x_N_m",
-                                 "torque_y_N_m", "torque_z_N_m", "max_penetration_m", "ice_kinetic_J", "elastic_J",
-                                 "contact_J", "water_potential_J", "ship_kinetic_J", "energy_residual_J",
-                                 "momentum_error_kg_m_per_s", "broken_bond_fraction", "ice_mean_velocity_x_m_per_s",
-                                 "awake_fraction",
-                                 // The ice's impulse balance: its momentum, the hull's impulse on it so far,
-                                 // and the water's force now (sum it by the trapezoid rule over every step).
-                                 "ice_momentum_x_kg_m_per_s", "ice_momentum_y_kg_m_per_s", "ice_momentum_z_kg_m_per_s",
-                                 "ice_contact_impulse_x_N_s", "ice_contact_impulse_y_N_s", "ice_contact_impulse_z_N_s",
-                                 "water_force_x_N", "water_force_y_N", "water_force_z_N"});
-  auto snapshot = [&](std::int64_t step) { write_snapshot(out, ice, coupled.time(), step); };
-  LoadRecord load;
-  const bool measure_resistance = sc.analysis.kind == scene::AnalysisKind::Resistance;
-  ResistanceWindow window(sc.analysis.from_x, sc.analysis.to_x);
-  auto record_load = [&] {
-    const auto& r = coupled.contact();
-    const V3 f = r.on_ship.force;
-    load.add(f);
-    if (measure_resistance)
-      window.add(coupled.time(), vessel.body().hull_pose().translation.x(), vessel.surge_speed(), f.x(), vessel.last_thrust(),
-                 vessel.last_resistance());
-    load.max_penetration = std::max(load.max_penetration, r.max_penetration);
-    out.append_history("ice_load", std::vector<double>{coupled.time(), f.x(), f.y(), f.z(), f.norm(),
-                                                       static_cast<double>(r.points_in_contact)});
-  };
-  double ice_mass = 0.0;
-  for (const double v : ice.points.volume) ice_mass += ice.material.density * v;
-  auto record_state = [&] {
-    coupled.update_energies();
-    const auto& l = coupled.ledger();
-    const auto& r = coupled.contact();
-    const V3 drift = l.ice_momentum + l.ship_momentum - l.initial_momentum - l.ice_contact_impulse - l.ship_contact_impulse;
-    out.append_history("coupled", std::vector<double>{
-        coupled.time(), vessel.body().hull_pose().translation.x(), vessel.surge_speed(), vessel.last_thrust(),
-        vessel.last_resistance(), r.on_ship.torque.x(), r.on_ship.torque.y(), r.on_ship.torque.z(), r.max_penetration,
-        l.ice_kinetic, l.elastic, l.ice_contact + l.hull_contact, l.water_potential, l.ship_kinetic, l.residual(),
-        drift.norm(), peri::broken_bond_fraction(ice.bonds, ice.initial_bonds), l.ice_momentum.x() / ice_mass,
-        sleeping ? sleeping->awake_fraction() : 1.0, l.ice_momentum.x(), l.ice_momentum.y(), l.ice_momentum.z(),
-        l.ice_contact_impulse.x(), l.ice_contact_impulse.y(), l.ice_contact_impulse.z(), coupled.water_force().x(),
-        coupled.water_force().y(), coupled.water_force().z()});
-  };
-  std::cerr << "periship: coupled: ship " << derived.triangles << " triangles, mass " << derived.mass << " kg, "
-            << hull.triangles_per_cell_max() << " triangles per contact cell at most, dt = " << dt << " s, " << steps
-            << " steps\n";
-  std::int64_t step = 0;
-  RunGuard guard(sc);
-  auto save_checkpoint = [&] {
-    out.flush();  // results.h5 must hold at least what the checkpoint says it does
-    io::StateWriter w(cont.checkpoint);
-    save_position(w, cont.resolved_case, position_of(out, step, {"ice_load", "coupled"}));
-    save_model(w, m);
-    save_coupled(w, coupled, vessel.body());
-    if (sleeping) save_sleeping(w, *sleeping);
-    w.put("load_total", std::span<const double>(load.total));
-    const std::vector<double> stats{load.peak.x(), load.peak.y(), load.peak.z(), load.sum.x(), load.sum.y(), load.sum.z(),
-                                    load.peak_total, load.sum_total, load.max_penetration};
-    w.put("load_stats", std::span<const double>(stats));
-    w.put("guard_max_speed", guard.max_speed_seen());
-    const std::vector<double> window_state = window.state();
-    w.put("resistance_window", std::span<const double>(window_state));
-    w.commit();
-  };
-  if (cont.from) {
-    const io::StateReader& r = *cont.from;
-    restore_model(r, m);
-    restore_coupled(r, coupled, vessel.body());
-    if (sleeping) restore_sleeping(r, *sleeping, ice);
-    load.total = r.doubles("load_total");
-    const auto s = r.doubles("load_stats", 9);
-    load.max_penetration = s[8];
-    load.peak = V3(s[0], s[1], s[2]);
-    load.sum = V3(s[3], s[4], s[5]);
-    load.peak_total = s[6];
-    load.sum_total = s[7];
-    window.restore(r.doubles("resistance_window"));
-    out.truncate(cont.at.history_rows, cont.at.snapshots);
-    step = cont.at.step;
-  } else {
-    coupled.start();
-    if (sc.output.snapshots > 0) snapshot(0);
+// The ship and the ice, one coupled substep per step (coupling/ship_ice_coupling.hpp).
+class CoupledRun final : public SteppedRun {
+ public:
+  CoupledRun(const scene::Scene& sc, Model& m, io::ResultsFile& out)
+      : sc_(sc), m_(m), out_(out), spec_(*sc.ship), derived_(*m.ship),
+        vessel_(ship::body_config(spec_, derived_), ship::motion_config(spec_, derived_)),
+        hull_(hull_contact_for(sc, m, vessel_.body().body_mesh())),
+        sleeping_(sleeping_floes(sc, m, vessel_)),
+        coupled_(m.solid, m.conditions, vessel_, hull_, m.ice_contact ? &*m.ice_contact : nullptr, m.water ? &*m.water : nullptr,
+                 sleeping_ ? &*sleeping_ : nullptr),
+        measure_resistance_(sc.analysis.kind == scene::AnalysisKind::Resistance),
+        window_(sc.analysis.from_x, sc.analysis.to_x) {
+    out_.define_history("ice_load", {"time_s", "force_x_N", "force_y_N", "force_z_N", "force_N", "contact_points"});
+    out_.define_history("coupled", {"time_s", "ship_x_m", "ship_speed_m_per_s", "thrust_N", "resistance_N", "torque_x_N_m",
+                                    "torque_y_N_m", "torque_z_N_m", "max_penetration_m", "ice_kinetic_J", "elastic_J",
+                                    "contact_J", "water_potential_J", "ship_kinetic_J", "energy_residual_J",
+                                    "momentum_error_kg_m_per_s", "broken_bond_fraction", "ice_mean_velocity_x_m_per_s",
+                                    "awake_fraction",
+                                    // The ice's impulse balance: its momentum, the hull's impulse on it so far,
+                                    // and the water's force now (sum it by the trapezoid rule over every step).
+                                    "ice_momentum_x_kg_m_per_s", "ice_momentum_y_kg_m_per_s", "ice_momentum_z_kg_m_per_s",
+                                    "ice_contact_impulse_x_N_s", "ice_contact_impulse_y_N_s", "ice_contact_impulse_z_N_s",
+                                    "water_force_x_N", "water_force_y_N", "water_force_z_N"});
+    for (const double v : m.solid.points.volume) ice_mass_ += m.solid.material.density * v;
+    std::cerr << "periship: coupled: ship " << derived_.triangles << " triangles, mass " << derived_.mass << " kg, "
+              << hull_.triangles_per_cell_max() << " triangles per contact cell at most, dt = " << m.time_step << " s, "
+              << step_count(sc, m.time_step) << " steps\n";
+  }
+
+  std::vector<std::string> history_tables() const override { return {"ice_load", "coupled"}; }
+
+  void start() override {
+    coupled_.start();
     record_load();
     record_state();
   }
-  Progress progress(progress_on);
-  if (o.profile) coupled.set_profile(&profile);  // the steps only, not the start-up
-  const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = process_cpu_seconds();
-  guard.check(ice, coupled.time(), step, out);  // the last good state to fall back on
-  if (cont.from)  // after that check, which the uninterrupted run may not have made:
-    guard.restore_max_speed(cont.from->scalar("guard_max_speed"));
-  CheckpointClock clock(cont, steps);
-  while (step < steps) {
-    coupled.substep(dt);
-    ++step;
-    peri::ScopedStage timed(o.profile ? &profile : nullptr, "guard and output");
-    record_load();
-    if (step % sc.output.history_every == 0 || step == steps) {
-      record_state();
-      const auto& l = coupled.ledger();
-      guard.check_energy(l.residual(), l.work_magnitude, l.initial_energy, ice, coupled.time(), step, out);
-      guard.check(ice, coupled.time(), step, out);
-    }
-    if (interior_snapshot_at(step, steps, sc.output.snapshots)) snapshot(step);
-    clock.end_of_step(step, save_checkpoint);  // after everything this step writes
-    progress.update(static_cast<long>(step), static_cast<long>(steps), coupled.time());
-  }
-  progress.done();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double cpu = process_cpu_seconds() - cpu_start;
-  if (sc.output.snapshots > 0) snapshot(step);
 
-  coupled.update_energies();
-  const auto& l = coupled.ledger();
-  summary["case"] = sc.name;
-  summary["points"] = ice.points.size();
-  summary["bonds"] = ice.bonds.size() / 2;
-  summary["directed_bonds"] = ice.bonds.size();
-  summary["steps"] = step;
-  summary["sim_time_s"] = coupled.time();
-  summary["time_step_s"] = dt;
-  summary["stable_time_step_s"] = stable;
-  summary["wall_time_s"] = wall;
-  summary["cpu_time_s"] = cpu;  // of the steps, every thread (cpu_clock.hpp)
-  summary["threads"] = omp_get_max_threads();
-  // Bond updates made: all bonds every step, or the awake points' bonds when floes sleep.
-  const double bond_updates = sleeping ? sleeping->bond_updates() : static_cast<double>(ice.bonds.size()) * static_cast<double>(step);
-  summary["bond_updates"] = bond_updates;
-  summary["bond_updates_per_s"] = wall > 0 ? bond_updates / wall : 0.0;
-  summary["points_steps_per_s"] = wall > 0 ? static_cast<double>(ice.points.size()) * static_cast<double>(step) / wall : 0.0;
-  summary["damage_fraction"] = peri::broken_bond_fraction(ice.bonds, ice.initial_bonds);
-  const double n = static_cast<double>(load.total.size());
-  summary["ice_force_peak_N"] = vec_json(load.peak, load.peak_total);
-  summary["ice_force_mean_N"] = vec_json(load.sum / n, load.sum_total / n);
-  const double threshold = sc.contact.load_threshold > 0.0 ? sc.contact.load_threshold : 0.5 * load.peak_total;
+  void save(io::StateWriter& w) const override {
+    save_coupled(w, coupled_, vessel_.body());
+    if (sleeping_) save_sleeping(w, *sleeping_);
+    w.put("load_total", std::span<const double>(load_.total));
+    const std::vector<double> stats{load_.peak.x(), load_.peak.y(), load_.peak.z(), load_.sum.x(), load_.sum.y(), load_.sum.z(),
+                                    load_.peak_total, load_.sum_total, load_.max_penetration};
+    w.put("load_stats", std::span<const double>(stats));
+    const std::vector<double> window_state = window_.state();
+    w.put("resistance_window", std::span<const double>(window_state));
+  }
+
+  void restore(const io::StateReader& r) override {
+    restore_coupled(r, coupled_, vessel_.body());
+    if (sleeping_) restore_sleeping(r, *sleeping_, m_.solid);
+    load_.total = r.doubles("load_total");
+    const auto s = r.doubles("load_stats", 9);
+    load_.max_penetration = s[8];
+    load_.peak = V3(s[0], s[1], s[2]);
+    load_.sum = V3(s[3], s[4], s[5]);
+    load_.peak_total = s[6];
+    load_.sum_total = s[7];
+    window_.restore(r.doubles("resistance_window"));
+  }
+
+  double time() const override { return coupled_.time(); }
+  void step(double dt) override { coupled_.substep(dt); }
+  void after_step(double) override { record_load(); }
+  bool records_last_step() const override { return true; }
+
+  EnergyCheck record() override {
+    record_state();
+    const auto& l = coupled_.ledger();
+    return {l.residual(), l.work_magnitude, l.initial_energy};
+  }
+
+  void set_profile(peri::StageProfile* profile) override { coupled_.set_profile(profile); }
+
+  // All bonds every step, or the awake points' bonds when floes sleep.
+  double bond_updates(std::int64_t steps) const override {
+    return sleeping_ ? sleeping_->bond_updates() : static_cast<double>(m_.solid.bonds.size()) * static_cast<double>(steps);
+  }
+
+  void summarise(io::Json& summary, std::int64_t steps, double wall) override;
+
+ private:
+  static std::optional<coupling::SleepingFloes> sleeping_floes(const scene::Scene& sc, Model& m, ship::Ship& vessel) {
+    std::optional<coupling::SleepingFloes> s;
+    if (sc.sleeping.enabled)
+      s.emplace(sc.sleeping, m.solid, m.conditions, sleeping_footprint(sc, m.solid, vessel), m.water ? &*m.water : nullptr);
+    return s;
+  }
+
+  void record_load() {
+    const auto& r = coupled_.contact();
+    const V3 f = r.on_ship.force;
+    load_.add(f);
+    if (measure_resistance_)
+      window_.add(coupled_.time(), vessel_.body().hull_pose().translation.x(), vessel_.surge_speed(), f.x(),
+                  vessel_.last_thrust(), vessel_.last_resistance());
+    load_.max_penetration = std::max(load_.max_penetration, r.max_penetration);
+    out_.append_history("ice_load", std::vector<double>{coupled_.time(), f.x(), f.y(), f.z(), f.norm(),
+                                                        static_cast<double>(r.points_in_contact)});
+  }
+
+  void record_state() {
+    coupled_.update_energies();
+    const auto& l = coupled_.ledger();
+    const auto& r = coupled_.contact();
+    const peri::Solid& ice = m_.solid;
+    const V3 drift = l.ice_momentum + l.ship_momentum - l.initial_momentum - l.ice_contact_impulse - l.ship_contact_impulse;
+    out_.append_history("coupled", std::vector<double>{
+        coupled_.time(), vessel_.body().hull_pose().translation.x(), vessel_.surge_speed(), vessel_.last_thrust(),
+        vessel_.last_resistance(), r.on_ship.torque.x(), r.on_ship.torque.y(), r.on_ship.torque.z(), r.max_penetration,
+        l.ice_kinetic, l.elastic, l.ice_contact + l.hull_contact, l.water_potential, l.ship_kinetic, l.residual(),
+        drift.norm(), peri::broken_bond_fraction(ice.bonds, ice.initial_bonds), l.ice_momentum.x() / ice_mass_,
+        sleeping_ ? sleeping_->awake_fraction() : 1.0, l.ice_momentum.x(), l.ice_momentum.y(), l.ice_momentum.z(),
+        l.ice_contact_impulse.x(), l.ice_contact_impulse.y(), l.ice_contact_impulse.z(), coupled_.water_force().x(),
+        coupled_.water_force().y(), coupled_.water_force().z()});
+  }
+
+  const scene::Scene& sc_;
+  Model& m_;
+  io::ResultsFile& out_;
+  const scene::ShipSpec& spec_;
+  const ship::ShipDerived& derived_;  // build_model
+  ship::Ship vessel_;
+  coupling::HullContact hull_;
+  std::optional<coupling::SleepingFloes> sleeping_;
+  coupling::ShipIceCoupling coupled_;
+  LoadRecord load_;
+  bool measure_resistance_;
+  ResistanceWindow window_;
+  double ice_mass_ = 0.0;
+};
+
+void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
+  coupled_.update_energies();
+  const auto& l = coupled_.ledger();
+  const peri::Solid& ice = m_.solid;
+  summary["stable_time_step_s"] = m_.stable_time_step;  // set_coupled_time_step
+  summary["bond_updates"] = bond_updates(steps);
+  summary["points_steps_per_s"] = wall > 0 ? static_cast<double>(ice.points.size()) * static_cast<double>(steps) / wall : 0.0;
+  const double n = static_cast<double>(load_.total.size());
+  summary["ice_force_peak_N"] = vec_json(load_.peak, load_.peak_total);
+  summary["ice_force_mean_N"] = vec_json(load_.sum / n, load_.sum_total / n);
+  const double threshold = sc_.contact.load_threshold > 0.0 ? sc_.contact.load_threshold : 0.5 * load_.peak_total;
   summary["ice_load_threshold_N"] = threshold;
-  summary["ice_load_events"] = load.events_above(threshold);
+  summary["ice_load_events"] = load_.events_above(threshold);
   // Stability figures (the hard cases): the deepest hull contact over the run and now,
-  // against the contact radius (a point past r_sh has crossed the hull's surface), and the
-  // fastest point any guard check saw.
-  summary["hull_contact_radius_m"] = hull.contact_radius();
-  summary["points_cut_by_hull"] = m.points_cut_by_hull;
-  summary["max_penetration_m"] = load.max_penetration;
-  summary["final_max_penetration_m"] = coupled.contact().max_penetration;
-  summary["max_point_speed_m_per_s"] = guard.max_speed_seen();
-  if (m.ice_contact) summary["ice_contact_list_builds"] = m.ice_contact->rebuilds();
-  summary["sleeping"] = sleeping_summary(sc.sleeping, sleeping ? &*sleeping : nullptr, l.sleep_loss);
-  memory_summary(summary, m);
-  if (o.profile) report_profile(profile, step - (cont.from ? cont.at.step : 0), wall, summary);
+  // against the contact radius (a point past r_sh has crossed the hull's surface).
+  summary["hull_contact_radius_m"] = hull_.contact_radius();
+  summary["points_cut_by_hull"] = m_.points_cut_by_hull;
+  summary["max_penetration_m"] = load_.max_penetration;
+  summary["final_max_penetration_m"] = coupled_.contact().max_penetration;
+  if (m_.ice_contact) summary["ice_contact_list_builds"] = m_.ice_contact->rebuilds();
+  summary["sleeping"] = sleeping_summary(sc_.sleeping, sleeping_ ? &*sleeping_ : nullptr, l.sleep_loss);
+  memory_summary(summary, m_);
   io::Json ship_json = io::Json::object();
-  ship_json["mode"] = std::string(scene::to_string(spec.mode));
-  ship_json["mass_kg"] = derived.mass;
-  ship_json["final_x_m"] = vessel.body().hull_pose().translation.x();
-  ship_json["final_speed_m_per_s"] = vessel.surge_speed();
+  ship_json["mode"] = std::string(scene::to_string(spec_.mode));
+  ship_json["mass_kg"] = derived_.mass;
+  ship_json["final_x_m"] = vessel_.body().hull_pose().translation.x();
+  ship_json["final_speed_m_per_s"] = vessel_.surge_speed();
   summary["ship"] = ship_json;
-  if (measure_resistance)
-    summary["resistance"] = window.summary(vessel.motion().resistance, derived.mass + vessel.body().config().added_mass_surge,
-                                           spec.mode == ship::MotionMode::Thrust);
+  if (measure_resistance_)
+    summary["resistance"] = window_.summary(vessel_.motion().resistance, derived_.mass + vessel_.body().config().added_mass_surge,
+                                            spec_.mode == ship::MotionMode::Thrust);
   io::Json ledger = io::Json::object();
   ledger["ice_contact_impulse_N_s"] = vec_array(l.ice_contact_impulse);
   ledger["ship_contact_impulse_N_s"] = vec_array(l.ship_contact_impulse);
@@ -312,6 +303,14 @@ void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Jso
   ledger["energy_residual_relative"] = std::abs(l.residual()) / std::max({std::abs(l.work_in()), l.initial_energy, 1e-300});
   ledger["residual_note"] = "E + fracture - E0 - work in: integration error and the energy lost to contact damping and friction";
   summary["ledger"] = ledger;
+}
+
+}  // namespace
+
+void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
+                 Continuation& cont) {
+  CoupledRun run(sc, m, out);
+  run_steps(sc, m, out, summary, o, cont, run);
 }
 
 }  // namespace periship::app

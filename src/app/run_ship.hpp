@@ -1,8 +1,12 @@
 #pragma once
 // `periship run` of a ship-only case (a `ship:` section and no ice bodies): the ship in open
-// water, one Bullet step per time step. Writes summary.json, results.h5 (/history/ship) and
-// case.resolved.yaml into the output folder.
+// water, one Bullet step per time step, through the run loop (app/run_loop.hpp). Writes
+// /history/ship and the ship's figures; it is not checkpointed (a run of seconds).
+#include "app/checkpoint.hpp"
+#include "app/model.hpp"
 #include "app/run_case.hpp"
+#include "io/json_writer.hpp"
+#include "io/results_file.hpp"
 #include "scene/scene.hpp"
 
 namespace periship::app {
@@ -10,8 +14,12 @@ namespace periship::app {
 // A case with a ship and no ice bodies.
 bool is_ship_only(const scene::Scene& sc);
 
-// The scene is read and the output folder checked (prepare_output_dir) by the caller.
-// Returns the exit code: 0 done, 1 run failure (messages on stderr).
-int run_ship(const scene::Scene& sc, const RunOptions& options);
+// The model of a ship-only case: no ice, the ship as derived, the ship's time step. Throws
+// ship::MeshError for a hull the case's proportions break.
+Model ship_only_model(const scene::Scene& sc);
+
+// Runs the ship on its own; fills `summary`.
+void run_ship(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& options,
+              Continuation& cont);
 
 }  // namespace periship::app

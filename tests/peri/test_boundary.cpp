@@ -312,10 +312,11 @@ TEST(Conditions, ABodyForceOnAFreeBodyGivesItTheMomentumOfTheRampIntegral) {
 }
 
 TEST(Conditions, TheLedgersWorkIsTheEnergyTheBodyGains) {
-  // The run's energy balance (app/run_case.cpp): the trapezoid sum of boundary_power plus the
-  // change of constrained_kinetic_energy equals the change of kinetic + elastic energy of a
-  // bar fixed at one end and pulled at the other (elastic, so nothing is lost), and for a slow
-  // pull it equals int F du = F u / 2 of the final reaction (Clapeyron).
+  // The run's energy balance (peri::WorkLedger, as the ice-only run keeps it): the trapezoid
+  // sum of boundary_power plus the change of constrained_kinetic_energy equals the change of
+  // kinetic + elastic energy of a bar fixed at one end and pulled at the other (elastic, so
+  // nothing is lost), and for a slow pull it equals int F du = F u / 2 of the final reaction
+  // (Clapeyron).
   Solid s = block(12, 3, 2);
   const double v = 0.02, T = 0.05;
   const std::vector<BoundaryCondition> bcs{
@@ -325,19 +326,20 @@ TEST(Conditions, TheLedgersWorkIsTheEnergyTheBodyGains) {
   VerletIntegrator verlet(s, bcs);
   verlet.start(0.0);
   const double e0 = total_energy(s);
-  double power = boundary_power(s.points, bcs, verlet.reactions(), 0.0);
-  double kinetic = constrained_kinetic_energy(s.points, bcs, s.material.density);
-  double work = 0.0, work_flipped = 0.0;
+  WorkLedger ledger, flipped;  // flipped: fed the wrong sign of the reaction's power
+  const double power0 = boundary_power(s.points, bcs, verlet.reactions(), 0.0);
+  const double kinetic0 = constrained_kinetic_energy(s.points, bcs, s.material.density);
+  ledger.start(power0, kinetic0);
+  flipped.start(-power0, kinetic0);
   const double dt = 0.8 * stable_time_step(s.points, s.bonds, s.material.density);
   while (verlet.time() < 2 * T) {
     verlet.step(dt);
     const double p_now = boundary_power(s.points, bcs, verlet.reactions(), verlet.time());
     const double k_now = constrained_kinetic_energy(s.points, bcs, s.material.density);
-    work += 0.5 * dt * (power + p_now) + (k_now - kinetic);
-    work_flipped += -0.5 * dt * (power + p_now) + (k_now - kinetic);  // the wrong sign of the reaction
-    power = p_now;
-    kinetic = k_now;
+    ledger.add_step(dt, p_now, k_now);
+    flipped.add_step(dt, -p_now, k_now);
   }
+  const double work = ledger.work, work_flipped = flipped.work;
   const double gained = total_energy(s) - e0;
   // measured 8e-6 of the energy gained; 1e-4 allows Verlet's O(dt^2) energy error
   EXPECT_TRUE(near_rel(work, gained, 1e-4)) << work / gained;
