@@ -1,5 +1,5 @@
 #pragma once
-// The one tolerance helper of the test suite: relative closeness with an absolute floor.
+// The test suite's one tolerance check: relative closeness with an absolute floor.
 #include <cmath>
 #include <gtest/gtest.h>
 

@@ -18,7 +18,8 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
       water_(water),
       sleeping_(sleeping),
       verlet_(ice, conditions) {
-  // Stage 5's list, assembled once from what the scene asked for (DESIGN.md: no per-point if).
+  // Stage 5's list, assembled once from what the scene asked for: a stage the scene does not call
+  // for is not in the list, so no pass tests a per-point flag for it.
   if (ice_contact_)
     verlet_.add_force_stage([this](peri::Particles& p, double) { ice_contact_->add_forces(p, ice_.bonds, ice_.active); },
                             "ice-ice contact");

@@ -166,7 +166,7 @@ RubbleField generate_rubble(const RubbleSpec& s) {
   std::mt19937_64 rng(s.seed);
 
   // Removing small floes leaves fewer, larger ones: draw again with more seeds until the mean
-  // area is within 2 % of the target (the issue allows 10 %), keeping the closest draw.
+  // area is within 2 % of the target, keeping the closest draw.
   RubbleField out;
   double best_miss = std::numeric_limits<double>::infinity();
   int seeds = target_floes;

@@ -304,6 +304,8 @@ void read_output(Section root, Scene& sc) {
   sc.output.snapshots = o.integer("snapshots", 5, 0, 100000);
   sc.output.checkpoint_interval = o.quantity("checkpoint_interval", Dimension::Time, 300.0, Range::non_negative());
   sc.output.checkpoint_every = o.integer("checkpoint_every", 0, 0, std::int64_t{1} << 40);
+  if (sc.output.checkpoint_every > 0 && sc.solver.method == Method::Adr)
+    throw o.error("checkpoint_every", "an ADR relaxation is short and is not checkpointed; leave checkpoint_every out");
   o.finish();
 }
 

@@ -31,6 +31,9 @@ struct ImpulseBalance {
   std::array<double, 3> gross{};            // sum of |each step's impulses| and |p|
   double scale = 0.0;                       // the largest gross: round-off in one axis comes from all
   std::array<double, 3> worst{};            // largest |dp - contact - water| over the rows
+  // Largest gap between the ledger's own sum of the hull's impulse on the ice (its half kicks,
+  // history column ice_contact_impulse_*) and the trapezoid sum of the recorded ice load.
+  std::array<double, 3> worst_ledger{};
 };
 
 // dt: the run's time step (summary.json time_step_s).
@@ -44,7 +47,8 @@ inline ImpulseBalance impulse_balance(const H5Contents& h5, double dt) {
     const auto p = history_column(h5, "coupled", std::string("ice_momentum_") + axis[a] + "_kg_m_per_s");
     const auto w = history_column(h5, "coupled", std::string("water_force_") + axis[a] + "_N");
     const auto f = history_column(h5, "ice_load", std::string("force_") + axis[a] + "_N");
-    if (p.size() != rows || w.size() != rows || f.size() != rows) return ImpulseBalance{};
+    const auto j = history_column(h5, "coupled", std::string("ice_contact_impulse_") + axis[a] + "_N_s");
+    if (p.size() != rows || w.size() != rows || f.size() != rows || j.size() != rows) return ImpulseBalance{};
     double contact = 0.0, water = 0.0, gross = std::abs(p[0]);
     for (std::size_t k = 1; k < rows; ++k) {
       const double jc = -0.5 * dt * (f[k - 1] + f[k]), jw = 0.5 * dt * (w[k - 1] + w[k]);
@@ -52,6 +56,7 @@ inline ImpulseBalance impulse_balance(const H5Contents& h5, double dt) {
       water += jw;
       gross += std::abs(jc) + std::abs(jw);
       b.worst[a] = std::max(b.worst[a], std::abs(p[k] - p[0] - contact - water));
+      b.worst_ledger[a] = std::max(b.worst_ledger[a], std::abs(j[k] - j[0] - contact));
     }
     b.momentum_change[a] = p.back() - p[0];
     b.contact[a] = contact;

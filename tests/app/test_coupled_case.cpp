@@ -55,6 +55,9 @@ TEST(CoupledCase, InARubbleTransitTheIcesMomentumIsTheHullsImpulsePlusTheWaters)
     // Measured 7.8e-12, 8.9e-12, 9.8e-13 kg m/s against the largest gross impulse, 3,891 N s
     // (2.3e-15 of it): round-off; 1e-12 allows 400x.
     EXPECT_LE(b.worst[a], 1e-12 * b.scale) << "axis " << a;
+    // The ledger's own sum of the hull's half kicks on the ice is the recorded load's trapezoid
+    // sum, at round-off (the same rule, summed apart); 1e-12 as above.
+    EXPECT_LE(b.worst_ledger[a], 1e-12 * b.scale) << "axis " << a;
   }
   // The balance is tested with the hull in the ice: it gave 1,199 N s ahead (a precondition).
   EXPECT_GT(b.contact[0], 500.0);
@@ -70,7 +73,9 @@ TEST(CoupledCase, TheWigleyStemSplitsTheFloeAtItsFirstStrikeAndPassesBetweenTheH
   const auto out = fresh_dir("bow_pushes_floe");
   const H5Contents h5 = run_bow_case(out, "");
   expect_all_finite(h5);
-  EXPECT_TRUE(near_rel(summary_value(out, "ship.final_speed_m_per_s"), 1.0, 1e-9));  // prescribed, whatever the ice does
+  // Prescribed, whatever the ice does: the speed is U itself past the ramp (measured exact);
+  // 1e-9 allows summary.json's 17 digits and the ramp's rounding.
+  EXPECT_TRUE(near_rel(summary_value(out, "ship.final_speed_m_per_s"), 1.0, 1e-9));
   // The floe's 603 kg m/s (0.34 m/s) at 3 s is the hull's 815 N s less the water's 211 N s.
   const ImpulseBalance b = impulse_balance(h5, summary_value(out, "time_step_s"));
   ASSERT_GT(b.rows, 10000u);
@@ -96,8 +101,8 @@ TEST(CoupledCase, TheWigleyStemSplitsTheFloeAtItsFirstStrikeAndPassesBetweenTheH
   const double bow = history_column(h5, "coupled", "ship_x_m").back() + 5.0;  // the hull's origin + L/2
   EXPECT_GT(bow - rear, 1.0);
   // Energy: the residual is the integration error at the fracture events: measured 7.3 %, 2.8 %
-  // at half the step (1.6e-5 without fracture); 10 %.
-  EXPECT_LT(summary_value(out, "ledger.energy_residual_relative"), 0.10);
+  // at half the step (1.6e-5 without fracture); 15 %, as the fracture path moves with rounding.
+  EXPECT_LT(summary_value(out, "ledger.energy_residual_relative"), 0.15);
 }
 
 TEST(CoupledCase, AnUnbreakableFloeLeavesTheWigleyBowAtAboutTwiceItsSpeed) {

@@ -67,6 +67,8 @@ TEST(LoadOracles, TheFloesMomentumIsTheImpulseOfTheRecordedIceLoad) {
   const Impact r = run_impact("floe_impact_balance", "");
   const ImpulseBalance& b = r.balance;
   ASSERT_GT(b.rows, 100u) << "a history row at every step";
+  // A precondition, not the oracle (the exit speed is tested to 3e-5 below): the strike
+  // happened and the floe left at about 2U (measured within 1e-5 of 2 M U); 1e-3 M.
   EXPECT_NEAR(b.momentum_change[0], 2.0 * kBowSpeed * r.mass, 1e-3 * r.mass) << "the strike happened";
   for (int a = 0; a < 3; ++a) {
     EXPECT_EQ(b.water[a], 0.0) << "no water in this case";

@@ -37,7 +37,8 @@ const std::int64_t kCoupledHistoryEvery = 50;
 std::vector<double> coupled_history(const fs::path& dir, const std::string& column) {
   const H5Contents all = read_all_datasets((dir / "results.h5").string());
   const std::vector<double> v = all.count("history/coupled/" + column) ? all.at("history/coupled/" + column) : std::vector<double>{};
-  EXPECT_EQ(v.size(), 10127u / kCoupledHistoryEvery + 2) << column;
+  const auto steps = static_cast<std::size_t>(summary_value(dir, "steps"));  // 10,127 here
+  EXPECT_EQ(v.size(), steps / kCoupledHistoryEvery + 2) << column;
   return v;
 }
 // An ice-only Verlet run with fracture (the compression test at 0.2 m/s): 1,861 steps

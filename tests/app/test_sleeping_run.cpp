@@ -25,9 +25,10 @@ TEST(SleepingRun, AShipInRubbleFeelsTheSameIceLoadWithSleepingFloesAndComputesFe
   const Outcome o = run_periship(kTransit + sleepy.string() + " --set sleeping.enabled=true");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   // No floe that slept reaches the hull in these 1.2 s (those it meets are within the 2 m
-  // activation distance from the start), so the load is that of full peridynamics: identical to
-  // the bit, measured; 1e-9 allows a summation order that follows the awake set. The load of a
-  // floe that slept and woke is tested on its own below.
+  // activation distance from the start), so the ice the hull meets moves as in full
+  // peridynamics, point by point. Measured identical to the bit; 1e-9 allows the sum of the
+  // points' hull forces to follow the awake set's chunks, which feeds nothing back (the ship's
+  // speed is prescribed). The load of a floe that slept and woke is tested on its own below.
   for (const char* figure : {"ice_force_peak_N.total", "ice_force_mean_N.total", "ice_force_mean_N.x"})
     EXPECT_TRUE(near_rel(summary_value(sleepy, figure), summary_value(full, figure), 1e-9)) << figure;
   const double awake = summary_value(sleepy, "mean_awake_fraction");
@@ -105,8 +106,9 @@ TEST(SleepingRun, AFloeThatSleptAndWokeLoadsTheHullAsAFloeThatNeverSlept) {
   EXPECT_GT(asleep_time, 1.0) << "the floe must sleep for most of the approach";
   EXPECT_GT(woke_time, 0.0);
   EXPECT_LT(woke_time, contact_time);
-  // Its load history is full peridynamics' to 4.3e-5 of the 67 kN peak, measured (the dropped
-  // vibration, 7e-5 J); 1e-3 leaves room for rounding while staying far below the control's 0.26.
+  // Its load history is full peridynamics' to 4.3e-5 of the 67 kN peak, measured: the floe
+  // woke without the vibration it had when it fell asleep (7e-5 J dropped); 1e-3 allows 20x
+  // that physical gap and stays far below the control's 0.26.
   EXPECT_LT(load_history_gap(full, woken), 1e-3);
   EXPECT_TRUE(near_rel(summary_value(woken, "ice_force_mean_N.x"), summary_value(full, "ice_force_mean_N.x"), 1e-4));  // 4e-8 measured
   // The negative control: the floe that never slept, started 1 mm farther ahead, is told apart

@@ -92,7 +92,9 @@ TEST(RubbleField, RealisedConcentrationAndMeanAreaMeetTheTargets) {
       const RubbleSpec s = paper_like(c, seed);
       const Built b = build(s);
       SCOPED_TRACE("C = " + std::to_string(c) + ", seed " + std::to_string(seed));
-      // One floe per mean area of ice, C x 2000 m^2 / 30 m^2 rounded (27, 40, 53): measured so.
+      // One floe per mean area of ice, C x 2000 m^2 / 30 m^2 rounded (27, 40, 53): with no
+      // minimum floe area the generator draws once, one seed a floe, so the count is exact
+      // (with one, it redraws to within 2 % instead).
       EXPECT_EQ(b.stats.floes, static_cast<std::size_t>(std::lround(c * 50.0 * 40.0 / s.mean_floe_area)));
       // measured exact: the shrink factor is bisected to the target count of lattice columns,
       // each 3e-5 of the channel; 1e-3 allows a stop some 30 columns off.
