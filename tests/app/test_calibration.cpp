@@ -81,7 +81,8 @@ TEST(Calibration, BendingPinnedBreaksAtTheBottomAndDropsBrittly) {
   //   periship run cases/calibration/bending.yaml --out DIR
   std::filesystem::path dir;
   const double strength = run_and_read("bending", "cases/calibration/bending.yaml", "", "strength_Pa", &dir);
-  // Pin: measured 1.23068 MPa; 0.1 %, as the compression strength's.
+  // Pin: measured 1.23068 MPa; a time step 1e-7 longer moves it by 1.7e-7 of itself (the peak
+  // comes before the fracture), so 0.1 % leaves room for any build's rounding.
   EXPECT_TRUE(pin(strength, 1.23068e6, 0.001));
   // Comparison with the paper (section 3, Figs 5-7: E s0t = 1.125 MPa, Ji et al. 2011):
   // measured +9.4 %, 0.6 % inside 10 %; 7 % of it is the lattice (the lowest point layer sits

@@ -1,6 +1,6 @@
 // Boundary conditions (peri/boundary.hpp): the half-cosine ramp and its integral, which
 // components a condition holds, prescribed motion, reactions, the power and kinetic energy of
-// the energy ledger (app/run_case.cpp), and body forces, each against a closed form, a hand
+// the work ledger (peri::WorkLedger), and body forces, each against a closed form, a hand
 // sum or a conservation law.
 #include <gtest/gtest.h>
 
