@@ -203,19 +203,10 @@ void WaterForces::add_forces(peri::Particles& p, const peri::Bonds& b, peri::Poi
 }
 
 Vec3 WaterForces::net_force(const peri::Particles& p, const peri::Bonds& b) const {
-  // The same kernel on zeroed force arrays, so the figure is exactly what add_forces applies.
+  // The pass itself sums what it applies (last_net_force); run on a copy, leaving p as it is.
   peri::Particles copy = p;
-  std::fill(copy.fx.begin(), copy.fx.end(), 0.0);
-  std::fill(copy.fy.begin(), copy.fy.end(), 0.0);
-  std::fill(copy.fz.begin(), copy.fz.end(), 0.0);
   add_forces(copy, b);
-  Vec3 sum{0.0, 0.0, 0.0};
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    sum[0] += copy.volume[i] * copy.fx[i];
-    sum[1] += copy.volume[i] * copy.fy[i];
-    sum[2] += copy.volume[i] * copy.fz[i];
-  }
-  return sum;
+  return last_net_force_;
 }
 
 double WaterForces::potential_energy(const peri::Particles& p) const {

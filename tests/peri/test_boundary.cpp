@@ -51,6 +51,14 @@ BoundaryCondition condition(ConditionKind kind, std::vector<std::int32_t> points
   return bc;
 }
 
+// A block nx points long (block(nx, 3, 2)) held fixed at its x = 0 layer and pulled along x at
+// v, ramped over T, at its far layer; the pull prescribes the `pulled` components.
+std::vector<BoundaryCondition> fixed_and_pulled(const Solid& s, int nx, double v, double T, std::array<bool, 3> pulled) {
+  const double far = static_cast<double>(nx);
+  return {condition(ConditionKind::Fixed, points_in_box(s.points, Box{{0, 0, 0}, {1, 3, 2}}), {true, true, true}, {0, 0, 0}, 0),
+          condition(ConditionKind::Velocity, points_in_box(s.points, Box{{far - 1, 0, 0}, {far, 3, 2}}), pulled, {v, 0, 0}, T)};
+}
+
 double total_energy(const Solid& s) {
   return kinetic_energy(s.points, s.material.density) + elastic_energy(s.points, s.bonds, s.material.law);
 }
@@ -155,10 +163,7 @@ TEST(Conditions, PullingOneEndMovesItByTheRampIntegralAndLeavesItsOtherComponent
   // follow the body (the Poisson contraction moves them).
   Solid s = block(10, 3, 2);
   const double v = 0.05, T = 0.02;
-  const std::vector<BoundaryCondition> bcs{
-      condition(ConditionKind::Fixed, points_in_box(s.points, Box{{0, 0, 0}, {1, 3, 2}}), {true, true, true}, {0, 0, 0}, 0),
-      condition(ConditionKind::Velocity, points_in_box(s.points, Box{{9, 0, 0}, {10, 3, 2}}), {true, false, false},
-                {v, 0, 0}, T)};
+  const std::vector<BoundaryCondition> bcs = fixed_and_pulled(s, 10, v, T, {true, false, false});
   VerletIntegrator verlet(s, bcs);
   verlet.start(0.0);
   const double dt = 0.8 * stable_time_step(s.points, s.bonds, s.material.density);
@@ -203,14 +208,10 @@ TEST(Conditions, ReactionsOfTheTwoEndsOfASlowPullBalanceAndStoreFuOverTwo) {
   // F u / 2 (Clapeyron, linear elasticity), which is summed from the bond stretches alone.
   Solid s = block(12, 3, 2);
   const double v = 1e-3, T = 0.1;
-  std::vector<BoundaryCondition> bcs{
-      condition(ConditionKind::Fixed, points_in_box(s.points, Box{{0, 0, 0}, {1, 3, 2}}), {true, true, true}, {0, 0, 0}, 0),
-      condition(ConditionKind::Velocity, points_in_box(s.points, Box{{11, 0, 0}, {12, 3, 2}}), {true, true, true},
-                {v, 0, 0}, T),
-      condition(ConditionKind::Fixed, {}, {true, true, true}, {0, 0, 0}, 0)};
+  std::vector<BoundaryCondition> bcs = fixed_and_pulled(s, 12, v, T, {true, true, true});
   // A body force on the pulled end too: it must not enter the reaction (a reaction is the
   // bond force only, verlet.hpp), so that the load on a loaded region is the body's answer.
-  bcs[2] = condition(ConditionKind::BodyForce, bcs[1].points, {true, true, true}, {1e3, 0, 0}, 0);
+  bcs.push_back(condition(ConditionKind::BodyForce, bcs[1].points, {true, true, true}, {1e3, 0, 0}, 0));
   VerletIntegrator verlet(s, bcs);
   verlet.start(0.0);
   const double dt = 0.8 * stable_time_step(s.points, s.bonds, s.material.density);
@@ -319,10 +320,7 @@ TEST(Conditions, TheLedgersWorkIsTheEnergyTheBodyGains) {
   // (Clapeyron).
   Solid s = block(12, 3, 2);
   const double v = 0.02, T = 0.05;
-  const std::vector<BoundaryCondition> bcs{
-      condition(ConditionKind::Fixed, points_in_box(s.points, Box{{0, 0, 0}, {1, 3, 2}}), {true, true, true}, {0, 0, 0}, 0),
-      condition(ConditionKind::Velocity, points_in_box(s.points, Box{{11, 0, 0}, {12, 3, 2}}), {true, false, false},
-                {v, 0, 0}, T)};
+  const std::vector<BoundaryCondition> bcs = fixed_and_pulled(s, 12, v, T, {true, false, false});
   VerletIntegrator verlet(s, bcs);
   verlet.start(0.0);
   const double e0 = total_energy(s);
