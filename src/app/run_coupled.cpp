@@ -1,21 +1,13 @@
 #include "app/run_coupled.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
 
-#include "app/cpu_clock.hpp"
 #include "app/memory_report.hpp"
-#include "app/profile_report.hpp"
 #include "app/model_checks.hpp"
-#include "app/progress.hpp"
 #include "app/resistance_window.hpp"
-#include "app/run_guard.hpp"
 #include "app/run_loop.hpp"
-#include "app/snapshot.hpp"
 #include "coupling/ship_ice_coupling.hpp"
 #include "peri/material.hpp"
 #include "peri/measures.hpp"
