@@ -4,7 +4,7 @@
 
 namespace periship::coupling {
 
-peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact) {
+peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact, const peri::Ledger& ledger) {
   return {"ice-ice contact", [&ice, &contact](double) { contact.add_forces(ice.points, ice.bonds, ice.active); }, {},
           "ice_contact",
           [&contact](peri::StateOut& out) {
@@ -27,17 +27,24 @@ peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact) {
             s.z = in.doubles("z");
             s.rebuilds = static_cast<std::int64_t>(in.scalar("rebuilds"));
             contact.restore_list(std::move(s));
-          }};
+          },
+          {{"contact_J", [&ledger] { return ledger.ice_contact; }}}};
 }
 
-peri::Stage water_stage(peri::Solid& ice, const forces::WaterForces& water, forces::Vec3* net_force) {
+peri::Stage water_stage(peri::Solid& ice, const forces::WaterForces& water, const peri::Ledger& ledger,
+                        forces::Vec3* net_force) {
+  std::vector<peri::HistoryColumn> columns{{"water_potential_J", [&ledger] { return ledger.water_potential; }}};
+  if (net_force)
+    for (int a = 0; a < 3; ++a)
+      columns.push_back({std::string("water_force_") + "xyz"[a] + "_N", [net_force, a] { return (*net_force)[a]; }});
   return {"water",
           [&ice, &water, net_force](double) {
             water.add_forces(ice.points, ice.bonds, ice.active.awake_points());
             if (net_force) *net_force = water.last_net_force();
           },
           {}, "water", [&water](peri::StateOut& out) { out.put("drag_power", water.last_drag_power()); },
-          [&water](const peri::StateIn& in) { water.restore_last_drag_power(in.scalar("drag_power")); }};
+          [&water](const peri::StateIn& in) { water.restore_last_drag_power(in.scalar("drag_power")); },
+          std::move(columns)};
 }
 
 void measure_ice(peri::Ledger& l, const peri::Solid& ice, const forces::IceContact* contact, const forces::WaterForces* water) {

@@ -10,11 +10,14 @@
 
 namespace periship::coupling {
 
-// The awake points only, while floes sleep.
-peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact);
+// The awake points only, while floes sleep. Its history column contact_J is the ledger's
+// ice-ice contact energy at the row (`ledger` measured by measure_ice).
+peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact, const peri::Ledger& ledger);
 // net_force: where each evaluation's net water force on the awake points goes (null: nowhere);
-// read there, since the sleeping floes' own pass overwrites the water's.
-peri::Stage water_stage(peri::Solid& ice, const forces::WaterForces& water, forces::Vec3* net_force);
+// read there, since the sleeping floes' own pass overwrites the water's. Its history columns:
+// the ledger's water_potential_J and, with net_force, water_force_x/y/z_N.
+peri::Stage water_stage(peri::Solid& ice, const forces::WaterForces& water, const peri::Ledger& ledger,
+                        forces::Vec3* net_force);
 
 // The ice's momentum and energies now, and the energy its broken bonds released; contact and
 // water may be null (not in the case).

@@ -37,7 +37,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                                  approx::SleepingFloes* sleeping)
     : ice_(ice), ship_(ship), hull_(hull), ice_contact_(ice_contact), water_(water), verlet_(ice, conditions) {
   // The force stages after the bonds, each only when the scene calls for it.
-  if (ice_contact_) verlet_.add_force_stage(ice_contact_stage(ice_, *ice_contact_));
+  if (ice_contact_) verlet_.add_force_stage(ice_contact_stage(ice_, *ice_contact_, ledger_));
   verlet_.add_force_stage({"ship-ice contact",
                            [this](double) {
                              contact_ = hull_.add_forces(ice_.points, pose_, velocity_, angular_velocity_, ice_.active.awake_points());
@@ -64,8 +64,9 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                              if (!in.has("touched")) return;
                              const auto t = in.int64s("touched");
                              hull_.restore_touched(std::vector<std::uint8_t>(t.begin(), t.end()));
-                           }});
-  if (water_ && water_->any()) verlet_.add_force_stage(water_stage(ice_, *water_, &water_force_));
+                           },
+                           {{"hull_contact_J", [this] { return ledger_.hull_contact; }}}});
+  if (water_ && water_->any()) verlet_.add_force_stage(water_stage(ice_, *water_, ledger_, &water_force_));
 
   const std::vector<std::string> impulses{"ice_contact_impulse", "ship_contact_impulse"};
   stages_.add(verlet_.first_half_stage());
@@ -115,7 +116,8 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                    ledger_.book(ledger_.drag_work, o.drag_work);
                  },
                  {"sleep_loss", "drag_work"}, "sleeping", [sleeping](peri::StateOut& out) { sleeping->save(out); },
-                 [this, sleeping](const peri::StateIn& in) { sleeping->restore(in, ice_); }});
+                 [this, sleeping](const peri::StateIn& in) { sleeping->restore(in, ice_); },
+                 {{"awake_fraction", [sleeping] { return sleeping->awake_fraction(); }}}});
 }
 
 void ShipIceCoupling::read_ship_kinematics() {

@@ -48,9 +48,6 @@ class ShipIceCoupling {
   // The ice load of eq 24 at the last evaluation: the force on the hull and its torque.
   const HullContactResult& contact() const { return contact_; }
   const peri::Ledger& ledger() const { return ledger_; }
-  // The water's net force on the awake points at the last force evaluation (gravity, buoyancy,
-  // drag), N: the ice's momentum changes by the trapezoid sum of it and the contact force.
-  ship::Vec3 water_force() const { return {water_force_[0], water_force_[1], water_force_[2]}; }
   // Recomputes the energies and momenta of the ledger (not done every substep: they cost
   // passes over the bonds and points; the impulses and work terms are kept every substep).
   void update_energies();
@@ -78,7 +75,7 @@ class ShipIceCoupling {
   ship::Vec3 force_before_ = ship::Vec3::Zero(), velocity_before_ = ship::Vec3::Zero();
   double drag_before_ = 0.0;
   HullContactResult contact_;
-  forces::Vec3 water_force_{0, 0, 0};
+  forces::Vec3 water_force_{0, 0, 0};  // the water's net force on the awake points, N (its stage's history)
   peri::Ledger ledger_;
   peri::StageProfile* profile_ = nullptr;
 };

@@ -11,6 +11,11 @@ std::string Stages::describe() const {
       d += "]";
     }
     if (s.save) d += " {" + s.key + "}";
+    if (!s.columns.empty()) {
+      d += " (";
+      for (std::size_t k = 0; k < s.columns.size(); ++k) d += (k ? ", " : "") + s.columns[k].name;
+      d += ")";
+    }
     d += "\n";
   }
   return d;

@@ -2,8 +2,9 @@
 // A step as an ordered list of named stages, built once from the case (as Box2D v3 lists its
 // solver stages and LAMMPS orders its fix hooks): a stage the case does not call for is not in
 // the list, so no pass tests a flag for it. Each stage names its --profile row, the ledger
-// terms it books, and the key under which it saves and restores its own state; a checkpoint
-// is the collection of those keyed entries (run/checkpoint.hpp).
+// terms it books, the history columns it adds to its run's table, and the key under which it
+// saves and restores its own state; a checkpoint is the collection of those keyed entries
+// (run/checkpoint.hpp).
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -48,6 +49,12 @@ class StateIn {
   virtual bool exists(const std::string& name) const = 0;
 };
 
+// A history column a stage adds to its run's table: its name and its value at a history row.
+struct HistoryColumn {
+  std::string name;
+  std::function<double()> value;
+};
+
 struct Stage {
   std::string name;                        // its --profile row
   std::function<void(double dt)> run;
@@ -55,6 +62,7 @@ struct Stage {
   std::string key;                         // its checkpoint entries' prefix; empty: no state of its own
   std::function<void(StateOut&)> save;
   std::function<void(const StateIn&)> restore;
+  std::vector<HistoryColumn> columns{};    // absent with the stage, so a run records only what it simulates
 };
 
 class Stages {
@@ -86,7 +94,18 @@ class Stages {
       }
     in.prefix.clear();
   }
-  // One line per stage: "name [ledger terms] {key}", for the design notes and the tests.
+  // Every stage's history columns, in stage order, and their values now (appended to `row`).
+  std::vector<std::string> column_names() const {
+    std::vector<std::string> names;
+    for (const Stage& s : list_)
+      for (const HistoryColumn& c : s.columns) names.push_back(c.name);
+    return names;
+  }
+  void record(std::vector<double>& row) const {
+    for (const Stage& s : list_)
+      for (const HistoryColumn& c : s.columns) row.push_back(c.value());
+  }
+  // One line per stage: "name [ledger terms] {key} (columns)", for the design notes and the tests.
   std::string describe() const;
   const std::vector<Stage>& list() const { return list_; }
 

@@ -59,7 +59,7 @@ LoadStatistics load_statistics(const LoadSeries& s, double from, double to, doub
   return r;
 }
 
-io::Json to_json(const LoadStatistics& s) {
+io::Json to_json(const LoadStatistics& s, const std::string& filter) {
   io::Json j = io::Json::object();
   j["from_s"] = s.from;
   j["to_s"] = s.to;
@@ -68,7 +68,7 @@ io::Json to_json(const LoadStatistics& s) {
   j["force"] = interval_json(s.force, s.std);
   j["raw_peak_N"] = s.raw_peak;
   io::Json& f = j["filtered"];
-  f["filter"] = "centred moving average of |F| over horizon / ship speed";
+  f["filter"] = filter;
   f["width_s"] = s.filter_width;
   f["width_steps"] = s.filter_steps;
   f["peak_N"] = s.filtered_peak;

@@ -3,6 +3,7 @@
 // 95 % interval, the spread, the raw peak (the paper's measure) and the peak and exceedances of
 // the load after a low-pass filter as long as the time the hull takes to pass one horizon.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "io/json_writer.hpp"
@@ -39,6 +40,7 @@ struct LoadStatistics {
 
 // Statistics of the samples with from <= time <= to; filter_width in s (0: no filtering).
 LoadStatistics load_statistics(const LoadSeries& s, double from, double to, double filter_width);
-io::Json to_json(const LoadStatistics& s);
+// filter: what the filter is, in words, for summary.json.
+io::Json to_json(const LoadStatistics& s, const std::string& filter);
 
 }  // namespace periship::run

@@ -26,11 +26,21 @@ using V3 = ship::Vec3;
 // start of a thrust run), else the run's mean speed.
 double filter_speed(const ship::ShipSpec& s, double mean_speed) { return s.speed > 0.0 ? s.speed : mean_speed; }
 
-// The hull panels, their load filtered over one horizon at the case's ship speed (no filter
-// without a speed: the mean speed is known only at the end).
+// The load filters' width: output.load_filter, else one horizon at filter_speed.
+double filter_width(const scene::Scene& sc, double mean_speed) {
+  if (sc.output.load_filter > 0.0) return sc.output.load_filter;
+  return load_filter_width(sc.family.horizon_factor * finest_spacing(sc), filter_speed(*sc.ship, mean_speed));
+}
+const char* filter_basis(const scene::Scene& sc) {
+  return sc.output.load_filter > 0.0 ? "centred moving average of |F| over output.load_filter"
+                                     : "centred moving average of |F| over horizon / ship speed";
+}
+
+// The hull panels, their load filtered over filter_width (no filter without output.load_filter
+// or the case's speed: the mean speed is known only at the end).
 coupling::HullPanelOptions panel_options(const scene::Scene& sc, const Model& m) {
   coupling::HullPanelOptions o;
-  const double width = load_filter_width(sc.family.horizon_factor * finest_spacing(sc), filter_speed(*sc.ship, 0.0));
+  const double width = filter_width(sc, 0.0);
   if (m.time_step > 0.0) o.filter_steps = std::lround(width / m.time_step);
   return o;
 }
@@ -143,16 +153,17 @@ class CoupledRun final : public SteppedRun {
         window_(sc.analysis.from_x, sc.analysis.to_x) {
     hull_.keep_contacts(true);  // for the panels; the force pass is the same either way
     out_.define_history("ice_load", {"time_s", "force_x_N", "force_y_N", "force_z_N", "force_N", "contact_points"});  // kLoad*
-    out_.define_history("coupled", {"time_s", "ship_x_m", "ship_speed_m_per_s", "thrust_N", "resistance_N", "torque_x_N_m",
-                                    "torque_y_N_m", "torque_z_N_m", "max_penetration_m", "ice_kinetic_J", "elastic_J",
-                                    "contact_J", "water_potential_J", "ship_kinetic_J", "energy_residual_J",
-                                    "momentum_error_kg_m_per_s", "broken_bond_fraction", "ice_mean_velocity_x_m_per_s",
-                                    "awake_fraction",
-                                    // The ice's impulse balance: its momentum, the hull's impulse on it so far,
-                                    // and the water's force now (sum it by the trapezoid rule over every step).
-                                    "ice_momentum_x_kg_m_per_s", "ice_momentum_y_kg_m_per_s", "ice_momentum_z_kg_m_per_s",
-                                    "ice_contact_impulse_x_N_s", "ice_contact_impulse_y_N_s", "ice_contact_impulse_z_N_s",
-                                    "water_force_x_N", "water_force_y_N", "water_force_z_N"});
+    // The run's own columns, then its stages' (contact and water energies, the water's force,
+    // the awake fraction: peri::Stage::columns). The ice's momentum and the hull's impulse on it
+    // so far, with the water's force, give its impulse balance (trapezoid sums over every step).
+    std::vector<std::string> columns{"time_s", "ship_x_m", "ship_speed_m_per_s", "thrust_N", "resistance_N",
+                                     "torque_x_N_m", "torque_y_N_m", "torque_z_N_m", "max_penetration_m",
+                                     "ice_kinetic_J", "elastic_J", "ship_kinetic_J", "energy_residual_J",
+                                     "momentum_error_kg_m_per_s", "broken_bond_fraction", "ice_mean_velocity_x_m_per_s",
+                                     "ice_momentum_x_kg_m_per_s", "ice_momentum_y_kg_m_per_s", "ice_momentum_z_kg_m_per_s",
+                                     "ice_contact_impulse_x_N_s", "ice_contact_impulse_y_N_s", "ice_contact_impulse_z_N_s"};
+    for (std::string& c : coupled_.stages().column_names()) columns.push_back(std::move(c));
+    out_.define_history("coupled", columns);
     for (const double v : m.solid.points.volume) ice_mass_ += m.solid.material.density * v;
     std::cerr << "periship: coupled: ship " << derived_.triangles << " triangles, mass " << derived_.mass << " kg, "
               << hull_.triangles_per_cell_max() << " triangles per contact cell at most, dt = " << m.time_step << " s, "
@@ -240,14 +251,14 @@ class CoupledRun final : public SteppedRun {
     const peri::Solid& ice = m_.solid;
     const V3 ice_momentum = vec(l.ice_momentum), ice_impulse = vec(l.ice_contact_impulse);
     const V3 drift = ice_momentum + vec(l.ship_momentum) - vec(l.initial_momentum) - ice_impulse - vec(l.ship_contact_impulse);
-    out_.append_history("coupled", std::vector<double>{
+    std::vector<double> row{
         coupled_.time(), vessel_.body().hull_pose().translation.x(), vessel_.surge_speed(), vessel_.last_thrust(),
         vessel_.last_resistance(), r.on_ship.torque.x(), r.on_ship.torque.y(), r.on_ship.torque.z(), r.max_penetration,
-        l.ice_kinetic, l.elastic, l.ice_contact + l.hull_contact, l.water_potential, l.ship_kinetic, l.residual(),
-        drift.norm(), peri::broken_bond_fraction(ice.bonds, ice.initial_bonds), ice_momentum.x() / ice_mass_,
-        sleeping_ ? sleeping_->awake_fraction() : 1.0, ice_momentum.x(), ice_momentum.y(), ice_momentum.z(),
-        ice_impulse.x(), ice_impulse.y(), ice_impulse.z(), coupled_.water_force().x(),
-        coupled_.water_force().y(), coupled_.water_force().z()});
+        l.ice_kinetic, l.elastic, l.ship_kinetic, l.residual(), drift.norm(),
+        peri::broken_bond_fraction(ice.bonds, ice.initial_bonds), ice_momentum.x() / ice_mass_, ice_momentum.x(),
+        ice_momentum.y(), ice_momentum.z(), ice_impulse.x(), ice_impulse.y(), ice_impulse.z()};
+    coupled_.stages().record(row);
+    out_.append_history("coupled", row);
   }
 
   const scene::Scene& sc_;
@@ -283,16 +294,16 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   summary["ice_load_threshold_N"] = threshold;
   summary["ice_load_events"] = numerics::upcrossings(series.force, threshold);
   // The load's statistics: the whole run and the part after the ship's ramp; the filter spans
-  // one horizon at the ship's speed (run/load_statistics.hpp).
+  // output.load_filter or one horizon at the ship's speed (run/load_statistics.hpp).
   {
     const double t_end = coupled_.time();
     const double speed = t_end > 0.0 ? std::abs(vessel_.body().hull_pose().translation.x() - spec_.start_x) / t_end : 0.0;
-    const double width = load_filter_width(sc_.family.horizon_factor * finest_spacing(sc_), filter_speed(spec_, speed));
+    const double width = filter_width(sc_, speed);
     io::Json& stats = summary["ice_load_statistics"];
     stats["mean_ship_speed_m_per_s"] = speed;
     stats["filter_speed_m_per_s"] = filter_speed(spec_, speed);
-    stats["whole_run"] = to_json(load_statistics(series, 0.0, t_end, width));
-    stats["after_ramp"] = to_json(load_statistics(series, spec_.ramp_time, t_end, width));
+    stats["whole_run"] = to_json(load_statistics(series, 0.0, t_end, width), filter_basis(sc_));
+    stats["after_ramp"] = to_json(load_statistics(series, spec_.ramp_time, t_end, width), filter_basis(sc_));
   }
   // The pressure-area curve: per nominal panel area A the largest force on any panel over the
   // run, its nominal pressure F / A, the largest pressure over a panel's own hull area, and the

@@ -15,6 +15,7 @@
 namespace periship::run {
 namespace {
 
+// The run's own columns; the stages' (peri::Stage::columns) follow them.
 std::vector<std::string> history_columns(const Model& m, const LoadAnalysis& analysis) {
   std::vector<std::string> cols{"time_s"};
   for (const auto& bc : m.conditions)
@@ -23,8 +24,6 @@ std::vector<std::string> history_columns(const Model& m, const LoadAnalysis& ana
   for (const auto& c : analysis.columns()) cols.push_back(c);
   cols.push_back("kinetic_J");
   cols.push_back("elastic_J");
-  if (m.water) cols.push_back("water_potential_J");
-  if (m.ice_contact) cols.push_back("contact_J");
   cols.push_back("broken_bond_fraction");
   return cols;
 }
@@ -32,15 +31,17 @@ std::vector<std::string> history_columns(const Model& m, const LoadAnalysis& ana
 class IceRun final : public SteppedRun {
  public:
   IceRun(const scene::Scene& sc, Model& m, io::ResultsFile& out) : sc_(sc), m_(m), out_(out), analysis_(sc, m), verlet_(m.solid, m.conditions) {
-    out_.define_history("loads", history_columns(m_, analysis_));
     // The force stages after the bond forces; those the scene does not call for are not added.
-    if (m_.ice_contact) verlet_.add_force_stage(coupling::ice_contact_stage(m_.solid, *m_.ice_contact));
-    if (m_.water && m_.water->any()) verlet_.add_force_stage(coupling::water_stage(m_.solid, *m_.water, nullptr));
+    if (m_.ice_contact) verlet_.add_force_stage(coupling::ice_contact_stage(m_.solid, *m_.ice_contact, ledger_));
+    if (m_.water && m_.water->any()) verlet_.add_force_stage(coupling::water_stage(m_.solid, *m_.water, ledger_, nullptr));
     stages_ = verlet_.stages();
     // The work of the boundary conditions and the water drag, over every step.
     stages_.add({"ledger", [this](double dt) { ledger_.add_boundary_step(dt, power_now(), constrained_kinetic()); },
                  {"boundary_work"}, "ledger", [this](peri::StateOut& o) { ledger_.save(o); },
                  [this](const peri::StateIn& in) { ledger_.restore(in); }});
+    std::vector<std::string> columns = history_columns(m_, analysis_);
+    for (std::string& c : stages_.column_names()) columns.push_back(std::move(c));
+    out_.define_history("loads", columns);
   }
 
   std::vector<std::string> history_tables() const override { return {"loads"}; }
@@ -84,9 +85,8 @@ class IceRun final : public SteppedRun {
     for (const double v : analysis_.sample(m_, verlet_.reactions(), now)) row.push_back(v);
     row.push_back(l.ice_kinetic);
     row.push_back(l.elastic);
-    if (m_.water) row.push_back(l.water_potential);
-    if (m_.ice_contact) row.push_back(l.ice_contact);
     row.push_back(now.broken_fraction);
+    stages_.record(row);
     out_.append_history("loads", row);
     last_growth_ = l.residual();
     return {last_growth_, l.work_magnitude, l.initial_energy};

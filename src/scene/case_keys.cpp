@@ -331,6 +331,13 @@ void output(KeyVisitor& io, Scene& sc) {
   if (io.given(every, o.checkpoint_every > 0)) io.integer(every, o.checkpoint_every, 0, 0, kMaxSteps);
   if (Section* s = io.reading(); s && o.checkpoint_every > 0 && sc.solver.method == Method::Adr)
     throw s->error("checkpoint_every", "an ADR relaxation is short and is not checkpointed; leave checkpoint_every out");
+  // Written only when set, as checkpoint_every is, so the resolved cases of runs without it stay as they were.
+  const Key filter{"load_filter",
+                   "width of the centred moving average over the ice load (its filtered peak and exceedances in "
+                   "`summary.json`) and over each hull panel's force; one width for runs of different spacings "
+                   "compares them alike. Coupled runs only",
+                   "the time the ship takes to sail one horizon"};
+  if (io.given(filter, o.load_filter > 0.0)) io.quantity(filter, o.load_filter, D::Time, std::nullopt, Range::positive());
 }
 
 void analysis(KeyVisitor& io, Scene& sc) {

@@ -148,6 +148,8 @@ void check_sections(Section& root, const Scene& sc) {
   if (sc.bodies.empty() && !sc.ship) throw root.error("bodies", "a case needs at least one body (or a ship)");
   if (sc.analysis.kind == AnalysisKind::Resistance && (!sc.ship || sc.bodies.empty()))
     throw root.child("analysis").error("kind", "a resistance analysis measures a ship among ice: the case needs a ship: section and an ice body");
+  if (sc.output.load_filter > 0.0 && (!sc.ship || sc.bodies.empty()))
+    throw root.child("output").error("load_filter", "only a ship among ice has an ice load to filter; leave load_filter out");
   const SolverSpec& sv = sc.solver;
   Section s = root.child("solver");
   // The step is known now when given, or for a ship alone (10 ms); otherwise once the model

@@ -100,6 +100,9 @@ struct OutputSpec {
   // also set, either one triggers. Unlike the wall clock, it checkpoints at the same steps on
   // every machine.
   std::int64_t checkpoint_every = 0;
+  // Width of the moving average over the ice load and each hull panel's force, s; 0: the time
+  // the hull takes to pass one horizon at the ship's speed (run/load_statistics.hpp).
+  double load_filter = 0.0;
 };
 
 struct AnalysisSpec {

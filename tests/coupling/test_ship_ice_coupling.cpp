@@ -189,7 +189,7 @@ TEST(ShipIceCoupling, TheSubstepIsTheOrderedListOfTheStagesTheSceneCallsFor) {
             "ship half kick [ice_contact_impulse, ship_contact_impulse]\n"
             "ship (Bullet) [propulsion_work] {ship}\n"
             "bonds {bonds}\n"
-            "ship-ice contact {hull_contact}\n"
+            "ship-ice contact {hull_contact} (hull_contact_J)\n"
             "integration\n"
             "ship half kick [ice_contact_impulse, ship_contact_impulse]\n"
             "ledger [driven_work, drag_work] {ledger}\n");

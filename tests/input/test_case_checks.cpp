@@ -269,3 +269,15 @@ TEST(CaseChecks, CheckpointEveryIsAWholeNumberOfStepsFromZero) {
   EXPECT_EQ(scene::read_scene_string(with("250"), "case.yaml", {}).output.checkpoint_every, 250);
   EXPECT_EQ(scene::read_scene_string(kBoxes, "case.yaml", {}).output.checkpoint_every, 0);
 }
+
+TEST(CaseChecks, LoadFilterIsAPositiveTimeForAShipAmongIce) {
+  std::string e = read_error(kCoupled, {"output.load_filter=-0.1 s"});
+  EXPECT_TRUE(has(e, "--set output.load_filter=-0.1 s: key 'output.load_filter'")) << e;
+  e = read_error(kCoupled, {"output.load_filter=0.2 m"});  // a length is not a time
+  EXPECT_TRUE(has(e, "key 'output.load_filter'")) << e;
+  e = read_error(kBoxes, {"output.load_filter=0.2 s"});
+  EXPECT_TRUE(has(e, "key 'output.load_filter': only a ship among ice has an ice load to filter")) << e;
+  // Accepted and read as given; absent: 0, the horizon's time.
+  EXPECT_EQ(scene::read_scene_string(kCoupled, "case.yaml", {"output.load_filter=250 ms"}).output.load_filter, 0.25);
+  EXPECT_EQ(scene::read_scene_string(kCoupled, "case.yaml", {}).output.load_filter, 0.0);
+}

@@ -45,7 +45,9 @@ inline ImpulseBalance impulse_balance(const H5Contents& h5, double dt) {
   const char* axis[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
     const auto p = history_column(h5, "coupled", std::string("ice_momentum_") + axis[a] + "_kg_m_per_s");
-    const auto w = history_column(h5, "coupled", std::string("water_force_") + axis[a] + "_N");
+    // A run without water has no water stage, hence no water-force columns: the force is zero.
+    auto w = history_column(h5, "coupled", std::string("water_force_") + axis[a] + "_N");
+    if (w.empty()) w.assign(rows, 0.0);
     const auto f = history_column(h5, "ice_load", std::string("force_") + axis[a] + "_N");
     const auto j = history_column(h5, "coupled", std::string("ice_contact_impulse_") + axis[a] + "_N_s");
     if (p.size() != rows || w.size() != rows || f.size() != rows || j.size() != rows) return ImpulseBalance{};

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "run/load_statistics.hpp"
@@ -87,15 +89,35 @@ TEST(LoadStatistics, ARunsSummaryCarriesThemFromItsOwnHistory) {
   const double speed = summary_value(out, "ice_load_statistics.mean_ship_speed_m_per_s");
   const double t_end = summary_value(out, "sim_time_s");
   EXPECT_TRUE(near_rel(speed, 1.5 * (t_end - 0.15) / t_end, 1e-9));
-  // The filter: horizon 3.015 x 0.25 m over the case's speed, 1.5 m/s, to within one step (the
-  // width is an odd step count); the hull panels' filter spans the same within one block.
+  // The filter: horizon 3.015 x 0.25 m over the case's speed, 1.5 m/s, to within 1.5 steps (the
+  // width is rounded to steps, then made odd); the hull panels' filter spans the same within one block.
   const double dt = summary_value(out, "time_step_s");
   EXPECT_EQ(summary_value(out, "ice_load_statistics.filter_speed_m_per_s"), 1.5);
-  EXPECT_NEAR(summary_value(out, w + "filtered.width_s"), 3.015 * 0.25 / 1.5, 1.01 * dt);
+  EXPECT_NEAR(summary_value(out, w + "filtered.width_s"), 3.015 * 0.25 / 1.5, 1.51 * dt);
   const double panel_width = summary_value(out, "hull_pressure_area.filter_width_s");
   EXPECT_NEAR(panel_width, 3.015 * 0.25 / 1.5, 3.015 * 0.25 / 1.5 / 8 + dt);
   EXPECT_LE(summary_value(out, "hull_pressure_area.filtered_peak_force_N"), summary_value(out, "hull_pressure_area.peak_force_N"));
   EXPECT_GE(summary_value(out, a + "from_s"), 0.3);
   EXPECT_LT(summary_value(out, a + "from_s"), 0.3 + 1.01 * dt);
   EXPECT_LT(summary_value(out, a + "samples"), summary_value(out, w + "samples"));
+}
+
+// output.load_filter fixes the width for both filters, whatever the spacing and speed: to within
+// 1.5 steps for the load (rounded to a step count, then made odd), within one block (an eighth)
+// for the panels.
+TEST(LoadStatistics, AGivenFilterWidthOverridesTheHorizonsTime) {
+  using namespace periship::test;
+  const auto out = fresh_dir("load_filter");
+  const Outcome o = run_periship("run " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + out.string() +
+                                 " --quiet --set solver.end_time=0.4 --set output.load_filter=0.2s");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const double dt = summary_value(out, "time_step_s");
+  EXPECT_NEAR(summary_value(out, "ice_load_statistics.whole_run.filtered.width_s"), 0.2, 1.51 * dt);
+  EXPECT_NEAR(summary_value(out, "ice_load_statistics.after_ramp.filtered.width_s"), 0.2, 1.51 * dt);
+  EXPECT_NEAR(summary_value(out, "hull_pressure_area.filter_width_s"), 0.2, 0.2 / 8 + dt);
+  EXPECT_NE(summary_text(out).find("over output.load_filter"), std::string::npos);
+  // The resolved case keeps it (the run's identity on --resume), in SI units to 17 digits.
+  std::ifstream resolved(out / "case.resolved.yaml");
+  const std::string text((std::istreambuf_iterator<char>(resolved)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("load_filter: 0.2000"), std::string::npos) << text;
 }
