@@ -67,8 +67,22 @@ target_link_libraries(periship_core PUBLIC OpenMP::OpenMP_CXX yaml-cpp ${HDF5_C_
 file(GLOB_RECURSE PERISHIP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/run/*.cpp ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM PERISHIP_APP_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 add_library(periship_app STATIC ${PERISHIP_APP_SOURCES})
-target_link_libraries(periship_app PUBLIC periship_core)
+# CLI11 (header-only) reads the command line, in cli/command_line.cpp alone.
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(periship_app PUBLIC periship_core PRIVATE CLI11::CLI11)
+# `periship --version`: the project's version and the commit the build folder was configured at
+# ("unknown" outside a git checkout or without git).
+set(PERISHIP_COMMIT unknown)
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  RESULT_VARIABLE git_result OUTPUT_VARIABLE git_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(git_result EQUAL 0)
+    set(PERISHIP_COMMIT ${git_commit})
+  endif()
+endif()
 add_executable(periship src/cli/main.cpp)
+target_compile_definitions(periship PRIVATE PERISHIP_VERSION="${PROJECT_VERSION}" PERISHIP_COMMIT="${PERISHIP_COMMIT}")
 target_link_libraries(periship PRIVATE periship_app)
 
 if(PERISHIP_BUILD_TESTS)

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages periship needs, only those missing (no downloads beyond apt).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libomp-dev libyaml-cpp-dev libhdf5-dev libeigen3-dev
-          libbullet-dev libbullet-extras-dev libcgal-dev libgtest-dev googletest libbenchmark-dev
+          libbullet-dev libbullet-extras-dev libcgal-dev libcli11-dev libgtest-dev googletest libbenchmark-dev
           python3-matplotlib python3-h5py python3-numpy python3-yaml openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
