@@ -24,6 +24,7 @@ endif()
 # Dependencies: Debian 12 packages only (see README). Nothing is downloaded.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -62,6 +63,8 @@ target_include_directories(periship_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_I
 target_compile_options(periship_core PUBLIC ${PERISHIP_FLAGS})
 target_link_libraries(periship_core PUBLIC OpenMP::OpenMP_CXX yaml-cpp ${HDF5_C_LIBRARIES}
                       Eigen3::Eigen PkgConfig::BULLET periship_voronoi)
+# Header-only (io/json.hpp); public: run/'s headers pass the summary as io::Json.
+target_link_libraries(periship_core PUBLIC nlohmann_json::nlohmann_json)
 
 # The command line's logic is a library too, so the tests can drive a run without a process.
 file(GLOB_RECURSE PERISHIP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/run/*.cpp ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

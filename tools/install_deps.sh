@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages periship needs, only those missing (no downloads beyond apt).
 set -euo pipefail
-packages=(build-essential cmake pkg-config libomp-dev libyaml-cpp-dev libhdf5-dev libeigen3-dev
+packages=(build-essential cmake pkg-config libomp-dev libyaml-cpp-dev nlohmann-json3-dev libhdf5-dev libeigen3-dev
           libbullet-dev libbullet-extras-dev libcgal-dev libgtest-dev googletest libbenchmark-dev
           python3-matplotlib python3-h5py python3-numpy python3-yaml openmpi-bin)
 missing=()

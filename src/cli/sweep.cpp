@@ -12,10 +12,10 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <yaml-cpp/yaml.h>
 
 #include "run/run_case.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
+#include "io/text_file.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene.hpp"
 
@@ -102,12 +102,27 @@ bool wait_for(Ready ready, double seconds) {
   return ready();
 }
 
-std::string figure(const YAML::Node& s, const std::string& key, const std::string& sub = "") {
-  // No `n = n[sub]`: assigning a YAML::Node writes into the node it refers to.
-  const YAML::Node n = s[key];
-  if (!n) return "";
-  const YAML::Node m = sub.empty() ? n : n[sub];
-  return m && m.IsScalar() ? m.as<std::string>() : "";
+// s[key], or s[key][sub]; nullptr when absent.
+const io::Json* member(const io::Json& s, const std::string& key, const std::string& sub = "") {
+  const auto n = s.find(key);  // end() on a value that is not an object
+  if (n == s.end()) return nullptr;
+  if (sub.empty()) return &*n;
+  const auto m = n->find(sub);
+  return m == n->end() ? nullptr : &*m;
+}
+
+// A figure as the table shows it: a number or flag in the summary's own text, a string as it
+// is; empty when absent, null (a NaN) or not a single value.
+std::string figure(const io::Json& s, const std::string& key, const std::string& sub = "") {
+  const io::Json* m = member(s, key, sub);
+  if (!m || m->is_null() || m->is_structured()) return "";
+  return m->is_string() ? m->get<std::string>() : m->dump();
+}
+
+// A number of a summary; NaN when absent or not a number.
+double number(const io::Json& s, const std::string& key, const std::string& sub) {
+  const io::Json* m = member(s, key, sub);
+  return m && m->is_number() ? m->get<double>() : NAN;
 }
 
 std::string csv_field(const std::string& s) {
@@ -226,19 +241,17 @@ int run_sweep(const SweepOptions& o) {
          "ice_force_peak_N,ice_force_peak_x_N,ice_force_mean_N,ice_force_mean_x_N,ice_load_events";
   if (!o.labelled.empty()) csv += ",peak_vs_reference,mean_vs_reference";
   csv += "\n";
+  // A variant's summary; an empty object for a variant that failed or wrote none.
   auto load_summary = [](const Variant& v) {
-    YAML::Node s;
-    if (v.exit_code == 0 && fs::exists(v.dir / "summary.json")) s = YAML::LoadFile((v.dir / "summary.json").string());
-    return s;
+    if (v.exit_code != 0 || !fs::exists(v.dir / "summary.json")) return io::Json::object();
+    return io::Json::parse(io::read_text_file(v.dir / "summary.json"));
   };
-  auto number = [](const std::string& text) { return text.empty() ? NAN : std::stod(text); };
   // Each group's reference figures (its first variant), for the relative deviations.
   std::map<std::string, std::pair<double, double>> reference_peak_mean;
   for (const auto& v : variants) {
     if (o.labelled.empty() || reference_peak_mean.count(v.group)) continue;
-    const YAML::Node r = load_summary(v);
-    reference_peak_mean[v.group] = {r ? number(figure(r, "ice_force_peak_N", "total")) : NAN,
-                                    r ? number(figure(r, "ice_force_mean_N", "total")) : NAN};
+    const io::Json r = load_summary(v);
+    reference_peak_mean[v.group] = {number(r, "ice_force_peak_N", "total"), number(r, "ice_force_mean_N", "total")};
   }
   bool all_ok = true;
   for (const auto& v : variants) {
@@ -246,15 +259,15 @@ int run_sweep(const SweepOptions& o) {
     for (const auto& value : v.values) csv.append(",").append(csv_field(value));
     if (grouped) csv.append(",").append(csv_field(v.group));
     csv.append(",").append(std::to_string(v.exit_code));
-    const YAML::Node s = load_summary(v);
+    const io::Json s = load_summary(v);
     for (const auto& [k, sub] : std::vector<std::pair<std::string, std::string>>{
              {"points", ""}, {"steps", ""}, {"sim_time_s", ""}, {"wall_time_s", ""}, {"cpu_time_s", ""}, {"bond_updates_per_s", ""},
              {"damage_fraction", ""}, {"ice_force_peak_N", "total"}, {"ice_force_peak_N", "x"},
              {"ice_force_mean_N", "total"}, {"ice_force_mean_N", "x"}, {"ice_load_events", ""}})
-      csv.append(",").append(s ? figure(s, k, sub) : std::string());
+      csv.append(",").append(figure(s, k, sub));
     if (!o.labelled.empty()) {
-      const double peak = s ? number(figure(s, "ice_force_peak_N", "total")) : NAN;
-      const double mean = s ? number(figure(s, "ice_force_mean_N", "total")) : NAN;
+      const double peak = number(s, "ice_force_peak_N", "total");
+      const double mean = number(s, "ice_force_mean_N", "total");
       char rel[64];
       const auto [ref_peak, ref_mean] = reference_peak_mean.at(v.group);
       std::snprintf(rel, sizeof rel, ",%.6g,%.6g", peak / ref_peak - 1.0, mean / ref_mean - 1.0);

@@ -1,6 +1,6 @@
 #include "io/xdmf_writer.hpp"
 
-#include "io/json_writer.hpp"
+#include "io/text_file.hpp"
 
 #include <charconv>
 

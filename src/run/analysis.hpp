@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "run/model.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "scene/scene.hpp"
 
 namespace periship::run {

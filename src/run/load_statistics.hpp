@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "numerics/time_series.hpp"
 
 namespace periship::run {

@@ -2,7 +2,7 @@
 // summary.json "memory": bytes per point of the simulation state (points, bonds, contact
 // list) and of the whole process at its peak (the target: at most 1 KB per point with bonds).
 #include "run/model.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 
 namespace periship::run {
 

@@ -3,7 +3,7 @@
 // ("profile": per stage, seconds and share of the run's wall time).
 #include <cstdint>
 
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "peri/stage_profile.hpp"
 
 namespace periship::run {

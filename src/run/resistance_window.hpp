@@ -13,7 +13,7 @@
 #include <array>
 #include <vector>
 
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "ship/resistance.hpp"
 
 namespace periship::run {

@@ -2,7 +2,7 @@
 // The realised rubble fields in summary.json: concentration, mean area and the floe-area
 // distribution, measured from the points, beside their targets.
 #include "run/model.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 
 namespace periship::run {
 

@@ -16,7 +16,8 @@
 #include "run/run_loop.hpp"
 #include "run/snapshot.hpp"
 #include "run/run_ship.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
+#include "io/text_file.hpp"
 #include "io/results_file.hpp"
 #include "peri/adr.hpp"
 #include "scene/input_error.hpp"
@@ -169,7 +170,7 @@ int run_case(const RunOptions& o) {
       out.close();
     }
     if (cont.from) summary["resumed_at_step"] = cont.at.step;
-    io::write_text_file_atomically(o.out_dir / "summary.json", summary.dump(2) + "\n");
+    io::write_text_file_atomically(o.out_dir / "summary.json", io::json_file_text(summary));
     fs::remove(cont.checkpoint);  // the run is complete: nothing left to resume
     std::cerr << "periship: results in " << o.out_dir.string() << "\n";
     return 0;

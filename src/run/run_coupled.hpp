@@ -7,7 +7,7 @@
 #include "run/model.hpp"
 #include "coupling/hull_contact.hpp"
 #include "run/run_case.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "io/results_file.hpp"
 
 namespace periship::run {

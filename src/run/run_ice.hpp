@@ -6,7 +6,7 @@
 #include "run/checkpoint.hpp"
 #include "run/model.hpp"
 #include "run/run_case.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "io/results_file.hpp"
 
 namespace periship::run {

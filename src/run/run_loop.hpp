@@ -13,7 +13,7 @@
 #include "run/checkpoint.hpp"
 #include "run/model.hpp"
 #include "run/run_case.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "io/results_file.hpp"
 #include "io/state_archive.hpp"
 #include "peri/stage.hpp"

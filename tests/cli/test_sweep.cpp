@@ -63,11 +63,11 @@ TEST(Sweep, RunsEveryVariantAndTabulatesWhatADirectRunGives) {
   const Outcome d = run_periship("run " + base + " --out " + direct.string() + " --quiet --threads 1 --set solver.end_time=0.9" +
                                  " --set ship.speed=1.0 --set material.failure=none");
   ASSERT_EQ(d.exit_code, 0) << d.output;
-  const YAML::Node s = YAML::LoadFile((direct / "summary.json").string());
+  const periship::io::Json s = summary_json(direct);
   const std::size_t peak_column =
       static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), "ice_force_peak_N") - rows[0].begin());
   ASSERT_LT(peak_column, rows[0].size());
-  EXPECT_EQ(std::stod(rows[4][peak_column]), s["ice_force_peak_N"]["total"].as<double>());
+  EXPECT_EQ(std::stod(rows[4][peak_column]), s.at("ice_force_peak_N").at("total").get<double>());
   EXPECT_GT(std::stod(rows[4][peak_column]), 0.0);
   EXPECT_TRUE(fs::exists(out / "v000" / "summary.json"));
   EXPECT_TRUE(fs::exists(out / "v003.log"));

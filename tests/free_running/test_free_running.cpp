@@ -60,7 +60,8 @@ TEST(FreeRunning, IceResistanceMatchesThePrescribedSpeedRun) {
   o = run(free, " --set ship.thrust=" + number(thrust) + " --set ship.speed=" + number(v_start) +
                     " --set solver.end_time=" + end_time(v_start, 1.05));
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  ASSERT_NE(summary_text(free).find("\"window_complete\": true"), std::string::npos) << summary_text(free);
+  ASSERT_TRUE(summary_json(free).value(periship::io::Json::json_pointer("/resistance/window_complete"), false))
+      << summary_text(free);
   const double v = summary_value(free, "window_mean_speed_m_per_s");
   const double r_ice = summary_value(free, "ice_resistance_N");
   // Steady: |(m + a_x) dV/dt| / R_ice was 4.5, 12.9 and 17.4 % on rounding-level variants of the

@@ -10,6 +10,7 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "io/json.hpp"
 #include "temp_files.hpp"
 
 namespace periship::test {
@@ -53,21 +54,39 @@ inline std::string summary_text(const std::filesystem::path& dir) {
   return ss.str();
 }
 
-// Reads one number from summary.json by its key, or by a dotted path ("ice_force_peak_N.total":
-// the first "total" after "ice_force_peak_N"); NaN if absent.
+// DIR/summary.json parsed; null when it is absent or not JSON.
+inline io::Json summary_json(const std::filesystem::path& dir) {
+  return io::Json::parse(summary_text(dir), nullptr, /*allow_exceptions=*/false);
+}
+
+// The first member named `key` in `j` at any depth, in the order of the file (depth first);
+// nullptr if none.
+inline const io::Json* first_member(const io::Json& j, const std::string& key) {
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) {
+      if (k == key) return &v;
+      if (const io::Json* in = first_member(v, key)) return in;
+    }
+  } else if (j.is_array()) {
+    for (const auto& v : j)
+      if (const io::Json* in = first_member(v, key)) return in;
+  }
+  return nullptr;
+}
+
+// One number from summary.json by its key, or by a dotted path ("ice_force_peak_N.total": the
+// first "total" inside the first "ice_force_peak_N"), each part found at any depth below the
+// one before; NaN if absent, null or not a number.
 inline double summary_value(const std::filesystem::path& dir, const std::string& key) {
-  const std::string text = summary_text(dir);
-  std::size_t at = 0, from = 0;
-  std::string part;
+  const io::Json summary = summary_json(dir);
+  const io::Json* at = &summary;
   for (std::size_t start = 0; start <= key.size();) {
     const std::size_t dot = std::min(key.find('.', start), key.size());
-    part = key.substr(start, dot - start);
-    at = text.find("\"" + part + "\":", from);
-    if (at == std::string::npos) return NAN;
-    from = at + part.size() + 3;
+    at = first_member(*at, key.substr(start, dot - start));
+    if (!at) return NAN;
     start = dot + 1;
   }
-  return std::stod(text.substr(from));
+  return at->is_number() ? at->get<double>() : NAN;
 }
 
 inline std::string source_path(const std::string& rel) { return std::string(PERISHIP_SOURCE_DIR) + "/" + rel; }

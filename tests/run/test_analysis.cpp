@@ -22,12 +22,10 @@ using scene::AnalysisKind;
 
 namespace {
 
-// A number of a summary by key, from its one-line text ("key":value).
+// A number of a summary by key; NaN if absent or not a number.
 double number(const io::Json& summary, const std::string& key) {
-  const std::string text = summary.dump(-1), tag = "\"" + key + "\":";
-  const std::size_t at = text.find(tag);
-  if (at == std::string::npos) return NAN;
-  return std::stod(text.substr(at + tag.size()));
+  const auto it = summary.find(key);
+  return it != summary.end() && it->is_number() ? it->get<double>() : NAN;
 }
 
 // A column of points 2 x 2 x 10 (spacing 0.01 m, z from 0 to 0.1 m), its bottom layer fixed
@@ -191,7 +189,7 @@ TEST(LoadAnalysis, ItsStateRestoresTheSameFiguresAndAWrongLengthIsRefused) {
   io::Json a = io::Json::object(), b = io::Json::object();
   whole.summarise(a);
   resumed.summarise(b);
-  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_EQ(a.dump(), b.dump());  // as text: a NaN (null) equals itself there
   EXPECT_THROW(resumed.restore(std::vector<double>(3, 0.0)), std::runtime_error);
   // Negative control: without the restore, the resumed figures miss the peak.
   LoadAnalysis cold(sc, n);
@@ -209,7 +207,7 @@ TEST(LoadAnalysis, NoLoadedRegionNoFigures) {
   EXPECT_TRUE(a.sample(m, {{0, 0, 1}, {0, 0, 1}}, LoadAnalysis::Measures{}).empty());
   io::Json s = io::Json::object();
   a.summarise(s);
-  EXPECT_EQ(s.dump(-1), "{}");
+  EXPECT_EQ(s, io::Json::object());
 }
 
 namespace {

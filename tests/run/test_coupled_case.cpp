@@ -2,7 +2,6 @@
 // rubble field, where the ice's momentum must be the hull's impulse plus the water's, and the
 // exchange case, where the Wigley stem splits the floe it strikes.
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -74,16 +73,16 @@ TEST(CoupledCase, TheWigleyStemSplitsTheFloeAtItsFirstStrikeAndPassesBetweenTheH
   const H5Contents h5 = run_bow_case(out, "");
   expect_all_finite(h5);
   // Prescribed, whatever the ice does: the speed is U itself past the ramp (measured exact);
-  // 1e-9 allows summary.json's 17 digits and the ramp's rounding.
+  // 1e-9 allows the ramp's rounding.
   EXPECT_TRUE(near_rel(summary_value(out, "ship.final_speed_m_per_s"), 1.0, 1e-9));
   // The floe's 603 kg m/s (0.34 m/s) at 3 s is the hull's 815 N s less the water's 211 N s.
   const ImpulseBalance b = impulse_balance(h5, summary_value(out, "time_step_s"));
   ASSERT_GT(b.rows, 10000u);
   // Measured 3.1e-12, 2.2e-13, 3.4e-13 kg m/s against a gross 1,629 N s (1.9e-15): round-off; 1e-12.
   for (int a = 0; a < 3; ++a) EXPECT_LE(b.worst[a], 1e-12 * b.scale) << "axis " << a;
-  const YAML::Node ledger = YAML::LoadFile((out / "summary.json").string())["ledger"];
+  const periship::io::Json ledger = summary_json(out).at("ledger");
   // The summary's figure is that sum (the ship is driven: no momentum of its own).
-  EXPECT_TRUE(near_rel(ledger["momentum_kg_m_per_s"][0].as<double>(), b.contact[0] + b.water[0], 1e-12));
+  EXPECT_TRUE(near_rel(ledger.at("momentum_kg_m_per_s").at(0).get<double>(), b.contact[0] + b.water[0], 1e-12));
   // Why 0.34 m/s and not the bow's 1 m/s: the first strike (18 ms) breaks bonds as it loads the
   // floe, the load stops growing at 67 kN, and the floe leaves at 0.36 m/s (an unbreakable one
   // at 1.97 m/s: the next test). Measured 16.0 % of the bonds broken by its end (15.9 % at half

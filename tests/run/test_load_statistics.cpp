@@ -83,7 +83,7 @@ TEST(LoadStatistics, ARunsSummaryCarriesThemFromItsOwnHistory) {
   EXPECT_GT(summary_value(out, w + "force_x.ci95_half_width_N"), 0.0);
   EXPECT_LE(summary_value(out, w + "filtered.peak_N"), summary_value(out, w + "raw_peak_N"));
   // The case ramps 1.5 m/s over 0.3 s: the ship covers 1.5 (t - 0.15) m by t (the ramp's
-  // closed form); 1e-9 allows summary.json's digits and the rounding of the ship's travel.
+  // closed form); 1e-9 allows the rounding of the ship's travel.
   const double speed = summary_value(out, "ice_load_statistics.mean_ship_speed_m_per_s");
   const double t_end = summary_value(out, "sim_time_s");
   EXPECT_TRUE(near_rel(speed, 1.5 * (t_end - 0.15) / t_end, 1e-9));

@@ -10,32 +10,29 @@
 
 using namespace periship::test;
 
+namespace {
+// The "seconds" of a stage's row in summary.json's profile; NaN if the row is absent.
+double stage_seconds(const periship::io::Json& summary, const std::string& stage) {
+  const auto profile = summary.find("profile");
+  if (profile == summary.end() || !profile->contains(stage)) return NAN;
+  return profile->at(stage).at("seconds").get<double>();
+}
+const char* const kCoupledStages[] = {"bonds and fracture", "ice-ice contact", "ship-ice contact", "water",
+                                      "integration", "ship (Bullet)", "ledger", "guard and output"};
+}  // namespace
+
 TEST(Profile, AnIceOnlyRunTimesOnlyTheStagesItHas) {
   const auto dir = fresh_dir("profile_ice");
   const Outcome o = run_periship("run " + source_path("cases/calibration/compression.yaml") + " --out " + dir.string() +
                                  " --quiet --profile --set solver.end_time=0.2ms");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("profile over"), std::string::npos) << o.output;
-  const std::string s = summary_text(dir);
-  EXPECT_NE(s.find("\"bonds and fracture\""), std::string::npos) << s;
-  EXPECT_NE(s.find("\"integration\""), std::string::npos);
-  for (const char* absent : {"\"water\"", "\"ice-ice contact\"", "\"ship-ice contact\"", "\"ship (Bullet)\""})
-    EXPECT_EQ(s.find(absent), std::string::npos) << absent << " in a compression test";
+  const periship::io::Json s = summary_json(dir);
+  EXPECT_FALSE(std::isnan(stage_seconds(s, "bonds and fracture"))) << s;
+  EXPECT_FALSE(std::isnan(stage_seconds(s, "integration")));
+  for (const char* absent : {"water", "ice-ice contact", "ship-ice contact", "ship (Bullet)"})
+    EXPECT_TRUE(std::isnan(stage_seconds(s, absent))) << absent << " in a compression test";
 }
-
-namespace {
-// The "seconds" of a stage's row in summary.json's profile; NaN if the row is absent. Searched
-// from the profile on: "ledger" also names the summary's own ledger.
-double stage_seconds(const std::string& summary, const std::string& stage) {
-  const auto profile = summary.find("\"profile\": {");
-  if (profile == std::string::npos) return NAN;
-  const auto at = summary.find("\"" + stage + "\": {", profile);
-  if (at == std::string::npos) return NAN;
-  return std::stod(summary.substr(summary.find("\"seconds\":", at) + 10));
-}
-const char* const kCoupledStages[] = {"bonds and fracture", "ice-ice contact", "ship-ice contact", "water",
-                                      "integration", "ship (Bullet)", "ledger", "guard and output"};
-}  // namespace
 
 TEST(Profile, ACoupledRunTimesEveryStageOnceWithinTheWallTime) {
   const auto dir = fresh_dir("profile_coupled");
@@ -44,7 +41,7 @@ TEST(Profile, ACoupledRunTimesEveryStageOnceWithinTheWallTime) {
                                  " --quiet --profile --set solver.end_time=0.05s");
   const double process_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  const std::string s = summary_text(dir);
+  const periship::io::Json s = summary_json(dir);
   double timed = 0.0;
   for (const char* stage : kCoupledStages) {
     const double t = stage_seconds(s, stage);
@@ -66,7 +63,7 @@ TEST(Profile, AStageTheCaseSwitchesOffLeavesThePipeline) {
   const Outcome o = run_periship("run " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
                                  " --quiet --profile --set solver.end_time=0.02s --set contact.ice_ice=false");
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  const std::string s = summary_text(dir);
+  const periship::io::Json s = summary_json(dir);
   EXPECT_TRUE(std::isnan(stage_seconds(s, "ice-ice contact"))) << s;
   for (const char* stage : kCoupledStages) {
     if (std::string(stage) == "ice-ice contact") continue;

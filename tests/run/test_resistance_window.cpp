@@ -52,10 +52,10 @@ Expected expected(double from_x, double to_x, int steps) {
   return e;
 }
 
+// A number of the summary by key; NaN if absent or not a number.
 double number(const periship::io::Json& j, const std::string& key) {
-  const std::string text = j.dump(-1);
-  const auto at = text.find("\"" + key + "\":");
-  return at == std::string::npos ? NAN : std::stod(text.substr(at + key.size() + 3));
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : NAN;
 }
 
 TEST(ResistanceWindow, ThrustModeFiguresAgainstClosedForms) {
@@ -64,10 +64,10 @@ TEST(ResistanceWindow, ThrustModeFiguresAgainstClosedForms) {
   feed(w, 0, steps);
   const auto j = w.summary(quadratic(), kMass, true);
   const Expected e = expected(7.0, 17.0, steps);
-  EXPECT_NE(j.dump(-1).find("\"window_complete\":true"), std::string::npos) << j.dump(-1);
+  EXPECT_EQ(j.at("window_complete"), true) << j;
   EXPECT_EQ(number(j, "window_samples"), e.n);
-  // The sums below measure 0 (the same samples summed in the same order, through 17-digit
-  // JSON); 1e-12 allows another summation order over the 6,060 samples.
+  // The sums below measure 0 (the same samples summed in the same order); 1e-12 allows another
+  // summation order over the 6,060 samples.
   EXPECT_TRUE(near_rel(number(j, "window_start_s"), e.first_t, 1e-12));
   EXPECT_TRUE(near_rel(number(j, "window_mean_speed_m_per_s"), e.mean_v, 1e-12));
   // Exact for linear V(t) but for round-off: measured 2.7e-13, the least-squares sums over
@@ -90,10 +90,10 @@ TEST(ResistanceWindow, PrescribedModeIsTheMeanIceLoad) {
 TEST(ResistanceWindow, IncompleteWhenTheShipStopsShort) {
   ResistanceWindow w(7.0, 17.0);
   feed(w, 0, 6000);  // x reaches 9.4 m
-  EXPECT_NE(w.summary(quadratic(), kMass, true).dump(-1).find("\"window_complete\":false"), std::string::npos);
+  EXPECT_EQ(w.summary(quadratic(), kMass, true).at("window_complete"), false);
   ResistanceWindow never(30.0, 40.0);
   feed(never, 0, 6000);
-  EXPECT_NE(never.summary(quadratic(), kMass, true).dump(-1).find("\"window_samples\":0"), std::string::npos);
+  EXPECT_EQ(never.summary(quadratic(), kMass, true).at("window_samples"), 0);
 }
 
 TEST(ResistanceWindow, StateRoundTripGivesTheSameFigures) {

@@ -14,7 +14,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <vector>
 
 #include "cli_support.hpp"
@@ -70,17 +69,28 @@ void resume_from(std::int64_t from, const std::string& args, const fs::path& dir
   EXPECT_EQ(summary_value(dir, "resumed_at_step"), static_cast<double>(from));
 }
 
-// summary.json without what depends on the wall and CPU clocks and the thread count.
-std::string figures_of(const fs::path& dir) {
-  std::istringstream in(summary_text(dir));
-  std::string line, out;
-  while (std::getline(in, line))
-    if (line.find("wall_time_s") == std::string::npos && line.find("cpu_time_s") == std::string::npos &&
-        line.find("_per_s\"") == std::string::npos &&
-        line.find("\"threads\"") == std::string::npos && line.find("resumed_at_step") == std::string::npos &&
-        line.find("peak_process_bytes") == std::string::npos)
-      out += line.substr(0, line.find_last_not_of(',') + 1) + "\n";  // the dropped line may have been last
-  return out;
+// `j` without the single values that depend on the wall and CPU clocks and the thread count, at
+// any depth: every key ending in _per_s goes, rates and speeds alike; arrays such as
+// momentum_kg_m_per_s stay.
+void drop_clock_figures(periship::io::Json& j) {
+  auto clock_dependent = [](const std::string& k) {
+    const auto has = [&](const char* part) { return k.find(part) != std::string::npos; };
+    return has("wall_time_s") || has("cpu_time_s") || has("peak_process_bytes") || has("resumed_at_step") ||
+           k == "threads" || (k.size() >= 6 && k.compare(k.size() - 6, 6, "_per_s") == 0);
+  };
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end();)
+      if (!it->is_structured() && clock_dependent(it.key())) it = j.erase(it);
+      else drop_clock_figures(*it++);
+  } else if (j.is_array()) {
+    for (auto& v : j) drop_clock_figures(v);
+  }
+}
+
+periship::io::Json figures_of(const fs::path& dir) {
+  periship::io::Json j = summary_json(dir);
+  drop_clock_figures(j);
+  return j;
 }
 
 void expect_same_results(const fs::path& a, const fs::path& b) {
@@ -92,7 +102,9 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
     // Bitwise: == on doubles (no NaN in these results).
     EXPECT_TRUE(values == rb.at(name)) << name << " differs";
   }
-  EXPECT_EQ(figures_of(a), figures_of(b));
+  const periship::io::Json fa = figures_of(a), fb = figures_of(b);
+  ASSERT_TRUE(fa.is_object());
+  EXPECT_EQ(fa, fb) << periship::io::Json::diff(fa, fb).dump();
 }
 
 std::size_t differing_datasets(const fs::path& a, const fs::path& b) {
