@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "numerics/time_series.hpp"
 
 namespace periship::run {
