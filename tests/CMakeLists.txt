@@ -30,3 +30,15 @@ foreach(area numerics io peri field forces ship approx coupling scene run cli la
                          PROPERTIES TIMEOUT 1200 LABELS "${area_labels}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
   endif()
 endforeach()
+
+# The Python tools (tools/periship_results.py, the plot scripts) on short runs of the built
+# periship, label `tools`; exit 77 (skipped) when h5py, numpy, matplotlib or yaml is missing.
+set(PERISHIP_PYTHON /usr/bin/python3 CACHE FILEPATH "the Python that runs tools/ (Debian's, with python3-h5py)")
+if(EXISTS ${PERISHIP_PYTHON})
+  foreach(tool_test results plots)
+    add_test(NAME python.${tool_test}
+             COMMAND ${PERISHIP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_${tool_test}.py $<TARGET_FILE:periship>)
+    set_tests_properties(python.${tool_test} PROPERTIES LABELS tools SKIP_RETURN_CODE 77 TIMEOUT 600
+                         ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;MPLBACKEND=Agg")
+  endforeach()
+endif()

@@ -5,24 +5,16 @@ memory). Exit 0 when they are identical, 1 otherwise, listing what differs.
 
 usage: /usr/bin/python3 tools/compare_runs.py RUN_A RUN_B     (two output folders of periship run)
 """
-import json
 import sys
 from pathlib import Path
 
-import h5py
 import numpy as np
+
+from periship_results import Run, h5_datasets
 
 # summary.json keys that depend on the clocks, the threads or the machine, not on the arithmetic.
 CLOCK_KEYS = ("wall", "time_s", "cpu", "per_second", "profile", "threads", "memory", "commit", "build",
               "updates_per", "steps_per_s")
-
-
-def datasets(group, prefix=""):
-    out = {}
-    for name, item in group.items():
-        path = f"{prefix}/{name}"
-        out.update({path: item[()]} if isinstance(item, h5py.Dataset) else datasets(item, path))
-    return out
 
 
 def flat(value, prefix=""):
@@ -35,8 +27,7 @@ def flat(value, prefix=""):
 
 
 def main(a: Path, b: Path) -> int:
-    with h5py.File(a / "results.h5") as fa, h5py.File(b / "results.h5") as fb:
-        da, db = datasets(fa), datasets(fb)
+    da, db = h5_datasets(a / "results.h5"), h5_datasets(b / "results.h5")
     bad = 0
     for name in sorted(set(da) | set(db)):
         if name not in da or name not in db:
@@ -46,7 +37,7 @@ def main(a: Path, b: Path) -> int:
             print(f"differs: {name}")
             bad += 1
     print(f"results.h5: {len(da)} datasets, {bad} differ")
-    sa, sb = (flat(json.loads((d / "summary.json").read_text())) for d in (a, b))
+    sa, sb = (flat(Run(d).summary) for d in (a, b))
     keys = [k for k in sorted(set(sa) | set(sb)) if not any(c in k for c in CLOCK_KEYS)]
     differ = [k for k in keys if sa.get(k) != sb.get(k)]
     for k in differ:

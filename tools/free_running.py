@@ -11,20 +11,14 @@ Every resistance figure comes from periship's own summary.json (its ship::Resist
 script only tabulates (and evaluates the FSICR formula for comparison).
 """
 import csv
-import json
 import math
 import sys
 from pathlib import Path
 
-import yaml
+from periship_results import Run
 
 STEADY_INERTIA_FRACTION = 0.05  # |(m + a_x) dV/dt| / R_ice below this: the speed is steady
 CHECK_A_TOLERANCE = 0.15        # the check of free running against prescribed speed
-
-
-def resistance_block(run_dir):
-    s = json.loads((Path(run_dir) / "summary.json").read_text())
-    return s, s["resistance"]
 
 
 def fsicr_brash_channel(beam, length, draft, waterline_bow_area, parallel_length, alpha_deg, phi2_deg, h_m):
@@ -66,12 +60,13 @@ def table(out_dir):
     out = Path(out_dir)
     rows = []
     for free in sorted(out.glob("*/free_*")):
-        if not (free / "summary.json").exists():
+        run = Run(free)
+        if not run.finished:
             print(f"free_running.py: {free} is unfinished, left out", file=sys.stderr)
             continue
         partner = free.parent / free.name.replace("free_", "prescribed_")
-        s, r = resistance_block(free)
-        resolved = yaml.safe_load((free / "case.resolved.yaml").read_text())
+        s, resolved = run.summary, run.case
+        r = s["resistance"]
         conc, thick = resolved["bodies"][0]["concentration"], resolved["bodies"][0]["thickness"]
         ship = s["ship"]
         row = dict(case=free.parent.name, run=free.name, concentration=conc,
@@ -81,8 +76,9 @@ def table(out_dir):
                    ice_resistance_N=r["ice_resistance_N"], free_mean_ice_force_N=-r["window_mean_ice_force_x_N"],
                    surge_balance_residual_N=r["surge_balance_residual_N"], window_complete=r["window_complete"],
                    free_wall_s=s["wall_time_s"], mass_kg=ship["mass_kg"])
-        if (partner / "summary.json").exists():
-            ps, pr = resistance_block(partner)
+        if partner.is_dir() and Run(partner).finished:
+            ps = Run(partner).summary
+            pr = ps["resistance"]
             row["prescribed_speed_m_per_s"] = pr["window_mean_speed_m_per_s"]
             row["prescribed_mean_ice_force_N"] = pr["ice_resistance_N"]
             row["deviation"] = row["ice_resistance_N"] / pr["ice_resistance_N"] - 1.0

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libomp-dev libyaml-cpp-dev libhdf5-dev libeigen3-dev
           libbullet-dev libbullet-extras-dev libcgal-dev libgtest-dev googletest libbenchmark-dev
-          python3-matplotlib python3-h5py python3-numpy python3-yaml openmpi-bin)
+          python3-matplotlib python3-h5py python3-numpy python3-yaml python3-pil openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

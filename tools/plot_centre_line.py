@@ -4,23 +4,23 @@ solution (paper Figs 9 and 10).
 
 usage: /usr/bin/python3 tools/plot_centre_line.py OUT_DIR   -> OUT_DIR/centre_line.png
 """
-import json
 import sys
 from pathlib import Path
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from periship_results import Run  # noqa: E402
+
 
 def main(out_dir: Path) -> None:
-    summary = json.loads((out_dir / "summary.json").read_text())
-    with h5py.File(out_dir / "results.h5", "r") as f:
-        g = f["history/centre_line"]
-        x, pd, exact = g["position_m"][:], g["computed_m"][:], g["exact_m"][:]
-        timoshenko = g["exact_timoshenko_m"][:] if "exact_timoshenko_m" in g else None
+    run = Run(out_dir)
+    summary = run.summary
+    g = run.history("centre_line")
+    x, pd, exact = g["position_m"], g["computed_m"], g["exact_m"]
+    timoshenko = g.get("exact_timoshenko_m")
     fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=120)
     ax.plot(x * 1e3, exact * 1e6, "k-", lw=1.2, label="Euler-Bernoulli" if timoshenko is not None else "analytic")
     if timoshenko is not None:

@@ -5,22 +5,21 @@ against time.
 
 usage: /usr/bin/python3 tools/plot_coupling.py OUT_DIR   -> OUT_DIR/coupling.png
 """
-import json
 import sys
 from pathlib import Path
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from periship_results import Run  # noqa: E402
+
 
 def main(out_dir: Path) -> None:
-    summary = json.loads((out_dir / "summary.json").read_text())
-    with h5py.File(out_dir / "results.h5", "r") as f:
-        c = {k: f["history/coupled"][k][:] for k in f["history/coupled"].keys()}
-        load = {k: f["history/ice_load"][k][:] for k in f["history/ice_load"].keys()}
+    run = Run(out_dir)
+    summary = run.summary
+    c, load = run.history("coupled"), run.history("ice_load")
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.0, 6.0), dpi=120, sharex=True)
     top.plot(c["time_s"], c["ship_speed_m_per_s"], lw=1.6, label="ship surge speed")
     top.plot(c["time_s"], c["ice_mean_velocity_x_m_per_s"], lw=1.6, label="ice mean velocity (x)")

@@ -6,35 +6,31 @@ usage: /usr/bin/python3 tools/plot_damage_views.py OUT_DIR [--times t1,t2,...]
        -> OUT_DIR/damage_views.png (one row per time: top view x-y, side view x-z)
 Without --times: up to four snapshots spread over the run. Each time picks the nearest snapshot.
 """
-import json
 import sys
 from pathlib import Path
 
-import h5py
 import matplotlib
 import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from periship_results import Run  # noqa: E402
 
-def pick(names, times, wanted):
+
+def pick(run, wanted):
     if wanted is None:
-        idx = np.unique(np.linspace(0, len(names) - 1, min(4, len(names))).round().astype(int))
-        return [names[i] for i in idx]
-    return [names[int(np.argmin(np.abs(times - t)))] for t in wanted]
+        n = run.snapshot_count
+        return [run.snapshot(int(i)) for i in np.unique(np.linspace(0, n - 1, min(4, n)).round().astype(int))]
+    return [run.snapshot_at(t) for t in wanted]
 
 
 def main(out_dir: Path, wanted) -> None:
-    summary = json.loads((out_dir / "summary.json").read_text())
-    with h5py.File(out_dir / "results.h5", "r") as f:
-        names = sorted(f["snapshots"].keys())
-        if not names:
-            raise SystemExit(f"{out_dir}: results.h5 holds no snapshot (set output.snapshots >= 2)")
-        times = np.array([float(f["snapshots"][n].attrs["time"]) for n in names])
-        chosen = pick(names, times, wanted)
-        snaps = [(float(f["snapshots"][n].attrs["time"]), f["snapshots"][n]["position"][:], f["snapshots"][n]["damage"][:])
-                 for n in chosen]
+    run = Run(out_dir)
+    summary = run.summary
+    if run.snapshot_count == 0:
+        raise SystemExit(f"{out_dir}: results.h5 holds no snapshot (set output.snapshots >= 2)")
+    snaps = [(s.time, s.position, s.damage) for s in pick(run, wanted)]
     fig, axes = plt.subplots(len(snaps), 2, figsize=(11.0, 2.9 * len(snaps)), dpi=120, squeeze=False,
                              gridspec_kw={"width_ratios": [1.0, 1.0]})
     size = 1.2 if len(snaps[0][1]) < 20000 else 0.4

@@ -11,19 +11,13 @@ import csv
 import sys
 from pathlib import Path
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import json  # noqa: E402
-
 
 from free_running import STEADY_INERTIA_FRACTION as STEADY  # noqa: E402
-
-
-def window_of(run_dir):
-    return json.loads((run_dir / "summary.json").read_text())["resistance"]
+from periship_results import Run  # noqa: E402
 
 
 def main(out: Path) -> None:
@@ -55,11 +49,10 @@ def main(out: Path) -> None:
 
     fig, ax = plt.subplots(figsize=(6.5, 4.5), dpi=120)
     for r in rows:
-        run = out / r["case"] / r["run"]
-        with h5py.File(run / "results.h5", "r") as f:
-            x = f["history/coupled/ship_x_m"][:]
-            v = f["history/coupled/ship_speed_m_per_s"][:]
-        w = window_of(run)
+        run = Run(out / r["case"] / r["run"])
+        h = run.history("coupled")
+        x, v = h["ship_x_m"], h["ship_speed_m_per_s"]
+        w = run.summary["resistance"]
         ax.plot(x, v, lw=1.0, color=colours[r["case"]], alpha=0.85)
         ax.plot([w["from_x_m"], w["to_x_m"]], [w["window_mean_speed_m_per_s"]] * 2, lw=3,
                 color=colours[r["case"]], alpha=0.5)

@@ -4,24 +4,24 @@ spectrum of each force component, from /history/ice_load (one row per step).
 
 usage: /usr/bin/python3 tools/plot_ice_spectrum.py OUT_DIR [--fmax HZ]   -> OUT_DIR/ice_spectrum.png
 """
-import json
 import sys
 from pathlib import Path
 
-import h5py
 import matplotlib
 import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from periship_results import Run  # noqa: E402
+
 
 def main(out_dir: Path, fmax: float) -> None:
-    summary = json.loads((out_dir / "summary.json").read_text())
-    with h5py.File(out_dir / "results.h5", "r") as f:
-        g = f["history/ice_load"]
-        t = g["time_s"][:]
-        comps = {c: g[f"force_{c}_N"][:] for c in ("x", "y", "z")}
+    run = Run(out_dir)
+    summary = run.summary
+    g = run.history("ice_load")
+    t = g["time_s"]
+    comps = {c: g[f"force_{c}_N"] for c in ("x", "y", "z")}
     dt = float(np.median(np.diff(t)))
     fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=120)
     for c, v in comps.items():

@@ -4,22 +4,21 @@ load and bending stress against time for three-point bending (Fig 6).
 
 usage: /usr/bin/python3 tools/plot_load_curve.py OUT_DIR   -> OUT_DIR/load_curve.png
 """
-import json
 import sys
 from pathlib import Path
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from periship_results import Run  # noqa: E402
+
 
 def main(out_dir: Path) -> None:
-    summary = json.loads((out_dir / "summary.json").read_text())
-    with h5py.File(out_dir / "results.h5", "r") as f:
-        g = f["history/loads"]
-        cols = {name: g[name][:] for name in g.keys()}
+    run = Run(out_dir)
+    summary = run.summary
+    cols = run.history("loads")
     fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=120)
     if "stress_Pa" in cols:
         ax.plot(cols["strain"] * 1e3, cols["stress_Pa"] / 1e6, lw=1.6, label="periship")

@@ -5,23 +5,22 @@ on the resistance curve R(V).
 
 usage: /usr/bin/python3 tools/plot_open_water.py OUT_DIR   -> OUT_DIR/open_water.png
 """
-import json
 import sys
 from pathlib import Path
 
-import h5py
 import matplotlib
 import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from periship_results import Run  # noqa: E402
+
 
 def main(out_dir: Path) -> None:
-    summary = json.loads((out_dir / "summary.json").read_text())
-    with h5py.File(out_dir / "results.h5", "r") as f:
-        g = f["history/ship"]
-        c = {name: g[name][:] for name in g.keys()}
+    run = Run(out_dir)
+    summary = run.summary
+    c = run.history("ship")
     t, v, thrust, res, target = (c["time_s"], c["surge_speed_m_per_s"], c["thrust_N"], c["resistance_N"],
                                  c["target_speed_m_per_s"])
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10.5, 4.2), dpi=120)

@@ -5,18 +5,18 @@ gives them, from the runs under OUT (one folder per case, as tools/run_paper_cas
 
 usage: /usr/bin/python3 tools/plot_paper_cases.py OUT   -> OUT/paper_cases.png, OUT/paper_cases.md
 """
-import json
 import re
 import sys
 from pathlib import Path
 
-import h5py
 import numpy as np
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from periship_results import Run  # noqa: E402
 
 KNOT = 0.514444
 # The paper's own figures (section 5.3): peak ice load at concentrations 0.4, 0.6, 0.8.
@@ -42,11 +42,10 @@ FILTER_S = 0.1
 THRESHOLD_N = 1e5
 
 
-def filtered_load(run: Path):
+def filtered_load(run: Run):
     """Peak and up-crossings of THRESHOLD_N of the ice load's FILTER_S sliding mean."""
-    with h5py.File(run / "results.h5", "r") as f:
-        t = f["history/ice_load/time_s"][:]
-        load = f["history/ice_load/force_N"][:]
+    h = run.history("ice_load")
+    t, load = h["time_s"], h["force_N"]
     if len(t) < 2:
         return float("nan"), 0
     width = max(1, int(round(FILTER_S / (t[1] - t[0]))))
@@ -62,8 +61,9 @@ def runs(out: Path):
         key = name[:3]
         if key not in SECTIONS:
             continue
-        s = json.loads(summary.read_text())
-        peak_filtered, events_filtered = filtered_load(summary.parent)
+        run = Run(summary.parent)
+        s = run.summary
+        peak_filtered, events_filtered = filtered_load(run)
         found[key].append((SECTIONS[key][2](name), s["ice_force_peak_N"]["total"], s["ice_force_mean_N"]["total"],
                            s.get("ice_load_events", 0), s.get("sleeping", {}).get("mean_awake_fraction", 1.0),
                            s["wall_time_s"], name, peak_filtered, events_filtered))

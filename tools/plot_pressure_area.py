@@ -6,7 +6,6 @@ panel's own hull area, beside the local design curve p = 7.4 A^-0.7 MPa the summ
 usage: /usr/bin/python3 tools/plot_pressure_area.py OUT_DIR [OUT_DIR ...]  -> OUT_DIR/pressure_area.png
 (several folders: one figure, in the first, with a curve per run)
 """
-import json
 import sys
 from pathlib import Path
 
@@ -15,9 +14,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from periship_results import Run  # noqa: E402
+
 
 def curve(out_dir: Path):
-    rows = json.loads((out_dir / "summary.json").read_text()).get("hull_pressure_area")
+    rows = Run(out_dir).summary.get("hull_pressure_area")
     if not rows:
         sys.exit(f"{out_dir / 'summary.json'}: no hull_pressure_area (not a coupled run?)")
     return ([r["area_m2"] for r in rows], [r["nominal_pressure_Pa"] / 1e6 for r in rows],

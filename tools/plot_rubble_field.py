@@ -4,27 +4,26 @@ a snapshot of a run (the first by default, or --last).
 
 usage: /usr/bin/python3 tools/plot_rubble_field.py OUT_DIR [--last]   -> OUT_DIR/rubble_field.png
 """
-import json
 import sys
 from pathlib import Path
 
-import h5py
 import matplotlib
 import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from periship_results import Run  # noqa: E402
+
 
 def main(out_dir: Path, last: bool) -> None:
-    summary = json.loads((out_dir / "summary.json").read_text())
-    with h5py.File(out_dir / "results.h5", "r") as f:
-        body = f["points/body"][:]
-        names = sorted(f["snapshots"].keys())
-        if not names:
-            raise SystemExit(f"{out_dir}: results.h5 holds no snapshot (set output.snapshots >= 1)")
-        snap = f["snapshots"][names[-1] if last else names[0]]
-        pos, time = snap["position"][:], float(snap.attrs["time"])
+    run = Run(out_dir)
+    summary = run.summary
+    if run.snapshot_count == 0:
+        raise SystemExit(f"{out_dir}: results.h5 holds no snapshot (set output.snapshots >= 1)")
+    body = run.body
+    snap = run.snapshot(-1 if last else 0)
+    pos, time = snap.position, snap.time
     # Top layer only, so the picture shows each column once.
     top = np.zeros(len(body), dtype=bool)
     for b in np.unique(body):

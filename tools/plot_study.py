@@ -10,7 +10,6 @@ cannot be told from the draw of the field.
 
 usage: /usr/bin/python3 tools/plot_study.py STUDY_DIR   -> STUDY_DIR/study.png, STUDY_DIR/study.md
 """
-import csv
 import math
 import statistics
 import sys
@@ -20,6 +19,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from periship_results import sweep_rows  # noqa: E402
 
 
 def cost_of(r):
@@ -74,7 +75,7 @@ def write_table(study: Path, settings, seeds) -> Path:
 
 
 def main(study: Path) -> None:
-    rows = [r for r in csv.DictReader((study / "sweep.csv").open()) if r["exit_code"] == "0"]
+    rows = sweep_rows(study, finished_only=True)
     if not rows:
         raise SystemExit(f"{study}: no finished variant in sweep.csv")
     seeds = sorted({r.get("seed", "") for r in rows})

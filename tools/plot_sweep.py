@@ -4,7 +4,6 @@ ice load, one line per value of the second varied key if there is one.
 
 usage: /usr/bin/python3 tools/plot_sweep.py SWEEP_DIR   -> SWEEP_DIR/sweep.png
 """
-import csv
 import re
 import sys
 from pathlib import Path
@@ -14,6 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from periship_results import sweep_rows  # noqa: E402
+
 
 def number(text: str) -> float:
     m = re.match(r"\s*([-+0-9.eE]+)", text)
@@ -21,7 +22,7 @@ def number(text: str) -> float:
 
 
 def main(sweep: Path) -> None:
-    rows = list(csv.DictReader((sweep / "sweep.csv").open()))
+    rows = sweep_rows(sweep)
     keys = [k for k in rows[0].keys() if k not in ("variant", "exit_code")][: list(rows[0].keys()).index("exit_code") - 1]
     first = keys[0]
     groups = {}
