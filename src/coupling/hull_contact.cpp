@@ -70,7 +70,7 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
   contacts_.clear();
   for (const auto& list : found)
     for (const Contact& c : list) {
-      if (keep_contacts_) contacts_.push_back({c.on_hull, to_body * (-c.force)});
+      if (keep_contacts_) contacts_.push_back({c.on_hull, to_body * (-c.force), c.i, c.force});
       const Vec3 at(p.x[c.i], p.y[c.i], p.z[c.i]);
       r.on_ship.force -= c.force;
       r.on_ship.torque -= (at - pose.translation).cross(c.force);

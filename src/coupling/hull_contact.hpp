@@ -26,10 +26,13 @@ struct HullContactResult {
   double max_penetration = 0.0;    // largest r_sh - s over the contacts, m
 };
 
-// One contact as the hull feels it, for loads resolved over the hull's surface (hull_panels.hpp).
+// One contact: as the hull feels it, for loads resolved over the hull's surface
+// (hull_panels.hpp), and as the ice point feels it, for the snapshots of results.h5.
 struct HullContactPoint {
   ship::Vec3 on_hull;  // the closest point on the hull surface, body frame (the frame of the mesh given), m
   ship::Vec3 force;    // the force this contact puts on the hull, body frame, N
+  std::int64_t point = -1;                // the ice point
+  ship::Vec3 on_point = ship::Vec3::Zero();  // the force the hull puts on that point, world, N (V_i f)
 };
 
 // The search (and its per-point memory, for checkpoints) with the force law on top.

@@ -42,7 +42,23 @@ struct ResultsFile::Impl {
   std::map<std::string, HistoryTable> tables;
   std::vector<SnapshotInfo> snapshots;
   std::map<std::size_t, std::string> connectivity;  // point count -> /xdmf index dataset
+  std::size_t hull_vertices = 0, hull_triangles = 0;  // of /hull, once written (0: none)
   bool reopened = false;  // define_history opens existing tables
+
+  void write_xdmf() {
+    std::filesystem::path xdmf = path;
+    write_xdmf_for_snapshots(xdmf.replace_extension(".xdmf"), path.filename().string(), snapshots);
+  }
+
+  // Rows of dataset `name` in group `loc` (its first dimension).
+  std::size_t rows_of(hid_t loc, const char* name) {
+    const H5Handle d = h5_own(H5Dopen2(loc, name, H5P_DEFAULT), H5Dclose, std::string("H5Dopen2 ") + name, path);
+    const H5Handle sp = h5_own(H5Dget_space(d.get()), H5Sclose, std::string("H5Dget_space ") + name, path);
+    hsize_t dims[2] = {0, 0};
+    if (H5Sget_simple_extent_ndims(sp.get()) < 1) return 0;
+    h5_check(H5Sget_simple_extent_dims(sp.get(), dims, nullptr), std::string("H5Sget_simple_extent_dims ") + name, path);
+    return static_cast<std::size_t>(dims[0]);
+  }
 
   void write_pending(HistoryTable& t) {
     const hsize_t n = t.pending.front().size();
@@ -103,6 +119,11 @@ ResultsFile ResultsFile::reopen(const std::filesystem::path& h5_path) {
   const hid_t id = H5Fopen(h5_path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (id < 0) throw std::runtime_error("cannot reopen results file '" + h5_path.string() + "' to resume the run");
   m.file = H5Handle(id, H5Fclose);
+  if (h5_exists(m.file.get(), "hull", m.path)) {
+    const H5Handle hull = h5_own(H5Gopen2(m.file.get(), "hull", H5P_DEFAULT), H5Gclose, "H5Gopen2 hull", m.path);
+    m.hull_vertices = m.rows_of(hull.get(), "vertices");
+    m.hull_triangles = m.rows_of(hull.get(), "triangles");
+  }
   // The snapshots already there, in index order, for results.xdmf.
   if (h5_exists(m.file.get(), "snapshots", m.path)) {
     const H5Handle snaps = h5_own(H5Gopen2(m.file.get(), "snapshots", H5P_DEFAULT), H5Gclose, "H5Gopen2 snapshots", m.path);
@@ -111,7 +132,7 @@ ResultsFile ResultsFile::reopen(const std::filesystem::path& h5_path) {
       std::snprintf(name, sizeof name, "%06zu", k);
       if (!h5_exists(snaps.get(), name, m.path)) break;
       const H5Handle g = h5_own(H5Gopen2(snaps.get(), name, H5P_DEFAULT), H5Gclose, "H5Gopen2 snapshot", m.path);
-      if (!h5_exists(g.get(), "damage", m.path)) {  // the killed run was writing it: drop it
+      if (!h5_exists(g.get(), "damage", m.path)) {  // the killed run was writing it (damage is last): drop it
         h5_check(H5Ldelete(snaps.get(), name, H5P_DEFAULT), "H5Ldelete snapshot", m.path);
         break;
       }
@@ -121,7 +142,13 @@ ResultsFile ResultsFile::reopen(const std::filesystem::path& h5_path) {
       const H5Handle d = h5_own(H5Dopen2(g.get(), "damage", H5P_DEFAULT), H5Dclose, "H5Dopen2 damage", m.path);
       const H5Handle sp = h5_own(H5Dget_space(d.get()), H5Sclose, "H5Dget_space damage", m.path);
       const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp.get()));
-      m.snapshots.push_back({std::string("/snapshots/") + name, time, n, n > 0 ? m.connectivity_for(n) : std::string()});
+      SnapshotInfo info{std::string("/snapshots/") + name, time, n, n > 0 ? m.connectivity_for(n) : std::string()};
+      info.velocity = h5_exists(g.get(), "velocity", m.path);
+      if (h5_exists(g.get(), "hull_position", m.path)) {
+        info.hull_vertices = m.hull_vertices;
+        info.hull_triangles = m.hull_triangles;
+      }
+      m.snapshots.push_back(std::move(info));
     }
   }
   return r;
@@ -171,8 +198,7 @@ void ResultsFile::truncate(const std::vector<std::pair<std::string, std::int64_t
     m.snapshots.resize(static_cast<std::size_t>(snapshots));
   }
   flush();
-  std::filesystem::path xdmf = m.path;
-  write_xdmf_for_snapshots(xdmf.replace_extension(".xdmf"), m.path.filename().string(), m.snapshots);
+  m.write_xdmf();
 }
 
 ResultsFile::~ResultsFile() {
@@ -270,13 +296,23 @@ void ResultsFile::write_point_field_static(const std::string& name, std::span<co
   write_dataset(points.get(), name, H5T_NATIVE_INT, dims, values.data(), m.path);
 }
 
-void ResultsFile::write_snapshot(double time, std::int64_t step, const SnapshotFields& f) {
+void ResultsFile::write_snapshot(double time, std::int64_t step, const SnapshotFields& f, const SnapshotHull* hull) {
   Impl& m = impl();
   const std::size_t n = f.x.size();
-  for (const auto& s : {f.y, f.z, f.ux, f.uy, f.uz, f.damage})
+  const auto check_length = [n](std::span<const double> s) {
     if (s.size() != n)
-      throw std::invalid_argument("ResultsFile: snapshot fields differ in length (x has " +
-                                  std::to_string(n) + ", another has " + std::to_string(s.size()) + ")");
+      throw std::invalid_argument("ResultsFile: snapshot fields differ in length (x has " + std::to_string(n) +
+                                  ", another has " + std::to_string(s.size()) + ")");
+  };
+  for (const auto& s : {f.y, f.z, f.ux, f.uy, f.uz, f.damage, f.vx, f.vy, f.vz}) check_length(s);
+  if (hull) {
+    if (m.hull_vertices == 0)
+      throw std::invalid_argument("ResultsFile: a snapshot with a hull before write_hull_mesh");
+    if (hull->vertices.size() != 3 * m.hull_vertices)
+      throw std::invalid_argument("ResultsFile: the snapshot's hull has " + std::to_string(hull->vertices.size()) +
+                                  " coordinates, the mesh " + std::to_string(m.hull_vertices) + " vertices");
+    for (const auto& s : {hull->fx, hull->fy, hull->fz}) check_length(s);
+  }
 
   char name[32];
   std::snprintf(name, sizeof name, "%06zu", m.snapshots.size());
@@ -288,28 +324,63 @@ void ResultsFile::write_snapshot(double time, std::int64_t step, const SnapshotF
 
   // Interleave to N x 3 row-major, the layout XDMF's XYZ geometry and vector attributes expect.
   std::vector<double> buf(3 * n);
-  const auto interleave = [&](std::span<const double> a, std::span<const double> b,
-                              std::span<const double> c) {
+  const auto write_vectors = [&](const char* dataset, std::span<const double> a, std::span<const double> b,
+                                 std::span<const double> c) {
     for (std::size_t i = 0; i < n; ++i) {
       buf[3 * i] = a[i];
       buf[3 * i + 1] = b[i];
       buf[3 * i + 2] = c[i];
     }
+    const std::array<hsize_t, 2> dims3{n, 3};
+    write_dataset(group.get(), dataset, H5T_NATIVE_DOUBLE, dims3, buf.data(), m.path);
   };
-  const std::array<hsize_t, 2> dims3{n, 3};
+  write_vectors("position", f.x, f.y, f.z);
+  write_vectors("displacement", f.ux, f.uy, f.uz);
+  write_vectors("velocity", f.vx, f.vy, f.vz);
+  SnapshotInfo info{std::string("/snapshots/") + name, time, n, n > 0 ? m.connectivity_for(n) : std::string()};
+  info.velocity = true;
+  if (hull) {
+    write_vectors("hull_contact_force", hull->fx, hull->fy, hull->fz);
+    const std::array<hsize_t, 1> dims_t{3};
+    const std::array<hsize_t, 2> dims_r{3, 3}, dims_v{m.hull_vertices, 3};
+    write_dataset(group.get(), "hull_translation", H5T_NATIVE_DOUBLE, dims_t, hull->translation.data(), m.path);
+    write_dataset(group.get(), "hull_rotation", H5T_NATIVE_DOUBLE, dims_r, hull->rotation.data(), m.path);
+    write_dataset(group.get(), "hull_position", H5T_NATIVE_DOUBLE, dims_v, hull->vertices.data(), m.path);
+    info.hull_vertices = m.hull_vertices;
+    info.hull_triangles = m.hull_triangles;
+  }
+  // Last: reopen() takes a snapshot with damage for a whole one.
   const std::array<hsize_t, 1> dims1{n};
-  interleave(f.x, f.y, f.z);
-  write_dataset(group.get(), "position", H5T_NATIVE_DOUBLE, dims3, buf.data(), m.path);
-  interleave(f.ux, f.uy, f.uz);
-  write_dataset(group.get(), "displacement", H5T_NATIVE_DOUBLE, dims3, buf.data(), m.path);
   write_dataset(group.get(), "damage", H5T_NATIVE_DOUBLE, dims1, f.damage.data(), m.path);
 
-  const std::string connectivity = n > 0 ? m.connectivity_for(n) : std::string();
-  m.snapshots.push_back({std::string("/snapshots/") + name, time, n, connectivity});
+  m.snapshots.push_back(std::move(info));
   flush();
-  std::filesystem::path xdmf = m.path;
-  write_xdmf_for_snapshots(xdmf.replace_extension(".xdmf"), m.path.filename().string(), m.snapshots);
+  m.write_xdmf();
 }
+
+void ResultsFile::write_hull_mesh(std::span<const double> vertices, std::span<const std::int64_t> triangles,
+                                  const std::array<double, 3>& centre_of_mass) {
+  Impl& m = impl();
+  if (vertices.empty() || vertices.size() % 3 != 0 || triangles.empty() || triangles.size() % 3 != 0)
+    throw std::invalid_argument("ResultsFile: a hull mesh needs 3 coordinates per vertex and 3 indices per triangle (got " +
+                                std::to_string(vertices.size()) + " and " + std::to_string(triangles.size()) + ")");
+  const std::size_t v = vertices.size() / 3;
+  for (const std::int64_t k : triangles)
+    if (k < 0 || static_cast<std::size_t>(k) >= v)
+      throw std::invalid_argument("ResultsFile: hull triangle index " + std::to_string(k) + " outside the " +
+                                  std::to_string(v) + " vertices");
+  if (h5_exists(m.file.get(), "hull", m.path)) throw std::invalid_argument("ResultsFile: /hull written twice");
+  const H5Handle group = open_or_create_group(m.file.get(), "hull", m.path);
+  const std::array<hsize_t, 2> dims_v{v, 3}, dims_t{triangles.size() / 3, 3};
+  const std::array<hsize_t, 1> dims_c{3};
+  write_dataset(group.get(), "vertices", H5T_NATIVE_DOUBLE, dims_v, vertices.data(), m.path);
+  write_dataset(group.get(), "triangles", H5T_NATIVE_INT64, dims_t, triangles.data(), m.path);
+  write_dataset(group.get(), "centre_of_mass", H5T_NATIVE_DOUBLE, dims_c, centre_of_mass.data(), m.path);
+  m.hull_vertices = v;
+  m.hull_triangles = triangles.size() / 3;
+}
+
+bool ResultsFile::has_hull_mesh() { return impl().hull_vertices > 0; }
 
 void ResultsFile::set_attribute(const std::string& name, double value) {
   Impl& m = impl();
@@ -348,8 +419,7 @@ void ResultsFile::close() {
     }
   }
   try {  // the .xdmf is still useful if only the last history block was lost
-    std::filesystem::path xdmf = m->path;
-    write_xdmf_for_snapshots(xdmf.replace_extension(".xdmf"), m->path.filename().string(), m->snapshots);
+    m->write_xdmf();
   } catch (...) {
     if (!first_error) first_error = std::current_exception();
   }

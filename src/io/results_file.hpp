@@ -1,8 +1,10 @@
 #pragma once
 // DIR/results.h5: time histories under /history/<table>/<column>, per-point constants under
-// /points, particle snapshots under /snapshots/NNNNNN, and results.xdmf beside it for ParaView.
+// /points, particle snapshots under /snapshots/NNNNNN (with the ship's hull at its pose when
+// the run has one, its mesh once under /hull), and results.xdmf beside it for ParaView.
 // The HDF5 details live in the .cpp (pimpl), so including this header does not pull in hdf5.h.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -14,7 +16,16 @@ namespace periship::io {
 
 // One snapshot's point data as struct-of-arrays; every span has the same length N.
 struct SnapshotFields {
-  std::span<const double> x, y, z, ux, uy, uz, damage;
+  std::span<const double> x, y, z, ux, uy, uz, damage, vx, vy, vz;
+};
+
+// A ship's hull beside the points in one snapshot: the pose of the frame of the /hull mesh,
+// the mesh's vertices at that pose and the force the hull puts on each point.
+struct SnapshotHull {
+  std::array<double, 3> translation{};  // of the mesh's origin, world, m
+  std::array<double, 9> rotation{};     // mesh frame -> world, row-major
+  std::span<const double> vertices;     // V x 3 row-major, world, m: rotation * v + translation
+  std::span<const double> fx, fy, fz;   // N each (zero off contact), world, N
 };
 
 // Call order: construct, define_history (per table), then any mix of append_history /
@@ -44,9 +55,18 @@ class ResultsFile {
   // /points/<name> (e.g. body id), written once.
   void write_point_field_static(const std::string& name, std::span<const int> values);
   // /snapshots/NNNNNN (running index) with attributes time and step and datasets position
-  // (N x 3), displacement (N x 3), damage (N); then flush() and rewrite results.xdmf, so the
-  // snapshots so far stay viewable even if the run is killed.
-  void write_snapshot(double time, std::int64_t step, const SnapshotFields& f);
+  // (N x 3), displacement (N x 3), velocity (N x 3), damage (N); with a hull also
+  // hull_contact_force (N x 3), hull_translation (3), hull_rotation (3 x 3) and hull_position
+  // (V x 3), after write_hull_mesh. Then flush() and rewrite results.xdmf, so the snapshots so
+  // far stay viewable even if the run is killed.
+  void write_snapshot(double time, std::int64_t step, const SnapshotFields& f, const SnapshotHull* hull = nullptr);
+  // /hull/vertices (V x 3, m, in the frame the snapshots' poses move) and /hull/triangles
+  // (T x 3 vertex indices), and /hull/centre_of_mass (3): where that frame's origin lies in
+  // the frame the hull was given in. Once: a second call throws.
+  void write_hull_mesh(std::span<const double> vertices, std::span<const std::int64_t> triangles,
+                       const std::array<double, 3>& centre_of_mass);
+  // Whether /hull is there (written by this run, or by the run a reopened file belongs to).
+  bool has_hull_mesh();
   // Attributes on the root group; an existing attribute of that name is replaced.
   void set_attribute(const std::string& name, double value);
   void set_attribute(const std::string& name, const std::string& value);

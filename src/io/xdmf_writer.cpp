@@ -32,10 +32,59 @@ std::string number_text(double v) {
   return std::string(buf, res.ptr);
 }
 
-void append_data_item(std::string& out, const std::string& dims, const char* number_type,
+void append_data_item(std::string& out, const std::string& indent, const std::string& dims, const char* number_type,
                       const std::string& ref) {
-  out += "          <DataItem Dimensions=\"" + dims + "\" NumberType=\"" + number_type +
+  out += indent + "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + number_type +
          "\" Precision=\"8\" Format=\"HDF\">" + ref + "</DataItem>\n";
+}
+
+void append_attribute(std::string& out, const std::string& indent, const char* name, bool vector, const std::string& n,
+                      const std::string& ref) {
+  out += indent + "<Attribute Name=\"" + name + "\" AttributeType=\"" + (vector ? "Vector" : "Scalar") +
+         "\" Center=\"Node\">\n";
+  append_data_item(out, indent + "  ", vector ? n + " 3" : n, "Float", ref);
+  out += indent + "</Attribute>\n";
+}
+
+// The ice points of one snapshot as a Uniform Polyvertex grid; `indent` is the grid's own.
+void append_points_grid(std::string& out, const std::string& indent, const std::string& name, const std::string& time,
+                        const std::string& file, const SnapshotInfo& s) {
+  const std::string group = file + ":" + xml_escaped(s.group);
+  const std::string in = indent + "  ";
+  const std::string n = std::to_string(s.points);
+  out += indent + "<Grid Name=\"" + name + "\" GridType=\"Uniform\">\n";
+  if (!time.empty()) out += in + "<Time Value=\"" + time + "\"/>\n";
+  out += in + "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\"";
+  if (s.connectivity.empty()) {
+    out += "/>\n";
+  } else {
+    out += ">\n";
+    append_data_item(out, in + "  ", n, "Int", file + ":" + xml_escaped(s.connectivity));
+    out += in + "</Topology>\n";
+  }
+  out += in + "<Geometry GeometryType=\"XYZ\">\n";
+  append_data_item(out, in + "  ", n + " 3", "Float", group + "/position");
+  out += in + "</Geometry>\n";
+  append_attribute(out, in, "displacement", true, n, group + "/displacement");
+  if (s.velocity) append_attribute(out, in, "velocity", true, n, group + "/velocity");
+  append_attribute(out, in, "damage", false, n, group + "/damage");
+  if (s.hull_vertices > 0) append_attribute(out, in, "hull_contact_force", true, n, group + "/hull_contact_force");
+  out += indent + "</Grid>\n";
+}
+
+// The hull at its pose in one snapshot as a Uniform Triangle grid.
+void append_hull_grid(std::string& out, const std::string& indent, const std::string& file, const SnapshotInfo& s) {
+  const std::string in = indent + "  ";
+  const std::string t = std::to_string(s.hull_triangles);
+  out += indent + "<Grid Name=\"hull\" GridType=\"Uniform\">\n";
+  out += in + "<Topology TopologyType=\"Triangle\" NumberOfElements=\"" + t + "\">\n";
+  append_data_item(out, in + "  ", t + " 3", "Int", file + ":/hull/triangles");
+  out += in + "</Topology>\n";
+  out += in + "<Geometry GeometryType=\"XYZ\">\n";
+  append_data_item(out, in + "  ", std::to_string(s.hull_vertices) + " 3", "Float",
+                   file + ":" + xml_escaped(s.group) + "/hull_position");
+  out += in + "</Geometry>\n";
+  out += indent + "</Grid>\n";
 }
 
 }  // namespace
@@ -48,31 +97,21 @@ std::string xdmf_for_snapshots(const std::string& h5_file_name, const std::vecto
       "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
       "  <Domain>\n"
       "    <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  const std::string indent = "      ";
   for (const auto& s : snaps) {
-    const std::string group = xml_escaped(s.group);
     const std::string name = xml_escaped(s.group.substr(s.group.find_last_of('/') + 1));
-    const std::string n = std::to_string(s.points);
-    out += "      <Grid Name=\"" + name + "\" GridType=\"Uniform\">\n";
-    out += "        <Time Value=\"" + number_text(s.time) + "\"/>\n";
-    out += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n +
-           "\" NodesPerElement=\"1\"";
-    if (s.connectivity.empty()) {
-      out += "/>\n";
-    } else {
-      out += ">\n";
-      append_data_item(out, n, "Int", file + ":" + xml_escaped(s.connectivity));
-      out += "        </Topology>\n";
+    const std::string time = number_text(s.time);
+    if (s.hull_vertices == 0) {
+      append_points_grid(out, indent, name, time, file, s);
+      continue;
     }
-    out += "        <Geometry GeometryType=\"XYZ\">\n";
-    append_data_item(out, n + " 3", "Float", file + ":" + group + "/position");
-    out += "        </Geometry>\n";
-    out += "        <Attribute Name=\"displacement\" AttributeType=\"Vector\" Center=\"Node\">\n";
-    append_data_item(out, n + " 3", "Float", file + ":" + group + "/displacement");
-    out += "        </Attribute>\n";
-    out += "        <Attribute Name=\"damage\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-    append_data_item(out, n, "Float", file + ":" + group + "/damage");
-    out += "        </Attribute>\n";
-    out += "      </Grid>\n";
+    // ParaView's Xdmf3ReaderT reads the two as the blocks "ice" and "hull", Xdmf3ReaderS as
+    // two pieces of one dataset.
+    out += indent + "<Grid Name=\"" + name + "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n";
+    out += indent + "  <Time Value=\"" + time + "\"/>\n";
+    append_points_grid(out, indent + "  ", "ice", "", file, s);
+    append_hull_grid(out, indent + "  ", file, s);
+    out += indent + "</Grid>\n";
   }
   out +=
       "    </Grid>\n"

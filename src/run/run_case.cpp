@@ -69,7 +69,7 @@ void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& s
     summary["max_rel_error"] = line.max_rel_error;
     if (shear) summary["max_rel_error_timoshenko"] = line.max_rel_error_timoshenko;
   }
-  if (sc.output.snapshots > 0) write_snapshot(out, m.solid, 0.0, r.iterations);
+  if (sc.output.snapshots > 0) write_snapshot(out, m.solid, nullptr, 0.0, r.iterations);
 }
 
 }  // namespace

@@ -202,6 +202,12 @@ class CoupledRun final : public SteppedRun {
     return {l.residual(), l.work_magnitude, l.initial_energy};
   }
 
+  // The pose the last contact pass used (the step's Bullet pose; kicks change only velocities).
+  std::optional<ShipAtSnapshot> ship_at_snapshot() const override {
+    const ship::ShipBody& body = vessel_.body();
+    return ShipAtSnapshot{&body.body_mesh(), body.config().centre_of_mass, body.pose(), hull_.contacts()};
+  }
+
   void set_profile(peri::StageProfile* profile) override { coupled_.set_profile(profile); }
   std::string stage_list() const override { return coupled_.stages().describe(); }
 

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "run/snapshot.hpp"
-
 namespace periship::run {
 
 RunGuard::RunGuard(const scene::Scene& sc) {
@@ -17,7 +15,8 @@ RunGuard::RunGuard(const scene::Scene& sc) {
   energy_limit_ = sc.solver.energy_growth_limit;
 }
 
-void RunGuard::check(const peri::Solid& solid, double t, std::int64_t step, io::ResultsFile& out) {
+void RunGuard::check(const peri::Solid& solid, std::optional<ShipAtSnapshot> ship, double t, std::int64_t step,
+                     io::ResultsFile& out) {
   const peri::Particles& p = solid.points;
   const double limit2 = limit_ * limit_;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -37,13 +36,17 @@ void RunGuard::check(const peri::Solid& solid, double t, std::int64_t step, io::
   x_ = p.x;
   y_ = p.y;
   z_ = p.z;
+  vx_ = p.vx;
+  vy_ = p.vy;
+  vz_ = p.vz;
+  ship_ = std::move(ship);
   good_time_ = t;
   good_step_ = step;
 }
 
 void RunGuard::fail(std::ostringstream& m, const peri::Solid& solid, io::ResultsFile& out) const {
   if (good_step_ >= 0) {
-    write_snapshot(out, solid, x_, y_, z_, good_time_, good_step_);
+    write_snapshot(out, solid, PointMotion{x_, y_, z_, vx_, vy_, vz_}, ship_ ? &*ship_ : nullptr, good_time_, good_step_);
     out.flush();
     m << "; the last good state (t = " << good_time_ << " s, step " << good_step_ << ") is the last snapshot in results.h5";
   }

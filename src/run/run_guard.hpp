@@ -4,12 +4,14 @@
 // the last good state has been written to results.h5 as a snapshot.
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "io/results_file.hpp"
 #include "peri/solid.hpp"
+#include "run/snapshot.hpp"
 #include "scene/scene.hpp"
 
 namespace periship::run {
@@ -26,8 +28,10 @@ class RunGuard {
   explicit RunGuard(const scene::Scene& sc);
 
   // Checks every point at time t (step). On a failure writes the last good state (from the
-  // previous check that passed) as a snapshot into `out` and throws NumericalInstability.
-  void check(const peri::Solid& solid, double t, std::int64_t step, io::ResultsFile& out);
+  // previous check that passed: the points' motion and the ship beside them, if any) as a
+  // snapshot into `out` and throws NumericalInstability.
+  void check(const peri::Solid& solid, std::optional<ShipAtSnapshot> ship, double t, std::int64_t step,
+             io::ResultsFile& out);
   // Energy: `growth` is the total energy (kinetic, elastic, contact, water potential, ship
   // kinetic) plus the fracture energy, minus its start and minus the work put in (a ledger's
   // residual); `work` the magnitude of all work put in so far, `initial` the starting total.
@@ -47,7 +51,8 @@ class RunGuard {
   double limit_;
   double energy_limit_;
   double max_v2_ = 0.0;
-  std::vector<double> x_, y_, z_;  // positions at the last good check
+  std::vector<double> x_, y_, z_, vx_, vy_, vz_;  // positions and velocities at the last good check
+  std::optional<ShipAtSnapshot> ship_;             // and the ship then
   double good_time_ = 0.0;
   std::int64_t good_step_ = -1;
 };

@@ -43,6 +43,10 @@ void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json&
   peri::StageProfile profile;
   RunGuard guard(sc);
   std::int64_t step = 0;
+  const auto snapshot = [&](double t) {
+    const std::optional<ShipAtSnapshot> ship = run.ship_at_snapshot();
+    write_snapshot(out, m.solid, ship ? &*ship : nullptr, t, step);
+  };
   auto save_checkpoint = [&] {
     out.flush();  // results.h5 must hold at least what the checkpoint says it does
     io::StateWriter w(cont.checkpoint);
@@ -58,9 +62,11 @@ void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json&
     step = cont.at.step;
   } else {
     run.start();
-    if (snapshots > 0) write_snapshot(out, m.solid, 0.0, 0);
+    if (snapshots > 0) snapshot(0.0);
   }
-  guard.check(m.solid, run.time(), step, out);  // the last good state to fall back on
+  // The last good state to fall back on (after a resume without the hull's contacts: the
+  // checkpoint does not hold them, and the next step's pass finds them again).
+  guard.check(m.solid, run.ship_at_snapshot(), run.time(), step, out);
   if (cont.from)  // after that check, which the uninterrupted run may not have made:
     guard.restore_max_speed(cont.from->scalar("guard_max_speed"));
   Progress progress(o.progress);
@@ -79,10 +85,10 @@ void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json&
     if (step % sc.output.history_every == 0 || (step == steps && run.records_last_step())) {
       const EnergyCheck e = run.record();
       guard.check_energy(e.growth, e.work, e.initial, m.solid, run.time(), step, out);
-      guard.check(m.solid, run.time(), step, out);
+      guard.check(m.solid, run.ship_at_snapshot(), run.time(), step, out);
       if (run.finished()) break;
     }
-    if (interior_snapshot_at(step, steps, snapshots)) write_snapshot(out, m.solid, run.time(), step);
+    if (interior_snapshot_at(step, steps, snapshots)) snapshot(run.time());
     // After everything this step writes: the checkpoint's position in results.h5 is then
     // exactly the end of this step.
     clock.end_of_step(step, save_checkpoint);
@@ -91,7 +97,7 @@ void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json&
   progress.done();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu = process_cpu_seconds() - cpu_start;
-  if (snapshots > 0) write_snapshot(out, m.solid, run.time(), step);
+  if (snapshots > 0) snapshot(run.time());
   summary_header(summary, sc, m, step, run.time(), wall, run.bond_updates(step));
   summary["cpu_time_s"] = cpu;  // of the steps, every thread (cpu_clock.hpp)
   summary["max_point_speed_m_per_s"] = guard.max_speed_seen();

@@ -7,12 +7,14 @@
 //   step(dt) -> after_step() -> [a history step: record(), guard, finished()] -> snapshot ->
 //   checkpoint (after everything the step wrote) -> progress.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "run/checkpoint.hpp"
 #include "run/model.hpp"
 #include "run/run_case.hpp"
+#include "run/snapshot.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_file.hpp"
 #include "io/state_archive.hpp"
@@ -50,6 +52,8 @@ class SteppedRun {
   virtual bool finished() const { return false; }
   // Whether output.snapshots applies (a run with no points has nothing to snapshot).
   virtual bool writes_snapshots() const { return true; }
+  // The ship beside the ice now, for a snapshot (none: the run has no ship).
+  virtual std::optional<ShipAtSnapshot> ship_at_snapshot() const { return std::nullopt; }
   virtual void set_profile(peri::StageProfile* profile) = 0;
   // Its step's stages (peri::Stages::describe), which --profile prints; empty: not a list.
   virtual std::string stage_list() const { return ""; }

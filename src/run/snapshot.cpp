@@ -4,13 +4,59 @@
 
 namespace periship::run {
 
-void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const std::vector<double>& x,
-                    const std::vector<double>& y, const std::vector<double>& z, double t, std::int64_t step) {
+namespace {
+
+void write_hull_mesh(io::ResultsFile& out, const ShipAtSnapshot& ship) {
+  const ship::HullMesh& mesh = *ship.body_mesh;
+  std::vector<double> vertices;
+  vertices.reserve(3 * mesh.vertices.size());
+  for (const ship::Vec3& v : mesh.vertices) vertices.insert(vertices.end(), {v.x(), v.y(), v.z()});
+  std::vector<std::int64_t> triangles;
+  triangles.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles) triangles.insert(triangles.end(), {t[0], t[1], t[2]});
+  const ship::Vec3& c = ship.centre_of_mass;
+  out.write_hull_mesh(vertices, triangles, {c.x(), c.y(), c.z()});
+}
+
+}  // namespace
+
+void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const PointMotion& at, const ShipAtSnapshot* ship,
+                    double t, std::int64_t step) {
   const auto& p = solid.points;
   const std::size_t n = p.size();
   std::vector<double> ux(n), uy(n), uz(n);
-  for (std::size_t i = 0; i < n; ++i) { ux[i] = x[i] - p.x0[i]; uy[i] = y[i] - p.y0[i]; uz[i] = z[i] - p.z0[i]; }
-  out.write_snapshot(t, step, io::SnapshotFields{x, y, z, ux, uy, uz, peri::damage(p, solid.bonds, solid.family)});
+  for (std::size_t i = 0; i < n; ++i) { ux[i] = at.x[i] - p.x0[i]; uy[i] = at.y[i] - p.y0[i]; uz[i] = at.z[i] - p.z0[i]; }
+  const std::vector<double> damage = peri::damage(p, solid.bonds, solid.family);
+  const io::SnapshotFields fields{at.x, at.y, at.z, ux, uy, uz, damage, at.vx, at.vy, at.vz};
+  if (!ship) {
+    out.write_snapshot(t, step, fields);
+    return;
+  }
+  if (!out.has_hull_mesh()) write_hull_mesh(out, *ship);
+  io::SnapshotHull hull;
+  const ship::Pose& pose = ship->pose;
+  for (int r = 0; r < 3; ++r) {
+    hull.translation[r] = pose.translation[r];
+    for (int c = 0; c < 3; ++c) hull.rotation[3 * r + c] = pose.rotation(r, c);
+  }
+  std::vector<double> vertices;
+  vertices.reserve(3 * ship->body_mesh->vertices.size());
+  for (const ship::Vec3& v : ship->body_mesh->vertices) {
+    const ship::Vec3 w = pose.apply(v);
+    vertices.insert(vertices.end(), {w.x(), w.y(), w.z()});
+  }
+  hull.vertices = vertices;
+  std::vector<double> fx(n, 0.0), fy(n, 0.0), fz(n, 0.0);
+  for (const coupling::HullContactPoint& c : ship->contacts) {  // one contact per point and pass
+    const auto i = static_cast<std::size_t>(c.point);
+    fx[i] = c.on_point.x();
+    fy[i] = c.on_point.y();
+    fz[i] = c.on_point.z();
+  }
+  hull.fx = fx;
+  hull.fy = fy;
+  hull.fz = fz;
+  out.write_snapshot(t, step, fields, &hull);
 }
 
 }  // namespace periship::run

@@ -343,7 +343,18 @@ TEST(HullPanels, TheForcePassListsItsContactsWithoutChangingItsResults) {
   ASSERT_EQ(listing.contacts().size(), r1.points_in_contact);
   ASSERT_GT(r1.points_in_contact, 50u);
   Vec3 sum = Vec3::Zero();
+  std::int64_t previous = -1;
   for (const auto& c : listing.contacts()) {
+    // The ice point's side: its index (in point order) and the force the pass added to it,
+    // V_i f, to the bit; the hull's force is minus it rotated to the body frame.
+    ASSERT_GT(c.point, previous);
+    ASSERT_LT(c.point, static_cast<std::int64_t>(ice.size()));
+    previous = c.point;
+    const auto i = static_cast<std::size_t>(c.point);
+    EXPECT_EQ(c.on_point.x(), ice.volume[i] * listed.fx[i]);
+    EXPECT_EQ(c.on_point.y(), ice.volume[i] * listed.fy[i]);
+    EXPECT_EQ(c.on_point.z(), ice.volume[i] * listed.fz[i]);
+    EXPECT_LT((pose.rotation * c.force + c.on_point).norm(), 1e-12 * c.on_point.norm());
     sum += pose.rotation * c.force;
     const Vec3& q = c.on_hull;
     // On the box's surface: one coordinate at a face. Measured 0; 1e-12 m for rounding.

@@ -21,8 +21,8 @@ std::array<double, 3> history_row(int i) {
 }
 
 struct Points {
-  std::vector<double> x, y, z, ux, uy, uz, damage;
-  io::SnapshotFields fields() const { return {x, y, z, ux, uy, uz, damage}; }
+  std::vector<double> x, y, z, ux, uy, uz, damage, vx, vy, vz;
+  io::SnapshotFields fields() const { return {x, y, z, ux, uy, uz, damage, vx, vy, vz}; }
 };
 
 Points make_points(std::size_t n, double shift) {
@@ -36,6 +36,9 @@ Points make_points(std::size_t n, double shift) {
     p.uy.push_back(-0.2 * s);
     p.uz.push_back(0.3 / (s + 1));
     p.damage.push_back(s / (static_cast<double>(n) + shift));
+    p.vx.push_back(-2.5 * s);
+    p.vy.push_back(s * s);
+    p.vz.push_back(1.0 / (s + 2));
   }
   return p;
 }
@@ -46,6 +49,8 @@ void expect_snapshot(hid_t file, const std::string& group, const Points& p, doub
   ASSERT_EQ(dims, (std::vector<hsize_t>{p.x.size(), 3}));
   const auto disp = read_doubles(file, group + "/displacement", dims);
   ASSERT_EQ(dims, (std::vector<hsize_t>{p.x.size(), 3}));
+  const auto vel = read_doubles(file, group + "/velocity", dims);
+  ASSERT_EQ(dims, (std::vector<hsize_t>{p.x.size(), 3}));
   const auto dmg = read_doubles(file, group + "/damage", dims);
   ASSERT_EQ(dims, (std::vector<hsize_t>{p.x.size()}));
   for (std::size_t i = 0; i < p.x.size(); ++i) {
@@ -55,6 +60,9 @@ void expect_snapshot(hid_t file, const std::string& group, const Points& p, doub
     EXPECT_EQ(disp[3 * i], p.ux[i]);
     EXPECT_EQ(disp[3 * i + 1], p.uy[i]);
     EXPECT_EQ(disp[3 * i + 2], p.uz[i]);
+    EXPECT_EQ(vel[3 * i], p.vx[i]);
+    EXPECT_EQ(vel[3 * i + 1], p.vy[i]);
+    EXPECT_EQ(vel[3 * i + 2], p.vz[i]);
     EXPECT_EQ(dmg[i], p.damage[i]);
   }
   EXPECT_EQ(io::test::read_scalar_attribute<double>(file, group, "time", H5T_NATIVE_DOUBLE), time);
@@ -244,4 +252,134 @@ TEST(ResultsFile, HistoryColumnReadsEveryRowSoFarAlsoAfterReopenAndTruncate) {
   ASSERT_EQ(r.size(), 1001u);
   for (int i = 0; i < 1000; ++i) ASSERT_EQ(r[i], history_row(i)[2]) << i;
   EXPECT_EQ(r[1000], history_row(7)[2]);
+}
+
+namespace {
+
+// A tetrahedron as the hull mesh, and a pose moving it.
+struct Hull {
+  std::vector<double> vertices{0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0, 0.5};
+  std::vector<std::int64_t> triangles{0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+  std::array<double, 3> centre_of_mass{4.0, 0.0, 1.5};
+};
+
+struct HullAt {
+  std::vector<double> world, fx, fy, fz;
+  io::SnapshotHull hull;
+  HullAt(const Hull& h, std::size_t points, double shift) {
+    hull.translation = {10.0 + shift, -1.0, 0.25};
+    hull.rotation = {0, -1, 0, 1, 0, 0, 0, 0, 1};  // a quarter turn about z
+    for (std::size_t v = 0; v < h.vertices.size() / 3; ++v)
+      for (int r = 0; r < 3; ++r) {
+        double w = hull.translation[r];
+        for (int c = 0; c < 3; ++c) w += hull.rotation[3 * r + c] * h.vertices[3 * v + c];
+        world.push_back(w);
+      }
+    for (std::size_t i = 0; i < points; ++i) {
+      fx.push_back(i == 1 ? -3.5e4 * (1 + shift) : 0.0);
+      fy.push_back(i == 1 ? 120.0 : 0.0);
+      fz.push_back(i == 1 ? 7.0 : 0.0);
+    }
+    hull.vertices = world;
+    hull.fx = fx;
+    hull.fy = fy;
+    hull.fz = fz;
+  }
+};
+
+}  // namespace
+
+TEST(ResultsFile, TheHullMeshOnceAndItsPoseAndContactForcesPerSnapshotReadBackExactly) {
+  ScratchDir dir;
+  const Hull h;
+  const Points p = make_points(4, 0.0);
+  const HullAt a(h, 4, 0.0), b(h, 4, 0.5);
+  {
+    io::ResultsFile f(dir / "results.h5");
+    EXPECT_FALSE(f.has_hull_mesh());
+    EXPECT_THROW(f.write_snapshot(0.0, 0, p.fields(), &a.hull), std::invalid_argument);  // no mesh yet
+    f.write_hull_mesh(h.vertices, h.triangles, h.centre_of_mass);
+    EXPECT_TRUE(f.has_hull_mesh());
+    EXPECT_THROW(f.write_hull_mesh(h.vertices, h.triangles, h.centre_of_mass), std::invalid_argument);
+    f.write_snapshot(0.0, 0, p.fields(), &a.hull);
+    f.write_snapshot(0.5, 20, p.fields(), &b.hull);
+  }
+  const io::H5Handle file = io::test::open_readonly(dir / "results.h5");
+  std::vector<hsize_t> dims;
+  EXPECT_EQ(read_doubles(file.get(), "/hull/vertices", dims), h.vertices);
+  EXPECT_EQ(dims, (std::vector<hsize_t>{4, 3}));
+  EXPECT_EQ(io::test::read_dataset<std::int64_t>(file.get(), "/hull/triangles", H5T_NATIVE_INT64, dims), h.triangles);
+  EXPECT_EQ(dims, (std::vector<hsize_t>{4, 3}));
+  const std::vector<double> com = read_doubles(file.get(), "/hull/centre_of_mass", dims);
+  EXPECT_EQ(com, std::vector<double>(h.centre_of_mass.begin(), h.centre_of_mass.end()));
+  for (const auto& [group, at] : {std::pair{"/snapshots/000000", &a}, std::pair{"/snapshots/000001", &b}}) {
+    const std::string g = group;
+    expect_snapshot(file.get(), g, p, g.back() == '0' ? 0.0 : 0.5, g.back() == '0' ? 0 : 20);
+    EXPECT_EQ(read_doubles(file.get(), g + "/hull_position", dims), at->world);
+    EXPECT_EQ(dims, (std::vector<hsize_t>{4, 3}));
+    EXPECT_EQ(read_doubles(file.get(), g + "/hull_translation", dims),
+              std::vector<double>(at->hull.translation.begin(), at->hull.translation.end()));
+    EXPECT_EQ(read_doubles(file.get(), g + "/hull_rotation", dims),
+              std::vector<double>(at->hull.rotation.begin(), at->hull.rotation.end()));
+    EXPECT_EQ(dims, (std::vector<hsize_t>{3, 3}));
+    const std::vector<double> force = read_doubles(file.get(), g + "/hull_contact_force", dims);
+    ASSERT_EQ(dims, (std::vector<hsize_t>{4, 3}));
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_EQ(force[3 * i], at->fx[i]);
+      EXPECT_EQ(force[3 * i + 1], at->fy[i]);
+      EXPECT_EQ(force[3 * i + 2], at->fz[i]);
+    }
+  }
+  const std::string xdmf = io::test::read_text(dir / "results.xdmf");
+  for (const char* s : {"CollectionType=\"Spatial\"", "results.h5:/hull/triangles", "results.h5:/snapshots/000001/hull_position",
+                        "results.h5:/snapshots/000001/hull_contact_force", "results.h5:/snapshots/000001/velocity",
+                        "<Topology TopologyType=\"Triangle\" NumberOfElements=\"4\">"})
+    EXPECT_NE(xdmf.find(s), std::string::npos) << s;
+}
+
+// A reopened file (a resumed run) knows the hull and which snapshots have it: truncating
+// to the first snapshot rewrites results.xdmf as it was after that snapshot.
+TEST(ResultsFile, AReopenedFileKeepsTheHullInResultsXdmfAndTruncatesItsSnapshots) {
+  ScratchDir dir;
+  const Hull h;
+  const Points p = make_points(4, 0.0);
+  const HullAt a(h, 4, 0.0), b(h, 4, 0.5);
+  std::string after_first;
+  {
+    io::ResultsFile f(dir / "results.h5");
+    f.write_hull_mesh(h.vertices, h.triangles, h.centre_of_mass);
+    f.write_snapshot(0.0, 0, p.fields(), &a.hull);
+    after_first = io::test::read_text(dir / "results.xdmf");
+    f.write_snapshot(0.5, 20, p.fields(), &b.hull);
+  }
+  io::ResultsFile f = io::ResultsFile::reopen(dir / "results.h5");
+  EXPECT_TRUE(f.has_hull_mesh());
+  EXPECT_THROW(f.write_hull_mesh(h.vertices, h.triangles, h.centre_of_mass), std::invalid_argument);
+  f.truncate({}, 1);
+  EXPECT_EQ(io::test::read_text(dir / "results.xdmf"), after_first);
+  f.write_snapshot(0.5, 20, p.fields(), &b.hull);
+  f.close();
+  const io::H5Handle file = io::test::open_readonly(dir / "results.h5");
+  std::vector<hsize_t> dims;
+  EXPECT_EQ(read_doubles(file.get(), "/snapshots/000001/hull_position", dims), b.world);
+}
+
+TEST(ResultsFile, ABadHullThrows) {
+  ScratchDir dir;
+  io::ResultsFile f(dir / "results.h5");
+  const Hull h;
+  const std::vector<std::int64_t> outside{0, 1, 4};
+  EXPECT_THROW(f.write_hull_mesh(h.vertices, outside, h.centre_of_mass), std::invalid_argument);
+  EXPECT_THROW(f.write_hull_mesh(std::span(h.vertices).first(10), h.triangles, h.centre_of_mass), std::invalid_argument);
+  EXPECT_FALSE(f.has_hull_mesh());
+  f.write_hull_mesh(h.vertices, h.triangles, h.centre_of_mass);
+  const Points p = make_points(4, 0.0);
+  HullAt a(h, 4, 0.0);
+  a.hull.vertices = std::span(a.world).first(9);  // three vertices of four
+  EXPECT_THROW(f.write_snapshot(0.0, 0, p.fields(), &a.hull), std::invalid_argument);
+  HullAt b(h, 3, 0.0);  // forces for three points of four
+  EXPECT_THROW(f.write_snapshot(0.0, 0, p.fields(), &b.hull), std::invalid_argument);
+  Points no_velocity = make_points(4, 0.0);
+  no_velocity.vz.clear();
+  EXPECT_THROW(f.write_snapshot(0.0, 0, no_velocity.fields()), std::invalid_argument);
 }

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -162,6 +163,19 @@ TEST(Resume, ACoupledRunKilledTwiceResumesToBitwiseTheUninterruptedResult) {
   EXPECT_TRUE(left.count("snapshots/000001/damage")) << "the snapshot at step 5064";
   resume_from(5000, args, dir, 1);
   expect_same_results(reference, dir);
+  // The hull rides with the snapshots (cut back and written again with them, compared above),
+  // and results.xdmf, rebuilt from the reopened file, is the uninterrupted run's.
+  const H5Contents done = read_all_datasets((dir / "results.h5").string());
+  EXPECT_TRUE(done.count("hull/vertices") && done.count("snapshots/000001/hull_position") &&
+              done.count("snapshots/000002/hull_contact_force"));
+  const auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  EXPECT_NE(text(dir / "results.xdmf").find("/snapshots/000002/hull_position"), std::string::npos);
+  EXPECT_EQ(text(reference / "results.xdmf"), text(dir / "results.xdmf"));
   // Fracture on both sides of the last resume.
   const std::vector<double> broken = coupled_history(reference, "broken_bond_fraction");
   ASSERT_GT(broken.size(), 5000 / kCoupledHistoryEvery);
