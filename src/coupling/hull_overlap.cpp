@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "coupling/hull_surface.hpp"
+#include "coupling/hull_search.hpp"
 
 namespace periship::coupling {
 using ship::Vec3;

@@ -3,14 +3,28 @@
 // body frame (a triangle in every cell its box grown by the reach touches), each point
 // searching its cell's triangles, and a skin cache by which a point that does not touch skips
 // its search until it has moved, relative to the hull, the room its last search found.
+//
+// The hull as the contact sees it: the closest point on a triangle (Ericson 2005, Real-Time
+// Collision Detection 5.1.5: faces, edges and vertices, so a point sliding across an edge
+// feels no jump; the paper's eqs 17-22 are the face case) and the feature's pseudo-normal n
+// (Baerentzen & Aanaes 2005: face normal; sum of two on an edge; angle-weighted on a vertex),
+// whose sign against p - c tells inside from outside even at a sharp stem.
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "coupling/hull_broad_phase.hpp"
-#include "coupling/hull_surface.hpp"
+#include "ship/hull_mesh.hpp"
 
 namespace periship::coupling {
+
+// Which part of a triangle holds the closest point.
+enum class TriangleFeature { Face, VertexA, VertexB, VertexC, EdgeAB, EdgeBC, EdgeCA };
+
+// Closest point on triangle (a, b, c) to p (Ericson's Voronoi-region walk); the feature it lies
+// on goes to *feature when given.
+ship::Vec3 closest_point_on_triangle(const ship::Vec3& p, const ship::Vec3& a, const ship::Vec3& b, const ship::Vec3& c,
+                                     TriangleFeature* feature = nullptr);
 
 class HullSearch {
  public:
@@ -65,8 +79,11 @@ class HullSearch {
   // room (when given): a lower bound on how far q may move before it could touch, m (0 when
   // it touches; at most the skin).
   bool search(const ship::Vec3& q, Hit& hit, bool within_radius_only, double* room = nullptr) const;
+  const ship::Vec3& pseudo_normal(std::int32_t t, TriangleFeature feature) const;
 
-  HullSurface surface_;
+  ship::HullMesh mesh_;  // body frame
+  std::vector<ship::Vec3> face_normal_, vertex_normal_;
+  std::vector<std::array<ship::Vec3, 3>> edge_normal_;  // per triangle: edges ab, bc, ca
   double radius_;
   double reach_;  // radius + skin: how far from a triangle it is binned and its box grown
   ship::Vec3 grid_min_ = ship::Vec3::Zero();
