@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace periship::coupling {
 
@@ -78,6 +79,16 @@ void add_area(Size& s, int side, const Polygon& p) {
   }
 }
 
+// Panel (side, pj, pi) covers cells pi-1..pi by pj-1..pj of its side (those inside the grid):
+// the sum of `per_cell` (areas or forces) over them, from `sum`.
+template <class Size, class T>
+T panel_sum(const Size& s, long side, long pj, long pi, const std::vector<T>& per_cell, std::type_identity_t<T> sum) {
+  for (long jj = std::max(0L, pj - 1); jj <= std::min(s.nz - 1, pj); ++jj)
+    for (long ii = std::max(0L, pi - 1); ii <= std::min(s.nx - 1, pi); ++ii)
+      sum += per_cell[static_cast<std::size_t>((side * s.nz + jj) * s.nx + ii)];
+  return sum;
+}
+
 }  // namespace
 
 HullPanels::HullPanels(const ship::HullMesh& mesh, const HullPanelOptions& options) {
@@ -122,9 +133,7 @@ HullPanels::HullPanels(const ship::HullMesh& mesh, const HullPanelOptions& optio
           p.side = side;
           p.x_low = s.x0 + (i - 1) * s.cell, p.x_high = s.x0 + (i + 1) * s.cell;
           p.z_low = s.z0 + (j - 1) * s.cell, p.z_high = s.z0 + (j + 1) * s.cell;
-          for (long jj = std::max(0L, j - 1); jj <= std::min(s.nz - 1, j); ++jj)
-            for (long ii = std::max(0L, i - 1); ii <= std::min(s.nx - 1, i); ++ii)
-              p.area += s.cell_area[static_cast<std::size_t>((side * s.nz + jj) * s.nx + ii)];
+          p.area = panel_sum(s, side, j, i, s.cell_area, 0.0);
           p.kept = p.area > 0.0 && p.area >= min_area;
           s.panels.push_back(p);
         }
@@ -144,16 +153,6 @@ HullPanels::HullPanels(const ship::HullMesh& mesh, const HullPanelOptions& optio
       s.ring.assign(s.cell_area.size() * static_cast<std::size_t>(blocks_), Vec3::Zero());
     }
   }
-}
-
-// Panel (side, pj, pi) covers cells pi-1..pi by pj-1..pj of its side (those inside the grid):
-// the sum of `per_cell` over them.
-Vec3 HullPanels::panel_sum(const Size& s, long side, long pj, long pi, const std::vector<Vec3>& per_cell) {
-  Vec3 sum = Vec3::Zero();
-  for (long jj = std::max(0L, pj - 1); jj <= std::min(s.nz - 1, pj); ++jj)
-    for (long ii = std::max(0L, pi - 1); ii <= std::min(s.nx - 1, pi); ++ii)
-      sum += per_cell[static_cast<std::size_t>((side * s.nz + jj) * s.nx + ii)];
-  return sum;
 }
 
 std::size_t HullPanels::cell_of(const Size& s, const Vec3& q) const {
@@ -182,7 +181,7 @@ const std::vector<PanelLoad>& HullPanels::add_step(double time, const std::vecto
           const std::size_t p = static_cast<std::size_t>((side * (s.nz + 1) + pj) * (s.nx + 1) + pi);
           if (s.panel_stamp[p] == step_ || !s.panels[p].kept) continue;
           s.panel_stamp[p] = step_;
-          const double f = panel_sum(s, side, pj, pi, s.cell_force).norm(), pressure = f / s.panels[p].area;
+          const double f = panel_sum(s, side, pj, pi, s.cell_force, Vec3::Zero()).norm(), pressure = f / s.panels[p].area;
           if (f > load.force) load.force = f, load.force_panel = static_cast<long>(p);
           if (pressure > load.pressure) load.pressure = pressure, load.pressure_panel = static_cast<long>(p);
         }
@@ -220,7 +219,7 @@ void HullPanels::end_block(double time) {
       if (!s.panels[p].kept) continue;
       const long side = static_cast<long>(p) / ((s.nz + 1) * (s.nx + 1)), pj = (static_cast<long>(p) / (s.nx + 1)) % (s.nz + 1),
                  pi = static_cast<long>(p) % (s.nx + 1);
-      const double f = panel_sum(s, side, pj, pi, window).norm() / steps;
+      const double f = panel_sum(s, side, pj, pi, window, Vec3::Zero()).norm() / steps;
       if (f > peak.filtered_force) peak.filtered_force = f, peak.filtered_time = time;
     }
   }

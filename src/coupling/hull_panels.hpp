@@ -107,7 +107,6 @@ class HullPanels {
   };
   void end_block(double time);
   std::size_t cell_of(const Size& s, const ship::Vec3& point) const;
-  static ship::Vec3 panel_sum(const Size& s, long side, long pj, long pi, const std::vector<ship::Vec3>& per_cell);
 
   std::vector<Size> sizes_;
   std::vector<PanelLoad> last_;
