@@ -10,6 +10,21 @@ namespace {
 btVector3 bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
 Vec3 eig(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
 
+btTransform bt(const Pose& p) {
+  btMatrix3x3 b;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) b[r][k] = p.rotation(r, k);
+  return btTransform(b, bt(p.translation));
+}
+
+Pose pose_of(const btTransform& t) {
+  Pose p;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) p.rotation(r, k) = t.getBasis()[r][k];
+  p.translation = eig(t.getOrigin());
+  return p;
+}
+
 // Holds the target of a kinematic body; Bullet reads it once per step (saveKinematicState).
 struct TargetMotionState : btMotionState {
   btTransform target;
@@ -33,7 +48,6 @@ struct ShipBody::Impl {
   std::unique_ptr<btRigidBody> body;
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   Wrench last_external;
-  Hydrostatics last_hydro;
   double time = 0.0;
 
   explicit Impl(const ShipBodyConfig& c) : cfg(c), body_mesh(c.hull) {
@@ -64,14 +78,10 @@ struct ShipBody::Impl {
   }
   ~Impl() { world.removeRigidBody(body.get()); }
 
-  Pose pose() const {
-    const btTransform& t = body->getWorldTransform();
-    Pose p;
-    const btMatrix3x3& b = t.getBasis();
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k) p.rotation(r, k) = b[r][k];
-    p.translation = eig(t.getOrigin());
-    return p;
+  // v scaled by S = R diag(m/(m+a_x), 1, m/(m+a_z)) R^T, the added mass (see ShipBodyConfig).
+  Vec3 added_mass_scaled(const Eigen::Matrix3d& R, const Vec3& v) const {
+    const Vec3 scale(cfg.mass / (cfg.mass + cfg.added_mass_surge), 1.0, cfg.mass / (cfg.mass + cfg.added_mass_heave));
+    return R * scale.asDiagonal() * R.transpose() * v;
   }
 };
 
@@ -85,17 +95,9 @@ void ShipBody::apply_external_wrench(const Vec3& f, const Vec3& t) {
   impl_->torque += t;
 }
 
-void ShipBody::apply_force_at(const Vec3& f, const Vec3& p) {
-  impl_->force += f;
-  impl_->torque += (p - pose().translation).cross(f);
-}
-
 void ShipBody::set_kinematic_pose(const Pose& p) {
   if (!impl_->cfg.kinematic) throw std::logic_error("set_kinematic_pose on a dynamic ship body");
-  btMatrix3x3 b;
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) b[r][k] = p.rotation(r, k);
-  impl_->motion->target = btTransform(b, bt(p.translation));
+  impl_->motion->target = bt(p);
 }
 
 void ShipBody::step(double dt) {
@@ -106,16 +108,14 @@ void ShipBody::step(double dt) {
     Vec3 f = s.force, t = s.torque;
     const Pose p = pose();
     if (c.hydrostatics) {
-      s.last_hydro = hydrostatics(s.body_mesh, p, c.water_level);
-      const Wrench b = buoyancy_wrench(s.last_hydro, c.water_density, c.gravity, p.translation);
+      const Wrench b = buoyancy_wrench(hydrostatics(s.body_mesh, p, c.water_level), c.water_density, c.gravity, p.translation);
       f += b.force;
       t += b.torque;
     }
     f.z() -= c.heave_damping * linear_velocity().z();
     if (c.added_mass_surge != 0.0 || c.added_mass_heave != 0.0) {
       const Vec3 weight(0, 0, -c.mass * c.gravity);
-      const Vec3 scale(c.mass / (c.mass + c.added_mass_surge), 1.0, c.mass / (c.mass + c.added_mass_heave));
-      f = p.rotation * scale.asDiagonal() * p.rotation.transpose() * (f + weight) - weight;
+      f = s.added_mass_scaled(p.rotation, f + weight) - weight;
     }
     s.body->applyCentralForce(bt(f));
     s.body->applyTorque(bt(t));
@@ -137,12 +137,8 @@ void ShipBody::apply_impulse(const Vec3& linear, const Vec3& angular) {
   Impl& s = *impl_;
   const ShipBodyConfig& c = s.cfg;
   if (c.kinematic) return;
-  Vec3 j = linear;
-  if (c.added_mass_surge != 0.0 || c.added_mass_heave != 0.0) {
-    const Eigen::Matrix3d R = pose().rotation;
-    const Vec3 scale(c.mass / (c.mass + c.added_mass_surge), 1.0, c.mass / (c.mass + c.added_mass_heave));
-    j = R * scale.asDiagonal() * R.transpose() * j;
-  }
+  const bool added_mass = c.added_mass_surge != 0.0 || c.added_mass_heave != 0.0;
+  const Vec3 j = added_mass ? s.added_mass_scaled(pose().rotation, linear) : linear;
   s.body->applyCentralImpulse(bt(j));   // v += J m^-1, times the linear factor (held dofs)
   s.body->applyTorqueImpulse(bt(angular));  // w += I^-1 L, times the angular factor
 }
@@ -152,7 +148,7 @@ Eigen::Matrix3d ShipBody::inertia_world() const {
   return R * impl_->cfg.inertia.asDiagonal() * R.transpose();
 }
 
-Pose ShipBody::pose() const { return impl_->pose(); }
+Pose ShipBody::pose() const { return pose_of(impl_->body->getWorldTransform()); }
 
 Pose ShipBody::hull_pose() const {
   Pose p = pose();
@@ -166,34 +162,13 @@ Vec3 ShipBody::velocity_at(const Vec3& p) const {
   return linear_velocity() + angular_velocity().cross(p - pose().translation);
 }
 
-std::vector<std::array<Vec3, 3>> ShipBody::hull_triangles_world() const {
-  const Pose p = pose();
-  const HullMesh& m = impl_->body_mesh;
-  std::vector<std::array<Vec3, 3>> out;
-  out.reserve(m.triangles.size());
-  for (const auto& t : m.triangles) out.push_back({p.apply(m.vertices[t[0]]), p.apply(m.vertices[t[1]]), p.apply(m.vertices[t[2]])});
-  return out;
-}
-
 ShipBody::State ShipBody::state() const {
-  State s;
-  s.pose = pose();
-  s.linear_velocity = linear_velocity();
-  s.angular_velocity = angular_velocity();
-  const btTransform& t = impl_->motion->target;
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) s.kinematic_target.rotation(r, k) = t.getBasis()[r][k];
-  s.kinematic_target.translation = eig(t.getOrigin());
-  s.time = impl_->time;
-  return s;
+  return {pose(), linear_velocity(), angular_velocity(), pose_of(impl_->motion->target), impl_->time};
 }
 
 void ShipBody::restore(const State& s) {
   Impl& m = *impl_;
-  btMatrix3x3 b;
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) b[r][k] = s.pose.rotation(r, k);
-  const btTransform t(b, bt(s.pose.translation));
+  const btTransform t = bt(s.pose);
   // Velocities first: setCenterOfMassTransform copies them into the interpolation state.
   m.body->setLinearVelocity(bt(s.linear_velocity));
   m.body->setAngularVelocity(bt(s.angular_velocity));
@@ -201,9 +176,7 @@ void ShipBody::restore(const State& s) {
   // (previous-step) transform, from which Bullet derives the next velocity.
   m.body->setCenterOfMassTransform(t);
   m.body->setCenterOfMassTransform(t);
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) b[r][k] = s.kinematic_target.rotation(r, k);
-  m.motion->target = btTransform(b, bt(s.kinematic_target.translation));
+  m.motion->target = bt(s.kinematic_target);
   m.time = s.time;
 }
 
@@ -211,7 +184,6 @@ const HullMesh& ShipBody::body_mesh() const { return impl_->body_mesh; }
 double ShipBody::time() const { return impl_->time; }
 double ShipBody::mass() const { return impl_->cfg.mass; }
 const ShipBodyConfig& ShipBody::config() const { return impl_->cfg; }
-const Hydrostatics& ShipBody::last_hydrostatics() const { return impl_->last_hydro; }
 Wrench ShipBody::last_external_wrench() const { return impl_->last_external; }
 
 }  // namespace periship::ship

@@ -4,16 +4,14 @@
 // is the hull frame (x forward, y port, z up) moved to the centre of mass.
 //
 // Call order, once per coupling substep (the ship-ice coupling relies on it):
-//   1. read the kinematics: pose(), linear_velocity(), angular_velocity(), velocity_at(p),
-//      hull_triangles_world() -- the state at the start of the step (the body's own transform
-//      and velocities, never the interpolated motion state);
-//   2. apply_external_wrench() / apply_force_at() any number of times: summed for this step;
+//   1. read the kinematics: pose(), linear_velocity(), angular_velocity(), velocity_at(p) --
+//      the state at the start of the step (the body's own transform and velocities, never the
+//      interpolated motion state);
+//   2. apply_external_wrench() any number of times: summed for this step;
 //   3. a kinematic body: set_kinematic_pose(pose at the end of this step);
 //   4. step(dt): adds hull hydrostatics (if on), heave damping and the added-mass scaling, then
 //      exactly one Bullet step, stepSimulation(dt, 0); the applied wrench is then cleared.
-#include <array>
 #include <memory>
-#include <vector>
 
 #include "ship/hull_mesh.hpp"
 #include "ship/hydrostatics.hpp"
@@ -53,8 +51,6 @@ class ShipBody {
 
   // Force at the centre of mass and torque about it (world frame), for the next step only.
   void apply_external_wrench(const Vec3& force, const Vec3& torque);
-  // Force at a world point: adds the force and its moment about the centre of mass.
-  void apply_force_at(const Vec3& force, const Vec3& world_point);
   // An instantaneous change of momentum now (linear impulse at the centre of mass, angular
   // impulse about it, world frame; N s and N m s): the coupling's half kicks of the contact
   // force. Held dofs and the added mass apply as for forces; a kinematic body ignores it.
@@ -71,7 +67,6 @@ class ShipBody {
   Vec3 velocity_at(const Vec3& world_point) const;
   // Inertia tensor about the centre of mass in world axes, R diag(I) R^T, kg m^2.
   Eigen::Matrix3d inertia_world() const;
-  std::vector<std::array<Vec3, 3>> hull_triangles_world() const;
   const HullMesh& body_mesh() const;  // the hull in the body frame
 
   double time() const;
@@ -87,9 +82,8 @@ class ShipBody {
   State state() const;
   void restore(const State& s);
   const ShipBodyConfig& config() const;
-  // Hydrostatics at the start of the last step (when on), and the external wrench summed for
-  // it (the ice load, say, or the towing force a kinematic ship needs: not applied to it).
-  const Hydrostatics& last_hydrostatics() const;
+  // The external wrench summed for the last step (the ice load, say, or the towing force a
+  // kinematic ship needs: not applied to it).
   Wrench last_external_wrench() const;
 
  private:
