@@ -29,24 +29,6 @@ double waterline_length(const HullMesh& m, double level) {
 
 }  // namespace
 
-HullMesh hull_mesh(const HullSpec& h) {
-  switch (h.kind) {
-    case HullKind::Container:
-    case HullKind::ContainerBow: {
-      ContainerHullParams p = ContainerHullParams::table1(h.length, h.triangle_size);
-      p.breadth = h.breadth;
-      p.depth = h.depth;
-      if (h.kind == HullKind::ContainerBow) p.bow_length = h.bow_length;
-      return container_hull(p);
-    }
-    case HullKind::Wigley:
-      break;  // needs the draft: see derive_ship
-    case HullKind::File:
-      return *h.file_mesh;
-  }
-  return {};
-}
-
 std::string_view to_string(HullKind k) {
   switch (k) {
     case HullKind::Container: return "container"; case HullKind::ContainerBow: return "container_bow";
@@ -57,17 +39,24 @@ std::string_view to_string(HullKind k) {
 
 ShipDerived derive_ship(const ShipSpec& s) {
   ShipDerived d;
-  if (s.hull.kind == HullKind::Wigley)
-    d.hull = wigley_hull({s.hull.length, s.hull.breadth, s.draft, s.hull.depth, s.hull.triangle_size});
-  else
-    d.hull = hull_mesh(s.hull);
+  const HullSpec& h = s.hull;
+  if (h.kind == HullKind::Wigley) {
+    d.hull = wigley_hull({h.length, h.breadth, s.draft, h.depth, h.triangle_size});
+  } else if (h.kind == HullKind::File) {
+    d.hull = *h.file_mesh;
+  } else {
+    ContainerHullParams p = ContainerHullParams::table1(h.length, h.triangle_size);
+    p.breadth = h.breadth;
+    p.depth = h.depth;
+    if (h.kind == HullKind::ContainerBow) p.bow_length = h.bow_length;
+    d.hull = container_hull(p);
+  }
   validate_mesh(d.hull, std::string(to_string(s.hull.kind)) + " hull");
   d.triangles = d.hull.triangles.size();
   Pose level;
   level.translation = Vec3(0, 0, -s.draft);  // keel at -T: the design waterline at z = 0
   d.design = hydrostatics(d.hull, level);
   d.design.centre_of_buoyancy.z() += s.draft;  // back to the hull frame (above the keel)
-  d.design.waterplane_centroid.z() += s.draft;
   d.mass = s.water_density * d.design.volume;
   const SolidProperties solid = solid_properties(d.hull);
   d.centre_of_mass = Vec3(d.design.centre_of_buoyancy.x(), 0.0, s.kg ? *s.kg : solid.centroid.z());
@@ -90,32 +79,16 @@ ShipDerived derive_ship(const ShipSpec& s) {
 }
 
 ShipBodyConfig body_config(const ShipSpec& s, const ShipDerived& d) {
-  ShipBodyConfig c;
-  c.hull = d.hull;
-  c.mass = d.mass;
-  c.centre_of_mass = d.centre_of_mass;
-  c.inertia = d.inertia;
-  c.hull_origin = Vec3(s.start_x, s.start_y, s.water_level - s.draft + s.initial_heave);
-  c.water_level = s.water_level;
-  c.dofs = s.dofs;
-  c.kinematic = s.mode == MotionMode::PrescribedSpeed;
-  c.hydrostatics = s.dofs == Dofs::All;
-  c.water_density = s.water_density;
-  c.gravity = s.gravity;
-  c.added_mass_surge = s.added_mass_surge * d.mass;
-  c.added_mass_heave = s.added_mass_heave * d.mass;
-  c.heave_damping = d.heave_damping;
-  c.initial_surge_speed = s.mode == MotionMode::Thrust ? s.speed : 0.0;
-  return c;
+  return {.hull = d.hull, .mass = d.mass, .centre_of_mass = d.centre_of_mass, .inertia = d.inertia,
+          .hull_origin = Vec3(s.start_x, s.start_y, s.water_level - s.draft + s.initial_heave), .dofs = s.dofs,
+          .kinematic = s.mode == MotionMode::PrescribedSpeed, .hydrostatics = s.dofs == Dofs::All,
+          .water_density = s.water_density, .gravity = s.gravity, .water_level = s.water_level,
+          .added_mass_surge = s.added_mass_surge * d.mass, .added_mass_heave = s.added_mass_heave * d.mass,
+          .heave_damping = d.heave_damping, .initial_surge_speed = s.mode == MotionMode::Thrust ? s.speed : 0.0};
 }
 
 MotionConfig motion_config(const ShipSpec& s, const ShipDerived& d) {
-  MotionConfig m;
-  m.mode = s.mode;
-  m.speed = s.speed;
-  m.ramp_time = s.ramp_time;
-  m.thrust = s.thrust;
-  m.resistance = s.resistance;
+  MotionConfig m{s.mode, s.speed, s.ramp_time, s.thrust, s.resistance};
   m.resistance.water_density = s.water_density;
   if (!s.wetted_area_given) m.resistance.wetted_area = d.design.wetted_area;
   m.resistance.length = d.waterline_length;

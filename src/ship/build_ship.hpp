@@ -26,8 +26,6 @@ struct ShipDerived {
   std::size_t triangles = 0;
 };
 
-// The hull mesh of the spec, in the hull frame (throws MeshError for a broken file mesh).
-HullMesh hull_mesh(const HullSpec& spec);
 ShipDerived derive_ship(const ShipSpec& spec);
 ShipBodyConfig body_config(const ShipSpec& spec, const ShipDerived& d);
 MotionConfig motion_config(const ShipSpec& spec, const ShipDerived& d);

@@ -8,7 +8,7 @@ namespace {
 struct Sums {
   Vec3 vol = Vec3::Zero();       // oint x n_x, y n_y, z n_z
   Vec3 first = Vec3::Zero();     // int x dV, int y dV, int z dV (z from the level)
-  double wet = 0, a = 0, ax = 0, ay = 0, axx = 0, ayy = 0, axy = 0;  // waterplane integrals
+  double wet = 0, a = 0, ay = 0, ayy = 0;  // waterplane integrals
 };
 
 // int f g dA over a triangle with area A: (A/12)(sum f_i g_i + sum f sum g).
@@ -27,11 +27,8 @@ void add_triangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, Sums& s) {
   s.first += area * nz * Vec3(quad(x, z), quad(y, z), 0.5 * quad(z, z));
   s.wet += area;
   s.a -= a.z();
-  s.ax -= a.z() * mean.x();
   s.ay -= a.z() * mean.y();
-  s.axx -= area * nz * quad(x, x);
   s.ayy -= area * nz * quad(y, y);
-  s.axy -= area * nz * quad(x, y);
 }
 
 }  // namespace
@@ -63,13 +60,7 @@ Hydrostatics hydrostatics(const HullMesh& m, const Pose& pose, double level) {
   if (h.volume > 0) h.centre_of_buoyancy = s.first / h.volume + Vec3(0, 0, level);
   h.wetted_area = s.wet;
   h.waterplane_area = s.a;
-  if (s.a > 0) {
-    const double xc = s.ax / s.a, yc = s.ay / s.a;
-    h.waterplane_centroid = Vec3(xc, yc, level);
-    h.waterplane_ixx = s.ayy - s.a * yc * yc;
-    h.waterplane_iyy = s.axx - s.a * xc * xc;
-    h.waterplane_ixy = s.axy - s.a * xc * yc;
-  }
+  if (s.a > 0) h.waterplane_ixx = s.ayy - s.a * (s.ay / s.a) * (s.ay / s.a);  // about the centroid's y
   return h;
 }
 

@@ -29,11 +29,8 @@ struct Hydrostatics {
   Vec3 centre_of_buoyancy = Vec3::Zero();    // world
   double wetted_area = 0.0;                  // underwater hull surface
   double waterplane_area = 0.0;
-  Vec3 waterplane_centroid = Vec3::Zero();   // world, z = level
-  // Second moments of the waterplane about axes through its centroid (world x, y):
-  double waterplane_ixx = 0.0;  // int (y - yc)^2 dA: transverse, for BM_T
-  double waterplane_iyy = 0.0;  // int (x - xc)^2 dA: longitudinal, for BM_L
-  double waterplane_ixy = 0.0;  // int (x - xc)(y - yc) dA
+  // Second moment of the waterplane about the world x axis through its centroid, for BM_T.
+  double waterplane_ixx = 0.0;  // int (y - yc)^2 dA
 };
 
 Hydrostatics hydrostatics(const HullMesh& body_mesh, const Pose& pose, double level = 0.0);
