@@ -8,11 +8,6 @@
 #include "ship/mesh_loft.hpp"
 
 namespace periship::ship {
-namespace {
-int divisions(double length, double size, int at_least) {
-  return std::max(at_least, static_cast<int>(std::ceil(length / size - 1e-9)));
-}
-}  // namespace
 
 ContainerHullParams ContainerHullParams::table1(double length, double triangle_size) {
   ContainerHullParams p;
@@ -64,9 +59,7 @@ HullMesh container_hull(const ContainerHullParams& p) {
       const double Z = z >= T ? 1.0 : 1.0 - std::pow(1.0 - z / T, q);
       s.emplace_back(x, j == 0 ? 0.0 : -0.5 * p.breadth * X * Z, z);
     }
-    const Vec3 edge = s.back();
-    for (int k = 1; k <= nd; ++k)
-      s.emplace_back(edge.x(), k == nd ? 0.0 : edge.y() * (1.0 - static_cast<double>(k) / nd), p.depth);
+    add_deck(s, p.depth, nd);
     stations.push_back(s);
   }
   return loft(stations);

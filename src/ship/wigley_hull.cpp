@@ -6,11 +6,6 @@
 #include "ship/mesh_loft.hpp"
 
 namespace periship::ship {
-namespace {
-int divisions(double length, double size, int at_least) {
-  return std::max(at_least, static_cast<int>(std::ceil(length / size - 1e-9)));
-}
-}  // namespace
 
 HullMesh wigley_hull(const WigleyParams& p) {
   const int nx = divisions(p.length, p.triangle_size, 8);
@@ -27,8 +22,7 @@ HullMesh wigley_hull(const WigleyParams& p) {
       const double zeta = std::min(z - p.draft, 0.0) / p.draft;
       s.emplace_back(x, j == 0 ? 0.0 : -0.5 * p.breadth * fx * (1.0 - zeta * zeta), z);
     }
-    const double edge = s.back().y();
-    for (int k = 1; k <= nd; ++k) s.emplace_back(x, k == nd ? 0.0 : edge * (1.0 - static_cast<double>(k) / nd), p.depth);
+    add_deck(s, p.depth, nd);
     stations.push_back(s);
   }
   return loft(stations);
