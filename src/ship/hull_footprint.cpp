@@ -7,7 +7,7 @@
 namespace periship::ship {
 
 HullFootprint::HullFootprint(const ship::HullMesh& mesh, double z_low, double z_high, double distance, double cell)
-    : distance_(distance), cell_(cell) {
+    : cell_(cell) {
   const double lo = z_low - distance, hi = z_high + distance;
   std::vector<std::array<double, 4>> boxes;  // xy bounds of the triangles at the ice's height
   double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;

@@ -30,10 +30,9 @@ class HullFootprint {
     if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return false;
     return near_[static_cast<std::size_t>(j * nx_ + i)] != 0;
   }
-  double distance() const { return distance_; }
 
  private:
-  double distance_, cell_;
+  double cell_;
   double x0_ = 0.0, y0_ = 0.0;
   long nx_ = 0, ny_ = 0;
   std::vector<std::uint8_t> near_;
