@@ -151,9 +151,10 @@ std::string expected_quantity(Dimension dim) {
          accepted_units(dim) + ")";
 }
 
-std::string plural_name(Dimension dim) {
-  if (dim == Dimension::Dimensionless) return "numbers";
-  return std::string(dimension_name(dim)) + "s";
+// "a sequence of 3 lengths, such as [0, 0, 1]" (size 3), "a sequence of numbers, such as [1, 2]".
+std::string expected_sequence(Dimension dim, std::size_t size) {
+  const std::string plural = dim == Dimension::Dimensionless ? "numbers" : std::string(dimension_name(dim)) + "s";
+  return size == 3 ? "a sequence of 3 " + plural + ", such as [0, 0, 1]" : "a sequence of " + plural + ", such as [1, 2]";
 }
 
 // Bounds are printed in SI with the unit, except 0, which needs none.
@@ -201,48 +202,37 @@ struct Step {
   std::vector<std::size_t> indices;
 };
 
-std::optional<std::vector<Step>> parse_override_path(const std::string& path, std::string& why) {
+// Override errors are about the command line, not the file: file "--set", no line.
+[[noreturn]] void fail_override(const std::string& key, const std::string& message) {
+  throw InputError("--set", 0, key, message);
+}
+
+std::vector<Step> parse_override_path(const std::string& path) {
+  const std::string malformed = "malformed key path: ";
   std::vector<Step> steps;
   std::size_t i = 0;
   while (true) {
     Step step;
     while (i < path.size() && path[i] != '.' && path[i] != '[') {
-      if (path[i] == ']') {
-        why = "unmatched ']'";
-        return std::nullopt;
-      }
+      if (path[i] == ']') fail_override(path, malformed + "unmatched ']'");
       step.name += path[i++];
     }
     step.name = trim(step.name);
-    if (step.name.empty()) {
-      why = "empty key name in the path";
-      return std::nullopt;
-    }
+    if (step.name.empty()) fail_override(path, malformed + "empty key name in the path");
     while (i < path.size() && path[i] == '[') {
       const auto close = path.find(']', i);
       const std::string digits =
           close == std::string::npos ? "" : trim(path.substr(i + 1, close - i - 1));
       const auto index = all_digits(digits) ? parse_int(digits) : std::nullopt;
-      if (!index) {
-        why = "an index must be a whole number in brackets, such as [0]";
-        return std::nullopt;
-      }
+      if (!index) fail_override(path, malformed + "an index must be a whole number in brackets, such as [0]");
       step.indices.push_back(static_cast<std::size_t>(*index));
       i = close + 1;
     }
     steps.push_back(std::move(step));
     if (i == path.size()) return steps;
-    if (path[i] != '.') {
-      why = "expected '.' or '[' after ']'";
-      return std::nullopt;
-    }
+    if (path[i] != '.') fail_override(path, malformed + "expected '.' or '[' after ']'");
     ++i;
   }
-}
-
-// Override errors are about the command line, not the file: file "--set", no line.
-[[noreturn]] void fail_override(const std::string& key, const std::string& message) {
-  throw InputError("--set", 0, key, message);
 }
 
 std::string canonical(const std::vector<Step>& steps) {
@@ -417,19 +407,13 @@ double Section::quantity(const std::string& key, Dimension dim, double default_v
 }
 
 double Section::required_quantity(const std::string& key, Dimension dim, Range range) {
-  Entry e;
-  if (!lookup(key, e))
-    throw error_at(key_path(key), line_,
-                   "required key is missing; expected " + expected_quantity(dim));
-  return to_quantity(e.value, key_path(key), e.line, dim, range);
+  if (!has(key)) throw error_at(key_path(key), line_, "required key is missing; expected " + expected_quantity(dim));
+  return quantity(key, dim, 0.0, range);
 }
 
 std::vector<double> Section::to_list(const Entry& entry, const std::string& full_key,
                                      Dimension dim, std::size_t expected_size) const {
-  const std::string what = expected_size == 3 ? "a sequence of 3 " + plural_name(dim) +
-                                                    ", such as [0, 0, 1]"
-                                              : "a sequence of " + plural_name(dim) +
-                                                    ", such as [1, 2]";
+  const std::string what = expected_sequence(dim, expected_size);
   if (!entry.value.IsSequence())
     throw error_at(full_key, entry.line,
                    (entry.value.IsNull() ? "has no value; expected " : "expected ") + what +
@@ -456,13 +440,8 @@ std::array<double, 3> Section::vector3(const std::string& key, Dimension dim,
 }
 
 std::array<double, 3> Section::required_vector3(const std::string& key, Dimension dim) {
-  Entry e;
-  if (!lookup(key, e))
-    throw error_at(key_path(key), line_,
-                   "required key is missing; expected a sequence of 3 " + plural_name(dim) +
-                       ", such as [0, 0, 1]");
-  const auto v = to_list(e, key_path(key), dim, 3);
-  return {v[0], v[1], v[2]};
+  if (!has(key)) throw error_at(key_path(key), line_, "required key is missing; expected " + expected_sequence(dim, 3));
+  return vector3(key, dim, {});
 }
 
 std::vector<double> Section::quantity_list(const std::string& key, Dimension dim) {
@@ -531,13 +510,9 @@ std::string Section::text(const std::string& key, const std::string& default_val
 
 Section Section::child(const std::string& key) {
   Entry e;
-  const std::string path = key_path(key);
-  if (!lookup(key, e)) return Section(doc_, YAML::Node(), path, line_);
-  if (!e.value.IsMap() && !e.value.IsNull())
-    throw error_at(path, e.line,
-                   "expected a mapping of indented 'key: value' lines, got " + describe(e.value));
+  if (!has_child(key) || !find(key, e)) return Section(doc_, YAML::Node(), key_path(key), line_);
   // The section starts at its key ("solver:"), which is where a missing key belongs.
-  return Section(doc_, e.value, path, line_of(e.key));
+  return Section(doc_, e.value, key_path(key), line_of(e.key));
 }
 
 bool Section::has_child(const std::string& key) const {
@@ -609,10 +584,8 @@ void Section::apply_override(const std::string& assignment_in) {
   const std::string value_text = trim(assignment.substr(eq + 1));
   if (path_text.empty())
     fail_override("", "expected KEY.PATH=VALUE, got \"" + assignment + "\" (the key path is empty)");
-  std::string why;
-  const auto steps = parse_override_path(path_text, why);
-  if (!steps) fail_override(path_text, "malformed key path: " + why);
-  const std::string key = canonical(*steps);
+  const std::vector<Step> steps = parse_override_path(path_text);
+  const std::string key = canonical(steps);
   if (value_text.empty()) fail_override(key, "no value after '='");
 
   YAML::Node value;
@@ -637,9 +610,9 @@ void Section::apply_override(const std::string& assignment_in) {
   // of a yaml-cpp Node would overwrite the node it refers to.
   YAML::Node cur = doc_->root;
   std::string walked;
-  for (std::size_t s = 0; s < steps->size(); ++s) {
-    const Step& step = (*steps)[s];
-    const bool last_step = s + 1 == steps->size();
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    const Step& step = steps[s];
+    const bool last_step = s + 1 == steps.size();
     if (!cur.IsMap())
       fail_override(key, "'" + walked + "' is " +
                     (cur.IsSequence() ? "a sequence; pick an entry with " + walked + "[N]"
