@@ -178,22 +178,10 @@ double parse_quantity(std::string_view text, Dimension expected) {
 }
 
 std::string_view dimension_name(Dimension dim) {
-  switch (dim) {
-    case D::Dimensionless: return "dimensionless number";
-    case D::Length: return "length";
-    case D::Area: return "area";
-    case D::Volume: return "volume";
-    case D::Time: return "time";
-    case D::Velocity: return "velocity";
-    case D::Acceleration: return "acceleration";
-    case D::Force: return "force";
-    case D::Pressure: return "pressure";
-    case D::Density: return "density";
-    case D::ForceDensity: return "force density";
-    case D::Stiffness: return "stiffness";
-    case D::Mass: return "mass";
-  }
-  return "unknown dimension";
+  // In the order of the enum.
+  constexpr std::string_view kNames[] = {"dimensionless number", "length", "area", "volume", "time", "velocity", "acceleration",
+                                         "force", "pressure", "density", "force density", "stiffness", "mass"};
+  return kNames[static_cast<int>(dim)];
 }
 
 std::string_view si_unit(Dimension dim) {
@@ -205,13 +193,9 @@ std::string_view si_unit(Dimension dim) {
 
 std::string accepted_units(Dimension dim) {
   std::string out = dim == D::Dimensionless ? "none or " : "";
-  bool first = true;
-  for (const Unit& u : kUnits) {
-    if (u.dim != dim || !u.listed) continue;
-    if (!first) out += ", ";
-    out += u.symbol;
-    first = false;
-  }
+  const std::size_t start = out.size();
+  for (const Unit& u : kUnits)
+    if (u.dim == dim && u.listed) out.append(out.size() > start ? ", " : "").append(u.symbol);
   return out;
 }
 
