@@ -111,8 +111,7 @@ void rubble(KeyVisitor& io, field::RubbleSpec& r, double spacing) {
             field::SeedPattern::Random, kPatterns);
   io.integer({"lloyd_iterations", "for `pattern: lloyd`"}, r.lloyd_iterations, 5, 0, 1000);
   io.integer({"seed", "the same seed gives the same field, bitwise"}, r.seed, 1, 0, std::numeric_limits<std::int64_t>::max());
-  // Absent: the ice-ice contact distance, contact.ice_distance_factor x spacing (set with the
-  // contact keys), so the floes start out of contact.
+  // Absent (0): set with the contact keys.
   io.quantity({"contact_radius", "lattice columns of two floes closer than this are left empty, so floes start apart",
                "`contact.ice_distance_factor` x Δx"},
               r.contact_radius, D::Length, 0.0, Range::positive());
@@ -427,10 +426,6 @@ void visit_case(KeyVisitor& io, Scene& sc) {
   io.derived();
 }
 
-std::string_view to_string(Shape s) { return name_of(kShapes, s); }
-std::string_view to_string(Failure f) { return name_of(kFailures, f); }
-std::string_view to_string(Method m) { return name_of(kMethods, m); }
 std::string_view to_string(AnalysisKind k) { return name_of(kAnalyses, k); }
-std::string_view to_string(peri::ConditionKind k) { return name_of(kConditions, k); }
 
 }  // namespace periship::scene

@@ -95,10 +95,7 @@ void check_ship_and_ice(Section& root, const Scene& sc) {
   // container bow from L/2 - bow_length); a file hull's own bounds.
   double aft = -0.5 * sp.hull.length;
   if (sp.hull.kind == ship::HullKind::ContainerBow) aft = 0.5 * sp.hull.length - sp.hull.bow_length;
-  if (sp.hull.kind == ship::HullKind::File && sp.hull.file_mesh) {
-    const auto box = ship::bounds(*sp.hull.file_mesh);
-    aft = box[0].x();
-  }
+  if (sp.hull.kind == ship::HullKind::File && sp.hull.file_mesh) aft = ship::bounds(*sp.hull.file_mesh)[0].x();
   const double half_beam = 0.5 * sp.hull.breadth;
   const double ship_y0 = sp.start_y - half_beam, ship_y1 = sp.start_y + half_beam;
   bool meets_some = false;

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "coupling/hull_contact.hpp"
@@ -16,7 +17,7 @@
 #include "peri/lattice.hpp"
 #include "peri/material.hpp"
 #include "field/rubble_field.hpp"
-#include "scene/ship_scene.hpp"
+#include "ship/ship_spec.hpp"
 
 namespace periship::scene {
 
@@ -44,9 +45,8 @@ struct BodySpec {
   field::RubbleSpec rubble{};
   double spacing = 0.0;  // lattice spacing dx, m
   // Where the keys whose trouble shows only when the body is built (e.g. "concentration" of a
-  // rubble field) were written: file (or "--set ...") and line, so that error can name them.
-  using Origin = KeyOrigin;
-  std::map<std::string, Origin> key_origins;
+  // rubble field) were written, so that error can name them.
+  std::map<std::string, KeyOrigin> key_origins;
 };
 
 struct RegionSpec {
@@ -149,10 +149,9 @@ Scene read_scene(const std::filesystem::path& file, const std::vector<std::strin
 Scene read_scene_string(const std::string& yaml, const std::string& pseudo_file,
                         const std::vector<std::string>& overrides);
 
-std::string_view to_string(Shape);
-std::string_view to_string(Failure);
-std::string_view to_string(Method);
+// The names a case gives these choices (case_keys.cpp, ship_keys.cpp).
 std::string_view to_string(AnalysisKind);
-std::string_view to_string(peri::ConditionKind);
+std::string_view to_string(ship::MotionMode);
+std::string_view to_string(ship::Dofs);
 
 }  // namespace periship::scene

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "scene/case_keys.hpp"
-#include "scene/ship_scene.hpp"
 #include "ship/mesh_io_obj.hpp"
 #include "ship/mesh_io_stl.hpp"
 #include "ship/mesh_validation.hpp"
@@ -201,7 +200,7 @@ void ship_keys(KeyVisitor& io, ship::ShipSpec& sp, const std::filesystem::path& 
   if (s && sp.initial_heave != 0.0 && sp.dofs != ship::Dofs::All) throw s->error("initial_heave", "heave is held unless dofs: all");
   if (s && sp.heave_damping_ratio != 0.0 && sp.dofs != ship::Dofs::All)
     throw s->error("heave_damping_ratio", "heave is held unless dofs: all");
-  // Absent (0): the water section's density, else a model tank's (set once the case is read).
+  // Absent (0): set once the case is read (read_scene.cpp).
   io.quantity({"water_density", "among ice with water, equal to `water.density`", "`water.density`, or 1000 kg/m³ without water"},
               sp.water_density, D::Density, 0.0, Range::positive());
   io.quantity({"gravity", "g"}, sp.gravity, D::Acceleration, 9.81, Range::positive());
@@ -221,6 +220,5 @@ void visit_ship(KeyVisitor& io, Scene& sc) {
 
 std::string_view to_string(ship::MotionMode m) { return name_of(kModes, m); }
 std::string_view to_string(ship::Dofs d) { return name_of(kDofs, d); }
-std::string_view to_string(ship::ResistanceKind k) { return name_of(kResistances, k); }
 
 }  // namespace periship::scene
