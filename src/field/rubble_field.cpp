@@ -89,7 +89,6 @@ std::size_t total_columns(const std::vector<std::vector<Point2>>& sites) {
 }
 
 struct Placement {
-  std::vector<Polygon2> outlines;
   std::vector<std::vector<Point2>> sites;
   double factor = 1.0;
 };
@@ -120,7 +119,6 @@ Placement place(const std::vector<Polygon2>& cells, const SiteGrid& g, const Rub
     }
     (n < target_columns ? lo : hi) = mid;
   }
-  for (const auto& c : cells) best.outlines.push_back(c.empty() ? c : scaled_about(c, centroid(c), best.factor));
   return best;
 }
 
@@ -175,18 +173,15 @@ RubbleField generate_rubble(const RubbleSpec& s) {
     auto points = random_seeds(rng, s.channel, seeds);
     if (s.pattern == SeedPattern::Lloyd) relax_seeds(points, s.channel, s.lloyd_iterations);
     Placement p = place_without_small_floes(points, grid, s, target_columns);
-    std::vector<Polygon2> outlines;
     std::vector<std::vector<Point2>> sites;
-    for (std::size_t f = 0; f < p.sites.size(); ++f)
-      if (!p.sites[f].empty()) { outlines.push_back(std::move(p.outlines[f])); sites.push_back(std::move(p.sites[f])); }
+    for (auto& f : p.sites)
+      if (!f.empty()) sites.push_back(std::move(f));
     const int floes = static_cast<int>(sites.size());
     const double miss = std::abs(static_cast<double>(floes - target_floes)) / target_floes;
     if (miss < best_miss) {
       best_miss = miss;
-      out.outlines = std::move(outlines);
       out.sites = std::move(sites);
       out.shrink_factor = p.factor;
-      out.seeds_drawn = seeds;
     }
     out.draws = draw + 1;
     if (best_miss <= 0.02) break;
@@ -198,9 +193,7 @@ RubbleField generate_rubble(const RubbleSpec& s) {
 
 std::size_t fill_rubble(peri::Particles& p, const RubbleSpec& s, const RubbleField& field, std::int32_t first_body) {
   const std::size_t before = p.size();
-  std::size_t n = 0;
-  for (const auto& f : field.sites) n += f.size();
-  p.reserve(before + n * static_cast<std::size_t>(field.layers));
+  p.reserve(before + total_columns(field.sites) * static_cast<std::size_t>(field.layers));
   for (std::size_t f = 0; f < field.sites.size(); ++f)
     for (const auto& site : field.sites[f])
       for (int layer = 0; layer < field.layers; ++layer)

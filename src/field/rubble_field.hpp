@@ -42,11 +42,9 @@ class RubbleError : public std::invalid_argument {
 };
 
 struct RubbleField {
-  std::vector<Polygon2> outlines;         // each floe's polygon after shrinking, m
   std::vector<std::vector<Point2>> sites; // each floe's lattice columns (x, y), m
   double shrink_factor = 1.0;             // linear scale of every Voronoi cell about its centroid
   int layers = 0;                         // points through the thickness
-  int seeds_drawn = 0;                    // seeds in the accepted draw (before small floes left)
   int draws = 0;                          // draws made to meet the mean area with min_floe_area
 };
 
