@@ -15,7 +15,7 @@ std::vector<std::int32_t> pieces_of(const peri::Bonds& b);
 // lengths, not stiffnesses), so a piece can only split, and only a piece holding a point
 // whose break count moved can have split. Those pieces alone are searched again; the rest
 // keep their labels. A decision of the sleeping floes then costs the cracked floes' bonds,
-// not all 2.4 million of case 5.1's (a full pass took about 5 ms, once every 50 steps).
+// not all the bonds of the field.
 class PieceLabels {
  public:
   PieceLabels() = default;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <type_traits>
 
 #include "peri/measures.hpp"
 
@@ -150,18 +152,13 @@ SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const forces::Ice
     quiet_[i] = busy[piece[i]] ? 0 : quiet_[i] + 1;
     least_quiet[piece[i]] = std::min(least_quiet[piece[i]], quiet_[i]);
   }
-  std::vector<std::vector<std::int32_t>> members;
-  std::vector<std::int32_t> slot(n, -1);  // piece label -> index into members
+  std::map<std::int32_t, std::vector<std::int32_t>> members;  // piece label (its least point) -> points
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t l = piece[i];
     if (floe_of_[i] >= 0 || busy[l] || size[l] < options_.min_points || least_quiet[l] < options_.quiet_checks) continue;
-    if (slot[l] < 0) {
-      slot[l] = static_cast<std::int32_t>(members.size());
-      members.emplace_back();
-    }
-    members[slot[l]].push_back(static_cast<std::int32_t>(i));
+    members[l].push_back(static_cast<std::int32_t>(i));
   }
-  for (auto& points : members) {
+  for (auto& [label, points] : members) {
     RigidFloe floe;
     if (!make_rigid_floe(p, density_, std::move(points), floe)) continue;
     dropped += kinetic_energy_beyond_rigid(p, density_, floe);
@@ -202,16 +199,13 @@ void SleepingFloes::save(peri::StateOut& out) const {
   out.put("floe_points", std::span<const std::int64_t>(sizes));
   out.put("points", std::span<const std::int64_t>(points));
   out.put("mass", std::span<const double>(mass));
-  for (const auto& [name, m] : kMatrices) {
+  const auto put_fixed = [&](const char* name, auto member) {  // a matrix or vector per floe
     std::vector<double> v;
-    for (const auto& f : floes_) v.insert(v.end(), (f.*m).data(), (f.*m).data() + 9);
+    for (const auto& f : floes_) v.insert(v.end(), (f.*member).data(), (f.*member).data() + (f.*member).size());
     out.put(name, std::span<const double>(v));
-  }
-  for (const auto& [name, a] : kVectors) {
-    std::vector<double> v;
-    for (const auto& f : floes_) v.insert(v.end(), (f.*a).data(), (f.*a).data() + 3);
-    out.put(name, std::span<const double>(v));
-  }
+  };
+  for (const auto& [name, m] : kMatrices) put_fixed(name, m);
+  for (const auto& [name, a] : kVectors) put_fixed(name, a);
   for (const auto& [name, r] : kPlaces) {
     std::vector<double> v;
     for (const auto& f : floes_) v.insert(v.end(), (f.*r).begin(), (f.*r).end());
@@ -239,14 +233,13 @@ void SleepingFloes::restore(const peri::StateIn& in, peri::Solid& ice) {
     floes_[f].points.assign(points.begin() + first, points.begin() + first + sizes[f]);
     first += sizes[f];
   }
-  for (const auto& [name, m] : kMatrices) {
-    const auto v = in.doubles(name, 9 * n);
-    for (std::size_t f = 0; f < floes_.size(); ++f) floes_[f].*m = Eigen::Map<const Eigen::Matrix3d>(v.data() + 9 * f);
-  }
-  for (const auto& [name, a] : kVectors) {
-    const auto v = in.doubles(name, 3 * n);
-    for (std::size_t f = 0; f < floes_.size(); ++f) floes_[f].*a = Eigen::Map<const Eigen::Vector3d>(v.data() + 3 * f);
-  }
+  const auto get_fixed = [&](const char* name, auto member) {
+    using T = std::remove_reference_t<decltype(floes_[0].*member)>;
+    const auto v = in.doubles(name, T::SizeAtCompileTime * n);
+    for (std::size_t f = 0; f < floes_.size(); ++f) floes_[f].*member = Eigen::Map<const T>(v.data() + T::SizeAtCompileTime * f);
+  };
+  for (const auto& [name, m] : kMatrices) get_fixed(name, m);
+  for (const auto& [name, a] : kVectors) get_fixed(name, a);
   for (const auto& [name, r] : kPlaces) {
     const auto v = in.doubles(name, total);
     first = 0;
