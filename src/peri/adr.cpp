@@ -11,12 +11,14 @@ void residual_forces(Solid& s, const std::vector<BoundaryCondition>& bcs, double
   add_body_forces(s.points, bcs, t);
 }
 
-std::vector<double> fictitious_density(const Solid& s, double safety) {
+// Fictitious density lambda_i = 1/4 dt^2 sum_j k_ij / |xi_ij| (Kilic & Madenci 2010, eq 23 with
+// the stiffness matrix bounded by the bond stiffness sums); dt = 1.
+std::vector<double> fictitious_density(const Solid& s) {
   const std::size_t n = s.points.size();
   std::vector<double> lambda(n, 1.0);
   for (std::size_t i = 0; i < n; ++i) {
     const double sum = stiffness_over_length_sum(s.bonds, i);
-    if (sum > 0.0) lambda[i] = safety * 0.25 * sum;
+    if (sum > 0.0) lambda[i] = 0.25 * sum;
   }
   return lambda;
 }
@@ -28,7 +30,7 @@ AdrResult relax(Solid& s, const std::vector<BoundaryCondition>& bcs, double t_lo
   Particles& p = s.points;
   const std::size_t n = p.size();
   const auto fixed = constrained_components(n, bcs);
-  const auto lambda = fictitious_density(s, o.density_safety);
+  const auto lambda = fictitious_density(s);
   double* x[3] = {p.x.data(), p.y.data(), p.z.data()};
   const double* x0[3] = {p.x0.data(), p.y0.data(), p.z0.data()};
   double* f[3] = {p.fx.data(), p.fy.data(), p.fz.data()};

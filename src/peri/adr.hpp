@@ -15,9 +15,6 @@ struct AdrOptions {
   std::int64_t max_iterations = 200000;
   // Converged when |residual force| <= tolerance * |applied body force| (L2 over free DOFs).
   double tolerance = 1e-6;
-  // Fictitious density lambda_i = safety * 1/4 dt^2 sum_j k_ij / |xi_ij| (ibid., eq 23 with the
-  // stiffness matrix bounded by the bond stiffness sums); dt = 1.
-  double density_safety = 1.0;
   // Called every 200 iterations with the iteration and |residual| / |applied| (may be empty).
   std::function<void(std::int64_t, double)> progress;
 };

@@ -10,10 +10,6 @@
 namespace periship::peri {
 namespace {
 
-double pair_horizon(const Particles& p, std::size_t i, std::size_t j, const FamilyOptions& o) {
-  return std::max(horizon_of(p, i, o), horizon_of(p, j, o));
-}
-
 // The reference length of bond i -> j, or a negative number if i and j are not bonded.
 double bond_length_of(const Particles& p, std::size_t i, std::size_t j, const FamilyOptions& o) {
   if (i == j || p.body[i] != p.body[j]) return -1.0;

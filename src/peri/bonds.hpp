@@ -11,6 +11,7 @@
 // point with fewer bonds than its slice's widest has padding slots past its count: neighbour
 // itself, length 1, stiffness 0, which the loop adds as exact zeros. Readers visit only the
 // real bonds: `for (const std::int64_t k : b.of(i))`, in ascending neighbour index.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -90,6 +91,10 @@ struct FamilyOptions {
 inline double horizon_of(const Particles& p, std::size_t i, const FamilyOptions& o) {
   return o.horizon_factor * p.spacing[i];
 }
+// A pair's horizon: the larger of the two (symmetric for points of different spacing).
+inline double pair_horizon(const Particles& p, std::size_t i, std::size_t j, const FamilyOptions& o) {
+  return std::max(horizon_of(p, i, o), horizon_of(p, j, o));
+}
 
 // Volume fraction of neighbour at reference distance r inside a horizon delta for lattice
 // spacing dx: 1 up to delta - dx/2, then falls linearly to 0 at delta + dx/2 (Silling & Askari 2005).
@@ -100,13 +105,12 @@ inline double partial_volume_fraction(double r, double delta, double dx) {
   return f > 0.0 ? f : 0.0;
 }
 
-// Volume fraction beta of the bond i -> j at reference distance r: the pair's horizon is the
-// larger of the two, the spacing their mean (symmetric for points of different spacing).
+// Volume fraction beta of the bond i -> j at reference distance r, with the pair's horizon and
+// the mean of the two spacings.
 inline double bond_volume_fraction(const Particles& p, std::size_t i, std::size_t j, double r,
                                    const FamilyOptions& o) {
   if (!o.partial_volume) return 1.0;
-  const double delta = horizon_of(p, i, o) > horizon_of(p, j, o) ? horizon_of(p, i, o) : horizon_of(p, j, o);
-  return partial_volume_fraction(r, delta, 0.5 * (p.spacing[i] + p.spacing[j]));
+  return partial_volume_fraction(r, pair_horizon(p, i, j, o), 0.5 * (p.spacing[i] + p.spacing[j]));
 }
 
 // Sum over the bonds of point i of k / |xi|: the stiffness bound of both the stable time step

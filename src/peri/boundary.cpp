@@ -37,40 +37,23 @@ void constrain_positions(Particles& p, const std::vector<BoundaryCondition>& bcs
   double* x[3] = {p.x.data(), p.y.data(), p.z.data()};
   const double* x0[3] = {p.x0.data(), p.y0.data(), p.z0.data()};
   for (const auto& bc : bcs) {
-    switch (bc.kind) {
-      case ConditionKind::Fixed:
-        for (const std::int32_t i : bc.points)
-          for (int d = 0; d < 3; ++d)
-            if (bc.components[d]) x[d][i] = x0[d][i];
-        break;
-      case ConditionKind::Velocity: {
-        const double travel = numerics::ramp_integral(t, bc.ramp_time);
-        for (const std::int32_t i : bc.points)
-          for (int d = 0; d < 3; ++d)
-            if (bc.components[d]) x[d][i] = x0[d][i] + bc.value[d] * travel;
-        break;
-      }
-      case ConditionKind::BodyForce:
-        break;
-    }
+    if (bc.kind == ConditionKind::BodyForce) continue;
+    const bool fixed = bc.kind == ConditionKind::Fixed;
+    const double travel = fixed ? 0.0 : numerics::ramp_integral(t, bc.ramp_time);
+    for (const std::int32_t i : bc.points)
+      for (int d = 0; d < 3; ++d)
+        if (bc.components[d]) x[d][i] = fixed ? x0[d][i] : x0[d][i] + bc.value[d] * travel;
   }
 }
 
 void constrain_velocities(Particles& p, const std::vector<BoundaryCondition>& bcs, double t) {
   double* v[3] = {p.vx.data(), p.vy.data(), p.vz.data()};
   for (const auto& bc : bcs) {
-    switch (bc.kind) {
-      case ConditionKind::Fixed:
-      case ConditionKind::Velocity: {
-        const double r = bc.kind == ConditionKind::Fixed ? 0.0 : numerics::ramp_factor(t, bc.ramp_time);
-        for (const std::int32_t i : bc.points)
-          for (int d = 0; d < 3; ++d)
-            if (bc.components[d]) v[d][i] = r * bc.value[d];
-        break;
-      }
-      case ConditionKind::BodyForce:
-        break;
-    }
+    if (bc.kind == ConditionKind::BodyForce) continue;
+    const double r = bc.kind == ConditionKind::Fixed ? 0.0 : numerics::ramp_factor(t, bc.ramp_time);
+    for (const std::int32_t i : bc.points)
+      for (int d = 0; d < 3; ++d)
+        if (bc.components[d]) v[d][i] = r * bc.value[d];
   }
 }
 

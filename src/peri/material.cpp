@@ -45,8 +45,7 @@ void apply_material(const Particles& p, const FamilyOptions& f, const Material& 
   for (std::size_t i = 0; i < n; ++i) {
     for (const std::int64_t k : b.of(i)) {
       const std::size_t j = b.neighbour[k];
-      const double delta = std::max(horizon_of(p, i, f), horizon_of(p, j, f));
-      double factor = micromodulus(m, delta);
+      double factor = micromodulus(m, pair_horizon(p, i, j, f));
       if (options.surface_correction) {
         // Ellipsoidal interpolation of the mean factors of the two ends (ibid., eq 4.31):
         // the same value from both ends, so action = reaction survives the correction.

@@ -1,6 +1,7 @@
 #pragma once
 // Material points of the peridynamic solid, stored as struct-of-arrays so the bond loop reads
 // contiguous coordinates and vectorises (as CabanaPD's Particles).
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -30,10 +31,15 @@ struct Particles {
   std::vector<std::int32_t> body;
 
   std::size_t size() const { return x.size(); }
+  // The arrays of doubles of p (a Particles or a const one), in the order above.
+  template <class P>
+  static auto doubles(P& p) {
+    return std::array{&p.x0, &p.y0, &p.z0, &p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz, &p.volume, &p.spacing};
+  }
   // Bytes the arrays hold (their capacity), for the memory report.
   std::size_t bytes() const {
     std::size_t n = 0;
-    for (const auto* v : {&x0, &y0, &z0, &x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz, &volume, &spacing}) n += v->capacity() * sizeof(double);
+    for (const auto* v : doubles(*this)) n += v->capacity() * sizeof(double);
     return n + body.capacity() * sizeof(std::int32_t);
   }
 
@@ -50,14 +56,11 @@ struct Particles {
   // The points whose flag in `drop` is false, in their order (before the bonds are built).
   Particles without(const std::vector<bool>& drop) const {
     Particles out;
+    const auto from = doubles(*this);
+    const auto to = doubles(out);
     for (std::size_t i = 0; i < size(); ++i) {
       if (drop[i]) continue;
-      out.x0.push_back(x0[i]); out.y0.push_back(y0[i]); out.z0.push_back(z0[i]);
-      out.x.push_back(x[i]); out.y.push_back(y[i]); out.z.push_back(z[i]);
-      out.vx.push_back(vx[i]); out.vy.push_back(vy[i]); out.vz.push_back(vz[i]);
-      out.fx.push_back(fx[i]); out.fy.push_back(fy[i]); out.fz.push_back(fz[i]);
-      out.volume.push_back(volume[i]);
-      out.spacing.push_back(spacing[i]);
+      for (std::size_t a = 0; a < from.size(); ++a) to[a]->push_back((*from[a])[i]);
       out.body.push_back(body[i]);
     }
     return out;
@@ -65,13 +68,12 @@ struct Particles {
 
   // Gives back the slack the fills' push_back left (memory per point).
   void shrink_to_fit() {
-    for (auto* v : {&x0, &y0, &z0, &x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz, &volume, &spacing}) v->shrink_to_fit();
+    for (auto* v : doubles(*this)) v->shrink_to_fit();
     body.shrink_to_fit();
   }
 
   void reserve(std::size_t n) {
-    for (auto* v : {&x0, &y0, &z0, &x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz, &volume, &spacing})
-      v->reserve(n);
+    for (auto* v : doubles(*this)) v->reserve(n);
     body.reserve(n);
   }
 };
