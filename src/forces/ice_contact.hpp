@@ -100,10 +100,9 @@ class IceContact {
   }
 
   // The working arrays of a list build. A caller that builds again and again may keep them
-  // (the benchmark does: fresh megabyte arrays cost their page faults on each build there);
-  // IceContact does not, as in a run the freed arrays come back from the heap without faults
-  // (5.1's ice-ice stage took the same time either way) and kept they would cost about 35
-  // bytes a point for good, over the memory target (docs/performance.md).
+  // (the benchmark does, against page faults); IceContact does not: in a run the freed arrays
+  // come back from the heap without faults, and kept they would cost about 35 bytes a point
+  // for good, over the memory target (docs/performance.md).
   struct PairSearch {
     peri::CellList cells;
     std::vector<double> xyz;                        // positions (x, y, z) in the grid's bucket order

@@ -34,15 +34,14 @@ constexpr Face kFaces[6] = {{0, -1}, {0, 1}, {1, -1}, {1, 1}, {2, -1}, {2, 1}};
 
 WaterForces::WaterForces(const peri::Particles& p, const peri::Bonds& b, const WaterSpec& spec, double ice_density)
     : spec_(spec), ice_density_(ice_density) {
-  const std::size_t count = p.size();
-  if (count > 0 && std::all_of(p.spacing.begin(), p.spacing.end(), [&](double s) { return s == p.spacing[0]; }) &&
+  const std::size_t n = p.size();
+  if (n > 0 && std::all_of(p.spacing.begin(), p.spacing.end(), [&](double s) { return s == p.spacing[0]; }) &&
       std::all_of(p.volume.begin(), p.volume.end(), [&](double v) { return v == p.volume[0]; })) {
     uniform_spacing_ = p.spacing[0];
     uniform_volume_ = p.volume[0];
-    uniform_points_ = count;
+    uniform_points_ = n;
   }
   if (!spec_.drag) return;
-  const std::size_t n = p.size();
   face_bond_.assign(n, {kNoFace, kNoFace, kNoFace, kNoFace, kNoFace, kNoFace});
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = p.spacing[i];

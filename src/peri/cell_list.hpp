@@ -3,13 +3,11 @@
 // within the radius lie in its own cell and the 26 around it (paper section 4.4).
 //
 // The grid's bucket count is bounded by the number of points: where the cloud's box would
-// need more cells than that, the grid is folded, cell k of an axis sharing a bucket with
-// cells k + F, k + 2F, ... (the vertical first, down to 8 layers, then the horizontal). Late
-// in a ship run the bow drives floes 10 m under the waterline and spreads them sideways; the
-// unfolded box of contact-sized cells then held 2.3 million cells for 51,200 points, and
-// allocating and summing them made a build of the ice-ice pair list about 17x slower than at
-// the start (127-143 against 7-8 ms, docs/performance.md). A folded bucket also holds points of far cells; they are
-// visited too and fail the caller's distance test, so the answer does not change.
+// need more cells than that (late in a ship run the bow drives floes far under and aside, and
+// the unfolded box held millions of cells for 51,200 points: docs/performance.md), the grid is
+// folded, cell k of an axis sharing a bucket with cells k + F, k + 2F, ... (the vertical first,
+// down to 8 layers, then the horizontal). A folded bucket also holds points of far cells; they
+// are visited too and fail the caller's distance test, so the answer does not change.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -26,8 +24,7 @@ class CellList {
   }
   CellList() = default;
   // (Re)builds the grid over these points, keeping the arrays' memory (fresh megabyte arrays
-  // can cost their page faults at each build: on this KVM guest, in a fresh process, about
-  // 7 of a late 5.1 field's 9 ms).
+  // would cost their page faults at every build).
   void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
              double cell_side);
 
