@@ -13,41 +13,40 @@ long cells_along(double lo, double hi, double dx) {
   return std::max(0L, static_cast<long>(std::floor((hi - lo) / dx + 1e-9)));
 }
 
-// Visits the centres of the lattice cells of spacing dx that tile the bounding box.
-template <class Visit>
-void for_each_cell_centre(const Vec3& lo, const Vec3& hi, double dx, Visit visit) {
+void require_positive_spacing(double dx) {
+  if (!(dx > 0.0) || !std::isfinite(dx)) throw std::invalid_argument("lattice spacing must be > 0");
+}
+
+// Adds a point of body_id at the centre of each lattice cell of spacing dx that tiles the
+// bounding box and whose (x, y) `inside` accepts; returns the number added.
+template <class Inside>
+std::size_t fill_cells(Particles& p, const Vec3& lo, const Vec3& hi, double dx, std::int32_t body_id, Inside inside) {
+  require_positive_spacing(dx);
+  const std::size_t before = p.size();
   const long nx = cells_along(lo[0], hi[0], dx), ny = cells_along(lo[1], hi[1], dx),
              nz = cells_along(lo[2], hi[2], dx);
   for (long k = 0; k < nz; ++k)
     for (long j = 0; j < ny; ++j)
-      for (long i = 0; i < nx; ++i)
-        visit(lo[0] + (i + 0.5) * dx, lo[1] + (j + 0.5) * dx, lo[2] + (k + 0.5) * dx);
-}
-
-void require_positive_spacing(double dx) {
-  if (!(dx > 0.0) || !std::isfinite(dx)) throw std::invalid_argument("lattice spacing must be > 0");
+      for (long i = 0; i < nx; ++i) {
+        const double x = lo[0] + (i + 0.5) * dx, y = lo[1] + (j + 0.5) * dx;
+        if (inside(x, y)) p.add(x, y, lo[2] + (k + 0.5) * dx, dx, body_id);
+      }
+  return p.size() - before;
 }
 
 }  // namespace
 
 std::size_t fill_box(Particles& p, const Box& box, double dx, std::int32_t body_id) {
-  require_positive_spacing(dx);
-  const std::size_t before = p.size();
-  for_each_cell_centre(box.min, box.max, dx,
-                       [&](double x, double y, double z) { p.add(x, y, z, dx, body_id); });
-  return p.size() - before;
+  return fill_cells(p, box.min, box.max, dx, body_id, [](double, double) { return true; });
 }
 
 std::size_t fill_cylinder(Particles& p, const Cylinder& c, double dx, std::int32_t body_id) {
-  require_positive_spacing(dx);
-  const std::size_t before = p.size();
   const Vec3 lo{c.cx - c.radius, c.cy - c.radius, c.z_min};
   const Vec3 hi{c.cx + c.radius, c.cy + c.radius, c.z_max};
-  for_each_cell_centre(lo, hi, dx, [&](double x, double y, double z) {
+  return fill_cells(p, lo, hi, dx, body_id, [&](double x, double y) {
     const double rx = x - c.cx, ry = y - c.cy;
-    if (rx * rx + ry * ry <= c.radius * c.radius) p.add(x, y, z, dx, body_id);
+    return rx * rx + ry * ry <= c.radius * c.radius;
   });
-  return p.size() - before;
 }
 
 bool polygon_contains(const std::vector<std::array<double, 2>>& v, double px, double py) {
@@ -81,11 +80,7 @@ std::size_t fill_extruded_polygon(Particles& p, const ExtrudedPolygon& poly, dou
   // filled separately share one lattice and never place two points in one cell.
   lo[0] = std::floor(lo[0] / dx) * dx; lo[1] = std::floor(lo[1] / dx) * dx;
   hi[0] = std::ceil(hi[0] / dx) * dx; hi[1] = std::ceil(hi[1] / dx) * dx;
-  const std::size_t before = p.size();
-  for_each_cell_centre(lo, hi, dx, [&](double x, double y, double z) {
-    if (polygon_contains(poly.vertices, x, y)) p.add(x, y, z, dx, body_id);
-  });
-  return p.size() - before;
+  return fill_cells(p, lo, hi, dx, body_id, [&](double x, double y) { return polygon_contains(poly.vertices, x, y); });
 }
 
 }  // namespace periship::peri
