@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <type_traits>
 
 #include "peri/measures.hpp"
@@ -222,8 +223,7 @@ void SleepingFloes::save(peri::StateOut& out) const {
 void SleepingFloes::restore(const peri::StateIn& in, peri::Solid& ice) {
   const auto sizes = in.int64s("floe_points");
   const auto n = static_cast<std::int64_t>(sizes.size());
-  std::int64_t total = 0;
-  for (const auto s : sizes) total += s;
+  const std::int64_t total = std::accumulate(sizes.begin(), sizes.end(), std::int64_t{0});
   const auto points = in.int64s("points", total);
   const auto mass = in.doubles("mass", n);
   floes_.assign(sizes.size(), RigidFloe{});

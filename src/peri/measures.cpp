@@ -1,6 +1,8 @@
 #include "peri/measures.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace periship::peri {
 namespace {
@@ -27,11 +29,7 @@ std::vector<double> damage(const Particles& p, const Bonds& b, const FamilyOptio
   return phi;
 }
 
-double released_energy(const Bonds& b) {
-  double total = 0.0;
-  for (const double e : b.released_energy) total += e;
-  return total;
-}
+double released_energy(const Bonds& b) { return std::accumulate(b.released_energy.begin(), b.released_energy.end(), 0.0); }
 
 double elastic_energy_of_point(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i) {
   double w = 0.0;
@@ -45,13 +43,11 @@ double elastic_energy_of_point(const Particles& p, const Bonds& b, const PmbLaw&
 
 double elastic_energy(const Particles& p, const Bonds& b, const PmbLaw& law) {
   const std::size_t n = p.size();
-  double total = 0.0;
   // Fixed-order reduction per point, then a serial sum: same result for any thread count.
   std::vector<double> per_point(n, 0.0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) per_point[i] = elastic_energy_of_point(p, b, law, i);
-  for (const double w : per_point) total += w;
-  return total;
+  return std::accumulate(per_point.begin(), per_point.end(), 0.0);
 }
 
 double kinetic_energy(const Particles& p, double density) {
@@ -72,10 +68,8 @@ std::array<double, 3> momentum(const Particles& p, double density) {
   return m;
 }
 
-std::size_t intact_bond_count(const Bonds& b) {
-  std::size_t count = 0;
-  for (std::size_t k = 0; k < b.slots(); ++k) count += b.intact(static_cast<std::int64_t>(k)) ? 1 : 0;  // padding has stiffness 0
-  return count;
+std::size_t intact_bond_count(const Bonds& b) {  // padding has stiffness 0
+  return static_cast<std::size_t>(std::count_if(b.stiffness.begin(), b.stiffness.end(), [](BondStiffness k) { return k != 0; }));
 }
 
 double broken_bond_fraction(const Bonds& b, std::size_t initial_bonds) {
