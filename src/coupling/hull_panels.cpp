@@ -129,19 +129,13 @@ HullPanels::HullPanels(const ship::HullMesh& mesh, const HullPanelOptions& optio
     for (int side = 0; side < 2; ++side)
       for (long j = 0; j <= s.nz; ++j)
         for (long i = 0; i <= s.nx; ++i) {
-          HullPanel p;
-          p.side = side;
-          p.x_low = s.x0 + (i - 1) * s.cell, p.x_high = s.x0 + (i + 1) * s.cell;
-          p.z_low = s.z0 + (j - 1) * s.cell, p.z_high = s.z0 + (j + 1) * s.cell;
-          p.area = panel_sum(s, side, j, i, s.cell_area, 0.0);
-          p.kept = p.area > 0.0 && p.area >= min_area;
-          s.panels.push_back(p);
+          const double a = panel_sum(s, side, j, i, s.cell_area, 0.0);
+          s.panels.push_back({side, s.x0 + (i - 1) * s.cell, s.x0 + (i + 1) * s.cell, s.z0 + (j - 1) * s.cell,
+                              s.z0 + (j + 1) * s.cell, a, a > 0.0 && a >= min_area});
         }
     s.cell_force.assign(s.cell_area.size(), Vec3::Zero());
     s.panel_stamp.assign(s.panels.size(), 0);
-    PanelPeak peak;
-    peak.nominal_area = area;
-    peaks_.push_back(peak);
+    peaks_.push_back({.nominal_area = area});
     sizes_.push_back(std::move(s));
   }
   last_.assign(sizes_.size(), PanelLoad{});
