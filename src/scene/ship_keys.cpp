@@ -197,9 +197,8 @@ void ship_keys(KeyVisitor& io, ship::ShipSpec& sp, const std::filesystem::path& 
   io.quantity({"start_x", "world x of the hull frame's origin (midship, keel) at t = 0"}, sp.start_x, D::Length, 0.0);
   io.quantity({"start_y", "world y of the hull frame's origin at t = 0"}, sp.start_y, D::Length, 0.0);
   io.quantity({"initial_heave", "start this far above the floating position; needs `dofs: all`"}, sp.initial_heave, D::Length, 0.0);
-  if (s && sp.initial_heave != 0.0 && sp.dofs != ship::Dofs::All) throw s->error("initial_heave", "heave is held unless dofs: all");
-  if (s && sp.heave_damping_ratio != 0.0 && sp.dofs != ship::Dofs::All)
-    throw s->error("heave_damping_ratio", "heave is held unless dofs: all");
+  for (const auto& [key, v] : {std::pair{"initial_heave", sp.initial_heave}, {"heave_damping_ratio", sp.heave_damping_ratio}})
+    if (s && v != 0.0 && sp.dofs != ship::Dofs::All) throw s->error(key, "heave is held unless dofs: all");
   // Absent (0): set once the case is read (read_scene.cpp).
   io.quantity({"water_density", "among ice with water, equal to `water.density`", "`water.density`, or 1000 kg/m³ without water"},
               sp.water_density, D::Density, 0.0, Range::positive());
