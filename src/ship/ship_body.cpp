@@ -17,6 +17,9 @@ btTransform bt(const Pose& p) {
   return btTransform(b, bt(p.translation));
 }
 
+// Inertia tensor about the centre of mass in world axes at attitude R: R diag(I) R^T, kg m^2.
+Eigen::Matrix3d inertia_world(const Eigen::Matrix3d& R, const Vec3& inertia) { return R * inertia.asDiagonal() * R.transpose(); }
+
 Pose pose_of(const btTransform& t) {
   Pose p;
   for (int r = 0; r < 3; ++r)
@@ -123,11 +126,11 @@ void ShipBody::step(double dt) {
   // Angular momentum L = I_world w before the step, plus the torque impulse Bullet adds.
   const bool free_rotation = !c.kinematic && c.dofs == Dofs::All;
   Vec3 angular_momentum = Vec3::Zero();
-  if (free_rotation) angular_momentum = inertia_world() * angular_velocity() + dt * eig(s.body->getTotalTorque());
+  if (free_rotation) angular_momentum = inertia_world(pose().rotation, c.inertia) * angular_velocity() + dt * eig(s.body->getTotalTorque());
   s.world.stepSimulation(dt, 0);  // maxSubSteps = 0: exactly one step of dt
   // Bullet turns the body at constant w, so I_world w drifts as the inertia turns with it; set
   // w from the conserved L at the new attitude (a torque-free body then keeps L to round-off).
-  if (free_rotation) s.body->setAngularVelocity(bt(inertia_world().inverse() * angular_momentum));
+  if (free_rotation) s.body->setAngularVelocity(bt(inertia_world(pose().rotation, c.inertia).inverse() * angular_momentum));
   s.force.setZero();
   s.torque.setZero();
   s.time += dt;
@@ -141,11 +144,6 @@ void ShipBody::apply_impulse(const Vec3& linear, const Vec3& angular) {
   const Vec3 j = added_mass ? s.added_mass_scaled(pose().rotation, linear) : linear;
   s.body->applyCentralImpulse(bt(j));   // v += J m^-1, times the linear factor (held dofs)
   s.body->applyTorqueImpulse(bt(angular));  // w += I^-1 L, times the angular factor
-}
-
-Eigen::Matrix3d ShipBody::inertia_world() const {
-  const Eigen::Matrix3d R = pose().rotation;
-  return R * impl_->cfg.inertia.asDiagonal() * R.transpose();
 }
 
 Pose ShipBody::pose() const { return pose_of(impl_->body->getWorldTransform()); }

@@ -65,8 +65,6 @@ class ShipBody {
   Vec3 linear_velocity() const;  // of the centre of mass, world
   Vec3 angular_velocity() const;  // world
   Vec3 velocity_at(const Vec3& world_point) const;
-  // Inertia tensor about the centre of mass in world axes, R diag(I) R^T, kg m^2.
-  Eigen::Matrix3d inertia_world() const;
   const HullMesh& body_mesh() const;  // the hull in the body frame
 
   double time() const;
