@@ -46,10 +46,8 @@ struct Ledger {
     last_constrained_kinetic = constrained_kinetic;
   }
   void add_boundary_step(double dt, double power, double constrained_kinetic) {
-    const double dw = 0.5 * dt * (last_power + power) + (constrained_kinetic - last_constrained_kinetic);
-    last_constrained_kinetic = constrained_kinetic;
-    book(boundary_work, dw);
-    last_power = power;
+    book(boundary_work, 0.5 * dt * (last_power + power) + (constrained_kinetic - last_constrained_kinetic));
+    start_boundary_work(power, constrained_kinetic);
   }
 
   // Every term under its name.

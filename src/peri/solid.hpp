@@ -53,11 +53,10 @@ struct Solid {
   }
   // Bond force density on every point (overwrites the force arrays).
   void compute_bond_forces() {
-    if (!active.some_asleep) {
+    if (active.some_asleep)
+      peri::compute_bond_forces_of(material.law, points, bonds, fracture, active.awake);
+    else
       peri::compute_bond_forces(material.law, points, bonds, fracture);
-      return;
-    }
-    peri::compute_bond_forces_of(material.law, points, bonds, fracture, active.awake);
   }
 };
 
