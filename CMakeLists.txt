@@ -78,3 +78,47 @@ endif()
 if(PERISHIP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Installation: `cmake --install build --prefix P` (docs/user-guide.md#installing). The layout
+# is fixed, bin/ beside share/, as tools/locate.sh finds the binary and the cases from it.
+install(TARGETS periship RUNTIME DESTINATION bin)
+# Linked without a RUNPATH, as installed: it needs none (libhdf5_serial.so.103 is in the system's
+# library folder; hdf5/serial/ holds only the link-time symlink), and ld drops the empty entry
+# that ends CMake's build RUNPATH, so `cmake --install` could not rewrite it.
+set_target_properties(periship PROPERTIES BUILD_WITH_INSTALL_RPATH ON)
+# Case files with the meshes they name (paths inside a case are relative to its folder).
+install(DIRECTORY cases/ DESTINATION share/periship/cases)
+# The tools a user runs on a run's folder; not the ones that install packages or build the
+# source tree (install_deps.sh, run_demo.sh, test*.sh) or format it (format.sh).
+file(GLOB PERISHIP_PYTHON_TOOLS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.py)
+install(PROGRAMS ${PERISHIP_PYTHON_TOOLS} tools/run_paper_cases.sh tools/run_free_running.sh tools/measure_scaling.sh
+        DESTINATION share/periship/tools)
+install(FILES tools/locate.sh DESTINATION share/periship/tools)
+# README.md and docs/ keep their places relative to each other, so their links still resolve.
+install(FILES README.md CHANGELOG.md DESTINATION share/doc/periship)
+install(DIRECTORY docs/ DESTINATION share/doc/periship/docs)
+
+# The Debian package: `cpack -G DEB` in the build folder. dpkg-shlibdeps finds the libraries'
+# packages (libyaml-cpp0.7, libhdf5-103-1, libbullet3.24, libgomp1, ...); the Python tools'
+# modules are listed by hand.
+set(CPACK_PACKAGE_NAME periship)
+set(CPACK_PACKAGE_CONTACT "periship maintainers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "peridynamic sea ice and a rigid ship: ship navigation in ice rubble")
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
+    "periship simulates a ship sailing through broken sea ice: the ice is a bond-based peridynamic
+solid, the ship a rigid body stepped by Bullet. The package holds the periship program, the
+example cases in /usr/share/periship/cases, the plot tools in /usr/share/periship/tools and
+the documentation in /usr/share/doc/periship.")
+if(PERISHIP_NATIVE)
+  # -march=native binds the binary to CPUs like the build machine's.
+  string(APPEND CPACK_DEBIAN_PACKAGE_DESCRIPTION
+         "\nThis build is compiled for its build machine's CPU (-march=native); build with\n-DPERISHIP_NATIVE=OFF for a package that runs on any x86-64.")
+endif()
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib, python3-h5py, python3-numpy, python3-yaml")
+# mpirun for `periship sweep` under MPI; ParaView reads results.xdmf.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "openmpi-bin, paraview")
+include(CPack)

@@ -7,8 +7,9 @@ endif()
 include(GoogleTest)
 # One test program per source folder (tests mirror src/), plus `hard` (the hard cases of
 # cases/hard), `input` (bad input across them: case checks, hull files, the fuzz test) and
-# `free_running` (the check of free-running against prescribed-speed resistance).
-foreach(area numerics io peri field forces ship approx coupling scene run cli layout hard input free_running)
+# `free_running` (the check of free-running against prescribed-speed resistance) and `install`
+# (cmake --install and the Debian package).
+foreach(area numerics io peri field forces ship approx coupling scene run cli layout hard input free_running install)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(area_sources)
     add_executable(test_${area} ${area_sources})
@@ -30,3 +31,9 @@ foreach(area numerics io peri field forces ship approx coupling scene run cli la
                          PROPERTIES TIMEOUT 1200 LABELS "${area_labels}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
   endif()
 endforeach()
+
+# The install test runs `cmake --install` and `cpack` on this build folder.
+if(TARGET test_install)
+  target_compile_definitions(test_install PRIVATE PERISHIP_CMAKE="${CMAKE_COMMAND}" PERISHIP_CPACK="${CMAKE_CPACK_COMMAND}"
+                             PERISHIP_BUILD_DIR="${CMAKE_BINARY_DIR}")
+endif()

@@ -7,14 +7,14 @@
 # bytes per point (the memory target is per point).
 #   bash tools/measure_scaling.sh [THREADS]    (default 2)
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/locate.sh"
 threads="${1:-2}"
 out=$(mktemp -d)
 rows=""
 for size in "12.5 10 -5" "25 10 -5" "25 20 -10" "50 40 -20"; do
   set -- $size
   dir="$out/L$1_W$2"
-  ./build/periship run cases/rubble/paper_field.yaml --out "$dir" --quiet --profile --threads "$threads" \
+  "$PERISHIP" run "$PERISHIP_CASES"/rubble/paper_field.yaml --out "$dir" --quiet --profile --threads "$threads" \
     --set bodies[0].channel.length="$1" --set bodies[0].channel.width="$2" \
     --set bodies[0].channel.y_min="$3" --set solver.steps=400 --set solver.end_time=0 \
     --set output.snapshots=0 2> "$dir.log" || { cat "$dir.log"; exit 1; }

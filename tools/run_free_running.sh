@@ -16,8 +16,7 @@
 # time to the window's end times FREE_MARGIN (default 1.25; a ship started below its steady
 # speed gains speed, so 1.05 is enough there).
 set -euo pipefail
-cd "$(dirname "$0")/.."
-PERISHIP=${PERISHIP:-./build/periship}
+source "$(dirname "$0")/locate.sh"
 PY=/usr/bin/python3
 THREADS=${PERISHIP_THREADS:-1}
 
@@ -32,7 +31,7 @@ for a in "$@"; do
   esac
 done
 [ -n "$out" ] || { echo "usage: bash tools/run_free_running.sh OUT_DIR [--overwrite | --continue] [CASE.yaml ...]" >&2; exit 2; }
-[ ${#cases[@]} -gt 0 ] || cases=(cases/free_running/c60.yaml cases/free_running/c80.yaml)
+[ ${#cases[@]} -gt 0 ] || cases=("$PERISHIP_CASES"/free_running/c60.yaml "$PERISHIP_CASES"/free_running/c80.yaml)
 if [ $keep = 0 ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
   [ $overwrite = 1 ] || { echo "run_free_running.sh: $out is not empty; give --overwrite to replace it" >&2; exit 2; }
   rm -rf "$out"
@@ -78,5 +77,5 @@ for case in "${cases[@]}"; do
     k=$((k + 1))
   done
 done
-$PY tools/free_running.py "$out"
-$PY tools/plot_free_running.py "$out"
+$PY "$PERISHIP_TOOLS/free_running.py" "$out"
+$PY "$PERISHIP_TOOLS/plot_free_running.py" "$out"

@@ -9,12 +9,12 @@
 #
 # PATTERN (default '5_*') picks case files by name; extra options go to every run.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/locate.sh"
 out=${1:?usage: bash tools/run_paper_cases.sh OUT [PATTERN] [-- extra options]}
 pattern=${2:-5_*}
 shift $(( $# >= 2 ? 2 : 1 ))
 [[ ${1:-} == "--" ]] && shift
-for case in cases/paper/${pattern}.yaml; do
+for case in "$PERISHIP_CASES"/paper/${pattern}.yaml; do
   name=$(basename "$case" .yaml)
   dir="$out/$name"
   if [[ -f "$dir/summary.json" ]]; then
@@ -24,6 +24,6 @@ for case in cases/paper/${pattern}.yaml; do
   resume=()
   [[ -f "$dir/checkpoint.h5" ]] && resume=(--resume)
   echo "periship: $name -> $dir"
-  ./build/periship run "$case" --out "$dir" --quiet "${resume[@]}" "$@"
+  "$PERISHIP" run "$case" --out "$dir" --quiet "${resume[@]}" "$@"
 done
-/usr/bin/python3 tools/plot_paper_cases.py "$out"
+/usr/bin/python3 "$PERISHIP_TOOLS/plot_paper_cases.py" "$out"

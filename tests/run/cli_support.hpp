@@ -1,5 +1,5 @@
 #pragma once
-// Runs the periship binary as a user would and captures its exit code and output.
+// Runs the periship binary (or any command) as a user would and captures its exit code and output.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,8 +19,9 @@ struct Outcome {
   std::string output;  // stdout and stderr together
 };
 
-inline Outcome run_periship(const std::string& args) {
-  const std::string cmd = std::string(PERISHIP_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line; its last command's stderr goes to the output too.
+inline Outcome run_command(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   Outcome o;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return o;
@@ -30,6 +31,8 @@ inline Outcome run_periship(const std::string& args) {
   o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return o;
 }
+
+inline Outcome run_periship(const std::string& args) { return run_command(std::string(PERISHIP_BINARY) + " " + args); }
 
 // A temp folder unique to this test process (two test runs on one machine must not share).
 inline std::filesystem::path fresh_dir(const std::string& name) {
