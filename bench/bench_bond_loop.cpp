@@ -33,10 +33,9 @@ void BM_BondLoop(benchmark::State& state) {
   const double updates = static_cast<double>(s.bonds.size());
   state.counters["points"] = static_cast<double>(s.points.size());
   state.counters["bonds_per_point"] = updates / static_cast<double>(s.points.size());
-  state.counters["bond_updates_per_s"] =
-      benchmark::Counter(updates, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["per_core"] = benchmark::Counter(
-      updates / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["bond_updates_per_s"] = benchmark::Counter(updates, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["per_core"] = benchmark::Counter(updates / static_cast<double>(state.range(0)),
+                                                  benchmark::Counter::kIsIterationInvariantRate);
 }
 
 }  // namespace

@@ -68,7 +68,8 @@ void BM_HullContact(benchmark::State& state) {
   auto& s = setup();
   const auto& b = s.vessel.body();
   std::size_t touching = 0;
-  for (auto _ : state) touching = s.hull.add_forces(s.m.solid.points, b.pose(), b.linear_velocity(), b.angular_velocity()).points_in_contact;
+  for (auto _ : state)
+    touching = s.hull.add_forces(s.m.solid.points, b.pose(), b.linear_velocity(), b.angular_velocity()).points_in_contact;
   report(state);
   state.counters["in_contact"] = static_cast<double>(touching);
   state.counters["triangles"] = static_cast<double>(s.derived.triangles);
@@ -91,7 +92,8 @@ void BM_HullContactAt(benchmark::State& state) {
   ship::Pose pose = b.pose();
   pose.translation.x() += static_cast<double>(state.range(1));
   std::size_t touching = 0;
-  for (auto _ : state) touching = hull.add_forces(s.m.solid.points, pose, b.linear_velocity(), b.angular_velocity()).points_in_contact;
+  for (auto _ : state)
+    touching = hull.add_forces(s.m.solid.points, pose, b.linear_velocity(), b.angular_velocity()).points_in_contact;
   report(state);
   state.counters["in_contact"] = static_cast<double>(touching);
 }

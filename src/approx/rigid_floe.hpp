@@ -17,14 +17,14 @@
 namespace periship::approx {
 
 struct RigidFloe {
-  std::vector<std::int32_t> points;  // ascending
-  double mass = 0.0;                          // kg
+  std::vector<std::int32_t> points;                                    // ascending
+  double mass = 0.0;                                                   // kg
   Eigen::Matrix3d inverse_inertia_body = Eigen::Matrix3d::Identity();  // about the centre of mass, body frame, 1/(kg m^2)
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();            // centre of mass, world
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          // of the centre, m/s
-  Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();  // about the centre, world, kg m^2/s
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();      // world from body
-  std::vector<double> rx, ry, rz;  // each point's place in the body frame, m
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();                    // centre of mass, world
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();                  // of the centre, m/s
+  Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();          // about the centre, world, kg m^2/s
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();              // world from body
+  std::vector<double> rx, ry, rz;                                      // each point's place in the body frame, m
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();  // at the last evaluation
 
   Eigen::Vector3d angular_velocity() const { return angular_velocity_at(rotation); }

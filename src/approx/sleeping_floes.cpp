@@ -183,9 +183,11 @@ using Vector = Eigen::Vector3d RigidFloe::*;
 using Places = std::vector<double> RigidFloe::*;
 const std::pair<const char*, Matrix> kMatrices[] = {{"inverse_inertia_body", &RigidFloe::inverse_inertia_body},
                                                     {"rotation", &RigidFloe::rotation}};
-const std::pair<const char*, Vector> kVectors[] = {{"centre", &RigidFloe::centre}, {"velocity", &RigidFloe::velocity},
+const std::pair<const char*, Vector> kVectors[] = {{"centre", &RigidFloe::centre},
+                                                   {"velocity", &RigidFloe::velocity},
                                                    {"angular_momentum", &RigidFloe::angular_momentum},
-                                                   {"force", &RigidFloe::force}, {"torque", &RigidFloe::torque}};
+                                                   {"force", &RigidFloe::force},
+                                                   {"torque", &RigidFloe::torque}};
 const std::pair<const char*, Places> kPlaces[] = {{"rx", &RigidFloe::rx}, {"ry", &RigidFloe::ry}, {"rz", &RigidFloe::rz}};
 }  // namespace
 
@@ -215,8 +217,8 @@ void SleepingFloes::save(peri::StateOut& out) const {
   out.put("quiet", std::span<const std::int64_t>(quiet_));
   out.put("sleeps", static_cast<double>(sleeps_));
   out.put("wakes", static_cast<double>(wakes_));
-  out.put("record", std::span<const double>(std::vector<double>{record_.steps, record_.fraction_sum, record_.least_fraction,
-                                                                 record_.bond_updates}));
+  out.put("record", std::span<const double>(
+                        std::vector<double>{record_.steps, record_.fraction_sum, record_.least_fraction, record_.bond_updates}));
   out.put("drag_power", drag_power_);
 }
 

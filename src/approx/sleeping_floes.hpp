@@ -85,7 +85,7 @@ class SleepingFloes {
   SleepOptions options_;
   ship::HullFootprint footprint_;
   const forces::WaterForces* water_;
-  double drag_power_ = 0.0;  // on the sleeping floes at their last evaluation, W
+  double drag_power_ = 0.0;            // on the sleeping floes at their last evaluation, W
   std::vector<std::uint8_t> held_;     // under a boundary condition: never sleeps
   std::vector<std::int64_t> quiet_;    // per point: decisions in a row its piece was quiet
   std::vector<std::int32_t> floe_of_;  // per point: its sleeping floe, or -1

@@ -17,7 +17,7 @@ int check_case(const std::filesystem::path& file, const std::vector<std::string>
       std::cout << run::resolved_case_yaml(sc, nullptr);
       return 0;
     }
-    run::Model m = run::build_model(sc);  // regions that hold no point are input errors too
+    run::Model m = run::build_model(sc);                         // regions that hold no point are input errors too
     if (run::is_coupled(sc)) run::set_coupled_time_step(sc, m);  // the hull's contact spring shortens the step, as in a run
     std::cout << run::resolved_case_yaml(sc, &m);
     return 0;

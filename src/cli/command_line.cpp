@@ -56,13 +56,16 @@ CommandLine read_command_line(int argc, const char* const* argv, const std::stri
     CLI::App* cmd = app.add_subcommand(name, description);
     cmd->add_option("case", t.case_file, "the case file")->required()->type_name("CASE.yaml");
     cmd->add_option("--set", t.overrides, "override a case key (key.path=value); repeatable, applied in order")
-        ->type_name("KEY=VALUE")->allow_extra_args(false);  // so that a case file after it stays the case file
-    cmd->add_flag_callback("--quiet", [&c] { c.run.progress = false; }, "no progress line on stderr (run prints one)");
+        ->type_name("KEY=VALUE")
+        ->allow_extra_args(false);  // so that a case file after it stays the case file
+    cmd->add_flag_callback(
+        "--quiet", [&c] { c.run.progress = false; }, "no progress line on stderr (run prints one)");
     if (!writes) return cmd;
     cmd->add_option("--out", t.out_dir, "the output folder (required), absent or empty")->type_name("DIR");
     cmd->add_option_function<std::string>(
            "--threads", [&t](const std::string& v) { t.threads = whole_number(v, "--threads", 1024); },
-           "OpenMP threads of each run, 1 to 1024; default OMP_NUM_THREADS")->type_name("N");
+           "OpenMP threads of each run, 1 to 1024; default OMP_NUM_THREADS")
+        ->type_name("N");
     cmd->add_flag("--overwrite", t.overwrite, "write into a folder that is not empty");
     return cmd;
   };
@@ -71,24 +74,33 @@ CommandLine read_command_line(int argc, const char* const* argv, const std::stri
   run->add_flag("--profile", c.run.profile, "time every stage of every step (stderr and summary.json)");
   command("check", "check a case and print it resolved, without running it", c.run, false);
   CLI::App* sweep = command("sweep", "run every combination of the --vary values, into --out/vNNN", c.sweep, true);
-  sweep->add_option_function<std::vector<std::string>>(
-           "--vary", [&c](const std::vector<std::string>& vs) {
-             for (const auto& v : vs) c.sweep.vary.push_back(parse_vary(v));  // scene::InputError
-           }, "the values of one key (at least one --vary); repeatable")
-      ->type_name("KEY=V1,V2,...")->allow_extra_args(false);
+  sweep
+      ->add_option_function<std::vector<std::string>>(
+          "--vary",
+          [&c](const std::vector<std::string>& vs) {
+            for (const auto& v : vs) c.sweep.vary.push_back(parse_vary(v));  // scene::InputError
+          },
+          "the values of one key (at least one --vary); repeatable")
+      ->type_name("KEY=V1,V2,...")
+      ->allow_extra_args(false);
   CLI::App* study = command("study", "what accuracy costs: one setting at a time moved, into --out/vNNN", c.sweep, true);
-  study->add_option_function<std::string>(
-           "--seeds", [&c](const std::string& v) {
-             try {
-               c.sweep.seeds = parse_vary("seed=" + v).second;
-             } catch (const scene::InputError&) {
-               throw CLI::ValidationError("--seeds needs a list of rubble seeds, e.g. --seeds 1,2,3");
-             }
-           }, "repeat the study on each of these rubble seeds")->type_name("S1,S2,...");
+  study
+      ->add_option_function<std::string>(
+          "--seeds",
+          [&c](const std::string& v) {
+            try {
+              c.sweep.seeds = parse_vary("seed=" + v).second;
+            } catch (const scene::InputError&) {
+              throw CLI::ValidationError("--seeds needs a list of rubble seeds, e.g. --seeds 1,2,3");
+            }
+          },
+          "repeat the study on each of these rubble seeds")
+      ->type_name("S1,S2,...");
   for (CLI::App* cmd : {sweep, study})
     cmd->add_option_function<std::string>(
            "--jobs", [&c](const std::string& v) { c.sweep.jobs = whole_number(v, "--jobs", 256); },
-           "variants run at once, 1 to 256; default 1")->type_name("N");
+           "variants run at once, 1 to 256; default 1")
+        ->type_name("N");
   app.add_subcommand("keys", "print the reference of every case key (markdown, docs/case-keys.md)");
 
   std::string error;

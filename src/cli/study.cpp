@@ -28,9 +28,9 @@ std::vector<std::pair<std::string, std::vector<std::string>>> settings_of(const 
   v.push_back({"reference: dx " + number(0.5 * dx) + " m (finest)", spacing(0.5)});
   v.push_back({"case as given: dx " + number(dx) + " m", {}});
   v.push_back({"dx " + number(2.0 * dx) + " m", spacing(2.0)});
-  v.push_back({"safety factor " + number(0.5 * sc.solver.safety_factor), {"solver.safety_factor=" + number(0.5 * sc.solver.safety_factor)}});
-  if (sc.family.horizon_factor != 4.0)
-    v.push_back({"horizon factor 4.0", {"discretisation.horizon_factor=4.0"}});
+  v.push_back({"safety factor " + number(0.5 * sc.solver.safety_factor),
+               {"solver.safety_factor=" + number(0.5 * sc.solver.safety_factor)}});
+  if (sc.family.horizon_factor != 4.0) v.push_back({"horizon factor 4.0", {"discretisation.horizon_factor=4.0"}});
   if (sc.ship)
     for (const double f : {0.5, 2.0})
       v.push_back({"contact stiffness x " + number(f),

@@ -49,15 +49,28 @@ std::vector<Variant> combinations(const SweepOptions& o) {
 
 // Starts `periship run` for a variant, its output into DIR/vNNN.log. Returns the child's pid.
 pid_t start(const SweepOptions& o, const Variant& v, const fs::path& log) {
-  std::vector<std::string> args{fs::read_symlink("/proc/self/exe").string(), "run", o.case_file.string(), "--out",
-                                v.dir.string(), "--quiet"};
-  if (o.threads > 0) { args.push_back("--threads"); args.push_back(std::to_string(o.threads)); }
-  for (const auto& s : o.overrides) { args.push_back("--set"); args.push_back(s); }
-  for (const auto& s : v.sets) { args.push_back("--set"); args.push_back(s); }
+  std::vector<std::string> args{
+      fs::read_symlink("/proc/self/exe").string(), "run", o.case_file.string(), "--out", v.dir.string(), "--quiet"};
+  if (o.threads > 0) {
+    args.push_back("--threads");
+    args.push_back(std::to_string(o.threads));
+  }
+  for (const auto& s : o.overrides) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  for (const auto& s : v.sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
   const pid_t pid = fork();
   if (pid == 0) {
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) { dup2(fd, 1); dup2(fd, 2); close(fd); }
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -87,7 +100,10 @@ Ranks ranks_from_environment() {
     r.size = number("PMI_SIZE", 1);
   }
   for (const char* id : {"PMIX_NAMESPACE", "OMPI_MCA_ess_base_jobid", "PMI_JOBID"})
-    if (const char* v = std::getenv(id)) { r.job = v; break; }
+    if (const char* v = std::getenv(id)) {
+      r.job = v;
+      break;
+    }
   if (r.size < 1 || r.rank < 0 || r.rank >= r.size) r = Ranks{};
   return r;
 }
@@ -144,19 +160,25 @@ std::pair<std::string, std::vector<std::string>> parse_vary(const std::string& t
   for (const char c : text.substr(eq + 1)) {
     if (c == '[') ++depth;
     if (c == ']') --depth;
-    if (c == ',' && depth == 0) { values.push_back(current); current.clear(); continue; }
+    if (c == ',' && depth == 0) {
+      values.push_back(current);
+      current.clear();
+      continue;
+    }
     current += c;
   }
   values.push_back(current);
   for (const auto& v : values)
-    if (v.empty()) throw scene::InputError(std::string("--vary ").append(text), 0, text.substr(0, eq), "an empty value in the list");
+    if (v.empty())
+      throw scene::InputError(std::string("--vary ").append(text), 0, text.substr(0, eq), "an empty value in the list");
   return {text.substr(0, eq), values};
 }
 
 int run_sweep(const SweepOptions& o) {
   std::vector<Variant> variants = o.labelled.empty() ? combinations(o) : std::vector<Variant>{};
   for (const auto& l : o.labelled) variants.push_back(Variant{{l.label}, l.sets, {}, -1, l.group});
-  const bool grouped = std::any_of(o.labelled.begin(), o.labelled.end(), [](const LabelledVariant& l) { return !l.group.empty(); });
+  const bool grouped = std::any_of(o.labelled.begin(), o.labelled.end(),
+                                   [](const LabelledVariant& l) { return !l.group.empty(); });
   const Ranks ranks = ranks_from_environment();
   const fs::path marker = o.out_dir / ".sweep_started";
   try {
@@ -237,8 +259,9 @@ int run_sweep(const SweepOptions& o) {
   if (!o.labelled.empty()) csv += ",setting";
   if (grouped) csv += ",seed";
   for (const auto& [key, values] : o.vary) csv.append(",").append(csv_field(key));
-  csv += ",exit_code,points,steps,sim_time_s,wall_time_s,cpu_time_s,bond_updates_per_s,damage_fraction,"
-         "ice_force_peak_N,ice_force_peak_x_N,ice_force_mean_N,ice_force_mean_x_N,ice_load_events";
+  csv +=
+      ",exit_code,points,steps,sim_time_s,wall_time_s,cpu_time_s,bond_updates_per_s,damage_fraction,"
+      "ice_force_peak_N,ice_force_peak_x_N,ice_force_mean_N,ice_force_mean_x_N,ice_load_events";
   if (!o.labelled.empty()) csv += ",peak_vs_reference,mean_vs_reference";
   csv += "\n";
   // A variant's summary; an empty object for a variant that failed or wrote none.
@@ -260,10 +283,18 @@ int run_sweep(const SweepOptions& o) {
     if (grouped) csv.append(",").append(csv_field(v.group));
     csv.append(",").append(std::to_string(v.exit_code));
     const io::Json s = load_summary(v);
-    for (const auto& [k, sub] : std::vector<std::pair<std::string, std::string>>{
-             {"points", ""}, {"steps", ""}, {"sim_time_s", ""}, {"wall_time_s", ""}, {"cpu_time_s", ""}, {"bond_updates_per_s", ""},
-             {"damage_fraction", ""}, {"ice_force_peak_N", "total"}, {"ice_force_peak_N", "x"},
-             {"ice_force_mean_N", "total"}, {"ice_force_mean_N", "x"}, {"ice_load_events", ""}})
+    for (const auto& [k, sub] : std::vector<std::pair<std::string, std::string>>{{"points", ""},
+                                                                                 {"steps", ""},
+                                                                                 {"sim_time_s", ""},
+                                                                                 {"wall_time_s", ""},
+                                                                                 {"cpu_time_s", ""},
+                                                                                 {"bond_updates_per_s", ""},
+                                                                                 {"damage_fraction", ""},
+                                                                                 {"ice_force_peak_N", "total"},
+                                                                                 {"ice_force_peak_N", "x"},
+                                                                                 {"ice_force_mean_N", "total"},
+                                                                                 {"ice_force_mean_N", "x"},
+                                                                                 {"ice_load_events", ""}})
       csv.append(",").append(figure(s, k, sub));
     if (!o.labelled.empty()) {
       const double peak = number(s, "ice_force_peak_N", "total");

@@ -19,7 +19,7 @@ struct LabelledVariant {
 
 struct SweepOptions {
   std::filesystem::path case_file, out_dir;
-  std::vector<std::string> overrides;  // --set, applied to every variant
+  std::vector<std::string> overrides;                                  // --set, applied to every variant
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;  // key -> values
   // Instead of the combinations of `vary`: these variants. The table then has a "setting" column
   // (and a "seed" column when groups are given), and the first variant of each group is the

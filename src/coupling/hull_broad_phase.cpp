@@ -46,8 +46,8 @@ HullBroadPhase::HullBroadPhase(const ship::Vec3& grid_min, double cell, const st
     for (long j = 1; j <= dims_[1]; ++j)
       for (long i = 1; i <= dims_[0]; ++i)
         sum(i, j, k) = static_cast<std::int32_t>((near_[index(i - 1, j - 1, k - 1)] & kHolds) != 0) + sum(i - 1, j, k) +
-                       sum(i, j - 1, k) + sum(i, j, k - 1) - sum(i - 1, j - 1, k) - sum(i - 1, j, k - 1) -
-                       sum(i, j - 1, k - 1) + sum(i - 1, j - 1, k - 1);
+                       sum(i, j - 1, k) + sum(i, j, k - 1) - sum(i - 1, j - 1, k) - sum(i - 1, j, k - 1) - sum(i, j - 1, k - 1) +
+                       sum(i - 1, j - 1, k - 1);
 }
 
 bool HullBroadPhase::any_holds(const long lo[3], const long hi[3]) const {
@@ -123,7 +123,7 @@ void HullBroadPhase::keep(const peri::Particles& p, std::int64_t first, std::int
   for (std::int64_t b = first; b < last; b += kBlock) {
     const std::int64_t len = std::min(kBlock, last - b);
     if (block_far(x, y, z, b, len, pose)) continue;
-    // Vectorised: the body-frame cell of each point, or why it has none.
+      // Vectorised: the body-frame cell of each point, or why it has none.
 #pragma omp simd
     for (std::int64_t k = 0; k < len; ++k) {
       const double wx = x[b + k] - tx, wy = y[b + k] - ty, wz = z[b + k] - tz;
@@ -137,12 +137,12 @@ void HullBroadPhase::keep(const peri::Particles& p, std::int64_t first, std::int
       const double c2 = std::floor(u2 > 0.0 ? (u2 < top2 - 1.0 ? u2 : top2 - 1.0) : 0.0);
       // Bitwise | rather than ||: no branches, so the loop vectorises.
       const int nan = (u0 != u0) | (u1 != u1) | (u2 != u2);  // infinities are outside
-      const int outside = (u0 < -kMargin) | (u0 >= top0 + kMargin) | (u1 < -kMargin) | (u1 >= top1 + kMargin) |
-                          (u2 < -kMargin) | (u2 >= top2 + kMargin);
+      const int outside = (u0 < -kMargin) | (u0 >= top0 + kMargin) | (u1 < -kMargin) | (u1 >= top1 + kMargin) | (u2 < -kMargin) |
+                          (u2 >= top2 + kMargin);
       // Within the margin of a cell face, the exact search may see the neighbouring cell.
       const double f0 = u0 - c0, f1 = u1 - c1, f2 = u2 - c2;
-      const int edge = (f0 < kMargin) | (f0 > 1.0 - kMargin) | (f1 < kMargin) | (f1 > 1.0 - kMargin) |
-                       (f2 < kMargin) | (f2 > 1.0 - kMargin);
+      const int edge = (f0 < kMargin) | (f0 > 1.0 - kMargin) | (f1 < kMargin) | (f1 > 1.0 - kMargin) | (f2 < kMargin) |
+                       (f2 > 1.0 - kMargin);
       const int cell = static_cast<int>((c2 * static_cast<double>(d1) + c1) * static_cast<double>(d0) + c0);
       code[k] = nan ? kNotFinite : (outside ? kOutside : 2 * cell + edge);
     }

@@ -7,10 +7,11 @@ namespace periship::coupling {
 
 using ship::Vec3;
 
-HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptions& o, double micromodulus,
-                         double spacing, double density)
+HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptions& o, double micromodulus, double spacing,
+                         double density)
     : HullSearch(body_mesh, o.radius_factor * spacing),
-      law_{o.stiffness_factor * micromodulus, o.friction, o.damping_ratio, kMaxOverlap}, density_(density) {}
+      law_{o.stiffness_factor * micromodulus, o.friction, o.damping_ratio, kMaxOverlap},
+      density_(density) {}
 
 HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& pose, const Vec3& velocity,
                                           const Vec3& angular_velocity, peri::PointFilter which) {
@@ -20,7 +21,7 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
   // A contact found: summed below in point order, whatever the thread count.
   struct Contact {
     std::int64_t i;
-    Vec3 force;   // on the ice point, N
+    Vec3 force;  // on the ice point, N
     double energy, penetration;
     Vec3 on_hull;  // the closest point on the hull, body frame
   };

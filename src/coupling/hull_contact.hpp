@@ -20,18 +20,18 @@ struct HullContactOptions {
 };
 
 struct HullContactResult {
-  ship::Wrench on_ship;            // force on the hull and its torque about the centre of mass, world
+  ship::Wrench on_ship;  // force on the hull and its torque about the centre of mass, world
   std::size_t points_in_contact = 0;
-  double potential_energy = 0.0;   // J, sum of 1/2 c_sh V_i^2 r_sh (1 - s/r_sh)^2 (linear beyond kMaxOverlap)
-  double max_penetration = 0.0;    // largest r_sh - s over the contacts, m
+  double potential_energy = 0.0;  // J, sum of 1/2 c_sh V_i^2 r_sh (1 - s/r_sh)^2 (linear beyond kMaxOverlap)
+  double max_penetration = 0.0;   // largest r_sh - s over the contacts, m
 };
 
 // One contact: as the hull feels it, for loads resolved over the hull's surface
 // (hull_panels.hpp), and as the ice point feels it, for the snapshots of results.h5.
 struct HullContactPoint {
-  ship::Vec3 on_hull;  // the closest point on the hull surface, body frame (the frame of the mesh given), m
-  ship::Vec3 force;    // the force this contact puts on the hull, body frame, N
-  std::int64_t point = -1;                // the ice point
+  ship::Vec3 on_hull;                        // the closest point on the hull surface, body frame (the frame of the mesh given), m
+  ship::Vec3 force;                          // the force this contact puts on the hull, body frame, N
+  std::int64_t point = -1;                   // the ice point
   ship::Vec3 on_point = ship::Vec3::Zero();  // the force the hull puts on that point, world, N (V_i f)
 };
 

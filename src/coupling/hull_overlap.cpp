@@ -42,8 +42,9 @@ std::vector<bool> points_overlapping_hull(const peri::Particles& p, const ship::
     if ((q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
     double nearest2 = INFINITY;
     for (const auto& t : hull.triangles)
-      nearest2 = std::min(nearest2, (q - closest_point_on_triangle(q, hull.vertices[t[0]], hull.vertices[t[1]],
-                                                                   hull.vertices[t[2]])).squaredNorm());
+      nearest2 = std::min(
+          nearest2,
+          (q - closest_point_on_triangle(q, hull.vertices[t[0]], hull.vertices[t[1]], hull.vertices[t[2]])).squaredNorm());
     out[i] = nearest2 < clearance * clearance || inside_by_ray(q + Vec3(nudge.x(), nudge.y(), 0.0), hull);
   }
   return out;

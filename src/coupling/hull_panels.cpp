@@ -115,8 +115,10 @@ HullPanels::HullPanels(const ship::HullMesh& mesh, const HullPanelOptions& optio
       const double yhi = std::max({tri.v[0].y(), tri.v[1].y(), tri.v[2].y()});
       // A triangle on one side goes whole (one in the plane y = 0 to y >= 0, as contacts do);
       // one across the plane is cut there.
-      if (ylo >= 0.0) add_area(s, 0, tri);
-      else if (yhi <= 0.0) add_area(s, 1, tri);
+      if (ylo >= 0.0)
+        add_area(s, 0, tri);
+      else if (yhi <= 0.0)
+        add_area(s, 1, tri);
       else {
         add_area(s, 0, clip(tri, 1, 0.0, true));
         add_area(s, 1, clip(tri, 1, 0.0, false));
@@ -141,7 +143,8 @@ HullPanels::HullPanels(const ship::HullMesh& mesh, const HullPanelOptions& optio
   last_.assign(sizes_.size(), PanelLoad{});
   if (options.filter_steps > 1) {
     block_ = std::max(1L, options.filter_steps / 8);
-    blocks_ = std::max(1L, static_cast<long>(std::lround(static_cast<double>(options.filter_steps) / static_cast<double>(block_))));
+    blocks_ = std::max(1L,
+                       static_cast<long>(std::lround(static_cast<double>(options.filter_steps) / static_cast<double>(block_))));
     for (Size& s : sizes_) {
       s.block_force.assign(s.cell_area.size(), Vec3::Zero());
       s.ring.assign(s.cell_area.size() * static_cast<std::size_t>(blocks_), Vec3::Zero());
@@ -223,8 +226,8 @@ void HullPanels::end_block(double time) {
 std::vector<double> HullPanels::state() const {
   std::vector<double> s{static_cast<double>(in_block_), static_cast<double>(ring_at_), static_cast<double>(blocks_done_)};
   for (const PanelPeak& p : peaks_)
-    s.insert(s.end(), {p.nominal_area, p.force, p.force_time, static_cast<double>(p.force_panel), p.pressure,
-                       p.pressure_time, static_cast<double>(p.pressure_panel), p.filtered_force, p.filtered_time});
+    s.insert(s.end(), {p.nominal_area, p.force, p.force_time, static_cast<double>(p.force_panel), p.pressure, p.pressure_time,
+                       static_cast<double>(p.pressure_panel), p.filtered_force, p.filtered_time});
   for (const Size& z : sizes_) {
     for (const Vec3& v : z.block_force) s.insert(s.end(), {v.x(), v.y(), v.z()});
     for (const Vec3& v : z.ring) s.insert(s.end(), {v.x(), v.y(), v.z()});

@@ -39,10 +39,10 @@ struct HullPanelOptions {
 };
 
 struct HullPanel {
-  int side = 0;  // 0: y >= 0 (port), 1: y < 0 (starboard)
+  int side = 0;                                                 // 0: y >= 0 (port), 1: y < 0 (starboard)
   double x_low = 0.0, x_high = 0.0, z_low = 0.0, z_high = 0.0;  // the window [x_low, x_high) x [z_low, z_high), m
-  double area = 0.0;  // hull surface inside the window on its side, m^2
-  bool kept = false;  // area >= min_area_fraction * A
+  double area = 0.0;                                            // hull surface inside the window on its side, m^2
+  bool kept = false;                                            // area >= min_area_fraction * A
 };
 
 // One panel size at one step: the most loaded kept panel, by force and by pressure.
@@ -59,7 +59,7 @@ struct PanelPeak {
   double force = 0.0;         // max over time of F_max, N
   double force_time = 0.0;
   long force_panel = -1;
-  double pressure = 0.0;      // max over time of F / panel area, Pa
+  double pressure = 0.0;  // max over time of F / panel area, Pa
   double pressure_time = 0.0;
   long pressure_panel = -1;
   double filtered_force = 0.0;  // max over time and panels of the panel force averaged over the filter, N

@@ -70,12 +70,17 @@ HullSearch::HullSearch(const ship::HullMesh& body_mesh, double radius)
   grid_min_ = lo;
   const std::size_t cells = static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]);
   std::vector<std::vector<std::int32_t>> bins(cells);
-  auto coord = [&](double v, int d) { return std::clamp(static_cast<long>(std::floor((v - grid_min_[d]) / cell_)), 0L, dims_[d] - 1); };
+  auto coord = [&](double v, int d) {
+    return std::clamp(static_cast<long>(std::floor((v - grid_min_[d]) / cell_)), 0L, dims_[d] - 1);
+  };
   // Each triangle's bounding box, for its bins here and its grown box per slot below.
   std::vector<Vec3> box_lo(nt), box_hi(nt);
   for (std::size_t t = 0; t < nt; ++t) {
     box_lo[t] = box_hi[t] = mesh.vertices[mesh.triangles[t][0]];
-    for (const int v : mesh.triangles[t]) { box_lo[t] = box_lo[t].cwiseMin(mesh.vertices[v]); box_hi[t] = box_hi[t].cwiseMax(mesh.vertices[v]); }
+    for (const int v : mesh.triangles[t]) {
+      box_lo[t] = box_lo[t].cwiseMin(mesh.vertices[v]);
+      box_hi[t] = box_hi[t].cwiseMax(mesh.vertices[v]);
+    }
     const Vec3 tlo = box_lo[t] - Vec3::Constant(reach_), thi = box_hi[t] + Vec3::Constant(reach_);
     for (long k = coord(tlo.z(), 2); k <= coord(thi.z(), 2); ++k)
       for (long j = coord(tlo.y(), 1); j <= coord(thi.y(), 1); ++j)
@@ -99,7 +104,8 @@ HullSearch::HullSearch(const ship::HullMesh& body_mesh, double radius)
   slot_box_.reserve(cell_triangles_.size());
   for (const std::int32_t t : cell_triangles_) {
     const Vec3 &tlo = box_lo[t], &thi = box_hi[t];
-    slot_box_.push_back({{tlo.x() - margin, tlo.y() - margin, tlo.z() - margin}, {thi.x() + margin, thi.y() + margin, thi.z() + margin}});
+    slot_box_.push_back(
+        {{tlo.x() - margin, tlo.y() - margin, tlo.z() - margin}, {thi.x() + margin, thi.y() + margin, thi.z() + margin}});
   }
   broad_ = HullBroadPhase(grid_min_, cell_, dims_, cell_start_);
 }
@@ -145,7 +151,12 @@ bool HullSearch::search(const Vec3& q, Hit& hit, bool within_radius_only, double
     const auto& tri = mesh_.triangles[t];
     const Vec3 c = closest_point_on_triangle(q, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]], &feature);
     const double d2 = (q - c).squaredNorm();
-    if (d2 < best) { best = d2; best_point = c; best_t = t; best_feature = feature; }
+    if (d2 < best) {
+      best = d2;
+      best_point = c;
+      best_t = t;
+      best_feature = feature;
+    }
   }
   if (best_t < 0) return false;
   // Every triangle within reach_ of q is binned in its cell and, in the within-radius search,

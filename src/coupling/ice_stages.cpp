@@ -5,7 +5,9 @@
 namespace periship::coupling {
 
 peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact, const peri::Ledger& ledger) {
-  return {"ice-ice contact", [&ice, &contact](double) { contact.add_forces(ice.points, ice.bonds, ice.active); }, {},
+  return {"ice-ice contact",
+          [&ice, &contact](double) { contact.add_forces(ice.points, ice.bonds, ice.active); },
+          {},
           "ice_contact",
           [&contact](peri::StateOut& out) {
             const auto s = contact.list_state();
@@ -31,8 +33,7 @@ peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact, con
           {{"contact_J", [&ledger] { return ledger.ice_contact; }}}};
 }
 
-peri::Stage water_stage(peri::Solid& ice, const forces::WaterForces& water, const peri::Ledger& ledger,
-                        forces::Vec3* net_force) {
+peri::Stage water_stage(peri::Solid& ice, const forces::WaterForces& water, const peri::Ledger& ledger, forces::Vec3* net_force) {
   std::vector<peri::HistoryColumn> columns{{"water_potential_J", [&ledger] { return ledger.water_potential; }}};
   if (net_force)
     for (int a = 0; a < 3; ++a)
@@ -42,7 +43,9 @@ peri::Stage water_stage(peri::Solid& ice, const forces::WaterForces& water, cons
             water.add_forces(ice.points, ice.bonds, ice.active.awake_points());
             if (net_force) *net_force = water.last_net_force();
           },
-          {}, "water", [&water](peri::StateOut& out) { out.put("drag_power", water.last_drag_power()); },
+          {},
+          "water",
+          [&water](peri::StateOut& out) { out.put("drag_power", water.last_drag_power()); },
           [&water](const peri::StateIn& in) { water.restore_last_drag_power(in.scalar("drag_power")); },
           std::move(columns)};
 }

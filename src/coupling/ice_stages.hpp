@@ -16,8 +16,7 @@ peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact, con
 // net_force: where each evaluation's net water force on the awake points goes (null: nowhere);
 // read there, since the sleeping floes' own pass overwrites the water's. Its history columns:
 // the ledger's water_potential_J and, with net_force, water_force_x/y/z_N.
-peri::Stage water_stage(peri::Solid& ice, const forces::WaterForces& water, const peri::Ledger& ledger,
-                        forces::Vec3* net_force);
+peri::Stage water_stage(peri::Solid& ice, const forces::WaterForces& water, const peri::Ledger& ledger, forces::Vec3* net_force);
 
 // The ice's momentum and energies now, and the energy its broken bonds released; contact and
 // water may be null (not in the case).

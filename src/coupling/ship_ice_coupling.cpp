@@ -32,17 +32,19 @@ ship::Pose get_pose(const peri::StateIn& in, const std::string& name) {
 }
 }  // namespace
 
-ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::BoundaryCondition>& conditions,
-                                 ship::Ship& ship, HullContact& hull, forces::IceContact* ice_contact, const forces::WaterForces* water,
+ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::BoundaryCondition>& conditions, ship::Ship& ship,
+                                 HullContact& hull, forces::IceContact* ice_contact, const forces::WaterForces* water,
                                  approx::SleepingFloes* sleeping)
     : ice_(ice), ship_(ship), hull_(hull), ice_contact_(ice_contact), water_(water), verlet_(ice, conditions) {
   // The force stages after the bonds, each only when the scene calls for it.
   if (ice_contact_) verlet_.add_force_stage(ice_contact_stage(ice_, *ice_contact_, ledger_));
   verlet_.add_force_stage({"ship-ice contact",
                            [this](double) {
-                             contact_ = hull_.add_forces(ice_.points, pose_, velocity_, angular_velocity_, ice_.active.awake_points());
+                             contact_ = hull_.add_forces(ice_.points, pose_, velocity_, angular_velocity_,
+                                                         ice_.active.awake_points());
                            },
-                           {}, "hull_contact",
+                           {},
+                           "hull_contact",
                            // The last wrench (the next step's first ship kick) and which points touched
                            // the hull (they get the full search next).
                            [this](peri::StateOut& out) {
@@ -78,8 +80,14 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  drag_before_ = water_ ? water_->last_drag_power() : 0.0;
                  ship_half_kick(dt);
                },
-               impulses, "", {}, {}});
-  stages_.add({"ship (Bullet)", [this](double dt) { bullet_step(dt); }, {"propulsion_work"}, "ship",
+               impulses,
+               "",
+               {},
+               {}});
+  stages_.add({"ship (Bullet)",
+               [this](double dt) { bullet_step(dt); },
+               {"propulsion_work"},
+               "ship",
                [this](peri::StateOut& out) {
                  const ship::ShipBody::State b = ship_.body().state();
                  put(out, "pose", b.pose);
@@ -105,9 +113,16 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  ship_half_kick(dt);
                  read_ship_kinematics();
                },
-               impulses, "", {}, {}});
-  stages_.add({"ledger", [this](double dt) { book_step_work(dt); }, {"driven_work", "drag_work"}, "ledger",
-               [this](peri::StateOut& out) { ledger_.save(out); }, [this](const peri::StateIn& in) { ledger_.restore(in); }});
+               impulses,
+               "",
+               {},
+               {}});
+  stages_.add({"ledger",
+               [this](double dt) { book_step_work(dt); },
+               {"driven_work", "drag_work"},
+               "ledger",
+               [this](peri::StateOut& out) { ledger_.save(out); },
+               [this](const peri::StateIn& in) { ledger_.restore(in); }});
   if (sleeping)  // at the step's end: positions, velocities and forces all at t + dt
     stages_.add({"sleeping floes",
                  [this, sleeping](double dt) {
@@ -115,7 +130,9 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                    ledger_.sleep_loss += o.energy_dropped;
                    ledger_.book(ledger_.drag_work, o.drag_work);
                  },
-                 {"sleep_loss", "drag_work"}, "sleeping", [sleeping](peri::StateOut& out) { sleeping->save(out); },
+                 {"sleep_loss", "drag_work"},
+                 "sleeping",
+                 [sleeping](peri::StateOut& out) { sleeping->save(out); },
                  [this, sleeping](const peri::StateIn& in) { sleeping->restore(in, ice_); },
                  {{"awake_fraction", [sleeping] { return sleeping->awake_fraction(); }}}});
 }
@@ -143,7 +160,8 @@ void ShipIceCoupling::bullet_step(double dt) {
   // Work of thrust minus resistance over the step, at the step's mean surge speed (a driven
   // ship's propulsion is outside the balance: its work on the ice is driven_work).
   if (!ship_.body().config().kinematic)
-    ledger_.book(ledger_.propulsion_work, (ship_.last_thrust() - ship_.last_resistance()) * 0.5 * (u0 + ship_.surge_speed()) * dt);
+    ledger_.book(ledger_.propulsion_work,
+                 (ship_.last_thrust() - ship_.last_resistance()) * 0.5 * (u0 + ship_.surge_speed()) * dt);
   read_ship_kinematics();
 }
 
@@ -157,8 +175,8 @@ void ShipIceCoupling::book_step_work(double dt) {
 
 void ShipIceCoupling::update_momenta() {
   ledger_.ice_momentum = peri::momentum(ice_.points, ice_.material.density);
-  ledger_.ship_momentum =
-      vec(ship_.body().config().kinematic ? V3::Zero() : V3(ship_.body().mass() * ship_.body().linear_velocity()));
+  ledger_.ship_momentum = vec(ship_.body().config().kinematic ? V3::Zero()
+                                                              : V3(ship_.body().mass() * ship_.body().linear_velocity()));
 }
 
 void ShipIceCoupling::update_energies() {

@@ -32,9 +32,8 @@ class ShipIceCoupling {
   // ice_contact, water and sleeping may be null (not in the scene); the others are required.
   // All are borrowed and must outlive the coupling. With sleeping floes, the steps' passes
   // skip the sleeping points, which move rigidly on their own clock.
-  ShipIceCoupling(peri::Solid& ice, const std::vector<peri::BoundaryCondition>& conditions, ship::Ship& ship,
-                  HullContact& hull, forces::IceContact* ice_contact, const forces::WaterForces* water,
-                  approx::SleepingFloes* sleeping = nullptr);
+  ShipIceCoupling(peri::Solid& ice, const std::vector<peri::BoundaryCondition>& conditions, ship::Ship& ship, HullContact& hull,
+                  forces::IceContact* ice_contact, const forces::WaterForces* water, approx::SleepingFloes* sleeping = nullptr);
   ShipIceCoupling(const ShipIceCoupling&) = delete;
   ShipIceCoupling& operator=(const ShipIceCoupling&) = delete;
 

@@ -31,7 +31,10 @@ Point2 centroid(const Polygon2& poly) {
   }
   if (a2 == 0.0) {
     Point2 mean{0.0, 0.0};
-    for (const auto& p : poly) { mean[0] += p[0] / n; mean[1] += p[1] / n; }
+    for (const auto& p : poly) {
+      mean[0] += p[0] / n;
+      mean[1] += p[1] / n;
+    }
     return mean;
   }
   return {o[0] + cx / (3.0 * a2), o[1] + cy / (3.0 * a2)};
@@ -61,8 +64,7 @@ Polygon2 rectangle_polygon(const Rect2& r) {
 Polygon2 scaled_about(const Polygon2& poly, const Point2& centre, double factor) {
   Polygon2 out;
   out.reserve(poly.size());
-  for (const auto& p : poly)
-    out.push_back({centre[0] + factor * (p[0] - centre[0]), centre[1] + factor * (p[1] - centre[1])});
+  for (const auto& p : poly) out.push_back({centre[0] + factor * (p[0] - centre[0]), centre[1] + factor * (p[1] - centre[1])});
   return out;
 }
 

@@ -20,8 +20,7 @@ double unit_random(std::mt19937_64& rng) { return static_cast<double>(rng() >> 1
 
 std::vector<Point2> random_seeds(std::mt19937_64& rng, const Rect2& r, int n) {
   std::vector<Point2> seeds(static_cast<std::size_t>(n));
-  for (auto& s : seeds)
-    s = {r.x_min + unit_random(rng) * (r.x_max - r.x_min), r.y_min + unit_random(rng) * (r.y_max - r.y_min)};
+  for (auto& s : seeds) s = {r.x_min + unit_random(rng) * (r.x_max - r.x_min), r.y_min + unit_random(rng) * (r.y_max - r.y_min)};
   return seeds;
 }
 
@@ -40,7 +39,8 @@ struct SiteGrid {
   double dx;
   long nx, ny;
   SiteGrid(const Rect2& channel, double spacing)
-      : r(channel), dx(spacing),
+      : r(channel),
+        dx(spacing),
         nx(static_cast<long>(std::floor((channel.x_max - channel.x_min) / spacing + 1e-9))),
         ny(static_cast<long>(std::floor((channel.y_max - channel.y_min) / spacing + 1e-9))) {}
   double x(long i) const { return r.x_min + (static_cast<double>(i) + 0.5) * dx; }
@@ -62,7 +62,12 @@ std::vector<std::vector<Point2>> rasterise(const std::vector<Polygon2>& cells, d
     if (cells[f].empty()) continue;
     const Polygon2 poly = scaled_about(cells[f], centroid(cells[f]), factor);
     double x0 = poly[0][0], x1 = x0, y0 = poly[0][1], y1 = y0;
-    for (const auto& v : poly) { x0 = std::min(x0, v[0]); x1 = std::max(x1, v[0]); y0 = std::min(y0, v[1]); y1 = std::max(y1, v[1]); }
+    for (const auto& v : poly) {
+      x0 = std::min(x0, v[0]);
+      x1 = std::max(x1, v[0]);
+      y0 = std::min(y0, v[1]);
+      y1 = std::max(y1, v[1]);
+    }
     for (long j = g.index_y(y0); j <= g.index_y(y1) + 1 && j < g.ny; ++j)
       for (long i = g.index_x(x0); i <= g.index_x(x1) + 1 && i < g.nx; ++i) {
         if (!peri::polygon_contains(poly, g.x(i), g.y(j))) continue;
@@ -101,8 +106,8 @@ Placement place(const std::vector<Polygon2>& cells, const SiteGrid& g, const Rub
   const double full = static_cast<double>(total_columns(best.sites));
   if (full < target_columns * (1.0 - 1e-3) - 0.5) {
     std::ostringstream m;
-    m << "concentration " << s.concentration << " cannot be reached: floes kept " << s.contact_radius
-      << " m apart on a " << s.spacing << " m lattice cover at most "
+    m << "concentration " << s.concentration << " cannot be reached: floes kept " << s.contact_radius << " m apart on a "
+      << s.spacing << " m lattice cover at most "
       << full * s.spacing * s.spacing / ((g.r.x_max - g.r.x_min) * (g.r.y_max - g.r.y_min))
       << " of the channel; lower the concentration or the contact radius";
     throw RubbleError("concentration", m.str());
@@ -124,8 +129,7 @@ Placement place(const std::vector<Polygon2>& cells, const SiteGrid& g, const Rub
 
 // Removes the seeds whose floes hold too few columns, until every floe is large enough.
 // Returns the final placement and the seeds kept.
-Placement place_without_small_floes(std::vector<Point2> seeds, const SiteGrid& g, const RubbleSpec& s,
-                                    double target_columns) {
+Placement place_without_small_floes(std::vector<Point2> seeds, const SiteGrid& g, const RubbleSpec& s, double target_columns) {
   const double min_columns = std::max(1.0, s.min_floe_area / (s.spacing * s.spacing) * (1 - 1e-9));
   for (;;) {
     const auto cells = clipped_voronoi_cells(seeds, g.r);

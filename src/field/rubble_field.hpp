@@ -18,16 +18,16 @@ enum class SeedPattern {
 };
 
 struct RubbleSpec {
-  Rect2 channel{0, 0, 50, 40};    // top view of the channel, m
-  double thickness = 0.5;         // h, m (a whole number of spacings)
-  double spacing = 0.25;          // lattice spacing dx, m
-  double concentration = 0.8;     // C: ice area / channel area, in (0, 1]
-  double mean_floe_area = 30.0;   // A, m^2
-  double min_floe_area = 0.0;     // floes smaller than this are removed and the field redrawn, m^2
+  Rect2 channel{0, 0, 50, 40};   // top view of the channel, m
+  double thickness = 0.5;        // h, m (a whole number of spacings)
+  double spacing = 0.25;         // lattice spacing dx, m
+  double concentration = 0.8;    // C: ice area / channel area, in (0, 1]
+  double mean_floe_area = 30.0;  // A, m^2
+  double min_floe_area = 0.0;    // floes smaller than this are removed and the field redrawn, m^2
   SeedPattern pattern = SeedPattern::Random;
-  int lloyd_iterations = 5;       // pattern lloyd
-  std::uint64_t seed = 1;         // random seed: the same seed gives the same field
-  double bottom = -0.45;          // z of the floes' lower face, m (waterline - equilibrium draft)
+  int lloyd_iterations = 5;  // pattern lloyd
+  std::uint64_t seed = 1;    // random seed: the same seed gives the same field
+  double bottom = -0.45;     // z of the floes' lower face, m (waterline - equilibrium draft)
   // Points of different floes start farther apart than this, m (the ice-ice contact distance).
   double contact_radius = 0.225;
 };
@@ -42,10 +42,10 @@ class RubbleError : public std::invalid_argument {
 };
 
 struct RubbleField {
-  std::vector<std::vector<Point2>> sites; // each floe's lattice columns (x, y), m
-  double shrink_factor = 1.0;             // linear scale of every Voronoi cell about its centroid
-  int layers = 0;                         // points through the thickness
-  int draws = 0;                          // draws made to meet the mean area with min_floe_area
+  std::vector<std::vector<Point2>> sites;  // each floe's lattice columns (x, y), m
+  double shrink_factor = 1.0;              // linear scale of every Voronoi cell about its centroid
+  int layers = 0;                          // points through the thickness
+  int draws = 0;                           // draws made to meet the mean area with min_floe_area
 };
 
 // Builds the field. Deterministic for a given spec. Throws RubbleError.
@@ -58,13 +58,12 @@ std::size_t fill_rubble(peri::Particles& p, const RubbleSpec& spec, const Rubble
 // over the thickness.
 struct RubbleStatistics {
   std::size_t floes = 0;
-  double concentration = 0.0;      // sum of floe areas / channel area
+  double concentration = 0.0;                                              // sum of floe areas / channel area
   double mean_area = 0.0, std_area = 0.0, min_area = 0.0, max_area = 0.0;  // m^2
-  std::vector<double> areas;       // per floe, m^2, ascending
-  double min_gap = 0.0;            // least distance between points of different floes, m
+  std::vector<double> areas;                                               // per floe, m^2, ascending
+  double min_gap = 0.0;                                                    // least distance between points of different floes, m
 };
-RubbleStatistics measure_rubble(const peri::Particles& p, std::int32_t first_body, std::size_t floes,
-                                const RubbleSpec& spec);
+RubbleStatistics measure_rubble(const peri::Particles& p, std::int32_t first_body, std::size_t floes, const RubbleSpec& spec);
 
 // Quantile q in [0, 1] of ascending values (linear interpolation).
 double quantile(const std::vector<double>& ascending, double q);

@@ -89,19 +89,20 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
       const double xi = xyz[3 * si], yi = xyz[3 * si + 1], zi = xyz[3 * si + 2];
       // The arrays and the bound by value: captured by reference they were read again after
       // every candidate, as push_back might have changed them (a third of a build).
-      cells.for_each_candidate_range(xi, yi, zi, [&, pts = xyz.data(), sorted = order.data(), widest2](std::int32_t lo, std::int32_t hi) {
-        for (std::int32_t s = lo; s < hi; ++s) {
-          const double dx = pts[3 * s] - xi, dy = pts[3 * s + 1] - yi, dz = pts[3 * s + 2] - zi;
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= widest2) continue;
-          const std::int32_t j = sorted[s];
-          if (j == i) continue;
-          const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
-          if (r2 >= reach * reach) continue;
-          if (p.body[i] == p.body[j] && intact_bond(b, static_cast<std::size_t>(i), j)) continue;
-          mine.push_back(j);
-        }
-      });
+      cells.for_each_candidate_range(xi, yi, zi,
+                                     [&, pts = xyz.data(), sorted = order.data(), widest2](std::int32_t lo, std::int32_t hi) {
+                                       for (std::int32_t s = lo; s < hi; ++s) {
+                                         const double dx = pts[3 * s] - xi, dy = pts[3 * s + 1] - yi, dz = pts[3 * s + 2] - zi;
+                                         const double r2 = dx * dx + dy * dy + dz * dz;
+                                         if (r2 >= widest2) continue;
+                                         const std::int32_t j = sorted[s];
+                                         if (j == i) continue;
+                                         const double reach = reach_factor * 0.5 * (p.spacing[i] + p.spacing[j]);
+                                         if (r2 >= reach * reach) continue;
+                                         if (p.body[i] == p.body[j] && intact_bond(b, static_cast<std::size_t>(i), j)) continue;
+                                         mine.push_back(j);
+                                       }
+                                     });
       const std::size_t kept = mine.size();
       if (kept == 0) continue;  // most points: nothing to write (offset holds 0)
       std::sort(mine.begin(), mine.end());

@@ -105,8 +105,8 @@ class IceContact {
   // for good, over the memory target (docs/performance.md).
   struct PairSearch {
     peri::CellList cells;
-    std::vector<double> xyz;                        // positions (x, y, z) in the grid's bucket order
-    std::vector<std::vector<std::int32_t>> part;    // per thread: its points' pairs
+    std::vector<double> xyz;                      // positions (x, y, z) in the grid's bucket order
+    std::vector<std::vector<std::int32_t>> part;  // per thread: its points' pairs
   };
   // All pairs i != j within `reach` that share no intact bond, per point in ascending j: the
   // list's content (public so the tests can compare it with a brute-force search).
@@ -132,10 +132,10 @@ class IceContact {
 
   ContactOptions options_;
   ContactLaw law_;
-  std::vector<std::int64_t> offset_;   // CSR, each pair stored from both ends (a gather)
+  std::vector<std::int64_t> offset_;  // CSR, each pair stored from both ends (a gather)
   std::vector<std::int32_t> other_;
   std::vector<double> x_built_, y_built_, z_built_;  // positions at the last build
-  std::vector<std::int32_t> listed_;  // the points with at least one candidate, ascending
+  std::vector<std::int32_t> listed_;                 // the points with at least one candidate, ascending
   std::int64_t rebuilds_ = 0;
   // ActivePoints::sleeper_moves at the last call; when the count differs, the rebuild test
   // reads every point. kMovesUnknown (after a restore) differs from any count.

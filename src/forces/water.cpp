@@ -51,8 +51,8 @@ WaterForces::WaterForces(const peri::Particles& p, const peri::Bonds& b, const W
       const double xi[3] = {p.x0[j] - p.x0[i], p.y0[j] - p.y0[i], p.z0[j] - p.z0[i]};
       for (int f = 0; f < 6; ++f) {
         const int a = kFaces[f].axis;
-        const bool along = std::abs(xi[a] - kFaces[f].sign * dx) < 1e-6 * dx &&
-                           std::abs(xi[(a + 1) % 3]) < 1e-6 * dx && std::abs(xi[(a + 2) % 3]) < 1e-6 * dx;
+        const bool along = std::abs(xi[a] - kFaces[f].sign * dx) < 1e-6 * dx && std::abs(xi[(a + 1) % 3]) < 1e-6 * dx &&
+                           std::abs(xi[(a + 2) % 3]) < 1e-6 * dx;
         if (along && local < kNoFace) face_bond_[i][f] = static_cast<std::uint16_t>(local);
       }
     }
@@ -100,13 +100,17 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
   // Four points from index i on (faces: theirs); past `valid` the lanes are inert (visited 0).
   auto gather = [&](std::int64_t i, const std::uint8_t* faces, int valid) {
     if (valid == 4) {
-      return PointsX4{load(&p.z[i]), load(&p.vx[i]), load(&p.vy[i]), load(&p.vz[i]),
-                      Uniform ? splat(spacing) : load(&p.spacing[i]), Uniform ? splat(inv_volume) : 1.0 / load(&p.volume[i]),
+      return PointsX4{load(&p.z[i]),
+                      load(&p.vx[i]),
+                      load(&p.vy[i]),
+                      load(&p.vz[i]),
+                      Uniform ? splat(spacing) : load(&p.spacing[i]),
+                      Uniform ? splat(inv_volume) : 1.0 / load(&p.volume[i]),
                       Drag ? load_bytes(faces) : splat(std::int64_t{0}),
                       Filtered ? (load_bytes(which.asleep + i) != 0) == visit_flag : splat(std::int64_t{-1})};
     }
-    PointsX4 x{splat(0.0), splat(0.0), splat(0.0), splat(0.0), splat(1.0), splat(1.0), splat(std::int64_t{0}),
-               splat(std::int64_t{0})};
+    PointsX4 x{
+        splat(0.0), splat(0.0), splat(0.0), splat(0.0), splat(1.0), splat(1.0), splat(std::int64_t{0}), splat(std::int64_t{0})};
     for (int l = 0; l < valid; ++l) {
       const auto at = static_cast<std::size_t>(i + l);
       x.z[l] = p.z[at];
@@ -165,8 +169,7 @@ void WaterForces::add(peri::Particles& p, const peri::Bonds& b, peri::PointFilte
       add(&p.fz[i], f.fz);
     }
     block_power[static_cast<std::size_t>(blk)] = (power[0] + power[1]) + (power[2] + power[3]);
-    for (int a = 0; a < 3; ++a)
-      block_force[static_cast<std::size_t>(blk)][a] = (net[a][0] + net[a][1]) + (net[a][2] + net[a][3]);
+    for (int a = 0; a < 3; ++a) block_force[static_cast<std::size_t>(blk)][a] = (net[a][0] + net[a][1]) + (net[a][2] + net[a][3]);
   }
   double power = 0.0;
   Vec3 force{0.0, 0.0, 0.0};
@@ -185,8 +188,8 @@ void WaterForces::add_forces(peri::Particles& p, const peri::Bonds& b, peri::Poi
     last_net_force_ = {0.0, 0.0, 0.0};
     return;
   }
-  with_switches([&]<bool G, bool B, bool D, bool U, bool F>() { add<G, B, D, U, F>(p, b, which); }, spec_.gravity,
-                spec_.buoyancy, spec_.drag, uniform, which.asleep != nullptr);
+  with_switches([&]<bool G, bool B, bool D, bool U, bool F>() { add<G, B, D, U, F>(p, b, which); }, spec_.gravity, spec_.buoyancy,
+                spec_.drag, uniform, which.asleep != nullptr);
 }
 
 Vec3 WaterForces::net_force(const peri::Particles& p, const peri::Bonds& b) const {

@@ -27,15 +27,15 @@ namespace periship::forces {
 using peri::Vec3;  // the ice side's one vector type (docs/design.md, Habits)
 
 struct WaterSpec {
-  bool gravity = true;    // -rho_i g on every point (eq 14)
-  bool buoyancy = true;   // +rho_w g l_w / Delta (eqs 15-16)
+  bool gravity = true;   // -rho_i g on every point (eq 14)
+  bool buoyancy = true;  // +rho_w g l_w / Delta (eqs 15-16)
   bool drag = true;
-  double level = 0.0;            // z of the waterline plane, m
-  double density = 1025.0;       // rho_w, kg/m^3
-  double gravity_accel = 9.81;   // g, m/s^2 (acts along -z)
-  Vec3 current{0.0, 0.0, 0.0};   // water velocity, m/s
-  double form_drag_coefficient = 1.0;      // C_d
-  double skin_drag_velocity = 5.5e-3;      // k_s, m/s
+  double level = 0.0;                  // z of the waterline plane, m
+  double density = 1025.0;             // rho_w, kg/m^3
+  double gravity_accel = 9.81;         // g, m/s^2 (acts along -z)
+  Vec3 current{0.0, 0.0, 0.0};         // water velocity, m/s
+  double form_drag_coefficient = 1.0;  // C_d
+  double skin_drag_velocity = 5.5e-3;  // k_s, m/s
 };
 
 // Immersed length l_w of a point of size `delta` centred at height z (eq 16): 0 above the

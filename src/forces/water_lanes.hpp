@@ -59,8 +59,8 @@ inline ForcesX4 water_forces(const WaterConstants& c, const PointsX4& in) {
   const f64x4 l = c.level - (in.z - 0.5 * d);
   const f64x4 lw = select(l < zero, zero, select(l > d, d, l));
   f64x4 f0 = zero, f1 = zero, f2 = zero, power = zero;
-  if constexpr (Gravity) f2 -= c.weight;               // eq 14
-  if constexpr (Buoyancy) f2 += c.rho_g * lw / d;      // eqs 15-16
+  if constexpr (Gravity) f2 -= c.weight;           // eq 14
+  if constexpr (Buoyancy) f2 += c.rho_g * lw / d;  // eqs 15-16
   if constexpr (Drag) {
     const f64x4 ux = in.vx - c.current[0], uy = in.vy - c.current[1], uz = in.vz - c.current[2];
     auto exposed = [&](int face) { return (in.faces & splat(std::int64_t{1} << face)) != 0; };

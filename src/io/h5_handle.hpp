@@ -44,8 +44,7 @@ T h5_check(T result, std::string_view operation, const std::filesystem::path& fi
 }
 
 // Checks `id` and takes ownership of it.
-inline H5Handle h5_own(hid_t id, H5Handle::Closer close, std::string_view operation,
-                       const std::filesystem::path& file) {
+inline H5Handle h5_own(hid_t id, H5Handle::Closer close, std::string_view operation, const std::filesystem::path& file) {
   return H5Handle(h5_check(id, operation, file), close);
 }
 

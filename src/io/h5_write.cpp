@@ -9,37 +9,30 @@ bool h5_exists(hid_t loc, const std::string& name, const std::filesystem::path& 
 }
 
 H5Handle open_or_create_group(hid_t loc, const std::string& name, const std::filesystem::path& file) {
-  if (h5_exists(loc, name, file))
-    return h5_own(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, "H5Gopen2 " + name, file);
-  return h5_own(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                "H5Gcreate2 " + name, file);
+  if (h5_exists(loc, name, file)) return h5_own(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, "H5Gopen2 " + name, file);
+  return h5_own(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "H5Gcreate2 " + name, file);
 }
 
-void write_dataset(hid_t loc, const std::string& name, hid_t type, std::span<const hsize_t> dims,
-                   const void* data, const std::filesystem::path& file) {
-  const H5Handle space =
-      h5_own(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
-             "H5Screate_simple " + name, file);
-  const H5Handle dset = h5_own(H5Dcreate2(loc, name.c_str(), type, space.get(), H5P_DEFAULT,
-                                          H5P_DEFAULT, H5P_DEFAULT),
-                               H5Dclose, "H5Dcreate2 " + name, file);
+void write_dataset(hid_t loc, const std::string& name, hid_t type, std::span<const hsize_t> dims, const void* data,
+                   const std::filesystem::path& file) {
+  const H5Handle space = h5_own(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
+                                "H5Screate_simple " + name, file);
+  const H5Handle dset = h5_own(H5Dcreate2(loc, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+                               "H5Dcreate2 " + name, file);
   hsize_t count = 1;
   for (const hsize_t d : dims) count *= d;
   // An empty dataset needs no write (and H5Dwrite may refuse the null pointer of an empty vector).
-  if (count > 0)
-    h5_check(H5Dwrite(dset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dwrite " + name,
-             file);
+  if (count > 0) h5_check(H5Dwrite(dset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dwrite " + name, file);
 }
 
 namespace {
 
-void write_attribute_raw(hid_t loc, const std::string& name, hid_t type, hid_t space,
-                         const void* data, const std::filesystem::path& file) {
+void write_attribute_raw(hid_t loc, const std::string& name, hid_t type, hid_t space, const void* data,
+                         const std::filesystem::path& file) {
   if (h5_check(H5Aexists(loc, name.c_str()), "H5Aexists " + name, file) > 0)
     h5_check(H5Adelete(loc, name.c_str()), "H5Adelete " + name, file);
-  const H5Handle attr =
-      h5_own(H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-             "H5Acreate2 " + name, file);
+  const H5Handle attr = h5_own(H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                               "H5Acreate2 " + name, file);
   h5_check(H5Awrite(attr.get(), type, data), "H5Awrite " + name, file);
 }
 
@@ -57,20 +50,17 @@ H5Handle string_type(std::size_t size, const std::string& name, const std::files
 
 }  // namespace
 
-void write_attribute(hid_t loc, const std::string& name, double value,
-                     const std::filesystem::path& file) {
+void write_attribute(hid_t loc, const std::string& name, double value, const std::filesystem::path& file) {
   const H5Handle space = scalar_space(name, file);
   write_attribute_raw(loc, name, H5T_NATIVE_DOUBLE, space.get(), &value, file);
 }
 
-void write_attribute(hid_t loc, const std::string& name, std::int64_t value,
-                     const std::filesystem::path& file) {
+void write_attribute(hid_t loc, const std::string& name, std::int64_t value, const std::filesystem::path& file) {
   const H5Handle space = scalar_space(name, file);
   write_attribute_raw(loc, name, H5T_NATIVE_INT64, space.get(), &value, file);
 }
 
-void write_attribute(hid_t loc, const std::string& name, const std::string& value,
-                     const std::filesystem::path& file) {
+void write_attribute(hid_t loc, const std::string& name, const std::string& value, const std::filesystem::path& file) {
   const H5Handle space = scalar_space(name, file);
   const H5Handle type = string_type(value.size(), name, file);
   std::string padded = value;
@@ -85,8 +75,7 @@ void write_attribute(hid_t loc, const std::string& name, const std::vector<std::
   std::string buffer(values.size() * width, '\0');  // NUL-padded, row after row
   for (std::size_t i = 0; i < values.size(); ++i) buffer.replace(i * width, values[i].size(), values[i]);
   const hsize_t n = values.size();
-  const H5Handle space =
-      h5_own(H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate_simple " + name, file);
+  const H5Handle space = h5_own(H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate_simple " + name, file);
   const H5Handle type = string_type(width, name, file);
   write_attribute_raw(loc, name, type.get(), space.get(), buffer.data(), file);
 }

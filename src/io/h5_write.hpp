@@ -20,16 +20,13 @@ H5Handle open_or_create_group(hid_t loc, const std::string& name, const std::fil
 
 // Creates dataset `loc/name` of `type` (a native type, used for memory and file) with the given
 // dimensions and writes `data` (row-major, product(dims) elements). Fails if it exists.
-void write_dataset(hid_t loc, const std::string& name, hid_t type, std::span<const hsize_t> dims,
-                   const void* data, const std::filesystem::path& file);
+void write_dataset(hid_t loc, const std::string& name, hid_t type, std::span<const hsize_t> dims, const void* data,
+                   const std::filesystem::path& file);
 
 // Scalar / string attributes on `loc`; an existing attribute of that name is replaced.
-void write_attribute(hid_t loc, const std::string& name, double value,
-                     const std::filesystem::path& file);
-void write_attribute(hid_t loc, const std::string& name, std::int64_t value,
-                     const std::filesystem::path& file);
-void write_attribute(hid_t loc, const std::string& name, const std::string& value,
-                     const std::filesystem::path& file);
+void write_attribute(hid_t loc, const std::string& name, double value, const std::filesystem::path& file);
+void write_attribute(hid_t loc, const std::string& name, std::int64_t value, const std::filesystem::path& file);
+void write_attribute(hid_t loc, const std::string& name, const std::string& value, const std::filesystem::path& file);
 // A 1-D array of fixed-length, NUL-padded strings (e.g. the column order of a history table).
 void write_attribute(hid_t loc, const std::string& name, const std::vector<std::string>& values,
                      const std::filesystem::path& file);

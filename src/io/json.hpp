@@ -17,8 +17,6 @@ using Json = nlohmann::ordered_json;
 
 // The text of a JSON file: two spaces per level, a final newline. Bytes that are not UTF-8
 // (a case name or path in Latin-1) become U+FFFD instead of making dump() throw at a run's end.
-inline std::string json_file_text(const Json& j) {
-  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
-}
+inline std::string json_file_text(const Json& j) { return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; }
 
 }  // namespace periship::io

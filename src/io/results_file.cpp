@@ -29,9 +29,9 @@ void check_name(const std::string& name, const char* what) {
 }
 
 struct HistoryTable {
-  std::vector<H5Handle> columns;              // one extendable dataset per column
-  std::vector<std::vector<double>> pending;   // rows not yet written, per column
-  hsize_t written = 0;                        // rows already in the file
+  std::vector<H5Handle> columns;             // one extendable dataset per column
+  std::vector<std::vector<double>> pending;  // rows not yet written, per column
+  hsize_t written = 0;                       // rows already in the file
 };
 
 }  // namespace
@@ -41,9 +41,9 @@ struct ResultsFile::Impl {
   H5Handle file;
   std::map<std::string, HistoryTable> tables;
   std::vector<SnapshotInfo> snapshots;
-  std::map<std::size_t, std::string> connectivity;  // point count -> /xdmf index dataset
+  std::map<std::size_t, std::string> connectivity;    // point count -> /xdmf index dataset
   std::size_t hull_vertices = 0, hull_triangles = 0;  // of /hull, once written (0: none)
-  bool reopened = false;  // define_history opens existing tables
+  bool reopened = false;                              // define_history opens existing tables
 
   void write_xdmf() {
     std::filesystem::path xdmf = path;
@@ -69,12 +69,10 @@ struct ResultsFile::Impl {
       h5_check(H5Dset_extent(dset, &new_size), "H5Dset_extent (history)", path);
       const H5Handle fspace = h5_own(H5Dget_space(dset), H5Sclose, "H5Dget_space (history)", path);
       const hsize_t start = t.written;
-      h5_check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, &start, nullptr, &n, nullptr),
-               "H5Sselect_hyperslab (history)", path);
-      const H5Handle mspace =
-          h5_own(H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate_simple (history)", path);
-      h5_check(H5Dwrite(dset, H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT,
-                        t.pending[c].data()),
+      h5_check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, &start, nullptr, &n, nullptr), "H5Sselect_hyperslab (history)",
+               path);
+      const H5Handle mspace = h5_own(H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate_simple (history)", path);
+      h5_check(H5Dwrite(dset, H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT, t.pending[c].data()),
                "H5Dwrite (history)", path);
       t.pending[c].clear();
     }
@@ -96,16 +94,14 @@ struct ResultsFile::Impl {
   }
 };
 
-ResultsFile::ResultsFile(const std::filesystem::path& h5_path)
-    : path_(h5_path), impl_(std::make_unique<Impl>()) {
+ResultsFile::ResultsFile(const std::filesystem::path& h5_path) : path_(h5_path), impl_(std::make_unique<Impl>()) {
   // Errors become exceptions with messages; HDF5's own stack dump on stderr would only confuse.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   impl_->path = h5_path;
   if (std::filesystem::exists(h5_path))
     throw std::runtime_error("results file '" + h5_path.string() +
                              "' already exists; refusing to overwrite it (choose another --out)");
-  impl_->file = h5_own(H5Fcreate(h5_path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
-                       H5Fclose, "H5Fcreate", h5_path);
+  impl_->file = h5_own(H5Fcreate(h5_path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "H5Fcreate", h5_path);
 }
 
 ResultsFile ResultsFile::reopen(const std::filesystem::path& h5_path) {
@@ -171,8 +167,8 @@ std::vector<double> ResultsFile::history_column(const std::string& table, std::s
   m.write_pending(t);
   std::vector<double> out(t.written);
   if (!out.empty())
-    h5_check(H5Dread(t.columns[column].get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
-             "H5Dread (history)", m.path);
+    h5_check(H5Dread(t.columns[column].get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "H5Dread (history)",
+             m.path);
   return out;
 }
 
@@ -230,10 +226,8 @@ ResultsFile::Impl& ResultsFile::impl() {
 void ResultsFile::define_history(const std::string& table, const std::vector<std::string>& columns) {
   Impl& m = impl();
   check_name(table, "history table");
-  if (columns.empty())
-    throw std::invalid_argument("ResultsFile: history table '" + table + "' has no columns");
-  if (m.tables.count(table))
-    throw std::invalid_argument("ResultsFile: history table '" + table + "' defined twice");
+  if (columns.empty()) throw std::invalid_argument("ResultsFile: history table '" + table + "' has no columns");
+  if (m.tables.count(table)) throw std::invalid_argument("ResultsFile: history table '" + table + "' defined twice");
   for (const auto& c : columns) check_name(c, "history column");
 
   const H5Handle history = open_or_create_group(m.file.get(), "history", m.path);
@@ -257,16 +251,15 @@ void ResultsFile::define_history(const std::string& table, const std::vector<std
   write_attribute(group.get(), "columns", columns, m.path);
 
   const hsize_t initial = 0, unlimited = H5S_UNLIMITED;
-  const H5Handle space = h5_own(H5Screate_simple(1, &initial, &unlimited), H5Sclose,
-                                "H5Screate_simple (history)", m.path);
+  const H5Handle space = h5_own(H5Screate_simple(1, &initial, &unlimited), H5Sclose, "H5Screate_simple (history)", m.path);
   const H5Handle dcpl = h5_own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "H5Pcreate", m.path);
   h5_check(H5Pset_chunk(dcpl.get(), 1, &kHistoryChunk), "H5Pset_chunk", m.path);
 
   HistoryTable t;
   for (const auto& c : columns) {
-    t.columns.push_back(h5_own(H5Dcreate2(group.get(), c.c_str(), H5T_NATIVE_DOUBLE, space.get(),
-                                          H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                               H5Dclose, "H5Dcreate2 /history/" + table + "/" + c, m.path));
+    t.columns.push_back(
+        h5_own(H5Dcreate2(group.get(), c.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose,
+               "H5Dcreate2 /history/" + table + "/" + c, m.path));
     t.pending.emplace_back().reserve(kHistoryChunk);
   }
   m.tables.emplace(table, std::move(t));
@@ -275,13 +268,11 @@ void ResultsFile::define_history(const std::string& table, const std::vector<std
 void ResultsFile::append_history(const std::string& table, std::span<const double> row) {
   Impl& m = impl();
   const auto it = m.tables.find(table);
-  if (it == m.tables.end())
-    throw std::invalid_argument("ResultsFile: history table '" + table + "' was never defined");
+  if (it == m.tables.end()) throw std::invalid_argument("ResultsFile: history table '" + table + "' was never defined");
   HistoryTable& t = it->second;
   if (row.size() != t.columns.size())
-    throw std::invalid_argument("ResultsFile: history table '" + table + "' has " +
-                                std::to_string(t.columns.size()) + " columns, row has " +
-                                std::to_string(row.size()) + " values");
+    throw std::invalid_argument("ResultsFile: history table '" + table + "' has " + std::to_string(t.columns.size()) +
+                                " columns, row has " + std::to_string(row.size()) + " values");
   for (std::size_t c = 0; c < row.size(); ++c) t.pending[c].push_back(row[c]);
   if (t.pending.front().size() >= kHistoryChunk) m.write_pending(t);
 }
@@ -301,13 +292,12 @@ void ResultsFile::write_snapshot(double time, std::int64_t step, const SnapshotF
   const std::size_t n = f.x.size();
   const auto check_length = [n](std::span<const double> s) {
     if (s.size() != n)
-      throw std::invalid_argument("ResultsFile: snapshot fields differ in length (x has " + std::to_string(n) +
-                                  ", another has " + std::to_string(s.size()) + ")");
+      throw std::invalid_argument("ResultsFile: snapshot fields differ in length (x has " + std::to_string(n) + ", another has " +
+                                  std::to_string(s.size()) + ")");
   };
   for (const auto& s : {f.y, f.z, f.ux, f.uy, f.uz, f.damage, f.vx, f.vy, f.vz}) check_length(s);
   if (hull) {
-    if (m.hull_vertices == 0)
-      throw std::invalid_argument("ResultsFile: a snapshot with a hull before write_hull_mesh");
+    if (m.hull_vertices == 0) throw std::invalid_argument("ResultsFile: a snapshot with a hull before write_hull_mesh");
     if (hull->vertices.size() != 3 * m.hull_vertices)
       throw std::invalid_argument("ResultsFile: the snapshot's hull has " + std::to_string(hull->vertices.size()) +
                                   " coordinates, the mesh " + std::to_string(m.hull_vertices) + " vertices");
@@ -317,8 +307,8 @@ void ResultsFile::write_snapshot(double time, std::int64_t step, const SnapshotF
   char name[32];
   std::snprintf(name, sizeof name, "%06zu", m.snapshots.size());
   const H5Handle snaps = open_or_create_group(m.file.get(), "snapshots", m.path);
-  const H5Handle group = h5_own(H5Gcreate2(snaps.get(), name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                                H5Gclose, std::string("H5Gcreate2 /snapshots/") + name, m.path);
+  const H5Handle group = h5_own(H5Gcreate2(snaps.get(), name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                                std::string("H5Gcreate2 /snapshots/") + name, m.path);
   write_attribute(group.get(), "time", time, m.path);
   write_attribute(group.get(), "step", step, m.path);
 
@@ -367,8 +357,8 @@ void ResultsFile::write_hull_mesh(std::span<const double> vertices, std::span<co
   const std::size_t v = vertices.size() / 3;
   for (const std::int64_t k : triangles)
     if (k < 0 || static_cast<std::size_t>(k) >= v)
-      throw std::invalid_argument("ResultsFile: hull triangle index " + std::to_string(k) + " outside the " +
-                                  std::to_string(v) + " vertices");
+      throw std::invalid_argument("ResultsFile: hull triangle index " + std::to_string(k) + " outside the " + std::to_string(v) +
+                                  " vertices");
   if (h5_exists(m.file.get(), "hull", m.path)) throw std::invalid_argument("ResultsFile: /hull written twice");
   const H5Handle group = open_or_create_group(m.file.get(), "hull", m.path);
   const std::array<hsize_t, 2> dims_v{v, 3}, dims_t{triangles.size() / 3, 3};

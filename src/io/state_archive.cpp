@@ -25,8 +25,8 @@ StateWriter::StateWriter(fs::path final_path) : impl_(std::make_unique<Impl>()) 
   impl_->tmp_path += ".tmp";
   std::error_code ec;
   fs::remove(impl_->tmp_path, ec);  // a half-written one from a killed run
-  impl_->file = h5_own(H5Fcreate(impl_->tmp_path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                       "H5Fcreate", impl_->tmp_path);
+  impl_->file = h5_own(H5Fcreate(impl_->tmp_path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "H5Fcreate",
+                       impl_->tmp_path);
 }
 
 StateWriter::~StateWriter() {

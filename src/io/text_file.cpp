@@ -18,8 +18,7 @@ void write_text_file_atomically(const std::filesystem::path& path, const std::st
   const auto fail = [&](const std::string& what, int err) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot write '" + path.string() + "': " + what + ": " +
-                             std::strerror(err));
+    throw std::runtime_error("cannot write '" + path.string() + "': " + what + ": " + std::strerror(err));
   };
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) fail("cannot create '" + tmp.string() + "'", errno);

@@ -34,14 +34,13 @@ std::string number_text(double v) {
 
 void append_data_item(std::string& out, const std::string& indent, const std::string& dims, const char* number_type,
                       const std::string& ref) {
-  out += indent + "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + number_type +
-         "\" Precision=\"8\" Format=\"HDF\">" + ref + "</DataItem>\n";
+  out += indent + "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + number_type + "\" Precision=\"8\" Format=\"HDF\">" +
+         ref + "</DataItem>\n";
 }
 
 void append_attribute(std::string& out, const std::string& indent, const char* name, bool vector, const std::string& n,
                       const std::string& ref) {
-  out += indent + "<Attribute Name=\"" + name + "\" AttributeType=\"" + (vector ? "Vector" : "Scalar") +
-         "\" Center=\"Node\">\n";
+  out += indent + "<Attribute Name=\"" + name + "\" AttributeType=\"" + (vector ? "Vector" : "Scalar") + "\" Center=\"Node\">\n";
   append_data_item(out, indent + "  ", vector ? n + " 3" : n, "Float", ref);
   out += indent + "</Attribute>\n";
 }

@@ -25,8 +25,7 @@ std::vector<double> fictitious_density(const Solid& s) {
 
 }  // namespace
 
-AdrResult relax(Solid& s, const std::vector<BoundaryCondition>& bcs, double t_load,
-                const AdrOptions& o) {
+AdrResult relax(Solid& s, const std::vector<BoundaryCondition>& bcs, double t_load, const AdrOptions& o) {
   Particles& p = s.points;
   const std::size_t n = p.size();
   const auto fixed = constrained_components(n, bcs);
@@ -92,8 +91,7 @@ AdrResult relax(Solid& s, const std::vector<BoundaryCondition>& bcs, double t_lo
         if (fixed[3 * i + d]) continue;
         const double fi = f[d][i];
         // Velocity update (eq 22); the first half step starts from rest (eq 25).
-        v[d][i] = it == 0 ? 0.5 * fi / lambda[i]
-                          : ((2.0 - damping) * v[d][i] + 2.0 * fi / lambda[i]) / (2.0 + damping);
+        v[d][i] = it == 0 ? 0.5 * fi / lambda[i] : ((2.0 - damping) * v[d][i] + 2.0 * fi / lambda[i]) / (2.0 + damping);
         x[d][i] += v[d][i];
         f_old[3 * i + d] = fi;
       }

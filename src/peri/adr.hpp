@@ -27,7 +27,6 @@ struct AdrResult {
 
 // Solves for the static displacement under the body forces at full ramp and the fixed and
 // prescribed-displacement constraints at time `t_load`. Bonds do not break during relaxation.
-AdrResult relax(Solid& solid, const std::vector<BoundaryCondition>& bcs, double t_load,
-                const AdrOptions& options);
+AdrResult relax(Solid& solid, const std::vector<BoundaryCondition>& bcs, double t_load, const AdrOptions& options);
 
 }  // namespace periship::peri

@@ -42,7 +42,8 @@ void bond_forces_avx2(const PmbLaw& law, Particles& p, Bonds& b, std::int64_t co
     const std::int64_t i0 = s * kSliceWidth;
     // Lanes not kept (a sleeping point, or past the last point) are neither read nor written.
     const __m256i keep = _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(lanes), lane_bit), lane_bit);
-    const __m256d xi = _mm256_maskload_pd(x + i0, keep), yi = _mm256_maskload_pd(y + i0, keep), zi = _mm256_maskload_pd(z + i0, keep);
+    const __m256d xi = _mm256_maskload_pd(x + i0, keep), yi = _mm256_maskload_pd(y + i0, keep),
+                  zi = _mm256_maskload_pd(z + i0, keep);
     __m256d sx = zero, sy = zero, sz = zero, worst = none;
     for (std::int64_t k = start[s]; k < start[s + 1]; k += kSliceWidth) {
       const std::int32_t j0 = nbr[k], j1 = nbr[k + 1], j2 = nbr[k + 2], j3 = nbr[k + 3];

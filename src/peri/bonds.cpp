@@ -90,8 +90,7 @@ Bonds find_families(const Particles& p, const FamilyOptions& o) {
   std::vector<std::int32_t> candidates;
   for (std::size_t i = 0; i < n; ++i) {
     candidates.clear();
-    cells.for_each_candidate(p.x0[i], p.y0[i], p.z0[i],
-                             [&](std::int32_t j) { candidates.push_back(j); });
+    cells.for_each_candidate(p.x0[i], p.y0[i], p.z0[i], [&](std::int32_t j) { candidates.push_back(j); });
     std::sort(candidates.begin(), candidates.end());
     const BondSlots slots = b.of(i);
     std::int64_t m = 0;

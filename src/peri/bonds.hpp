@@ -67,7 +67,7 @@ struct Bonds {
 
   std::size_t points() const { return count.size(); }
   std::size_t size() const { return static_cast<std::size_t>(bonds); }  // directed bonds
-  std::size_t slots() const { return neighbour.size(); }                 // elements, with padding
+  std::size_t slots() const { return neighbour.size(); }                // elements, with padding
   std::int64_t slices() const { return slice_start.empty() ? 0 : static_cast<std::int64_t>(slice_start.size()) - 1; }
   BondSlots of(std::size_t i) const {
     return {slice_start[i / kSliceWidth] + static_cast<std::int64_t>(i % kSliceWidth), count[i]};
@@ -88,9 +88,7 @@ struct FamilyOptions {
 };
 
 // Horizon of a point: m * its lattice spacing.
-inline double horizon_of(const Particles& p, std::size_t i, const FamilyOptions& o) {
-  return o.horizon_factor * p.spacing[i];
-}
+inline double horizon_of(const Particles& p, std::size_t i, const FamilyOptions& o) { return o.horizon_factor * p.spacing[i]; }
 // A pair's horizon: the larger of the two (symmetric for points of different spacing).
 inline double pair_horizon(const Particles& p, std::size_t i, std::size_t j, const FamilyOptions& o) {
   return std::max(horizon_of(p, i, o), horizon_of(p, j, o));
@@ -107,8 +105,7 @@ inline double partial_volume_fraction(double r, double delta, double dx) {
 
 // Volume fraction beta of the bond i -> j at reference distance r, with the pair's horizon and
 // the mean of the two spacings.
-inline double bond_volume_fraction(const Particles& p, std::size_t i, std::size_t j, double r,
-                                   const FamilyOptions& o) {
+inline double bond_volume_fraction(const Particles& p, std::size_t i, std::size_t j, double r, const FamilyOptions& o) {
   if (!o.partial_volume) return 1.0;
   return partial_volume_fraction(r, pair_horizon(p, i, j, o), 0.5 * (p.spacing[i] + p.spacing[j]));
 }

@@ -57,8 +57,7 @@ void constrain_velocities(Particles& p, const std::vector<BoundaryCondition>& bc
   }
 }
 
-std::vector<std::uint8_t> constrained_components(std::size_t n,
-                                                 const std::vector<BoundaryCondition>& bcs) {
+std::vector<std::uint8_t> constrained_components(std::size_t n, const std::vector<BoundaryCondition>& bcs) {
   std::vector<std::uint8_t> flags(3 * n, 0);
   for (const auto& bc : bcs) {
     if (bc.kind == ConditionKind::BodyForce) continue;

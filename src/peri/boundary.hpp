@@ -19,8 +19,8 @@ enum class ConditionKind {
 
 struct BoundaryCondition {
   ConditionKind kind = ConditionKind::Fixed;
-  std::string region;                        // the region's name, for reports
-  std::vector<std::int32_t> points;          // indices of the region's points
+  std::string region;                // the region's name, for reports
+  std::vector<std::int32_t> points;  // indices of the region's points
   std::array<bool, 3> components{true, true, true};
   Vec3 value{0, 0, 0};   // velocity (m/s) or force density (N/m^3)
   double ramp_time = 0;  // smooth half-cosine start over this time, s (0: a step)
@@ -37,8 +37,7 @@ void constrain_positions(Particles& p, const std::vector<BoundaryCondition>& bcs
 // Sets the velocities of constrained points at time t.
 void constrain_velocities(Particles& p, const std::vector<BoundaryCondition>& bcs, double t);
 // Whether point components are constrained: flags[3*i + d] (for solvers that must skip them).
-std::vector<std::uint8_t> constrained_components(std::size_t n,
-                                                 const std::vector<BoundaryCondition>& bcs);
+std::vector<std::uint8_t> constrained_components(std::size_t n, const std::vector<BoundaryCondition>& bcs);
 
 // Power (W) the boundary conditions put into the body at time t: -R_c . v_c(t) for each
 // velocity condition (R_c its reaction from `reactions`, the prescribed components only) plus

@@ -6,8 +6,7 @@
 #include <stdexcept>
 
 namespace periship::peri {
-void CellList::build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
-                     double cell_side) {
+void CellList::build(std::span<const double> x, std::span<const double> y, std::span<const double> z, double cell_side) {
   if (!(cell_side > 0.0)) throw std::invalid_argument("cell side must be > 0");
   side_ = cell_side * (1.0 + 1e-12);  // a hair wider: two points one side apart, rounded, stay in adjacent cells
   const std::size_t n = x.size();

@@ -18,15 +18,13 @@ namespace periship::peri {
 
 class CellList {
  public:
-  CellList(std::span<const double> x, std::span<const double> y, std::span<const double> z,
-           double cell_side) {
+  CellList(std::span<const double> x, std::span<const double> y, std::span<const double> z, double cell_side) {
     build(x, y, z, cell_side);
   }
   CellList() = default;
   // (Re)builds the grid over these points, keeping the arrays' memory (fresh megabyte arrays
   // would cost their page faults at every build).
-  void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
-             double cell_side);
+  void build(std::span<const double> x, std::span<const double> y, std::span<const double> z, double cell_side);
 
   // Calls visit(j) once for every point j in the buckets of the 27 cells around (px, py, pz)
   // (a superset of the points of those cells), in a fixed order that depends only on the
@@ -105,8 +103,8 @@ class CellList {
 
   double side_ = 1.0;
   double origin_[3] = {0, 0, 0};
-  long dims_[3] = {1, 1, 1};  // cells the box needs along each axis
-  long fold_[3] = {1, 1, 1};  // buckets along each axis (= dims_ if not folded, else >= 3)
+  long dims_[3] = {1, 1, 1};             // cells the box needs along each axis
+  long fold_[3] = {1, 1, 1};             // buckets along each axis (= dims_ if not folded, else >= 3)
   std::vector<std::int32_t> start_;      // CSR offsets into sorted_, one per bucket (+1)
   std::vector<std::int32_t> sorted_;     // point indices grouped by bucket, ascending within one
   std::vector<std::int32_t> bucket_of_;  // per point: its bucket (kept for the next build)

@@ -9,9 +9,7 @@ namespace {
 
 // Number of lattice cells covering [lo, hi]: cells of side dx starting at lo. A tolerance of
 // 1e-9 cells stops 0.07/0.005 = 13.999999 from losing a layer to round-off.
-long cells_along(double lo, double hi, double dx) {
-  return std::max(0L, static_cast<long>(std::floor((hi - lo) / dx + 1e-9)));
-}
+long cells_along(double lo, double hi, double dx) { return std::max(0L, static_cast<long>(std::floor((hi - lo) / dx + 1e-9))); }
 
 void require_positive_spacing(double dx) {
   if (!(dx > 0.0) || !std::isfinite(dx)) throw std::invalid_argument("lattice spacing must be > 0");
@@ -23,8 +21,7 @@ template <class Inside>
 std::size_t fill_cells(Particles& p, const Vec3& lo, const Vec3& hi, double dx, std::int32_t body_id, Inside inside) {
   require_positive_spacing(dx);
   const std::size_t before = p.size();
-  const long nx = cells_along(lo[0], hi[0], dx), ny = cells_along(lo[1], hi[1], dx),
-             nz = cells_along(lo[2], hi[2], dx);
+  const long nx = cells_along(lo[0], hi[0], dx), ny = cells_along(lo[1], hi[1], dx), nz = cells_along(lo[2], hi[2], dx);
   for (long k = 0; k < nz; ++k)
     for (long j = 0; j < ny; ++j)
       for (long i = 0; i < nx; ++i) {
@@ -57,29 +54,31 @@ bool polygon_contains(const std::vector<std::array<double, 2>>& v, double px, do
     // On-edge test: collinear and within the segment's bounding box.
     const double cross = (xb - xa) * (py - ya) - (yb - ya) * (px - xa);
     const double scale = std::abs(xb - xa) + std::abs(yb - ya);
-    if (std::abs(cross) <= 1e-12 * scale * scale && px >= std::min(xa, xb) - 1e-12 &&
-        px <= std::max(xa, xb) + 1e-12 && py >= std::min(ya, yb) - 1e-12 &&
-        py <= std::max(ya, yb) + 1e-12)
+    if (std::abs(cross) <= 1e-12 * scale * scale && px >= std::min(xa, xb) - 1e-12 && px <= std::max(xa, xb) + 1e-12 &&
+        py >= std::min(ya, yb) - 1e-12 && py <= std::max(ya, yb) + 1e-12)
       return true;
     if ((ya > py) != (yb > py) && px < xa + (py - ya) * (xb - xa) / (yb - ya)) inside = !inside;
   }
   return inside;
 }
 
-std::size_t fill_extruded_polygon(Particles& p, const ExtrudedPolygon& poly, double dx,
-                                  std::int32_t body_id) {
+std::size_t fill_extruded_polygon(Particles& p, const ExtrudedPolygon& poly, double dx, std::int32_t body_id) {
   require_positive_spacing(dx);
   if (poly.vertices.size() < 3) throw std::invalid_argument("polygon needs at least 3 vertices");
   Vec3 lo{poly.vertices[0][0], poly.vertices[0][1], poly.z_min};
   Vec3 hi{lo[0], lo[1], poly.z_max};
   for (const auto& v : poly.vertices) {
-    lo[0] = std::min(lo[0], v[0]); lo[1] = std::min(lo[1], v[1]);
-    hi[0] = std::max(hi[0], v[0]); hi[1] = std::max(hi[1], v[1]);
+    lo[0] = std::min(lo[0], v[0]);
+    lo[1] = std::min(lo[1], v[1]);
+    hi[0] = std::max(hi[0], v[0]);
+    hi[1] = std::max(hi[1], v[1]);
   }
   // Snap the bounding box to the global lattice (multiples of dx) so neighbouring polygons
   // filled separately share one lattice and never place two points in one cell.
-  lo[0] = std::floor(lo[0] / dx) * dx; lo[1] = std::floor(lo[1] / dx) * dx;
-  hi[0] = std::ceil(hi[0] / dx) * dx; hi[1] = std::ceil(hi[1] / dx) * dx;
+  lo[0] = std::floor(lo[0] / dx) * dx;
+  lo[1] = std::floor(lo[1] / dx) * dx;
+  hi[0] = std::ceil(hi[0] / dx) * dx;
+  hi[1] = std::ceil(hi[1] / dx) * dx;
   return fill_cells(p, lo, hi, dx, body_id, [&](double x, double y) { return polygon_contains(poly.vertices, x, y); });
 }
 

@@ -27,8 +27,7 @@ struct ExtrudedPolygon {
 // Each returns the number of points added, all tagged with body_id.
 std::size_t fill_box(Particles& p, const Box& box, double dx, std::int32_t body_id);
 std::size_t fill_cylinder(Particles& p, const Cylinder& c, double dx, std::int32_t body_id);
-std::size_t fill_extruded_polygon(Particles& p, const ExtrudedPolygon& poly, double dx,
-                                  std::int32_t body_id);
+std::size_t fill_extruded_polygon(Particles& p, const ExtrudedPolygon& poly, double dx, std::int32_t body_id);
 
 // Even-odd rule; points on an edge count as inside for a consistent fill of shared edges.
 bool polygon_contains(const std::vector<std::array<double, 2>>& vertices, double px, double py);

@@ -27,9 +27,9 @@ struct Ledger {
   // the trapezoid rule on their power plus the change of the constrained kinetic energy.
   double boundary_work = 0;
   double last_power = 0, last_constrained_kinetic = 0;  // W and J at the end of the last step
-  double fracture = 0;         // elastic energy broken bonds held when they broke, J
-  double work_magnitude = 0;   // sum of |each step's work| of the terms above, J (run guard)
-  double sleep_loss = 0;       // energy sleeping floes dropped: vibration on sleeping, strain on waking, J
+  double fracture = 0;                                  // elastic energy broken bonds held when they broke, J
+  double work_magnitude = 0;                            // sum of |each step's work| of the terms above, J (run guard)
+  double sleep_loss = 0;  // energy sleeping floes dropped: vibration on sleeping, strain on waking, J
   double initial_energy = 0;
 
   double total_energy() const { return ice_kinetic + elastic + ice_contact + hull_contact + water_potential + ship_kinetic; }
@@ -58,12 +58,21 @@ struct Ledger {
     f("ice_momentum", l.ice_momentum.data(), 3);
     f("ship_momentum", l.ship_momentum.data(), 3);
     f("initial_momentum", l.initial_momentum.data(), 3);
-    for (auto [name, x] : {std::pair{"ice_kinetic", &l.ice_kinetic}, {"elastic", &l.elastic}, {"ice_contact", &l.ice_contact},
-                           {"hull_contact", &l.hull_contact}, {"water_potential", &l.water_potential},
-                           {"ship_kinetic", &l.ship_kinetic}, {"propulsion_work", &l.propulsion_work},
-                           {"driven_work", &l.driven_work}, {"drag_work", &l.drag_work}, {"boundary_work", &l.boundary_work},
-                           {"last_power", &l.last_power}, {"last_constrained_kinetic", &l.last_constrained_kinetic},
-                           {"fracture", &l.fracture}, {"work_magnitude", &l.work_magnitude}, {"sleep_loss", &l.sleep_loss},
+    for (auto [name, x] : {std::pair{"ice_kinetic", &l.ice_kinetic},
+                           {"elastic", &l.elastic},
+                           {"ice_contact", &l.ice_contact},
+                           {"hull_contact", &l.hull_contact},
+                           {"water_potential", &l.water_potential},
+                           {"ship_kinetic", &l.ship_kinetic},
+                           {"propulsion_work", &l.propulsion_work},
+                           {"driven_work", &l.driven_work},
+                           {"drag_work", &l.drag_work},
+                           {"boundary_work", &l.boundary_work},
+                           {"last_power", &l.last_power},
+                           {"last_constrained_kinetic", &l.last_constrained_kinetic},
+                           {"fracture", &l.fracture},
+                           {"work_magnitude", &l.work_magnitude},
+                           {"sleep_loss", &l.sleep_loss},
                            {"initial_energy", &l.initial_energy}})
       f(name, x, 1);
   }

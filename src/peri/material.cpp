@@ -12,8 +12,7 @@ namespace {
 //   W_PD = 1/4 c zeta^2 sum_j n_d^4 |xi| V_j beta,   W_inf = c zeta^2 pi delta^4 / 20,
 // so g_d = (pi delta^4 / 5) / sum_j n_d^4 |xi| V_j beta. The target is the continuum value, so
 // even interior points are corrected for the lattice sum being 0.89 of the integral.
-std::vector<std::array<double, 3>> correction_factors(const Particles& p, const FamilyOptions& f,
-                                                      const Bonds& b) {
+std::vector<std::array<double, 3>> correction_factors(const Particles& p, const FamilyOptions& f, const Bonds& b) {
   const std::size_t n = p.size();
   std::vector<std::array<double, 3>> g(n);
 #pragma omp parallel for schedule(static)
@@ -22,8 +21,7 @@ std::vector<std::array<double, 3>> correction_factors(const Particles& p, const 
     for (const std::int64_t k : b.of(i)) {
       const std::size_t j = b.neighbour[k];
       const double len = b.length[k];
-      const double nd[3] = {(p.x0[j] - p.x0[i]) / len, (p.y0[j] - p.y0[i]) / len,
-                            (p.z0[j] - p.z0[i]) / len};
+      const double nd[3] = {(p.x0[j] - p.x0[i]) / len, (p.y0[j] - p.y0[i]) / len, (p.z0[j] - p.z0[i]) / len};
       for (int d = 0; d < 3; ++d) sum[d] += std::pow(nd[d], 4) * len * b.stiffness[k];
     }
     const double delta = horizon_of(p, i, f);
@@ -36,8 +34,7 @@ std::vector<std::array<double, 3>> correction_factors(const Particles& p, const 
 
 }  // namespace
 
-void apply_material(const Particles& p, const FamilyOptions& f, const Material& m,
-                    const StiffnessOptions& options, Bonds& b) {
+void apply_material(const Particles& p, const FamilyOptions& f, const Material& m, const StiffnessOptions& options, Bonds& b) {
   std::vector<std::array<double, 3>> g;
   if (options.surface_correction) g = correction_factors(p, f, b);
   const std::size_t n = p.size();
@@ -50,8 +47,7 @@ void apply_material(const Particles& p, const FamilyOptions& f, const Material& 
         // Ellipsoidal interpolation of the mean factors of the two ends (ibid., eq 4.31):
         // the same value from both ends, so action = reaction survives the correction.
         const double len = b.length[k];
-        const double nd[3] = {(p.x0[j] - p.x0[i]) / len, (p.y0[j] - p.y0[i]) / len,
-                              (p.z0[j] - p.z0[i]) / len};
+        const double nd[3] = {(p.x0[j] - p.x0[i]) / len, (p.y0[j] - p.y0[i]) / len, (p.z0[j] - p.z0[i]) / len};
         double q = 0.0;
         for (int d = 0; d < 3; ++d) {
           const double gm = 0.5 * (g[i][d] + g[j][d]);

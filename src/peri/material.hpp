@@ -28,7 +28,7 @@ struct StiffnessOptions {
 
 // Turns the geometric weights V_j beta left by find_families into bond stiffnesses
 // c V_j beta G. Returns nothing; the correction factors are kept only inside the bonds.
-void apply_material(const Particles& p, const FamilyOptions& family, const Material& m,
-                    const StiffnessOptions& options, Bonds& bonds);
+void apply_material(const Particles& p, const FamilyOptions& family, const Material& m, const StiffnessOptions& options,
+                    Bonds& bonds);
 
 }  // namespace periship::peri

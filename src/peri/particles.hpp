@@ -44,10 +44,18 @@ struct Particles {
   }
 
   void add(double px, double py, double pz, double dx, std::int32_t body_id) {
-    x0.push_back(px); y0.push_back(py); z0.push_back(pz);
-    x.push_back(px); y.push_back(py); z.push_back(pz);
-    vx.push_back(0.0); vy.push_back(0.0); vz.push_back(0.0);
-    fx.push_back(0.0); fy.push_back(0.0); fz.push_back(0.0);
+    x0.push_back(px);
+    y0.push_back(py);
+    z0.push_back(pz);
+    x.push_back(px);
+    y.push_back(py);
+    z.push_back(pz);
+    vx.push_back(0.0);
+    vy.push_back(0.0);
+    vz.push_back(0.0);
+    fx.push_back(0.0);
+    fy.push_back(0.0);
+    fz.push_back(0.0);
     volume.push_back(dx * dx * dx);
     spacing.push_back(dx);
     body.push_back(body_id);

@@ -8,7 +8,7 @@
 namespace periship::peri {
 
 struct PmbLaw {
-  double s0_tension = 0.000625;     // paper: s0b, bending/tension critical stretch
+  double s0_tension = 0.000625;      // paper: s0b, bending/tension critical stretch
   double s0_compression = 0.003133;  // paper: s0c; a bond breaks below -s0c
   // Force density per unit neighbour volume along the deformed bond, given the bond's
   // stiffness k = c V_j beta G (eq 7: g(s) = c s).

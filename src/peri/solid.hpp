@@ -31,7 +31,7 @@ struct Solid {
     // kMaxRange long so that threads can share them out evenly. A floe's points are
     // consecutive, so there are about as many ranges as awake pieces.
     static constexpr std::int32_t kMaxRange = 1024;
-    PointRanges awake_ranges;  // ranges_of(awake, kMaxRange)
+    PointRanges awake_ranges;               // ranges_of(awake, kMaxRange)
     std::vector<std::uint8_t> asleep_flag;  // per point while some_asleep, else empty
     // Bumped whenever sleeping points move (the sleeping floes catch up only at decisions), so
     // a pass that follows only the awake points' motion (the ice-ice list's rebuild test)

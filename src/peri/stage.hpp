@@ -23,7 +23,9 @@ class StateOut {
  public:
   virtual ~StateOut() = default;
   template <class T>
-  void put(const std::string& name, std::span<const T> v) { write(prefix + name, v); }
+  void put(const std::string& name, std::span<const T> v) {
+    write(prefix + name, v);
+  }
   void put(const std::string& name, double v) { write(prefix + name, std::span<const double>(&v, 1)); }
   std::string prefix;
 
@@ -35,9 +37,15 @@ class StateOut {
 class StateIn {
  public:
   virtual ~StateIn() = default;
-  std::vector<double> doubles(const std::string& name, std::int64_t expected = -1) const { return read_doubles(prefix + name, expected); }
-  std::vector<float> floats(const std::string& name, std::int64_t expected = -1) const { return read_floats(prefix + name, expected); }
-  std::vector<std::int64_t> int64s(const std::string& name, std::int64_t expected = -1) const { return read_int64s(prefix + name, expected); }
+  std::vector<double> doubles(const std::string& name, std::int64_t expected = -1) const {
+    return read_doubles(prefix + name, expected);
+  }
+  std::vector<float> floats(const std::string& name, std::int64_t expected = -1) const {
+    return read_floats(prefix + name, expected);
+  }
+  std::vector<std::int64_t> int64s(const std::string& name, std::int64_t expected = -1) const {
+    return read_int64s(prefix + name, expected);
+  }
   bool has(const std::string& name) const { return exists(prefix + name); }
   double scalar(const std::string& name) const { return doubles(name, 1)[0]; }
   mutable std::string prefix;
@@ -56,13 +64,13 @@ struct HistoryColumn {
 };
 
 struct Stage {
-  std::string name;                        // its --profile row
+  std::string name;  // its --profile row
   std::function<void(double dt)> run;
-  std::vector<std::string> ledger_terms;   // what it books in the ledger (peri/ledger.hpp)
-  std::string key;                         // its checkpoint entries' prefix; empty: no state of its own
+  std::vector<std::string> ledger_terms;  // what it books in the ledger (peri/ledger.hpp)
+  std::string key;                        // its checkpoint entries' prefix; empty: no state of its own
   std::function<void(StateOut&)> save;
   std::function<void(const StateIn&)> restore;
-  std::vector<HistoryColumn> columns{};    // absent with the stage, so a run records only what it simulates
+  std::vector<HistoryColumn> columns{};  // absent with the stage, so a run records only what it simulates
 };
 
 class Stages {

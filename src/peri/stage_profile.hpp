@@ -13,7 +13,10 @@ class StageProfile {
   // Adds `seconds` to the stage's total (stages keep the order they first appear in).
   void add(const std::string& stage, double seconds) {
     for (auto& [name, total] : totals_)
-      if (name == stage) { total += seconds; return; }
+      if (name == stage) {
+        total += seconds;
+        return;
+      }
     totals_.emplace_back(stage, seconds);
   }
   const std::vector<std::pair<std::string, double>>& totals() const { return totals_; }

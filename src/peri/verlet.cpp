@@ -4,7 +4,7 @@ namespace periship::peri {
 
 namespace {
 const std::pair<const char*, std::vector<double> Particles::*> kPointState[] = {
-    {"x", &Particles::x}, {"y", &Particles::y}, {"z", &Particles::z}, {"vx", &Particles::vx}, {"vy", &Particles::vy},
+    {"x", &Particles::x},   {"y", &Particles::y},   {"z", &Particles::z},   {"vx", &Particles::vx}, {"vy", &Particles::vy},
     {"vz", &Particles::vz}, {"fx", &Particles::fx}, {"fy", &Particles::fy}, {"fz", &Particles::fz}};
 }  // namespace
 
@@ -12,8 +12,10 @@ VerletIntegrator::VerletIntegrator(Solid& solid, const std::vector<BoundaryCondi
     : solid_(solid), bcs_(bcs), reactions_(bcs.size(), Vec3{0, 0, 0}) {
   // The bonds' state: stiffnesses (0 = broken), lengths (waking floes reset them) and released
   // energies, in slices of kSliceWidth points (bonds.hpp), which the entry records.
-  forces_.add({solid_.fracture ? "bonds and fracture" : "bonds", [this](double) { solid_.compute_bond_forces(); },
-               {}, "bonds",
+  forces_.add({solid_.fracture ? "bonds and fracture" : "bonds",
+               [this](double) { solid_.compute_bond_forces(); },
+               {},
+               "bonds",
                [this](StateOut& out) {
                  const Bonds& b = solid_.bonds;
                  out.put("slice_width", static_cast<double>(kSliceWidth));
@@ -29,10 +31,15 @@ VerletIntegrator::VerletIntegrator(Solid& solid, const std::vector<BoundaryCondi
                  b.released_energy = in.doubles("released_energy", static_cast<std::int64_t>(b.released_energy.size()));
                }});
   if (!bcs_.empty())
-    forces_.add({"boundary conditions", [this](double) {
+    forces_.add({"boundary conditions",
+                 [this](double) {
                    for (std::size_t c = 0; c < bcs_.size(); ++c) reactions_[c] = region_force(solid_.points, bcs_[c].points);
                    add_body_forces(solid_.points, bcs_, t_);
-                 }, {}, "", {}, {}});
+                 },
+                 {},
+                 "",
+                 {},
+                 {}});
 }
 
 void VerletIntegrator::start(double t) {
@@ -45,7 +52,10 @@ void VerletIntegrator::start(double t) {
 // The points with the forces f(t) the next half kick uses, and the clock. Restoring evaluates
 // no forces, which would change velocity-dependent ones.
 Stage VerletIntegrator::first_half_stage() {
-  return {"integration", [this](double dt) { first_half(dt); }, {}, "ice",
+  return {"integration",
+          [this](double dt) { first_half(dt); },
+          {},
+          "ice",
           [this](StateOut& out) {
             for (const auto& [name, v] : kPointState) out.put(name, std::span<const double>(solid_.points.*v));
             out.put("time", t_);
@@ -57,7 +67,9 @@ Stage VerletIntegrator::first_half_stage() {
           }};
 }
 
-Stage VerletIntegrator::second_half_stage() { return {"integration", [this](double dt) { second_half(dt); }, {}, "", {}, {}}; }
+Stage VerletIntegrator::second_half_stage() {
+  return {"integration", [this](double dt) { second_half(dt); }, {}, "", {}, {}};
+}
 
 namespace {
 // Calls pass(first, last) on every range of awake points: all of them at once, or, while

@@ -44,7 +44,7 @@ class VerletIntegrator {
   void start(double t);
   // One step of dt: exactly first_half(dt), evaluate_forces(), second_half(dt).
   void step(double dt);
-  void first_half(double dt);   // half kick, drift, t += dt, position constraints
+  void first_half(double dt);  // half kick, drift, t += dt, position constraints
   void evaluate_forces() { forces_.run(0.0, profile_); }
   void second_half(double dt);  // half kick, velocity constraints
   double time() const { return t_; }

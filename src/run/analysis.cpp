@@ -6,7 +6,6 @@
 #include <map>
 #include <stdexcept>
 
-
 namespace periship::run {
 
 using scene::AnalysisKind;
@@ -39,8 +38,7 @@ std::vector<std::string> LoadAnalysis::columns() const {
   }
 }
 
-std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri::Vec3>& reactions,
-                                         const Measures& now) {
+std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri::Vec3>& reactions, const Measures& now) {
   if (condition_ < 0) return {};
   const double t = now.time, P = load(reactions), u = mean_displacement(m);
   last_load_ = P;
@@ -60,20 +58,22 @@ std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri:
     std::size_t count = 0;
     for (std::size_t i = 0; i < m.solid.points.size(); ++i)
       for (const std::int64_t k : b.of(i))
-        if (!b.intact(k)) { sum_x += m.solid.points.x0[i]; sum_z += m.solid.points.z0[i]; ++count; }
+        if (!b.intact(k)) {
+          sum_x += m.solid.points.x0[i];
+          sum_z += m.solid.points.z0[i];
+          ++count;
+        }
     first_damage_time_ = t;
     first_damage_load_ = P;
     first_damage_x_ = sum_x / static_cast<double>(count);
     first_damage_height_ = (sum_z / static_cast<double>(count) - bottom_) / spec_.height;
   }
-  if (spec_.kind == AnalysisKind::Compression)
-    return {P, u, u / spec_.gauge_length, P / spec_.area};
+  if (spec_.kind == AnalysisKind::Compression) return {P, u, u / spec_.gauge_length, P / spec_.area};
   return {P, u, 3.0 * P * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height)};
 }
 
 bool LoadAnalysis::finished(double stop_after_drop) const {
-  return stop_after_drop > 0.0 && broken_fraction_ > 0.0 && peak_load_ > 0.0 &&
-         last_load_ < stop_after_drop * peak_load_;
+  return stop_after_drop > 0.0 && broken_fraction_ > 0.0 && peak_load_ > 0.0 && last_load_ < stop_after_drop * peak_load_;
 }
 
 void LoadAnalysis::summarise(io::Json& s) const {
@@ -85,7 +85,8 @@ void LoadAnalysis::summarise(io::Json& s) const {
   if (spec_.kind == AnalysisKind::Compression) {
     s["strength_Pa"] = peak_load_ / spec_.area;  // eq 10
     s["strain_at_peak"] = peak_displacement_ / spec_.gauge_length;
-    s["apparent_modulus_Pa"] = peak_displacement_ > 0.0 ? peak_load_ / spec_.area / (peak_displacement_ / spec_.gauge_length) : 0.0;
+    s["apparent_modulus_Pa"] = peak_displacement_ > 0.0 ? peak_load_ / spec_.area / (peak_displacement_ / spec_.gauge_length)
+                                                        : 0.0;
   } else {
     s["strength_Pa"] = 3.0 * peak_load_ * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height);  // eq 11
     s["load_drop_after_peak"] = peak_load_ > 0.0 ? 1.0 - min_load_after_peak_ / peak_load_ : 0.0;
@@ -97,13 +98,14 @@ void LoadAnalysis::summarise(io::Json& s) const {
 }
 
 std::vector<double> LoadAnalysis::state() const {
-  return {peak_load_, peak_time_, peak_displacement_, last_load_, peak_kinetic_ratio_, min_load_after_peak_,
+  return {peak_load_,       peak_time_,         peak_displacement_,   last_load_,      peak_kinetic_ratio_, min_load_after_peak_,
           broken_fraction_, first_damage_time_, first_damage_height_, first_damage_x_, first_damage_load_};
 }
 
 void LoadAnalysis::restore(const std::vector<double>& s) {
-  double* fields[] = {&peak_load_, &peak_time_, &peak_displacement_, &last_load_, &peak_kinetic_ratio_, &min_load_after_peak_,
-                      &broken_fraction_, &first_damage_time_, &first_damage_height_, &first_damage_x_, &first_damage_load_};
+  double* fields[] = {&peak_load_,           &peak_time_,           &peak_displacement_, &last_load_,
+                      &peak_kinetic_ratio_,  &min_load_after_peak_, &broken_fraction_,   &first_damage_time_,
+                      &first_damage_height_, &first_damage_x_,      &first_damage_load_};
   if (s.size() != std::size(fields)) throw std::runtime_error("checkpoint: the load analysis state has the wrong length");
   for (std::size_t k = 0; k < s.size(); ++k) *fields[k] = s[k];
 }
@@ -112,7 +114,10 @@ CentreLine centre_line_check(const scene::Scene& sc, const Model& m) {
   const auto& a = sc.analysis;
   const auto& p = m.solid.points;
   double axis[3], length = 0.0;
-  for (int d = 0; d < 3; ++d) { axis[d] = a.line_end[d] - a.line_start[d]; length += axis[d] * axis[d]; }
+  for (int d = 0; d < 3; ++d) {
+    axis[d] = a.line_end[d] - a.line_start[d];
+    length += axis[d] * axis[d];
+  }
   length = std::sqrt(length);
   for (double& c : axis) c /= length;
   // The lattice may have no point on the line itself: take the points nearest to it and

@@ -65,8 +65,8 @@ std::string first_difference(const std::string& a, const std::string& b) {
     const bool ga = static_cast<bool>(std::getline(sa, la)), gb = static_cast<bool>(std::getline(sb, lb));
     if (!ga && !gb) return "";
     if (!ga || !gb || la != lb)
-      return "line " + std::to_string(line) + " of case.resolved.yaml: the checkpoint has '" + (ga ? la : "") +
-             "', this case '" + (gb ? lb : "") + "'";
+      return "line " + std::to_string(line) + " of case.resolved.yaml: the checkpoint has '" + (ga ? la : "") + "', this case '" +
+             (gb ? lb : "") + "'";
   }
 }
 }  // namespace

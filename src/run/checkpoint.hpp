@@ -33,8 +33,7 @@ RunPosition position_of(io::ResultsFile& out, std::int64_t step, const std::vect
 
 void save_position(io::StateWriter& w, const std::string& resolved_case, const RunPosition& at);
 // Throws InputError (key --resume) when the checkpoint belongs to another case.
-RunPosition restore_position(const io::StateReader& r, const std::string& resolved_case,
-                             const std::filesystem::path& checkpoint);
+RunPosition restore_position(const io::StateReader& r, const std::string& resolved_case, const std::filesystem::path& checkpoint);
 
 // The stages' view of the checkpoint file.
 class CheckpointOut final : public peri::StateOut {
@@ -61,13 +60,13 @@ class CheckpointIn final : public peri::StateIn {
 
 // How a run is continued and checkpointed, passed to the run loops.
 struct Continuation {
-  std::filesystem::path checkpoint;        // DIR/checkpoint.h5
-  std::string resolved_case;               // the run's identity (case.resolved.yaml)
-  double interval = 0.0;                   // wall seconds between checkpoints, 0: none
-  std::int64_t every = 0;                  // steps between checkpoints, 0: none
-  std::int64_t abort_at_step = 0;          // PERISHIP_ABORT_AT_STEP (a testing aid), 0: none
-  std::unique_ptr<io::StateReader> from;   // set when resuming from a checkpoint
-  RunPosition at;                          // where that checkpoint stood
+  std::filesystem::path checkpoint;       // DIR/checkpoint.h5
+  std::string resolved_case;              // the run's identity (case.resolved.yaml)
+  double interval = 0.0;                  // wall seconds between checkpoints, 0: none
+  std::int64_t every = 0;                 // steps between checkpoints, 0: none
+  std::int64_t abort_at_step = 0;         // PERISHIP_ABORT_AT_STEP (a testing aid), 0: none
+  std::unique_ptr<io::StateReader> from;  // set when resuming from a checkpoint
+  RunPosition at;                         // where that checkpoint stood
 };
 
 // PERISHIP_ABORT_AT_STEP as a step number (unset or empty: 0); anything but a whole number

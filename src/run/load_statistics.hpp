@@ -20,8 +20,8 @@ struct LoadSeries {
 double load_filter_width(double horizon, double speed);
 
 struct Exceedance {
-  int sds = 0;           // level = mean + sds * std of the filtered load
-  double level = 0.0;    // N
+  int sds = 0;         // level = mean + sds * std of the filtered load
+  double level = 0.0;  // N
   std::size_t upcrossings = 0;
   double per_second = 0.0;
 };

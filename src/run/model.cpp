@@ -29,7 +29,7 @@ Model build_model(const scene::Scene& sc) {
   solid.stiffness = sc.stiffness;
   solid.fracture = sc.failure != scene::Failure::None;
   if (sc.failure == scene::Failure::CompressionOnly) solid.material.law = peri::compression_only(sc.material.law);
-  std::int32_t next_id = 0;  // body ids: one per plain body, one per floe of a rubble body
+  std::int32_t next_id = 0;              // body ids: one per plain body, one per floe of a rubble body
   std::vector<std::size_t> first_point;  // of each scene body, then the point count
   for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
     const auto& body = sc.bodies[b];
@@ -56,8 +56,7 @@ Model build_model(const scene::Scene& sc) {
         break;
       }
     }
-    if (added == 0)
-      throw body_error(sc, b, "spacing", "the body holds no lattice point; make it larger or the spacing smaller");
+    if (added == 0) throw body_error(sc, b, "spacing", "the body holds no lattice point; make it larger or the spacing smaller");
   }
   first_point.push_back(solid.points.size());
   // Before the bonds, the costly part: overlapping bodies and empty regions are input errors.
@@ -108,8 +107,9 @@ Model build_model(const scene::Scene& sc) {
     m.ice_contact.emplace(sc.contact.ice, peri::micromodulus(solid.material, delta), solid.material.law.s0_compression);
   }
   // With contact, the stable step also budgets the contact springs a point may hold.
-  m.stable_time_step = m.ice_contact ? peri::stable_time_step(solid.points, solid.bonds, solid.material.density,
-                                                              [&](std::size_t i) { return m.ice_contact->stiffness_budget(solid.points, i); })
+  m.stable_time_step = m.ice_contact ? peri::stable_time_step(
+                                           solid.points, solid.bonds, solid.material.density,
+                                           [&](std::size_t i) { return m.ice_contact->stiffness_budget(solid.points, i); })
                                      : peri::stable_time_step(solid.points, solid.bonds, solid.material.density);
   m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
   check_run_length(sc, m.time_step);

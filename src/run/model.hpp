@@ -18,7 +18,7 @@ namespace periship::run {
 struct RubbleRecord {
   std::size_t scene_body = 0;   // index into Scene::bodies
   std::int32_t first_body = 0;  // body id of its first floe
-  field::RubbleSpec spec;        // as used (lower face set from the water)
+  field::RubbleSpec spec;       // as used (lower face set from the water)
   field::RubbleField field;
   field::RubbleStatistics stats;  // measured from the points
 };
@@ -26,7 +26,7 @@ struct RubbleRecord {
 struct Model {
   peri::Solid solid;
   std::vector<RubbleRecord> rubble;
-  std::optional<forces::WaterForces> water;  // built only when the scene has water
+  std::optional<forces::WaterForces> water;       // built only when the scene has water
   std::optional<forces::IceContact> ice_contact;  // built only when the scene asks for it
   std::vector<peri::BoundaryCondition> conditions;
   // A coupled scene's ship as derived once (hull mesh, mass, inertia), and how many ice points

@@ -29,8 +29,9 @@ void check_regions_hold_points(const scene::Scene& sc, const peri::Particles& p)
   for (std::size_t r = 0; r < sc.regions.size(); ++r)
     if (peri::points_in_box(p, sc.regions[r].box).empty())
       throw at(sc.regions[r].origin, sc, "regions[" + std::to_string(r) + "]",
-               "region '" + sc.regions[r].name + "' holds no point: its box misses every body's lattice points; "
-               "move or enlarge it (points sit at the centres of the lattice cells)");
+               "region '" + sc.regions[r].name +
+                   "' holds no point: its box misses every body's lattice points; "
+                   "move or enlarge it (points sit at the centres of the lattice cells)");
 }
 
 void check_no_point_held_twice(const scene::Scene& sc, const std::vector<peri::BoundaryCondition>& conditions,
@@ -102,12 +103,14 @@ void check_run_length(const scene::Scene& sc, double dt) {
   // The same bound as solver.steps: a step count that fits in 64 bits, with room to spare.
   if (!(sc.solver.end_time / dt <= kMaxSteps))
     throw at(o != sc.key_origins.end() ? o->second : scene::KeyOrigin{}, sc, "solver.end_time",
-             "end_time " + scene::format_quantity(sc.solver.end_time, scene::Dimension::Time) + " is more than 2^40 time steps of " +
-                 scene::format_quantity(dt, scene::Dimension::Time) + "; accepted: at most 2^40 steps (is end_time in the right unit?)");
+             "end_time " + scene::format_quantity(sc.solver.end_time, scene::Dimension::Time) +
+                 " is more than 2^40 time steps of " + scene::format_quantity(dt, scene::Dimension::Time) +
+                 "; accepted: at most 2^40 steps (is end_time in the right unit?)");
   if (!(sc.solver.end_time < dt)) return;
   throw at(o != sc.key_origins.end() ? o->second : scene::KeyOrigin{}, sc, "solver.end_time",
            "end_time " + scene::format_quantity(sc.solver.end_time, scene::Dimension::Time) + " is shorter than one time step (" +
-               scene::format_quantity(dt, scene::Dimension::Time) + ", from the stable step x safety_factor): the run would take no step; "
+               scene::format_quantity(dt, scene::Dimension::Time) +
+               ", from the stable step x safety_factor): the run would take no step; "
                "accepted: end_time >= the time step");
 }
 

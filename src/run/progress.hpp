@@ -14,8 +14,7 @@ class Progress {
     const double since_start = seconds(Clock::now() - start_);
     const double rate = step / since_start;
     const double left = rate > 0 ? (total_steps - step) / rate : 0.0;
-    std::fprintf(stderr, "\r  t = %.4g s  step %ld/%ld  %.0f steps/s  ~%.0f s left   ", sim_time, step,
-                 total_steps, rate, left);
+    std::fprintf(stderr, "\r  t = %.4g s  step %ld/%ld  %.0f steps/s  ~%.0f s left   ", sim_time, step, total_steps, rate, left);
     std::fflush(stderr);
   }
   // Relaxation (ADR) has no end time: show the residual against its target instead.

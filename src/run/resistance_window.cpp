@@ -56,15 +56,16 @@ io::Json ResistanceWindow::summary(const ship::ResistanceModel& open_water, doub
   // The window's surge balance of a free ship: T - <R_ow> + <F_x> - (m + a_x) dV / dt, zero up
   // to the integrator and the sampling (only for a ship free in surge alone).
   if (thrust_mode)
-    j["surge_balance_residual_N"] = mean_t - sr_ / n_ + mean_f - (duration > 0.0 ? effective_mass * (v_last_ - v0_) / duration : 0.0);
+    j["surge_balance_residual_N"] = mean_t - sr_ / n_ + mean_f -
+                                    (duration > 0.0 ? effective_mass * (v_last_ - v0_) / duration : 0.0);
   return j;
 }
 
 // The numbers a checkpoint holds, in its order (one list, so saving and restoring agree).
 std::array<double ResistanceWindow::*, 12> ResistanceWindow::saved() {
-  return {&ResistanceWindow::n_, &ResistanceWindow::t0_, &ResistanceWindow::v0_, &ResistanceWindow::t_last_,
-          &ResistanceWindow::v_last_, &ResistanceWindow::st_, &ResistanceWindow::stt_, &ResistanceWindow::sv_,
-          &ResistanceWindow::stv_, &ResistanceWindow::sf_, &ResistanceWindow::sthrust_, &ResistanceWindow::sr_};
+  return {&ResistanceWindow::n_,      &ResistanceWindow::t0_, &ResistanceWindow::v0_,      &ResistanceWindow::t_last_,
+          &ResistanceWindow::v_last_, &ResistanceWindow::st_, &ResistanceWindow::stt_,     &ResistanceWindow::sv_,
+          &ResistanceWindow::stv_,    &ResistanceWindow::sf_, &ResistanceWindow::sthrust_, &ResistanceWindow::sr_};
 }
 
 std::vector<double> ResistanceWindow::state() const {

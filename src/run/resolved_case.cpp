@@ -67,27 +67,21 @@ class Writer : public scene::KeyVisitor {
 // The field as realised, measured from the points (written with the resolved case).
 void rubble_derived(YAML::Emitter& e, const RubbleRecord& r) {
   const auto& st = r.stats;
-  e << YAML::Key << "floes" << YAML::Value << st.floes
-    << YAML::Key << "realised_concentration" << YAML::Value << st.concentration
-    << YAML::Key << "realised_mean_floe_area" << YAML::Value << st.mean_area
-    << YAML::Comment("quantiles: 10, 25, 50, 75, 90 %")
-    << YAML::Key << "floe_area_std" << YAML::Value << st.std_area
-    << YAML::Key << "floe_area_min" << YAML::Value << st.min_area
-    << YAML::Key << "floe_area_max" << YAML::Value << st.max_area
-    << YAML::Key << "floe_area_quantiles" << YAML::Value << YAML::Flow << YAML::BeginSeq
-    << field::quantile(st.areas, 0.1) << field::quantile(st.areas, 0.25) << field::quantile(st.areas, 0.5)
-    << field::quantile(st.areas, 0.75) << field::quantile(st.areas, 0.9) << YAML::EndSeq
-    << YAML::Key << "min_gap_between_floes" << YAML::Value << st.min_gap
-    << YAML::Key << "shrink_factor" << YAML::Value << r.field.shrink_factor
-    << YAML::Key << "lower_face_z" << YAML::Value << r.spec.bottom
-    << YAML::Key << "layers" << YAML::Value << r.field.layers;
+  e << YAML::Key << "floes" << YAML::Value << st.floes << YAML::Key << "realised_concentration" << YAML::Value << st.concentration
+    << YAML::Key << "realised_mean_floe_area" << YAML::Value << st.mean_area << YAML::Comment("quantiles: 10, 25, 50, 75, 90 %")
+    << YAML::Key << "floe_area_std" << YAML::Value << st.std_area << YAML::Key << "floe_area_min" << YAML::Value << st.min_area
+    << YAML::Key << "floe_area_max" << YAML::Value << st.max_area << YAML::Key << "floe_area_quantiles" << YAML::Value
+    << YAML::Flow << YAML::BeginSeq << field::quantile(st.areas, 0.1) << field::quantile(st.areas, 0.25)
+    << field::quantile(st.areas, 0.5) << field::quantile(st.areas, 0.75) << field::quantile(st.areas, 0.9) << YAML::EndSeq
+    << YAML::Key << "min_gap_between_floes" << YAML::Value << st.min_gap << YAML::Key << "shrink_factor" << YAML::Value
+    << r.field.shrink_factor << YAML::Key << "lower_face_z" << YAML::Value << r.spec.bottom << YAML::Key << "layers"
+    << YAML::Value << r.field.layers;
 }
 
 void body_derived(YAML::Emitter& e, const scene::Scene& sc, const Model* m, std::size_t b) {
   const double delta = sc.family.horizon_factor * sc.bodies[b].spacing;
-  e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "horizon" << YAML::Value << delta
-    << YAML::Key << "micromodulus" << YAML::Value << peri::micromodulus(sc.material, delta);
+  e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap << YAML::Key << "horizon" << YAML::Value << delta << YAML::Key
+    << "micromodulus" << YAML::Value << peri::micromodulus(sc.material, delta);
   if (m)
     for (const auto& r : m->rubble)
       if (r.scene_body == b) rubble_derived(e, r);
@@ -95,11 +89,9 @@ void body_derived(YAML::Emitter& e, const scene::Scene& sc, const Model* m, std:
 }
 
 void model_derived(YAML::Emitter& e, const Model& m) {
-  e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "points" << YAML::Value << m.solid.points.size()
-    << YAML::Key << "directed_bonds" << YAML::Value << m.solid.bonds.size()
-    << YAML::Key << "stable_time_step" << YAML::Value << m.stable_time_step
-    << YAML::Key << "time_step" << YAML::Value << m.time_step << YAML::EndMap;
+  e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap << YAML::Key << "points" << YAML::Value << m.solid.points.size()
+    << YAML::Key << "directed_bonds" << YAML::Value << m.solid.bonds.size() << YAML::Key << "stable_time_step" << YAML::Value
+    << m.stable_time_step << YAML::Key << "time_step" << YAML::Value << m.time_step << YAML::EndMap;
 }
 
 }  // namespace

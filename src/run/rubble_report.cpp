@@ -1,6 +1,5 @@
 #include "run/rubble_report.hpp"
 
-
 namespace periship::run {
 
 void write_rubble_summary(io::Json& summary, const scene::Scene& sc, const Model& m) {

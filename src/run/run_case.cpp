@@ -31,8 +31,7 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw scene::InputError("--out", 0, "--out", "'" + dir.string() + "' exists and is not a folder");
   if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !overwrite)
-    throw scene::InputError("--out", 0, "--out",
-                            "'" + dir.string() + "' is not empty; choose a new folder or pass --overwrite");
+    throw scene::InputError("--out", 0, "--out", "'" + dir.string() + "' is not empty; choose a new folder or pass --overwrite");
 }
 
 namespace {
@@ -47,12 +46,15 @@ void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& s
   o.max_iterations = sc.solver.adr_max_iterations;
   o.tolerance = sc.solver.adr_tolerance;
   Progress progress(progress_on);
-  o.progress = [&](std::int64_t it, double residual) { progress.update_relaxation(static_cast<long>(it), residual, o.tolerance); };
+  o.progress = [&](std::int64_t it, double residual) {
+    progress.update_relaxation(static_cast<long>(it), residual, o.tolerance);
+  };
   Timer timer;
   const peri::AdrResult r = peri::relax(m.solid, m.conditions, 0.0, o);
   progress.done();
   const double wall = timer.seconds();
-  summary_header(summary, sc, m, r.iterations, 0.0, wall, static_cast<double>(m.solid.bonds.size()) * static_cast<double>(r.iterations));
+  summary_header(summary, sc, m, r.iterations, 0.0, wall,
+                 static_cast<double>(m.solid.bonds.size()) * static_cast<double>(r.iterations));
   ice_ledger_summary(summary, m);
   summary["adr_converged"] = r.converged;
   summary["adr_residual_ratio"] = r.residual_ratio;

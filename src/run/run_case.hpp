@@ -13,7 +13,8 @@ struct RunOptions {
   int threads = 0;                     // 0: OpenMP's default
   bool overwrite = false;
   bool resume = false;
-  bool profile = false;  // time each stage of a step and report the shares (--profile)   // continue the unfinished run in out_dir from its checkpoint
+  bool profile = false;  // time each stage of a step and report the shares (--profile)   // continue the unfinished run in
+                         // out_dir from its checkpoint
   bool progress = true;  // progress line on stderr for runs longer than a few seconds
 };
 

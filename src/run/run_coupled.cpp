@@ -132,7 +132,7 @@ ship::HullFootprint sleeping_footprint(const scene::Scene& sc, const peri::Solid
   const double centre_z = vessel.body().pose().translation.z(), room = 2.0;
   const double distance = sc.sleeping.activation_distance;
   return ship::HullFootprint(vessel.body().body_mesh(), *z_low - centre_z - room, *z_high - centre_z + room, distance,
-                                 std::max(0.25 * distance, 0.5 * finest_spacing(sc)));
+                             std::max(0.25 * distance, 0.5 * finest_spacing(sc)));
 }
 }  // namespace
 
@@ -142,7 +142,11 @@ namespace {
 class CoupledRun final : public SteppedRun {
  public:
   CoupledRun(const scene::Scene& sc, Model& m, io::ResultsFile& out)
-      : sc_(sc), m_(m), out_(out), spec_(*sc.ship), derived_(*m.ship),
+      : sc_(sc),
+        m_(m),
+        out_(out),
+        spec_(*sc.ship),
+        derived_(*m.ship),
         vessel_(ship::body_config(spec_, derived_), ship::motion_config(spec_, derived_)),
         hull_(hull_contact_for(sc, m, vessel_.body().body_mesh())),
         panels_(vessel_.body().body_mesh(), panel_options(sc, m)),
@@ -156,12 +160,28 @@ class CoupledRun final : public SteppedRun {
     // The run's own columns, then its stages' (contact and water energies, the water's force,
     // the awake fraction: peri::Stage::columns). The ice's momentum and the hull's impulse on it
     // so far, with the water's force, give its impulse balance (trapezoid sums over every step).
-    std::vector<std::string> columns{"time_s", "ship_x_m", "ship_speed_m_per_s", "thrust_N", "resistance_N",
-                                     "torque_x_N_m", "torque_y_N_m", "torque_z_N_m", "max_penetration_m",
-                                     "ice_kinetic_J", "elastic_J", "ship_kinetic_J", "energy_residual_J",
-                                     "momentum_error_kg_m_per_s", "broken_bond_fraction", "ice_mean_velocity_x_m_per_s",
-                                     "ice_momentum_x_kg_m_per_s", "ice_momentum_y_kg_m_per_s", "ice_momentum_z_kg_m_per_s",
-                                     "ice_contact_impulse_x_N_s", "ice_contact_impulse_y_N_s", "ice_contact_impulse_z_N_s"};
+    std::vector<std::string> columns{"time_s",
+                                     "ship_x_m",
+                                     "ship_speed_m_per_s",
+                                     "thrust_N",
+                                     "resistance_N",
+                                     "torque_x_N_m",
+                                     "torque_y_N_m",
+                                     "torque_z_N_m",
+                                     "max_penetration_m",
+                                     "ice_kinetic_J",
+                                     "elastic_J",
+                                     "ship_kinetic_J",
+                                     "energy_residual_J",
+                                     "momentum_error_kg_m_per_s",
+                                     "broken_bond_fraction",
+                                     "ice_mean_velocity_x_m_per_s",
+                                     "ice_momentum_x_kg_m_per_s",
+                                     "ice_momentum_y_kg_m_per_s",
+                                     "ice_momentum_z_kg_m_per_s",
+                                     "ice_contact_impulse_x_N_s",
+                                     "ice_contact_impulse_y_N_s",
+                                     "ice_contact_impulse_z_N_s"};
     for (std::string& c : coupled_.stages().column_names()) columns.push_back(std::move(c));
     out_.define_history("coupled", columns);
     for (const double v : m.solid.points.volume) ice_mass_ += m.solid.material.density * v;
@@ -257,12 +277,28 @@ class CoupledRun final : public SteppedRun {
     const peri::Solid& ice = m_.solid;
     const V3 ice_momentum = vec(l.ice_momentum), ice_impulse = vec(l.ice_contact_impulse);
     const V3 drift = ice_momentum + vec(l.ship_momentum) - vec(l.initial_momentum) - ice_impulse - vec(l.ship_contact_impulse);
-    std::vector<double> row{
-        coupled_.time(), vessel_.body().hull_pose().translation.x(), vessel_.surge_speed(), vessel_.last_thrust(),
-        vessel_.last_resistance(), r.on_ship.torque.x(), r.on_ship.torque.y(), r.on_ship.torque.z(), r.max_penetration,
-        l.ice_kinetic, l.elastic, l.ship_kinetic, l.residual(), drift.norm(),
-        peri::broken_bond_fraction(ice.bonds, ice.initial_bonds), ice_momentum.x() / ice_mass_, ice_momentum.x(),
-        ice_momentum.y(), ice_momentum.z(), ice_impulse.x(), ice_impulse.y(), ice_impulse.z()};
+    std::vector<double> row{coupled_.time(),
+                            vessel_.body().hull_pose().translation.x(),
+                            vessel_.surge_speed(),
+                            vessel_.last_thrust(),
+                            vessel_.last_resistance(),
+                            r.on_ship.torque.x(),
+                            r.on_ship.torque.y(),
+                            r.on_ship.torque.z(),
+                            r.max_penetration,
+                            l.ice_kinetic,
+                            l.elastic,
+                            l.ship_kinetic,
+                            l.residual(),
+                            drift.norm(),
+                            peri::broken_bond_fraction(ice.bonds, ice.initial_bonds),
+                            ice_momentum.x() / ice_mass_,
+                            ice_momentum.x(),
+                            ice_momentum.y(),
+                            ice_momentum.z(),
+                            ice_impulse.x(),
+                            ice_impulse.y(),
+                            ice_impulse.z()};
     coupled_.stages().record(row);
     out_.append_history("coupled", row);
   }

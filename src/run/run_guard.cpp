@@ -9,7 +9,8 @@ namespace periship::run {
 RunGuard::RunGuard(const scene::Scene& sc) {
   double fastest = 0.0;
   for (const auto& c : sc.conditions)
-    if (c.kind == peri::ConditionKind::Velocity) fastest = std::max(fastest, std::hypot(c.velocity[0], c.velocity[1], c.velocity[2]));
+    if (c.kind == peri::ConditionKind::Velocity)
+      fastest = std::max(fastest, std::hypot(c.velocity[0], c.velocity[1], c.velocity[2]));
   if (sc.ship) fastest = std::max(fastest, sc.ship->speed);
   limit_ = 50.0 + 10.0 * fastest;
   energy_limit_ = sc.solver.energy_growth_limit;
@@ -25,8 +26,8 @@ void RunGuard::check(const peri::Solid& solid, std::optional<ShipAtSnapshot> shi
     const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]) && std::isfinite(v2);
     if (finite && v2 <= limit2) continue;
     std::ostringstream m;
-    m << "the run went numerically unstable at t = " << t << " s (step " << step << "): point " << i << " of body "
-      << p.body[i] << " at (" << p.x0[i] << ", " << p.y0[i] << ", " << p.z0[i] << ") in the reference ";
+    m << "the run went numerically unstable at t = " << t << " s (step " << step << "): point " << i << " of body " << p.body[i]
+      << " at (" << p.x0[i] << ", " << p.y0[i] << ", " << p.z0[i] << ") in the reference ";
     if (finite)
       m << "moves at " << std::sqrt(v2) << " m/s, above the guard's " << limit_ << " m/s";
     else
@@ -54,14 +55,14 @@ void RunGuard::fail(std::ostringstream& m, const peri::Solid& solid, io::Results
   throw NumericalInstability(m.str());
 }
 
-void RunGuard::check_energy(double growth, double work, double initial, const peri::Solid& solid, double t,
-                            std::int64_t step, io::ResultsFile& out) {
+void RunGuard::check_energy(double growth, double work, double initial, const peri::Solid& solid, double t, std::int64_t step,
+                            io::ResultsFile& out) {
   if (energy_limit_ <= 0.0 || !std::isfinite(growth)) return;
   const double allowed = energy_limit_ * std::abs(work) + 1e-3 * std::abs(initial) + 1e-9;
   if (growth <= allowed) return;
   std::ostringstream m;
-  m << "the run went numerically unstable at t = " << t << " s (step " << step << "): the total energy grew by "
-    << growth << " J beyond its start and the work put in (" << work << " J; allowed " << allowed
+  m << "the run went numerically unstable at t = " << t << " s (step " << step << "): the total energy grew by " << growth
+    << " J beyond its start and the work put in (" << work << " J; allowed " << allowed
     << " J, solver.energy_growth_limit = " << energy_limit_ << ")";
   // Where: the fastest point, where the growing energy shows first.
   const peri::Particles& p = solid.points;
@@ -69,7 +70,10 @@ void RunGuard::check_energy(double growth, double work, double initial, const pe
   double v2max = -1.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
-    if (v2 > v2max) { v2max = v2; fastest = i; }
+    if (v2 > v2max) {
+      v2max = v2;
+      fastest = i;
+    }
   }
   if (p.size() > 0)
     m << "; the fastest point is point " << fastest << " of body " << p.body[fastest] << " at (" << p.x0[fastest] << ", "

@@ -30,8 +30,7 @@ class RunGuard {
   // Checks every point at time t (step). On a failure writes the last good state (from the
   // previous check that passed: the points' motion and the ship beside them, if any) as a
   // snapshot into `out` and throws NumericalInstability.
-  void check(const peri::Solid& solid, std::optional<ShipAtSnapshot> ship, double t, std::int64_t step,
-             io::ResultsFile& out);
+  void check(const peri::Solid& solid, std::optional<ShipAtSnapshot> ship, double t, std::int64_t step, io::ResultsFile& out);
   // Energy: `growth` is the total energy (kinetic, elastic, contact, water potential, ship
   // kinetic) plus the fracture energy, minus its start and minus the work put in (a ledger's
   // residual); `work` the magnitude of all work put in so far, `initial` the starting total.
@@ -52,7 +51,7 @@ class RunGuard {
   double energy_limit_;
   double max_v2_ = 0.0;
   std::vector<double> x_, y_, z_, vx_, vy_, vz_;  // positions and velocities at the last good check
-  std::optional<ShipAtSnapshot> ship_;             // and the ship then
+  std::optional<ShipAtSnapshot> ship_;            // and the ship then
   double good_time_ = 0.0;
   std::int64_t good_step_ = -1;
 };

@@ -30,14 +30,18 @@ std::vector<std::string> history_columns(const Model& m, const LoadAnalysis& ana
 
 class IceRun final : public SteppedRun {
  public:
-  IceRun(const scene::Scene& sc, Model& m, io::ResultsFile& out) : sc_(sc), m_(m), out_(out), analysis_(sc, m), verlet_(m.solid, m.conditions) {
+  IceRun(const scene::Scene& sc, Model& m, io::ResultsFile& out)
+      : sc_(sc), m_(m), out_(out), analysis_(sc, m), verlet_(m.solid, m.conditions) {
     // The force stages after the bond forces; those the scene does not call for are not added.
     if (m_.ice_contact) verlet_.add_force_stage(coupling::ice_contact_stage(m_.solid, *m_.ice_contact, ledger_));
     if (m_.water && m_.water->any()) verlet_.add_force_stage(coupling::water_stage(m_.solid, *m_.water, ledger_, nullptr));
     stages_ = verlet_.stages();
     // The work of the boundary conditions and the water drag, over every step.
-    stages_.add({"ledger", [this](double dt) { ledger_.add_boundary_step(dt, power_now(), constrained_kinetic()); },
-                 {"boundary_work"}, "ledger", [this](peri::StateOut& o) { ledger_.save(o); },
+    stages_.add({"ledger",
+                 [this](double dt) { ledger_.add_boundary_step(dt, power_now(), constrained_kinetic()); },
+                 {"boundary_work"},
+                 "ledger",
+                 [this](peri::StateOut& o) { ledger_.save(o); },
                  [this](const peri::StateIn& in) { ledger_.restore(in); }});
     std::vector<std::string> columns = history_columns(m_, analysis_);
     for (std::string& c : stages_.column_names()) columns.push_back(std::move(c));
@@ -125,7 +129,7 @@ class IceRun final : public SteppedRun {
   LoadAnalysis analysis_;
   peri::VerletIntegrator verlet_;
   peri::Stages stages_;
-  peri::Ledger ledger_;  // growth: E + fracture - E0 - the work put in (the run guard's balance)
+  peri::Ledger ledger_;       // growth: E + fracture - E0 - the work put in (the run guard's balance)
   double last_growth_ = 0.0;  // at the last history row
   peri::StageProfile* profile_ = nullptr;
 };
@@ -151,8 +155,7 @@ void ice_ledger_summary(io::Json& s, const Model& m) {
   memory_summary(s, m);
 }
 
-void run_ice(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
-             Continuation& cont) {
+void run_ice(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o, Continuation& cont) {
   IceRun run(sc, m, out);
   run_steps(sc, m, out, summary, o, cont, run);
 }

@@ -16,12 +16,11 @@
 namespace periship::run {
 
 std::int64_t step_count(const scene::Scene& sc, double dt) {
-  return sc.solver.max_steps > 0 ? sc.solver.max_steps
-                                 : static_cast<std::int64_t>(std::ceil(sc.solver.end_time / dt - 1e-9));
+  return sc.solver.max_steps > 0 ? sc.solver.max_steps : static_cast<std::int64_t>(std::ceil(sc.solver.end_time / dt - 1e-9));
 }
 
-void summary_header(io::Json& s, const scene::Scene& sc, const Model& m, std::int64_t steps, double sim_time,
-                    double wall, double bond_updates) {
+void summary_header(io::Json& s, const scene::Scene& sc, const Model& m, std::int64_t steps, double sim_time, double wall,
+                    double bond_updates) {
   s["case"] = sc.name;
   s["points"] = m.solid.points.size();
   s["bonds"] = m.solid.bonds.size() / 2;
@@ -35,8 +34,8 @@ void summary_header(io::Json& s, const scene::Scene& sc, const Model& m, std::in
   s["damage_fraction"] = peri::broken_bond_fraction(m.solid.bonds, m.solid.initial_bonds);
 }
 
-void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
-               Continuation& cont, SteppedRun& run) {
+void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o, Continuation& cont,
+               SteppedRun& run) {
   const double dt = m.time_step;
   const std::int64_t steps = step_count(sc, dt);
   const std::int64_t snapshots = run.writes_snapshots() ? sc.output.snapshots : 0;

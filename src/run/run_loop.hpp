@@ -25,9 +25,9 @@ namespace periship::run {
 
 // A run's energy books as the run guard reads them (RunGuard::check_energy).
 struct EnergyCheck {
-  double growth = 0.0;  // total energy + fracture - initial - work put in, J
-  double work = 0.0;    // magnitude of all work put in so far, J
-  double initial = 0.0; // total energy at the start, J
+  double growth = 0.0;   // total energy + fracture - initial - work put in, J
+  double work = 0.0;     // magnitude of all work put in so far, J
+  double initial = 0.0;  // total energy at the start, J
 };
 
 class SteppedRun {
@@ -70,12 +70,12 @@ std::int64_t step_count(const scene::Scene& sc, double dt);
 // Runs `run` on model `m` from the start or from cont.from, writing results into `out` and
 // the figures into `summary`. Throws NumericalInstability (run/run_guard.hpp) when the guard
 // stops the run.
-void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
-               Continuation& cont, SteppedRun& run);
+void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o, Continuation& cont,
+               SteppedRun& run);
 
 // The figures every run of the ice model opens summary.json with (also ADR): case, sizes,
 // steps, times, threads, the bond-update rate and the damage.
-void summary_header(io::Json& s, const scene::Scene& sc, const Model& m, std::int64_t steps, double sim_time,
-                    double wall, double bond_updates);
+void summary_header(io::Json& s, const scene::Scene& sc, const Model& m, std::int64_t steps, double sim_time, double wall,
+                    double bond_updates);
 
 }  // namespace periship::run

@@ -13,9 +13,18 @@
 namespace periship::run {
 namespace {
 
-const std::vector<std::string> kColumns{
-    "time_s", "x_m", "y_m", "heave_m", "roll_rad", "pitch_rad", "yaw_rad", "surge_speed_m_per_s",
-    "heave_speed_m_per_s", "thrust_N", "resistance_N", "target_speed_m_per_s"};
+const std::vector<std::string> kColumns{"time_s",
+                                        "x_m",
+                                        "y_m",
+                                        "heave_m",
+                                        "roll_rad",
+                                        "pitch_rad",
+                                        "yaw_rad",
+                                        "surge_speed_m_per_s",
+                                        "heave_speed_m_per_s",
+                                        "thrust_N",
+                                        "resistance_N",
+                                        "target_speed_m_per_s"};
 
 // Roll, pitch, yaw (x-y-z Tait-Bryan angles, R = Rz(yaw) Ry(pitch) Rx(roll)).
 ship::Vec3 angles(const Eigen::Matrix3d& R) {
@@ -38,7 +47,11 @@ namespace {
 class ShipRun final : public SteppedRun {
  public:
   ShipRun(const scene::Scene& sc, const Model& m, io::ResultsFile& out)
-      : sc_(sc), spec_(*sc.ship), d_(*m.ship), out_(out), s_(ship::body_config(spec_, d_), ship::motion_config(spec_, d_)),
+      : sc_(sc),
+        spec_(*sc.ship),
+        d_(*m.ship),
+        out_(out),
+        s_(ship::body_config(spec_, d_), ship::motion_config(spec_, d_)),
         z0_(s_.body().hull_pose().translation.z() - spec_.initial_heave) {  // the design floating position
     out_.define_history("ship", kColumns);
     std::cerr << "periship: " << sc.name << ": ship only, " << d_.triangles << " hull triangles, mass " << d_.mass
@@ -60,8 +73,17 @@ class ShipRun final : public SteppedRun {
     const ship::Pose p = s_.body().hull_pose();
     const ship::Vec3 a = angles(p.rotation);
     const double t = s_.time();
-    const std::vector<double> row{t, p.translation.x(), p.translation.y(), p.translation.z() - z0_, a.x(), a.y(), a.z(),
-                                  s_.surge_speed(), s_.body().linear_velocity().z(), s_.last_thrust(), s_.last_resistance(),
+    const std::vector<double> row{t,
+                                  p.translation.x(),
+                                  p.translation.y(),
+                                  p.translation.z() - z0_,
+                                  a.x(),
+                                  a.y(),
+                                  a.z(),
+                                  s_.surge_speed(),
+                                  s_.body().linear_velocity().z(),
+                                  s_.last_thrust(),
+                                  s_.last_resistance(),
                                   target(t)};
     out_.append_history("ship", row);
     return {};  // no ice: nothing for the energy guard

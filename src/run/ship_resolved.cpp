@@ -25,9 +25,10 @@ void ShipDerivedYaml::emit(YAML::Emitter& e, const std::string& path) const {
     return;
   }
   e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap << YAML::Key << "mass" << YAML::Value << d_.mass << YAML::Key
-    << "displacement_volume" << YAML::Value << d_.design.volume << YAML::Key << "wetted_area" << YAML::Value << d_.design.wetted_area
-    << YAML::Key << "waterplane_area" << YAML::Value << d_.design.waterplane_area << YAML::Key << "waterline_length" << YAML::Value
-    << d_.waterline_length << YAML::Key << "block_coefficient" << YAML::Value << d_.block_coefficient;
+    << "displacement_volume" << YAML::Value << d_.design.volume << YAML::Key << "wetted_area" << YAML::Value
+    << d_.design.wetted_area << YAML::Key << "waterplane_area" << YAML::Value << d_.design.waterplane_area << YAML::Key
+    << "waterline_length" << YAML::Value << d_.waterline_length << YAML::Key << "block_coefficient" << YAML::Value
+    << d_.block_coefficient;
   vec(e, "centre_of_buoyancy", d_.design.centre_of_buoyancy);
   vec(e, "centre_of_mass", d_.centre_of_mass);
   vec(e, "inertia", d_.inertia);

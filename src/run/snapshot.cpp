@@ -20,12 +20,16 @@ void write_hull_mesh(io::ResultsFile& out, const ShipAtSnapshot& ship) {
 
 }  // namespace
 
-void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const PointMotion& at, const ShipAtSnapshot* ship,
-                    double t, std::int64_t step) {
+void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const PointMotion& at, const ShipAtSnapshot* ship, double t,
+                    std::int64_t step) {
   const auto& p = solid.points;
   const std::size_t n = p.size();
   std::vector<double> ux(n), uy(n), uz(n);
-  for (std::size_t i = 0; i < n; ++i) { ux[i] = at.x[i] - p.x0[i]; uy[i] = at.y[i] - p.y0[i]; uz[i] = at.z[i] - p.z0[i]; }
+  for (std::size_t i = 0; i < n; ++i) {
+    ux[i] = at.x[i] - p.x0[i];
+    uy[i] = at.y[i] - p.y0[i];
+    uz[i] = at.z[i] - p.z0[i];
+  }
   const std::vector<double> damage = peri::damage(p, solid.bonds, solid.family);
   const io::SnapshotFields fields{at.x, at.y, at.z, ux, uy, uz, damage, at.vx, at.vy, at.vz};
   if (!ship) {

@@ -23,7 +23,7 @@ inline PointMotion motion_of(const peri::Particles& p) { return {p.x, p.y, p.z, 
 // works in, origin at the centre of mass), the pose of that frame, and the contacts of the
 // contact pass made at that pose (coupling::HullContact::contacts()).
 struct ShipAtSnapshot {
-  const ship::HullMesh* body_mesh = nullptr;  // borrowed from the ship, which outlives the run
+  const ship::HullMesh* body_mesh = nullptr;       // borrowed from the ship, which outlives the run
   ship::Vec3 centre_of_mass = ship::Vec3::Zero();  // in the hull's own frame (the case's)
   ship::Pose pose;
   std::vector<coupling::HullContactPoint> contacts;
@@ -31,8 +31,8 @@ struct ShipAtSnapshot {
 
 // The points with the given motion (e.g. a saved good state); with a ship, its hull too
 // (the mesh goes into /hull with the first such snapshot).
-void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const PointMotion& at, const ShipAtSnapshot* ship,
-                    double t, std::int64_t step);
+void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const PointMotion& at, const ShipAtSnapshot* ship, double t,
+                    std::int64_t step);
 // The points as they are now.
 inline void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const ShipAtSnapshot* ship, double t,
                            std::int64_t step) {

@@ -14,14 +14,19 @@ namespace {
 using D = Dimension;
 constexpr std::int64_t kMaxSteps = std::int64_t{1} << 40;
 
-const Names<Shape> kShapes{{"box", Shape::Box}, {"cylinder", Shape::Cylinder}, {"polygon", Shape::Polygon}, {"rubble", Shape::Rubble}};
+const Names<Shape> kShapes{
+    {"box", Shape::Box}, {"cylinder", Shape::Cylinder}, {"polygon", Shape::Polygon}, {"rubble", Shape::Rubble}};
 const Names<Failure> kFailures{{"both", Failure::Both}, {"compression_only", Failure::CompressionOnly}, {"none", Failure::None}};
 const Names<Method> kMethods{{"verlet", Method::Verlet}, {"adr", Method::Adr}};
-const Names<AnalysisKind> kAnalyses{{"none", AnalysisKind::None},           {"compression", AnalysisKind::Compression},
-                                    {"bending", AnalysisKind::Bending},     {"bar_tension", AnalysisKind::BarTension},
-                                    {"cantilever", AnalysisKind::Cantilever}, {"resistance", AnalysisKind::Resistance}};
-const Names<peri::ConditionKind> kConditions{
-    {"fixed", peri::ConditionKind::Fixed}, {"velocity", peri::ConditionKind::Velocity}, {"body_force", peri::ConditionKind::BodyForce}};
+const Names<AnalysisKind> kAnalyses{{"none", AnalysisKind::None},
+                                    {"compression", AnalysisKind::Compression},
+                                    {"bending", AnalysisKind::Bending},
+                                    {"bar_tension", AnalysisKind::BarTension},
+                                    {"cantilever", AnalysisKind::Cantilever},
+                                    {"resistance", AnalysisKind::Resistance}};
+const Names<peri::ConditionKind> kConditions{{"fixed", peri::ConditionKind::Fixed},
+                                             {"velocity", peri::ConditionKind::Velocity},
+                                             {"body_force", peri::ConditionKind::BodyForce}};
 const Names<field::SeedPattern> kPatterns{{"random", field::SeedPattern::Random}, {"lloyd", field::SeedPattern::Lloyd}};
 const Names<int> kAxes{{"x", 0}, {"y", 1}, {"z", 2}};
 
@@ -30,20 +35,25 @@ void material(KeyVisitor& io, Scene& sc) {
   io.quantity({"youngs_modulus", "E; bond-based PD fixes Poisson's ratio at 1/4, and the micromodulus is c = 18 K / (π δ⁴)"},
               m.youngs_modulus, D::Pressure, 1.8e9, Range::positive());
   io.quantity({"density", "ice density ρ_i"}, m.density, D::Density, 900.0, Range::positive());
-  io.quantity({"critical_stretch_tension", "s0t: a bond breaks for ever when its stretch exceeds it (the paper's s0b, calibrated in bending)"},
+  io.quantity({"critical_stretch_tension",
+               "s0t: a bond breaks for ever when its stretch exceeds it (the paper's s0b, calibrated in bending)"},
               m.law.s0_tension, D::Dimensionless, 0.000625, Range::positive());
   io.quantity({"critical_stretch_compression", "s0c: a bond breaks when its stretch falls below −s0c"}, m.law.s0_compression,
               D::Dimensionless, 0.003133, Range::positive());
-  io.choice({"failure", "which limits break bonds: `compression_only` (the paper's compression test) never breaks in tension; `none` is elastic"},
-            sc.failure, Failure::Both, kFailures);
+  io.choice(
+      {"failure",
+       "which limits break bonds: `compression_only` (the paper's compression test) never breaks in tension; `none` is elastic"},
+      sc.failure, Failure::Both, kFailures);
 }
 
 void discretisation(KeyVisitor& io, Scene& sc) {
   io.quantity({"horizon_factor", "m: the horizon is δ = m Δx (the calibration is at 3.015)"}, sc.family.horizon_factor,
               D::Dimensionless, 3.015, Range::between(1.0, 6.0));
-  io.flag({"partial_volume", "neighbours near the horizon's edge count with the fraction of their cell inside it"}, sc.family.partial_volume, true);
-  io.flag({"surface_correction", "the energy-method correction of bonds near free surfaces (and of the lattice sum in the interior)"},
-          sc.stiffness.surface_correction, true);
+  io.flag({"partial_volume", "neighbours near the horizon's edge count with the fraction of their cell inside it"},
+          sc.family.partial_volume, true);
+  io.flag(
+      {"surface_correction", "the energy-method correction of bonds near free surfaces (and of the lattice sum in the interior)"},
+      sc.stiffness.surface_correction, true);
 }
 
 void box_keys(KeyVisitor& io, peri::Box& b, const char* what) {
@@ -68,13 +78,14 @@ void rubble(KeyVisitor& io, field::RubbleSpec& r, double spacing) {
     ch.x_max = ch.x_min + length;
     ch.y_max = ch.y_min + width;
     if (Section* c = io.reading(); c && std::min(width, length) < 2.0 * spacing)
-      throw c->error(width < length ? "width" : "length",
-                     "the channel is " + format_quantity(std::min(width, length), D::Length) + " across, less than two lattice spacings (" +
-                         format_quantity(2.0 * spacing, D::Length) + "): it holds no floe");
+      throw c->error(width < length ? "width" : "length", "the channel is " +
+                                                              format_quantity(std::min(width, length), D::Length) +
+                                                              " across, less than two lattice spacings (" +
+                                                              format_quantity(2.0 * spacing, D::Length) + "): it holds no floe");
   });
   const double width = ch.y_max - ch.y_min, length = ch.x_max - ch.x_min;
-  io.quantity({"thickness", "ice thickness h; a whole number of spacings (Δx = h, h/2, h/3, ...)"}, r.thickness, D::Length, kRequired,
-              Range::positive());
+  io.quantity({"thickness", "ice thickness h; a whole number of spacings (Δx = h, h/2, h/3, ...)"}, r.thickness, D::Length,
+              kRequired, Range::positive());
   if (s && spacing > r.thickness * (1.0 + 1e-9))
     throw s->error("spacing", "the spacing " + format_quantity(spacing, D::Length) + " is larger than the ice thickness " +
                                   format_quantity(r.thickness, D::Length) +
@@ -82,7 +93,8 @@ void rubble(KeyVisitor& io, field::RubbleSpec& r, double spacing) {
                                   "that divides it (h, h/2, h/3, ...)");
   const double layers = r.thickness / spacing;
   if (s && (std::abs(layers - std::round(layers)) > 1e-6 || std::round(layers) < 1))
-    throw s->error("thickness", "the thickness must be a whole number of spacings (" + std::to_string(layers) + " now); change thickness or spacing");
+    throw s->error("thickness", "the thickness must be a whole number of spacings (" + std::to_string(layers) +
+                                    " now); change thickness or spacing");
   io.quantity({"concentration", "C: the share of the channel the floes' lattice columns cover (met exactly on the lattice)"},
               r.concentration, D::Dimensionless, kRequired, {0.0, 1.0, false, true});
   io.quantity({"mean_floe_area", "A: the number of floes is round(C L W / A); at least 4 Δx², at most C x length x width"},
@@ -90,15 +102,18 @@ void rubble(KeyVisitor& io, field::RubbleSpec& r, double spacing) {
   const double column = spacing * spacing;  // the top-view area of one point
   // The generator (field/rubble_field.cpp) needs 4 columns a floe; said here with the numbers.
   if (s && r.mean_floe_area < 4.0 * column * (1.0 - 1e-9))
-    throw s->error("mean_floe_area", "a mean floe of " + format_quantity(r.mean_floe_area, D::Area) + " holds fewer than 4 lattice columns (" +
+    throw s->error("mean_floe_area", "a mean floe of " + format_quantity(r.mean_floe_area, D::Area) +
+                                         " holds fewer than 4 lattice columns (" +
                                          "one point covers spacing^2 = " + format_quantity(column, D::Area) +
                                          "); accepted: at least 4 spacing^2 = " + format_quantity(4.0 * column, D::Area) +
                                          ", or refine the spacing");
   if (s && r.concentration * width * length < r.mean_floe_area * (1.0 - 1e-9))
-    throw s->error("mean_floe_area", "the ice area C x length x width = " + format_quantity(r.concentration * width * length, D::Area) +
-                                         " is smaller than one mean floe; enlarge the channel or make the floes smaller");
-  io.quantity({"min_floe_area", "no floe smaller than this (0 or from Δx² to 0.9 A): small floes are removed and the field drawn "
-                                "again until the mean is within 2 % of A"},
+    throw s->error("mean_floe_area",
+                   "the ice area C x length x width = " + format_quantity(r.concentration * width * length, D::Area) +
+                       " is smaller than one mean floe; enlarge the channel or make the floes smaller");
+  io.quantity({"min_floe_area",
+               "no floe smaller than this (0 or from Δx² to 0.9 A): small floes are removed and the field drawn "
+               "again until the mean is within 2 % of A"},
               r.min_floe_area, D::Area, 0.0, Range::non_negative());
   if (s && r.min_floe_area > 0.0 && r.min_floe_area < column * (1.0 - 1e-9))
     throw s->error("min_floe_area", "a minimum floe of " + format_quantity(r.min_floe_area, D::Area) +
@@ -120,11 +135,12 @@ void rubble(KeyVisitor& io, field::RubbleSpec& r, double spacing) {
 void body(KeyVisitor& io, BodySpec& b) {
   Section* s = io.reading();
   io.text({"name", "for messages and the rubble summary", "empty"}, b.name, "");
-  io.choice({"shape", "a box, a cylinder along z, a prism extruded along z, or a field of Voronoi floes in a channel"}, b.shape, Shape::Box, kShapes);
+  io.choice({"shape", "a box, a cylinder along z, a prism extruded along z, or a field of Voronoi floes in a channel"}, b.shape,
+            Shape::Box, kShapes);
   // At least 1 um: below it the ice is no longer a continuum, and with lengths within
   // kMaxCaseLength two points stay distinct after round-off.
-  io.quantity({"spacing", "Δx: the cubic lattice's spacing; points sit at the centres of the lattice cells"}, b.spacing, D::Length,
-              kRequired, Range::between(1e-6, kMaxCaseLength));
+  io.quantity({"spacing", "Δx: the cubic lattice's spacing; points sit at the centres of the lattice cells"}, b.spacing,
+              D::Length, kRequired, Range::between(1e-6, kMaxCaseLength));
   io.when(b.shape == Shape::Box, "shape: box", [&] {
     box_keys(io, b.box, "box");
     for (int d = 0; d < 3; ++d)
@@ -142,13 +158,15 @@ void body(KeyVisitor& io, BodySpec& b) {
     if (s && c.z_max - c.z_min < b.spacing * (1 - 1e-9))
       throw s->error("spacing", "the cylinder is shorter than one lattice spacing; make spacing smaller or length larger");
     if (s && 2.0 * c.radius < b.spacing * (1 - 1e-9))
-      throw s->error("spacing", "the cylinder's diameter is smaller than one lattice spacing; make spacing smaller or radius larger");
+      throw s->error("spacing",
+                     "the cylinder's diameter is smaller than one lattice spacing; make spacing smaller or radius larger");
   });
   io.when(b.shape == Shape::Polygon, "shape: polygon", [&] {
     auto& p = b.polygon;
     std::vector<double> xs, ys;
     for (const auto& v : p.vertices) xs.push_back(v[0]), ys.push_back(v[1]);
-    io.list({"vertices_x", "the polygon's corners, x; at least 3, and it must enclose at least one point's area (Δx²)"}, xs, D::Length);
+    io.list({"vertices_x", "the polygon's corners, x; at least 3, and it must enclose at least one point's area (Δx²)"}, xs,
+            D::Length);
     io.list({"vertices_y", "the polygon's corners, y; as many as vertices_x"}, ys, D::Length);
     if (s && (xs.size() < 3 || xs.size() != ys.size()))
       throw s->error("vertices_x", "a polygon needs vertices_x and vertices_y of equal length >= 3");
@@ -165,12 +183,14 @@ void body(KeyVisitor& io, BodySpec& b) {
     double area2 = 0.0;  // twice the signed area (shoelace)
     for (std::size_t i = 0, j = xs.size() - 1; i < xs.size(); j = i++) area2 += xs[j] * ys[i] - xs[i] * ys[j];
     if (!(std::abs(area2) / 2 >= b.spacing * b.spacing))
-      throw s->error("vertices_x", "the polygon encloses " + format_quantity(std::abs(area2) / 2, D::Area) +
-                                       ", less than one point's area (spacing^2); are the vertices collinear or in the wrong unit?");
+      throw s->error("vertices_x",
+                     "the polygon encloses " + format_quantity(std::abs(area2) / 2, D::Area) +
+                         ", less than one point's area (spacing^2); are the vertices collinear or in the wrong unit?");
   });
   io.when(b.shape == Shape::Rubble, "shape: rubble", [&] { rubble(io, b.rubble, b.spacing); });
   if (s)
-    for (const char* key : {"spacing", "shape", "channel", "thickness", "concentration", "mean_floe_area", "min_floe_area", "contact_radius"})
+    for (const char* key :
+         {"spacing", "shape", "channel", "thickness", "concentration", "mean_floe_area", "min_floe_area", "contact_radius"})
       b.key_origins[key] = origin_of(*s, key);
   io.derived();
 }
@@ -182,9 +202,10 @@ void water(KeyVisitor& io, forces::WaterSpec& w) {
   io.quantity({"level", "the waterline plane z = level"}, w.level, D::Length, 0.0);
   io.quantity({"density", "ρ_w"}, w.density, D::Density, 1025.0, Range::positive());
   io.quantity({"gravity_acceleration", "g, along −z"}, w.gravity_accel, D::Acceleration, 9.81, Range::positive());
-  io.vector3({"current", "the water's velocity; the drag acts on the velocity relative to it"}, w.current, D::Velocity, Vec3{0, 0, 0});
-  io.quantity({"form_drag_coefficient", "C_d of the form drag ½ ρ_w C_d A |u| u per axis"}, w.form_drag_coefficient, D::Dimensionless,
-              1.0, Range::non_negative());
+  io.vector3({"current", "the water's velocity; the drag acts on the velocity relative to it"}, w.current, D::Velocity,
+             Vec3{0, 0, 0});
+  io.quantity({"form_drag_coefficient", "C_d of the form drag ½ ρ_w C_d A |u| u per axis"}, w.form_drag_coefficient,
+              D::Dimensionless, 1.0, Range::non_negative());
   io.quantity({"skin_drag_velocity", "k_s of the linear skin drag ρ_w k_s A u on the wet lower face"}, w.skin_drag_velocity,
               D::Velocity, 5.5e-3, Range::non_negative());
 }
@@ -193,27 +214,33 @@ void contact(KeyVisitor& io, Scene& sc) {
   auto& ct = sc.contact;
   const bool many = sc.bodies.size() > 1 ||
                     std::any_of(sc.bodies.begin(), sc.bodies.end(), [](const BodySpec& b) { return b.shape == Shape::Rubble; });
-  io.flag({"ice_ice", "short-range repulsion between points that share no intact bond (two floes, or the pieces of one); needs "
-                      "`solver.method: verlet`",
+  io.flag({"ice_ice",
+           "short-range repulsion between points that share no intact bond (two floes, or the pieces of one); needs "
+           "`solver.method: verlet`",
            "`true` with more than one body or a rubble field, else `false`"},
           ct.ice_ice, many);
   io.quantity({"ice_distance_factor", "contact distance d = factor x the pair's mean spacing"}, ct.ice.distance_factor,
               D::Dimensionless, 0.9, {0.0, 2.0, false, true});
-  io.quantity({"ice_stiffness_factor", "c_sh = factor x c (the paper's eq 23)"}, ct.ice.stiffness_factor, D::Dimensionless, 5.0, Range::positive());
+  io.quantity({"ice_stiffness_factor", "c_sh = factor x c (the paper's eq 23)"}, ct.ice.stiffness_factor, D::Dimensionless, 5.0,
+              Range::positive());
   const double room = 1.0 - sc.material.law.s0_compression - ct.ice.distance_factor;
-  io.quantity({"ice_skin_factor", "the pair list is rebuilt when a point has moved half the skin (skin = factor x Δx); below "
-                                  "1 − s0c − `ice_distance_factor`, or a pair whose bond breaks could be missed",
+  io.quantity({"ice_skin_factor",
+               "the pair list is rebuilt when a point has moved half the skin (skin = factor x Δx); below "
+               "1 − s0c − `ice_distance_factor`, or a pair whose bond breaks could be missed",
                "min(0.09, 0.95 (1 − s0c − `ice_distance_factor`))"},
               ct.ice.skin_factor, D::Dimensionless, std::min(0.09, 0.95 * room), Range::positive());
-  io.quantity({"ice_friction", "Coulomb friction coefficient between ice points"}, ct.ice.friction, D::Dimensionless, 0.0, Range::non_negative());
-  io.quantity({"hull_stiffness_factor", "ship-ice contact stiffness c_sh = factor x c"}, ct.hull.stiffness_factor, D::Dimensionless,
-              5.0, Range::positive());
+  io.quantity({"ice_friction", "Coulomb friction coefficient between ice points"}, ct.ice.friction, D::Dimensionless, 0.0,
+              Range::non_negative());
+  io.quantity({"hull_stiffness_factor", "ship-ice contact stiffness c_sh = factor x c"}, ct.hull.stiffness_factor,
+              D::Dimensionless, 5.0, Range::positive());
   io.quantity({"hull_radius_factor", "ship-ice contact radius r_sh = factor x Δx (of the finest body)"}, ct.hull.radius_factor,
               D::Dimensionless, 0.5, Range::positive());
-  io.quantity({"hull_friction", "Coulomb friction on the hull (the paper has none)"}, ct.hull.friction, D::Dimensionless, 0.0, Range::non_negative());
+  io.quantity({"hull_friction", "Coulomb friction on the hull (the paper has none)"}, ct.hull.friction, D::Dimensionless, 0.0,
+              Range::non_negative());
   io.quantity({"hull_damping_ratio", "normal damping of the hull contact, a fraction of critical"}, ct.hull.damping_ratio,
               D::Dimensionless, 0.0, Range::non_negative());
-  io.quantity({"load_threshold", "`ice_load_events` in `summary.json` counts the up-crossings of the ice load through it", "0: half the peak"},
+  io.quantity({"load_threshold", "`ice_load_events` in `summary.json` counts the up-crossings of the ice load through it",
+               "0: half the peak"},
               ct.load_threshold, D::Force, 0.0, Range::non_negative());
   Section* s = io.reading();
   if (!s) return;
@@ -255,7 +282,8 @@ void condition(KeyVisitor& io, ConditionSpec& c, const std::vector<RegionSpec>& 
   io.choice({"kind", "held in place; moved at a prescribed velocity (the paper's indenter); or loaded by a body force"}, c.kind,
             peri::ConditionKind::Fixed, kConditions);
   std::string axes = letters(c.components);
-  io.text({"components", "letters of `xyz`: the axes the condition acts on; `z` alone makes the rollers of three-point bending"}, axes, "xyz");
+  io.text({"components", "letters of `xyz`: the axes the condition acts on; `z` alone makes the rollers of three-point bending"},
+          axes, "xyz");
   if (s) {
     c.components = {false, false, false};
     for (const char ch : axes) {
@@ -263,11 +291,13 @@ void condition(KeyVisitor& io, ConditionSpec& c, const std::vector<RegionSpec>& 
       c.components[ch - 'x'] = true;
     }
   }
-  io.quantity({"ramp_time", "a smooth half-cosine start of the velocity or force over this time (0: a step); positions follow the "
-                            "ramp's integral exactly"},
+  io.quantity({"ramp_time",
+               "a smooth half-cosine start of the velocity or force over this time (0: a step); positions follow the "
+               "ramp's integral exactly"},
               c.ramp_time, D::Time, 0.0, Range::non_negative());
-  io.when(c.kind == peri::ConditionKind::Velocity, "kind: velocity",
-          [&] { io.vector3({"velocity", "the prescribed velocity"}, c.velocity, D::Velocity, std::nullopt); });
+  io.when(c.kind == peri::ConditionKind::Velocity, "kind: velocity", [&] {
+    io.vector3({"velocity", "the prescribed velocity"}, c.velocity, D::Velocity, std::nullopt);
+  });
   io.when(c.kind == peri::ConditionKind::BodyForce, "kind: body_force", [&] {
     io.vector3({"force", "a total force spread over the region's volume"}, c.force, D::Force, Vec3{0, 0, 0});
     io.vector3({"force_density", "added to `force` / volume"}, c.force_density, D::ForceDensity, Vec3{0, 0, 0});
@@ -276,26 +306,33 @@ void condition(KeyVisitor& io, ConditionSpec& c, const std::vector<RegionSpec>& 
 
 void solver(KeyVisitor& io, Scene& sc) {
   auto& sv = sc.solver;
-  io.choice({"method", "explicit dynamics, or a static solution by adaptive dynamic relaxation (no water, no ice-ice contact, no "
-                       "ship with ice; bonds do not break)"},
+  io.choice({"method",
+             "explicit dynamics, or a static solution by adaptive dynamic relaxation (no water, no ice-ice contact, no "
+             "ship with ice; bonds do not break)"},
             sv.method, Method::Verlet, kMethods);
-  io.quantity({"safety_factor", "the time step is this times the stable step (which budgets the contact springs a point can hold)"},
-              sv.safety_factor, D::Dimensionless, 0.8, {0.0, 1.0, false, true});
+  io.quantity(
+      {"safety_factor", "the time step is this times the stable step (which budgets the contact springs a point can hold)"},
+      sv.safety_factor, D::Dimensionless, 0.8, {0.0, 1.0, false, true});
   io.quantity({"energy_growth_limit", "the run guard's energy check (exit 3); 0 turns it off"}, sv.energy_growth_limit,
               D::Dimensionless, 0.5, Range::non_negative());
-  io.quantity({"time_step", "a fixed time step instead; a ship alone steps at 10 ms unless it is given", "0: automatic"}, sv.time_step,
-              D::Time, 0.0, Range::non_negative());
-  io.quantity({"end_time", "simulated time; at least one time step and at most 2⁴⁰ steps"}, sv.end_time, D::Time, 0.0, Range::non_negative());
-  io.integer({"steps", "the number of steps instead; a Verlet run needs `end_time` or `steps`, not both"}, sv.max_steps, 0, 0, kMaxSteps);
-  io.quantity({"stop_after_drop", "end a `compression` or `bending` run once bonds have broken and the load has fallen below this "
-                                  "fraction of its peak",
+  io.quantity({"time_step", "a fixed time step instead; a ship alone steps at 10 ms unless it is given", "0: automatic"},
+              sv.time_step, D::Time, 0.0, Range::non_negative());
+  io.quantity({"end_time", "simulated time; at least one time step and at most 2⁴⁰ steps"}, sv.end_time, D::Time, 0.0,
+              Range::non_negative());
+  io.integer({"steps", "the number of steps instead; a Verlet run needs `end_time` or `steps`, not both"}, sv.max_steps, 0, 0,
+             kMaxSteps);
+  io.quantity({"stop_after_drop",
+               "end a `compression` or `bending` run once bonds have broken and the load has fallen below this "
+               "fraction of its peak",
                "0: never"},
               sv.stop_after_drop, D::Dimensionless, 0.0, Range::between(0.0, 1.0));
   io.integer({"adr_max_iterations", "ADR: the most iterations"}, sv.adr_max_iterations, 200000, 1, kMaxSteps);
-  io.quantity({"adr_tolerance", "ADR: the residual to reach, relative"}, sv.adr_tolerance, D::Dimensionless, 1e-6, Range::positive());
+  io.quantity({"adr_tolerance", "ADR: the residual to reach, relative"}, sv.adr_tolerance, D::Dimensionless, 1e-6,
+              Range::positive());
   Section* s = io.reading();
   if (!s) return;
-  if (sv.method == Method::Verlet && sv.end_time == 0.0 && sv.max_steps == 0) throw s->error("end_time", "a verlet run needs end_time or steps");
+  if (sv.method == Method::Verlet && sv.end_time == 0.0 && sv.max_steps == 0)
+    throw s->error("end_time", "a verlet run needs end_time or steps");
   // Both given: steps would win silently, and the run would not end when the user thinks.
   if (sv.end_time > 0.0 && sv.max_steps > 0)
     throw s->error("steps", "give end_time or steps, not both (end_time " + format_quantity(sv.end_time, D::Time) + ", steps " +
@@ -305,8 +342,10 @@ void solver(KeyVisitor& io, Scene& sc) {
 
 // An approximation, so off unless the case asks: `sleeping:` with keys, or `enabled: true`.
 void sleeping(KeyVisitor& io, approx::SleepOptions& o) {
-  io.flag({"enabled", "`false` switches the approximation off and keeps its keys", "`true` when the section is there"}, o.enabled, true);
-  io.quantity({"activation_distance", "from the hull's footprint at the ice's height"}, o.activation_distance, D::Length, 2.0, Range::positive());
+  io.flag({"enabled", "`false` switches the approximation off and keeps its keys", "`true` when the section is there"}, o.enabled,
+          true);
+  io.quantity({"activation_distance", "from the hull's footprint at the ice's height"}, o.activation_distance, D::Length, 2.0,
+              Range::positive());
   io.integer({"check_every", "steps between decisions; a sleeping piece takes one rigid step of this many time steps at each"},
              o.check_every, 50, 1, 1000000);
   io.integer({"quiet_checks", "decisions in a row untouched and far before a piece sleeps"}, o.quiet_checks, 3, 1, 1000000);
@@ -317,15 +356,17 @@ void output(KeyVisitor& io, Scene& sc) {
   auto& o = sc.output;
   io.integer({"history_every", "steps between history rows (the coupled run's `/history/ice_load` has a row every step)"},
              o.history_every, 10, 1, kMaxSteps);
-  io.integer({"snapshots", "point snapshots over the run, the first at step 0 and the last at the end included, the rest at the "
-                           "steps nearest to even spacing (so 1 gives 2); 0: none. An ADR run writes one, at the end"},
+  io.integer({"snapshots",
+              "point snapshots over the run, the first at step 0 and the last at the end included, the rest at the "
+              "steps nearest to even spacing (so 1 gives 2); 0: none. An ADR run writes one, at the end"},
              o.snapshots, 5, 0, 100000);
   io.quantity({"checkpoint_interval", "wall-clock time between checkpoints; 0: none. Verlet and coupled runs only"},
               o.checkpoint_interval, D::Time, 300.0, Range::non_negative());
   // Part of the run's identity, as checkpoint_interval is: --resume takes the same options.
   // Written only when set, so that the checkpoints of runs that did not set it still resume.
-  const Key every{"checkpoint_every", "a checkpoint at every multiple of this many steps; with `checkpoint_interval` also set, "
-                                      "either one triggers. Refused for an ADR run and a ship alone",
+  const Key every{"checkpoint_every",
+                  "a checkpoint at every multiple of this many steps; with `checkpoint_interval` also set, "
+                  "either one triggers. Refused for an ADR run and a ship alone",
                   "0: none"};
   if (io.given(every, o.checkpoint_every > 0)) io.integer(every, o.checkpoint_every, 0, 0, kMaxSteps);
   if (Section* s = io.reading(); s && o.checkpoint_every > 0 && sc.solver.method == Method::Adr)
@@ -354,13 +395,17 @@ void analysis(KeyVisitor& io, Scene& sc) {
     // The load is the reaction of a held or driven region; a free region measures nothing.
     if (std::none_of(sc.conditions.begin(), sc.conditions.end(),
                      [&](const ConditionSpec& c) { return c.region == an.region && c.kind != peri::ConditionKind::BodyForce; }))
-      throw s->error("region", "region '" + an.region + "' carries no fixed or velocity condition, so it has no reaction to measure; "
-                               "name the loaded region (the indenter or the support)");
+      throw s->error("region", "region '" + an.region +
+                                   "' carries no fixed or velocity condition, so it has no reaction to measure; "
+                                   "name the loaded region (the indenter or the support)");
   });
-  io.when(region || line, "kind: compression, bending, bar_tension or cantilever", [&] { io.choice({"axis", "the load axis"}, an.axis, 2, kAxes); });
+  io.when(region || line, "kind: compression, bending, bar_tension or cantilever", [&] {
+    io.choice({"axis", "the load axis"}, an.axis, 2, kAxes);
+  });
   io.when(k == K::Compression || line, "kind: compression, bar_tension or cantilever", [&] {
-    io.quantity({"area", "compression: the loaded cross-section (strength F_max / area, the paper's eq 10); bar_tension: the "
-                         "cross-section; cantilever: accepted and not used",
+    io.quantity({"area",
+                 "compression: the loaded cross-section (strength F_max / area, the paper's eq 10); bar_tension: the "
+                 "cross-section; cantilever: accepted and not used",
                  "required; 0 for cantilever"},
                 an.area, D::Area, k == K::Compression ? kRequired : std::optional<double>(0.0),
                 k == K::Compression ? Range::positive() : Range::non_negative());
@@ -369,8 +414,9 @@ void analysis(KeyVisitor& io, Scene& sc) {
   io.when(k == K::Compression, "kind: compression", [&] {
     io.quantity({"gauge_length", "specimen length for the strain"}, an.gauge_length, D::Length, kRequired, Range::positive());
   });
-  io.when(k == K::Bending, "kind: bending",
-          [&] { io.quantity({"span", "L of the bending strength 3 F L / (2 b h²) (eq 11)"}, an.span, D::Length, kRequired, Range::positive()); });
+  io.when(k == K::Bending, "kind: bending", [&] {
+    io.quantity({"span", "L of the bending strength 3 F L / (2 b h²) (eq 11)"}, an.span, D::Length, kRequired, Range::positive());
+  });
   io.when(k == K::Bending || k == K::Cantilever, "kind: bending or cantilever", [&] {
     io.quantity({"width", "b: the beam's width"}, an.width, D::Length, kRequired, Range::positive());
     io.quantity({"height", "h: the beam's height"}, an.height, D::Length, kRequired, Range::positive());
@@ -383,18 +429,22 @@ void analysis(KeyVisitor& io, Scene& sc) {
     io.quantity({"exclude_ends", "length left out at each end; it must leave part of the line"}, an.exclude_ends, D::Length, 0.0,
                 Range::non_negative());
     if (!s) return;
-    const double length = std::hypot(an.line_end[0] - an.line_start[0], an.line_end[1] - an.line_start[1], an.line_end[2] - an.line_start[2]);
+    const double length = std::hypot(an.line_end[0] - an.line_start[0], an.line_end[1] - an.line_start[1],
+                                     an.line_end[2] - an.line_start[2]);
     if (!(length > 0.0)) throw s->error("line_end", "line_end must differ from line_start (the centre line has no length)");
     if (!(2.0 * an.exclude_ends < length))
       throw s->error("exclude_ends", "leaving out " + format_quantity(an.exclude_ends, D::Length) + " at each end of a " +
-                                         format_quantity(length, D::Length) + " centre line leaves nothing to compare; "
+                                         format_quantity(length, D::Length) +
+                                         " centre line leaves nothing to compare; "
                                          "accepted: exclude_ends < half the line");
   });
-  io.when(k == K::Cantilever, "kind: cantilever",
-          [&] { io.choice({"deflection_axis", "direction of the load and the deflection"}, an.deflection_axis, 2, kAxes); });
+  io.when(k == K::Cantilever, "kind: cantilever", [&] {
+    io.choice({"deflection_axis", "direction of the load and the deflection"}, an.deflection_axis, 2, kAxes);
+  });
   io.when(k == K::Resistance, "kind: resistance (a ship among ice)", [&] {
-    io.quantity({"from_x", "the measuring window: the steps whose end finds the hull frame's origin at world x in [from_x, to_x)"},
-                an.from_x, D::Length, kRequired);
+    io.quantity(
+        {"from_x", "the measuring window: the steps whose end finds the hull frame's origin at world x in [from_x, to_x)"},
+        an.from_x, D::Length, kRequired);
     io.quantity({"to_x", "its end, beyond from_x"}, an.to_x, D::Length, kRequired);
     if (s && !(an.to_x > an.from_x)) throw s->error("to_x", "the measuring window needs to_x > from_x");
   });
@@ -408,11 +458,13 @@ void visit_case(KeyVisitor& io, Scene& sc) {
   if (std::string text; io.given(description, false)) io.text(description, text, "");
   io.section({"material", "the ice"}, [&] { material(io, sc); });
   io.section({"discretisation", "the lattice and the horizon"}, [&] { discretisation(io, sc); });
-  io.sections<BodySpec>({"bodies", "bodies of lattice points (a `rubble` entry is a field of floes, one body each); bonds never join "
-                                   "two bodies, and bodies must not overlap",
+  io.sections<BodySpec>({"bodies",
+                         "bodies of lattice points (a `rubble` entry is a field of floes, one body each); bonds never join "
+                         "two bodies, and bodies must not overlap",
                          "a case needs at least one body or a ship"},
                         sc.bodies, [&](BodySpec& b) { body(io, b); });
-  const Key water_key{"water", "gravity, buoyancy and drag on every ice point; needs `solver.method: verlet`", "no section: no water"};
+  const Key water_key{"water", "gravity, buoyancy and drag on every ice point; needs `solver.method: verlet`",
+                      "no section: no water"};
   if (io.given(water_key, sc.water.has_value())) {
     if (!sc.water) sc.water.emplace();
     io.section(water_key, [&] { water(io, *sc.water); });
@@ -420,8 +472,9 @@ void visit_case(KeyVisitor& io, Scene& sc) {
   io.section({"contact", "ice-ice and ship-ice contact"}, [&] { contact(io, sc); });
   io.sections<RegionSpec>({"regions", "named boxes of points; every region must hold at least one point"}, sc.regions,
                           [&](RegionSpec& r) { region(io, r, sc.regions); });
-  io.sections<ConditionSpec>({"conditions", "what acts on a region's points; no point may have its motion prescribed on one axis by "
-                                            "two conditions (`fixed` and `velocity` count)"},
+  io.sections<ConditionSpec>({"conditions",
+                              "what acts on a region's points; no point may have its motion prescribed on one axis by "
+                              "two conditions (`fixed` and `velocity` count)"},
                              sc.conditions, [&](ConditionSpec& c) { condition(io, c, sc.regions); });
   io.section({"solver", "the time integration"}, [&] { solver(io, sc); });
   const Key sleeping_key{"sleeping", "rigid sleeping floes away from the hull, an approximation; needs a ship and ice",

@@ -37,11 +37,14 @@ class Reference : public KeyVisitor {
     row(k, unit_of(dim), def ? number_text(*def, dim) : "required", range_text(range, dim));
   }
   void integer(const Key& k, std::int64_t&, std::int64_t def, std::int64_t min, std::int64_t max) override {
-    row(k, "whole", std::to_string(def), max == std::numeric_limits<std::int64_t>::max() ? ">= " + std::to_string(min)
+    row(k, "whole", std::to_string(def),
+        max == std::numeric_limits<std::int64_t>::max() ? ">= " + std::to_string(min)
                                                         : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   }
   void flag(const Key& k, bool&, bool def) override { row(k, "flag", code(def ? "true" : "false"), ""); }
-  void text(const Key& k, std::string&, const std::string& def) override { row(k, "text", def.empty() ? "empty" : code(def), ""); }
+  void text(const Key& k, std::string&, const std::string& def) override {
+    row(k, "text", def.empty() ? "empty" : code(def), "");
+  }
   void choice(const Key& k, std::string&, const std::string& def, const std::vector<std::string>& names) override {
     std::string allowed;
     for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + code(n);
@@ -73,8 +76,8 @@ class Reference : public KeyVisitor {
     meaning += k.help;
     std::string escaped;
     for (const char ch : meaning) escaped += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    tables[open_.back()].rows.push_back("| " + code(k.name) + " | " + unit + " | " + (k.default_text ? k.default_text : def) + " | " +
-                                        (k.range_text ? k.range_text : range) + " | " + escaped + " |");
+    tables[open_.back()].rows.push_back("| " + code(k.name) + " | " + unit + " | " + (k.default_text ? k.default_text : def) +
+                                        " | " + (k.range_text ? k.range_text : range) + " | " + escaped + " |");
     paths.push_back(prefix() + k.name);
   }
   void nest(const Key& k, const char* unit, const char* suffix, const std::function<void()>& keys) {

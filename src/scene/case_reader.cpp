@@ -128,8 +128,7 @@ DocumentCount count_documents(const std::string& yaml) {
   std::istringstream in(yaml);
   YAML::Parser parser(in);
   DocumentCounter counter;
-  while (!counter.stuck() && parser.HandleNextDocument(counter)) {
-  }
+  while (!counter.stuck() && parser.HandleNextDocument(counter)) {}
   return counter.count;
 }
 
@@ -147,8 +146,7 @@ std::string expected_quantity(Dimension dim) {
   if (dim == Dimension::Dimensionless) return "a number";
   const std::string_view name = dimension_name(dim);
   const bool vowel = std::string_view("aeiou").find(name.front()) != std::string_view::npos;
-  return std::string(vowel ? "an " : "a ") + std::string(name) + " (accepted units: " +
-         accepted_units(dim) + ")";
+  return std::string(vowel ? "an " : "a ") + std::string(name) + " (accepted units: " + accepted_units(dim) + ")";
 }
 
 // "a sequence of 3 lengths, such as [0, 0, 1]" (size 3), "a sequence of numbers, such as [1, 2]".
@@ -158,9 +156,7 @@ std::string expected_sequence(Dimension dim, std::size_t size) {
 }
 
 // Bounds are printed in SI with the unit, except 0, which needs none.
-std::string bound(double v, Dimension dim) {
-  return v == 0 ? "0" : format_quantity(v, dim);
-}
+std::string bound(double v, Dimension dim) { return v == 0 ? "0" : format_quantity(v, dim); }
 
 }  // namespace
 
@@ -169,8 +165,8 @@ std::string range_text(const Range& r, Dimension dim) {
   const bool has_max = r.max != std::numeric_limits<double>::infinity();
   if (!has_min && !has_max) return "";
   if (has_min && has_max)
-    return std::string("in ") + (r.min_inclusive ? "[" : "(") + bound(r.min, dim) + ", " +
-           bound(r.max, dim) + (r.max_inclusive ? "]" : ")");
+    return std::string("in ") + (r.min_inclusive ? "[" : "(") + bound(r.min, dim) + ", " + bound(r.max, dim) +
+           (r.max_inclusive ? "]" : ")");
   if (has_min) return (r.min_inclusive ? ">= " : "> ") + bound(r.min, dim);
   return (r.max_inclusive ? "<= " : "< ") + bound(r.max, dim);
 }
@@ -221,8 +217,7 @@ std::vector<Step> parse_override_path(const std::string& path) {
     if (step.name.empty()) fail_override(path, malformed + "empty key name in the path");
     while (i < path.size() && path[i] == '[') {
       const auto close = path.find(']', i);
-      const std::string digits =
-          close == std::string::npos ? "" : trim(path.substr(i + 1, close - i - 1));
+      const std::string digits = close == std::string::npos ? "" : trim(path.substr(i + 1, close - i - 1));
       const auto index = all_digits(digits) ? parse_int(digits) : std::nullopt;
       if (!index) fail_override(path, malformed + "an index must be a whole number in brackets, such as [0]");
       step.indices.push_back(static_cast<std::size_t>(*index));
@@ -264,13 +259,12 @@ Section Section::load_string(const std::string& yaml, const std::string& pseudo_
                                 : std::string("the end of the file")) +
                            " cannot start a value here");
     if (count.documents > 1)
-      throw InputError(pseudo_file_name, count.second.line + 1, "",
-                       "holds " + std::to_string(count.documents) +
-                           " YAML documents (separated by '---'); a case file holds one");
+      throw InputError(
+          pseudo_file_name, count.second.line + 1, "",
+          "holds " + std::to_string(count.documents) + " YAML documents (separated by '---'); a case file holds one");
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw InputError(pseudo_file_name, e.mark.is_null() ? 0 : e.mark.line + 1, "",
-                     "YAML syntax error: " + e.msg);
+    throw InputError(pseudo_file_name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }
   if (root.IsNull()) throw InputError(pseudo_file_name, 0, "", "the case file is empty");
   if (!root.IsMap())
@@ -286,8 +280,7 @@ Section Section::load_string(const std::string& yaml, const std::string& pseudo_
 Section Section::load_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(name, 0, "", "cannot read case file: it is a directory");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(name, 0, "", "cannot read case file: it is a directory");
   // A device or a pipe (/dev/zero) would be read for ever; a case file is a few kB of text.
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw InputError(name, 0, "", "cannot read case file: it is not a regular file");
@@ -296,9 +289,7 @@ Section Section::load_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int err = errno;
-    throw InputError(name, 0, "",
-                     std::string("cannot open case file: ") +
-                         (err != 0 ? std::strerror(err) : "unknown error"));
+    throw InputError(name, 0, "", std::string("cannot open case file: ") + (err != 0 ? std::strerror(err) : "unknown error"));
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -310,9 +301,7 @@ const std::string& Section::file() const { return doc_->file; }
 
 // ---- lookup and errors -------------------------------------------------------------------
 
-std::string Section::key_path(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
+std::string Section::key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 bool Section::find(const std::string& key, Entry& out) const {
   if (!node_.IsMap()) return false;
@@ -335,17 +324,14 @@ bool Section::lookup(const std::string& key, Entry& out) const {
   return find(key, out);
 }
 
-InputError Section::error_at(const std::string& full_key, int line,
-                             const std::string& message) const {
+InputError Section::error_at(const std::string& full_key, int line, const std::string& message) const {
   // A value that came from --set (or sits in a mapping --set created) has no file line;
   // name the assignment instead. The longest matching override path is the most specific.
   const std::string* origin = nullptr;
   std::size_t origin_length = 0;
   for (const auto& [path, assignment] : doc_->overrides) {
-    const bool covers =
-        full_key.compare(0, path.size(), path) == 0 &&
-        (full_key.size() == path.size() || full_key[path.size()] == '.' ||
-         full_key[path.size()] == '[');
+    const bool covers = full_key.compare(0, path.size(), path) == 0 &&
+                        (full_key.size() == path.size() || full_key[path.size()] == '.' || full_key[path.size()] == '[');
     if (covers && (origin == nullptr || path.size() > origin_length)) {
       origin = &assignment;
       origin_length = path.size();
@@ -367,13 +353,10 @@ bool Section::has(const std::string& key) const {
 
 // ---- quantities --------------------------------------------------------------------------
 
-double Section::to_quantity(const YAML::Node& value, const std::string& full_key, int line,
-                            Dimension dim, const Range& range) const {
-  if (value.IsNull())
-    throw error_at(full_key, line, "has no value; expected " + expected_quantity(dim));
-  if (!value.IsScalar())
-    throw error_at(full_key, line,
-                   "expected " + expected_quantity(dim) + ", got " + describe(value));
+double Section::to_quantity(const YAML::Node& value, const std::string& full_key, int line, Dimension dim,
+                            const Range& range) const {
+  if (value.IsNull()) throw error_at(full_key, line, "has no value; expected " + expected_quantity(dim));
+  if (!value.IsScalar()) throw error_at(full_key, line, "expected " + expected_quantity(dim) + ", got " + describe(value));
   const std::string& text = value.Scalar();
   double v = 0;
   try {
@@ -385,22 +368,19 @@ double Section::to_quantity(const YAML::Node& value, const std::string& full_key
   // any ice field, and near enough that a lattice spacing of 1 um stays far above the round-off
   // of a coordinate (1e6 m x 2.2e-16 = 2e-10 m), so no two points can fall on one position.
   if (dim == Dimension::Length && !(std::abs(v) <= kMaxCaseLength))
-    throw error_at(full_key, line, "a length beyond 1000 km (got " + format_quantity(v, dim) +
-                                       "); accepted: lengths within +-1000 km (+-1e6 m)");
+    throw error_at(full_key, line,
+                   "a length beyond 1000 km (got " + format_quantity(v, dim) + "); accepted: lengths within +-1000 km (+-1e6 m)");
   if (!range.contains(v)) {
     // Show the SI value the bounds are in; also the user's text when it used another unit.
     const std::string si = format_quantity(v, dim);
     const std::string written = trim(text);
     const bool same = written == si || parse_number(written).has_value();
-    throw error_at(full_key, line,
-                   "must be " + range_text(range, dim) + " (got " +
-                       (same ? si : written + " = " + si) + ")");
+    throw error_at(full_key, line, "must be " + range_text(range, dim) + " (got " + (same ? si : written + " = " + si) + ")");
   }
   return v;
 }
 
-double Section::quantity(const std::string& key, Dimension dim, double default_value,
-                         Range range) {
+double Section::quantity(const std::string& key, Dimension dim, double default_value, Range range) {
   Entry e;
   if (!lookup(key, e)) return default_value;
   return to_quantity(e.value, key_path(key), e.line, dim, range);
@@ -411,8 +391,8 @@ double Section::required_quantity(const std::string& key, Dimension dim, Range r
   return quantity(key, dim, 0.0, range);
 }
 
-std::vector<double> Section::to_list(const Entry& entry, const std::string& full_key,
-                                     Dimension dim, std::size_t expected_size) const {
+std::vector<double> Section::to_list(const Entry& entry, const std::string& full_key, Dimension dim,
+                                     std::size_t expected_size) const {
   const std::string what = expected_sequence(dim, expected_size);
   if (!entry.value.IsSequence())
     throw error_at(full_key, entry.line,
@@ -420,8 +400,7 @@ std::vector<double> Section::to_list(const Entry& entry, const std::string& full
                        (entry.value.IsNull() ? "" : ", got " + describe(entry.value)));
   if (expected_size != 0 && entry.value.size() != expected_size)
     throw error_at(full_key, entry.line,
-                   "expected " + std::to_string(expected_size) + " values, got " +
-                       std::to_string(entry.value.size()));
+                   "expected " + std::to_string(expected_size) + " values, got " + std::to_string(entry.value.size()));
   std::vector<double> out;
   for (std::size_t i = 0; i < entry.value.size(); ++i) {
     const YAML::Node item = entry.value[i];
@@ -431,8 +410,7 @@ std::vector<double> Section::to_list(const Entry& entry, const std::string& full
   return out;
 }
 
-std::array<double, 3> Section::vector3(const std::string& key, Dimension dim,
-                                       std::array<double, 3> default_value) {
+std::array<double, 3> Section::vector3(const std::string& key, Dimension dim, std::array<double, 3> default_value) {
   Entry e;
   if (!lookup(key, e)) return default_value;
   const auto v = to_list(e, key_path(key), dim, 3);
@@ -452,13 +430,11 @@ std::vector<double> Section::quantity_list(const std::string& key, Dimension dim
 
 // ---- other scalars -----------------------------------------------------------------------
 
-std::int64_t Section::integer(const std::string& key, std::int64_t default_value,
-                              std::int64_t min, std::int64_t max) {
+std::int64_t Section::integer(const std::string& key, std::int64_t default_value, std::int64_t min, std::int64_t max) {
   Entry e;
   if (!lookup(key, e)) return default_value;
   const std::string path = key_path(key);
-  if (!e.value.IsScalar())
-    throw error_at(path, e.line, "expected a whole number, got " + describe(e.value));
+  if (!e.value.IsScalar()) throw error_at(path, e.line, "expected a whole number, got " + describe(e.value));
   const auto v = parse_int(e.value.Scalar());
   if (!v) throw error_at(path, e.line, "\"" + e.value.Scalar() + "\" is not a whole number");
   if (*v < min || *v > max) {
@@ -482,14 +458,11 @@ bool Section::flag(const std::string& key, bool default_value) {
   throw error_at(key_path(key), e.line, "expected true or false, got " + describe(e.value));
 }
 
-std::string Section::choice(const std::string& key, const std::string& default_value,
-                            const std::vector<std::string>& allowed) {
+std::string Section::choice(const std::string& key, const std::string& default_value, const std::vector<std::string>& allowed) {
   Entry e;
   if (!lookup(key, e)) return default_value;
   const std::string path = key_path(key);
-  if (!e.value.IsScalar())
-    throw error_at(path, e.line,
-                   "expected one of " + join(allowed) + ", got " + describe(e.value));
+  if (!e.value.IsScalar()) throw error_at(path, e.line, "expected one of " + join(allowed) + ", got " + describe(e.value));
   const std::string& v = e.value.Scalar();
   if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
   std::string msg = "unknown value \"" + v + "\"; accepted values: " + join(allowed);
@@ -501,8 +474,7 @@ std::string Section::text(const std::string& key, const std::string& default_val
   Entry e;
   if (!lookup(key, e)) return default_value;
   if (e.value.IsNull()) throw error_at(key_path(key), e.line, "has no value; expected text");
-  if (!e.value.IsScalar())
-    throw error_at(key_path(key), e.line, "expected text, got " + describe(e.value));
+  if (!e.value.IsScalar()) throw error_at(key_path(key), e.line, "expected text, got " + describe(e.value));
   return e.value.Scalar();
 }
 
@@ -519,8 +491,7 @@ bool Section::has_child(const std::string& key) const {
   Entry e;
   if (!lookup(key, e)) return false;
   if (!e.value.IsMap() && !e.value.IsNull())
-    throw error_at(key_path(key), e.line,
-                   "expected a mapping of indented 'key: value' lines, got " + describe(e.value));
+    throw error_at(key_path(key), e.line, "expected a mapping of indented 'key: value' lines, got " + describe(e.value));
   return true;
 }
 
@@ -529,17 +500,13 @@ std::vector<Section> Section::children(const std::string& key) {
   const std::string path = key_path(key);
   if (!lookup(key, e) || e.value.IsNull()) return {};
   if (!e.value.IsSequence())
-    throw error_at(path, e.line,
-                   "expected a sequence of mappings (entries starting with '- '), got " +
-                       describe(e.value));
+    throw error_at(path, e.line, "expected a sequence of mappings (entries starting with '- '), got " + describe(e.value));
   std::vector<Section> out;
   for (std::size_t i = 0; i < e.value.size(); ++i) {
     const YAML::Node item = e.value[i];
     const std::string item_path = path + "[" + std::to_string(i) + "]";
     const int line = line_of(item) != 0 ? line_of(item) : e.line;
-    if (!item.IsMap())
-      throw error_at(item_path, line,
-                     "expected a mapping of 'key: value' lines, got " + describe(item));
+    if (!item.IsMap()) throw error_at(item_path, line, "expected a mapping of 'key: value' lines, got " + describe(item));
     out.push_back(Section(doc_, item, item_path, line));
   }
   return out;
@@ -551,13 +518,11 @@ void Section::finish() const {
   std::map<std::string, int> seen;  // key -> line, to report duplicates
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const YAML::Node k = it->first;  // a copy: it->first lives in a temporary proxy
-    if (!k.IsScalar())
-      throw error_at(path_, line_of(k), "a key must be a plain name, got " + describe(k));
+    if (!k.IsScalar()) throw error_at(path_, line_of(k), "a key must be a plain name, got " + describe(k));
     const std::string& name = k.Scalar();
     const std::string path = key_path(name);
     if (const auto first = seen.find(name); first != seen.end())
-      throw error_at(path, line_of(k),
-                     "duplicate key (first given on line " + std::to_string(first->second) + ")");
+      throw error_at(path, line_of(k), "duplicate key (first given on line " + std::to_string(first->second) + ")");
     seen.emplace(name, line_of(k));
     if (known.count(name) != 0) continue;
 
@@ -573,17 +538,14 @@ void Section::finish() const {
 // ---- command-line overrides --------------------------------------------------------------
 
 void Section::apply_override(const std::string& assignment_in) {
-  if (!path_.empty())
-    throw std::logic_error("Section::apply_override: only the root section takes overrides");
+  if (!path_.empty()) throw std::logic_error("Section::apply_override: only the root section takes overrides");
   const std::string assignment = trim(assignment_in);
 
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos)
-    fail_override("", "expected KEY.PATH=VALUE, got \"" + assignment + "\"");
+  if (eq == std::string::npos) fail_override("", "expected KEY.PATH=VALUE, got \"" + assignment + "\"");
   const std::string path_text = trim(assignment.substr(0, eq));
   const std::string value_text = trim(assignment.substr(eq + 1));
-  if (path_text.empty())
-    fail_override("", "expected KEY.PATH=VALUE, got \"" + assignment + "\" (the key path is empty)");
+  if (path_text.empty()) fail_override("", "expected KEY.PATH=VALUE, got \"" + assignment + "\" (the key path is empty)");
   const std::vector<Step> steps = parse_override_path(path_text);
   const std::string key = canonical(steps);
   if (value_text.empty()) fail_override(key, "no value after '='");
@@ -598,12 +560,10 @@ void Section::apply_override(const std::string& assignment_in) {
   // other value that YAML reads as null is a slip.
   const bool remove = value_text == "~" || value_text == "null";
   if (value.IsNull() && !remove) fail_override(key, "no value after '='");
-  if (value.IsMap())
-    fail_override(key, "value \"" + value_text + "\" is a mapping; set its keys one at a time");
+  if (value.IsMap()) fail_override(key, "value \"" + value_text + "\" is a mapping; set its keys one at a time");
 
   const auto refuse_mapping = [&](const YAML::Node& existing, const std::string& at) {
-    if (existing.IsMap())
-      fail_override(at, "'" + at + "' is a mapping; set its keys one at a time (" + at + ".KEY=VALUE)");
+    if (existing.IsMap()) fail_override(at, "'" + at + "' is a mapping; set its keys one at a time (" + at + ".KEY=VALUE)");
   };
 
   // Walk down, creating missing mappings. cur.reset() rebinds the handle: plain assignment
@@ -614,10 +574,10 @@ void Section::apply_override(const std::string& assignment_in) {
     const Step& step = steps[s];
     const bool last_step = s + 1 == steps.size();
     if (!cur.IsMap())
-      fail_override(key, "'" + walked + "' is " +
-                    (cur.IsSequence() ? "a sequence; pick an entry with " + walked + "[N]"
-                                      : describe(cur) + ", not a mapping") +
-                    ", so it has no key '" + step.name + "'");
+      fail_override(
+          key, "'" + walked + "' is " +
+                   (cur.IsSequence() ? "a sequence; pick an entry with " + walked + "[N]" : describe(cur) + ", not a mapping") +
+                   ", so it has no key '" + step.name + "'");
     walked += (walked.empty() ? "" : ".") + step.name;
 
     const YAML::Node& const_cur = cur;
@@ -639,8 +599,7 @@ void Section::apply_override(const std::string& assignment_in) {
     }
     if (!existing.IsDefined() || existing.IsNull()) {
       if (!step.indices.empty())
-        fail_override(key, "'" + walked + "' does not exist, so it has no entry [" +
-                      std::to_string(step.indices.front()) + "]");
+        fail_override(key, "'" + walked + "' does not exist, so it has no entry [" + std::to_string(step.indices.front()) + "]");
       if (!existing.IsDefined()) doc_->overrides.emplace(walked, assignment);  // created here
       cur[step.name] = YAML::Node(YAML::NodeType::Map);
     }
@@ -650,11 +609,11 @@ void Section::apply_override(const std::string& assignment_in) {
     for (std::size_t k = 0; k < step.indices.size(); ++k) {
       const std::size_t index = step.indices[k];
       if (!cur.IsSequence())
-        fail_override(key, "'" + walked + "' is " + describe(cur) + ", not a sequence, so it has no entry [" +
-                      std::to_string(index) + "]");
+        fail_override(
+            key, "'" + walked + "' is " + describe(cur) + ", not a sequence, so it has no entry [" + std::to_string(index) + "]");
       if (index >= cur.size())
-        fail_override(key, "'" + walked + "' has " + std::to_string(cur.size()) +
-                      " entries, so it has no entry [" + std::to_string(index) + "]");
+        fail_override(key, "'" + walked + "' has " + std::to_string(cur.size()) + " entries, so it has no entry [" +
+                               std::to_string(index) + "]");
       walked += "[" + std::to_string(index) + "]";
       if (last_step && k + 1 == step.indices.size()) {
         refuse_mapping(cur[index], walked);

@@ -33,9 +33,7 @@ struct Range {
   static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
   static Range between(double a, double b) { return {a, b, true, true}; }
 
-  bool contains(double v) const {
-    return (min_inclusive ? v >= min : v > min) && (max_inclusive ? v <= max : v < max);
-  }
+  bool contains(double v) const { return (min_inclusive ? v >= min : v > min) && (max_inclusive ? v <= max : v < max); }
 };
 
 // "in [0, 1]", "> 0", "<= 5 m": the range as messages and the key reference state it; "" for
@@ -66,19 +64,16 @@ class Section {
   double required_quantity(const std::string& key, Dimension dim, Range range = {});
 
   // A whole number in [min, max]; "2.5", "1e3" and "abc" are rejected.
-  std::int64_t integer(const std::string& key, std::int64_t default_value, std::int64_t min,
-                       std::int64_t max);
+  std::int64_t integer(const std::string& key, std::int64_t default_value, std::int64_t min, std::int64_t max);
   // Exactly true or false (YAML 1.1 yes/no/on/off are rejected as ambiguous).
   bool flag(const std::string& key, bool default_value);
   // One of `allowed` (case sensitive); the error lists them and suggests the nearest.
-  std::string choice(const std::string& key, const std::string& default_value,
-                     const std::vector<std::string>& allowed);
+  std::string choice(const std::string& key, const std::string& default_value, const std::vector<std::string>& allowed);
   // Any scalar, as written.
   std::string text(const std::string& key, const std::string& default_value);
 
   // A sequence of exactly 3 quantities: [0, 0, 1.5] or ["1 m", "20 cm", 0].
-  std::array<double, 3> vector3(const std::string& key, Dimension dim,
-                                std::array<double, 3> default_value);
+  std::array<double, 3> vector3(const std::string& key, Dimension dim, std::array<double, 3> default_value);
   std::array<double, 3> required_vector3(const std::string& key, Dimension dim);
   // A sequence of any length; absent -> empty.
   std::vector<double> quantity_list(const std::string& key, Dimension dim);
@@ -123,10 +118,8 @@ class Section {
   bool find(const std::string& key, Entry& out) const;
   bool lookup(const std::string& key, Entry& out) const;  // find(), recording the key as read
   InputError error_at(const std::string& full_key, int line, const std::string& message) const;
-  double to_quantity(const YAML::Node& value, const std::string& full_key, int line,
-                     Dimension dim, const Range& range) const;
-  std::vector<double> to_list(const Entry& entry, const std::string& full_key, Dimension dim,
-                              std::size_t expected_size) const;
+  double to_quantity(const YAML::Node& value, const std::string& full_key, int line, Dimension dim, const Range& range) const;
+  std::vector<double> to_list(const Entry& entry, const std::string& full_key, Dimension dim, std::size_t expected_size) const;
 
   std::shared_ptr<Document> doc_;
   YAML::Node node_;   // the mapping; anything else means an empty section

@@ -36,8 +36,10 @@ Extent extent_of(const BodySpec& b, const Scene& sc) {
     case Shape::Polygon: {
       Extent e{INFINITY, INFINITY, -INFINITY, -INFINITY, b.polygon.z_min, b.polygon.z_max};
       for (const auto& v : b.polygon.vertices) {
-        e.x0 = std::min(e.x0, v[0]); e.x1 = std::max(e.x1, v[0]);
-        e.y0 = std::min(e.y0, v[1]); e.y1 = std::max(e.y1, v[1]);
+        e.x0 = std::min(e.x0, v[0]);
+        e.x1 = std::max(e.x1, v[0]);
+        e.y0 = std::min(e.y0, v[1]);
+        e.y1 = std::max(e.y1, v[1]);
       }
       return e;
     }
@@ -54,11 +56,12 @@ Extent extent_of(const BodySpec& b, const Scene& sc) {
 void check_ice_floats(Section& root, const Scene& sc) {
   if (!sc.water || sc.bodies.empty() || !sc.water->gravity || !sc.water->buoyancy) return;
   if (sc.material.density >= sc.water->density)
-    throw root.child("material").error("density", "ice of " + format_quantity(sc.material.density, Dimension::Density) +
-                                                      " is not lighter than the water (water.density " +
-                                                      format_quantity(sc.water->density, Dimension::Density) +
-                                                      "): with gravity and buoyancy it sinks without end (there is no sea bed); "
-                                                      "accepted: a density below the water's");
+    throw root.child("material")
+        .error("density", "ice of " + format_quantity(sc.material.density, Dimension::Density) +
+                              " is not lighter than the water (water.density " +
+                              format_quantity(sc.water->density, Dimension::Density) +
+                              "): with gravity and buoyancy it sinks without end (there is no sea bed); "
+                              "accepted: a density below the water's");
 }
 
 void check_model_size(Section& root, const Scene& sc) {
@@ -73,10 +76,11 @@ void check_model_size(Section& root, const Scene& sc) {
     char n[32], limit[32];
     std::snprintf(n, sizeof n, "%.3g", total);
     std::snprintf(limit, sizeof limit, "%.0e", kMaxPoints);
-    throw bodies[largest].error("spacing", std::string("the case would hold about ") + n + " lattice points (this body " +
-                                               std::to_string(static_cast<long long>(std::min(estimated_points(sc.bodies[largest]), 9e18))) +
-                                               "); periship builds at most " + limit +
-                                               ": is the spacing in the right unit? Make it larger or the bodies smaller");
+    throw bodies[largest].error("spacing",
+                                std::string("the case would hold about ") + n + " lattice points (this body " +
+                                    std::to_string(static_cast<long long>(std::min(estimated_points(sc.bodies[largest]), 9e18))) +
+                                    "); periship builds at most " + limit +
+                                    ": is the spacing in the right unit? Make it larger or the bodies smaller");
   }
 }
 
@@ -89,7 +93,8 @@ void check_ship_and_ice(Section& root, const Scene& sc) {
   const double level = sp.water_level, keel = level - sp.draft, deck = keel + sp.hull.depth;
   if (sc.water && ship.has("water_density") && sp.water_density != sc.water->density)
     throw ship.error("water_density", "the ship floats in water of " + format_quantity(sp.water_density, Dimension::Density) +
-                                          " but the ice in water.density " + format_quantity(sc.water->density, Dimension::Density) +
+                                          " but the ice in water.density " +
+                                          format_quantity(sc.water->density, Dimension::Density) +
                                           ": there is one water; leave ship.water_density out (it then takes water.density)");
   // Hull frame: x from the aft end to the bow. Parametric hulls run from -L/2 to L/2 (the
   // container bow from L/2 - bow_length); a file hull's own bounds.
@@ -104,14 +109,17 @@ void check_ship_and_ice(Section& root, const Scene& sc) {
     const Extent e = extent_of(body, sc);
     if (body.shape == Shape::Rubble) {
       if (e.y1 - e.y0 < sp.hull.breadth)
-        throw bodies[b].child("channel").error("width", "the channel (" + length_text(e.y1 - e.y0) + " wide) is narrower than the ship's beam (" +
-                                                            length_text(sp.hull.breadth) + "); accepted: a width of at least the beam");
+        throw bodies[b].child("channel").error(
+            "width", "the channel (" + length_text(e.y1 - e.y0) + " wide) is narrower than the ship's beam (" +
+                         length_text(sp.hull.breadth) + "); accepted: a width of at least the beam");
       const double stern = sp.start_x + aft;
       if (stern > e.x0 && stern < e.x1 && ship_y1 > e.y0 && ship_y0 < e.y1)
-        throw ship.error("start_x", "the ship starts inside the rubble field of bodies[" + std::to_string(b) + "]: its aft end (x = " +
-                                        length_text(stern) + ") lies within the channel (x from " + length_text(e.x0) + " to " +
-                                        length_text(e.x1) + "), so floes would fill the hull; start it with the aft end before the channel "
-                                        "(start_x <= " + length_text(e.x0 - aft) + ") or move the channel");
+        throw ship.error("start_x", "the ship starts inside the rubble field of bodies[" + std::to_string(b) +
+                                        "]: its aft end (x = " + length_text(stern) + ") lies within the channel (x from " +
+                                        length_text(e.x0) + " to " + length_text(e.x1) +
+                                        "), so floes would fill the hull; start it with the aft end before the channel "
+                                        "(start_x <= " +
+                                        length_text(e.x0 - aft) + ") or move the channel");
     }
     // Ice deeper than the keel or higher than the deck: a model-scale hull in full-scale ice.
     if (e.z0 < keel - 1e-9 * sp.draft)
@@ -132,8 +140,9 @@ void check_ship_and_ice(Section& root, const Scene& sc) {
                                      [](const ConditionSpec& c) { return c.kind != peri::ConditionKind::Fixed; });
   if (!meets_some && sp.dofs == ship::Dofs::Surge && !ice_moves)
     throw ship.error(ship.has("start_y") ? "start_y" : "start_x",
-                     "the ship (y from " + length_text(ship_y0) + " to " + length_text(ship_y1) + ", aft end at x = " +
-                         length_text(sp.start_x + aft) + ", sailing towards +x) never meets any ice body: place it so that its "
+                     "the ship (y from " + length_text(ship_y0) + " to " + length_text(ship_y1) +
+                         ", aft end at x = " + length_text(sp.start_x + aft) +
+                         ", sailing towards +x) never meets any ice body: place it so that its "
                          "lane crosses the ice ahead of it");
   if (sp.kg && *sp.kg > sp.hull.depth)
     throw ship.error("kg", "the centre of mass (kg " + length_text(*sp.kg) + ") lies above the deck (hull depth " +
@@ -144,7 +153,8 @@ void check_ship_and_ice(Section& root, const Scene& sc) {
 void check_sections(Section& root, const Scene& sc) {
   if (sc.bodies.empty() && !sc.ship) throw root.error("bodies", "a case needs at least one body (or a ship)");
   if (sc.analysis.kind == AnalysisKind::Resistance && (!sc.ship || sc.bodies.empty()))
-    throw root.child("analysis").error("kind", "a resistance analysis measures a ship among ice: the case needs a ship: section and an ice body");
+    throw root.child("analysis")
+        .error("kind", "a resistance analysis measures a ship among ice: the case needs a ship: section and an ice body");
   if (sc.output.load_filter > 0.0 && (!sc.ship || sc.bodies.empty()))
     throw root.child("output").error("load_filter", "only a ship among ice has an ice load to filter; leave load_filter out");
   const SolverSpec& sv = sc.solver;
@@ -160,9 +170,11 @@ void check_sections(Section& root, const Scene& sc) {
     throw s.error("end_time", "end_time " + time(sv.end_time) + " is more than 2^40 time steps of " + time(dt) +
                                   "; accepted: at most 2^40 steps (is end_time in the right unit?)");
   if (sv.stop_after_drop > 0.0 && sc.analysis.kind != AnalysisKind::Compression && sc.analysis.kind != AnalysisKind::Bending)
-    throw s.error("stop_after_drop", "stop_after_drop watches the load of a compression or bending analysis; this case has analysis kind " +
-                                         std::string(to_string(sc.analysis.kind)) + ", so the run would never stop early");
-  if (sc.water && sv.method != Method::Verlet) throw root.error("water", "the water's drag needs real dynamics: use solver.method verlet");
+    throw s.error("stop_after_drop",
+                  "stop_after_drop watches the load of a compression or bending analysis; this case has analysis kind " +
+                      std::string(to_string(sc.analysis.kind)) + ", so the run would never stop early");
+  if (sc.water && sv.method != Method::Verlet)
+    throw root.error("water", "the water's drag needs real dynamics: use solver.method verlet");
   if (sc.ship && !sc.bodies.empty() && sv.method != Method::Verlet)
     throw root.error("solver", "a ship among ice runs with solver.method verlet");
   if (sc.contact.ice_ice && sv.method != Method::Verlet)

@@ -26,8 +26,7 @@ class InputError : public std::runtime_error {
   const std::string& message() const noexcept { return message_; }
 
   // "FILE:LINE: key 'KEY': MESSAGE", the compiler-style form editors can jump to.
-  static std::string format(const std::string& file, int line, const std::string& key,
-                            const std::string& message) {
+  static std::string format(const std::string& file, int line, const std::string& key, const std::string& message) {
     // append() rather than operator+: GCC 12 raises a false -Wrestrict on "x" + string.
     std::string out = file;
     if (line > 0) out.append(":").append(std::to_string(line));

@@ -107,16 +107,16 @@ struct OutputSpec {
 
 struct AnalysisSpec {
   AnalysisKind kind = AnalysisKind::None;
-  std::string region;              // the loaded region whose reaction is the load
-  int axis = 2;                    // load axis (0 x, 1 y, 2 z)
-  double area = 0.0;               // compression: loaded cross-section a^2, m^2
-  double gauge_length = 0.0;       // compression: specimen length for the strain, m
+  std::string region;                            // the loaded region whose reaction is the load
+  int axis = 2;                                  // load axis (0 x, 1 y, 2 z)
+  double area = 0.0;                             // compression: loaded cross-section a^2, m^2
+  double gauge_length = 0.0;                     // compression: specimen length for the strain, m
   double span = 0.0, width = 0.0, height = 0.0;  // bending (eq 11), cantilever length = span
-  double force = 0.0;              // bar/cantilever: applied end load, N
-  Vec3 line_start{0, 0, 0};        // bar/cantilever: centre line from the fixed end ...
-  Vec3 line_end{0, 0, 0};          // ... to the loaded end
-  double exclude_ends = 0.0;       // bar/cantilever: length left out at each end, m
-  int deflection_axis = 2;         // cantilever: direction of the load and deflection
+  double force = 0.0;                            // bar/cantilever: applied end load, N
+  Vec3 line_start{0, 0, 0};                      // bar/cantilever: centre line from the fixed end ...
+  Vec3 line_end{0, 0, 0};                        // ... to the loaded end
+  double exclude_ends = 0.0;                     // bar/cantilever: length left out at each end, m
+  int deflection_axis = 2;                       // cantilever: direction of the load and deflection
   // resistance (a ship among ice): the steps while the hull frame's origin (midship, keel) is at
   // world x in [from_x, to_x) make the measuring window (run/resistance_window.hpp), m
   double from_x = 0.0, to_x = 0.0;
@@ -149,8 +149,7 @@ struct Scene {
 // Reads and validates a case file, with command-line overrides ("key.path=value") applied
 // first. Throws scene::InputError naming the file, line and key.
 Scene read_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
-Scene read_scene_string(const std::string& yaml, const std::string& pseudo_file,
-                        const std::vector<std::string>& overrides);
+Scene read_scene_string(const std::string& yaml, const std::string& pseudo_file, const std::vector<std::string>& overrides);
 
 // The names a case gives these choices (case_keys.cpp, ship_keys.cpp).
 std::string_view to_string(AnalysisKind);

@@ -92,8 +92,7 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 // A unit starts with a letter, '%' or a non-ASCII byte (µ). Anything else after the number
 // ("1.2.3", "1,5", "3-") means the number itself is malformed.
 bool can_start_unit(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '%' ||
-         static_cast<unsigned char>(c) >= 0x80;
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '%' || static_cast<unsigned char>(c) >= 0x80;
 }
 
 std::string lower(std::string_view s) {
@@ -138,8 +137,7 @@ std::string not_a_number(std::string_view text, Dimension expected) {
   std::string msg = text.empty() ? std::string("empty value; expected a number")
                                  : "\"" + std::string(text) + "\" is not a number";
   if (expected != Dimension::Dimensionless)
-    msg += "; expected " + with_article(dimension_name(expected)) + " (accepted units: " +
-           accepted_units(expected) + ")";
+    msg += "; expected " + with_article(dimension_name(expected)) + " (accepted units: " + accepted_units(expected) + ")";
   return msg;
 }
 
@@ -159,8 +157,8 @@ double parse_quantity(std::string_view text, Dimension expected) {
 
   const Unit* unit = find_unit(s->unit);
   if (unit == nullptr) {
-    std::string msg = "unknown unit \"" + std::string(s->unit) + "\"; accepted for " +
-                      with_article(dimension_name(expected)) + ": " + accepted_units(expected);
+    std::string msg = "unknown unit \"" + std::string(s->unit) + "\"; accepted for " + with_article(dimension_name(expected)) +
+                      ": " + accepted_units(expected);
     // The usual slip is capitalisation ("Mpa", "KN"), so offer a case-insensitive match.
     for (const Unit& u : kUnits)
       if (u.dim == expected && u.listed && lower(u.symbol) == lower(s->unit)) {
@@ -170,17 +168,17 @@ double parse_quantity(std::string_view text, Dimension expected) {
     throw UnitError(msg);
   }
   if (unit->dim != expected)
-    throw UnitError("\"" + std::string(text) + "\" has unit \"" + std::string(unit->symbol) +
-                    "\", which is " + with_article(dimension_name(unit->dim)) + "; expected " +
-                    with_article(dimension_name(expected)) + " (accepted units: " +
-                    accepted_units(expected) + ")");
+    throw UnitError("\"" + std::string(text) + "\" has unit \"" + std::string(unit->symbol) + "\", which is " +
+                    with_article(dimension_name(unit->dim)) + "; expected " + with_article(dimension_name(expected)) +
+                    " (accepted units: " + accepted_units(expected) + ")");
   return s->number * unit->num / unit->den;
 }
 
 std::string_view dimension_name(Dimension dim) {
   // In the order of the enum.
-  constexpr std::string_view kNames[] = {"dimensionless number", "length", "area", "volume", "time", "velocity", "acceleration",
-                                         "force", "pressure", "density", "force density", "stiffness", "mass"};
+  constexpr std::string_view kNames[] = {
+      "dimensionless number", "length",    "area", "volume", "time", "velocity", "acceleration", "force", "pressure", "density",
+      "force density",        "stiffness", "mass"};
   return kNames[static_cast<int>(dim)];
 }
 

@@ -10,7 +10,21 @@
 namespace periship::scene {
 
 // ForceDensity: N/m^3 (body force per unit volume); Stiffness: N/m.
-enum class Dimension { Dimensionless, Length, Area, Volume, Time, Velocity, Acceleration, Force, Pressure, Density, ForceDensity, Stiffness, Mass };
+enum class Dimension {
+  Dimensionless,
+  Length,
+  Area,
+  Volume,
+  Time,
+  Velocity,
+  Acceleration,
+  Force,
+  Pressure,
+  Density,
+  ForceDensity,
+  Stiffness,
+  Mass
+};
 
 // A value that is not a number, or has a unit that is unknown or of the wrong dimension.
 // The message is complete in itself; the case reader adds file, line and key.

@@ -17,7 +17,10 @@ double waterline_length(const HullMesh& m, double level) {
     for (int e = 0; e < 3; ++e) {
       const Vec3& a = m.vertices[t[e]];
       const Vec3& b = m.vertices[t[(e + 1) % 3]];
-      if (a.z() <= level) { lo = std::min(lo, a.x()); hi = std::max(hi, a.x()); }
+      if (a.z() <= level) {
+        lo = std::min(lo, a.x());
+        hi = std::max(hi, a.x());
+      }
       if ((a.z() < level) != (b.z() < level)) {
         const double x = a.x() + (b.x() - a.x()) * (level - a.z()) / (b.z() - a.z());
         lo = std::min(lo, x);
@@ -31,8 +34,10 @@ double waterline_length(const HullMesh& m, double level) {
 
 std::string_view to_string(HullKind k) {
   switch (k) {
-    case HullKind::Container: return "container"; case HullKind::ContainerBow: return "container_bow";
-    case HullKind::Wigley: return "wigley"; case HullKind::File: return "file";
+    case HullKind::Container: return "container";
+    case HullKind::ContainerBow: return "container_bow";
+    case HullKind::Wigley: return "wigley";
+    case HullKind::File: return "file";
   }
   return "?";
 }
@@ -79,12 +84,21 @@ ShipDerived derive_ship(const ShipSpec& s) {
 }
 
 ShipBodyConfig body_config(const ShipSpec& s, const ShipDerived& d) {
-  return {.hull = d.hull, .mass = d.mass, .centre_of_mass = d.centre_of_mass, .inertia = d.inertia,
-          .hull_origin = Vec3(s.start_x, s.start_y, s.water_level - s.draft + s.initial_heave), .dofs = s.dofs,
-          .kinematic = s.mode == MotionMode::PrescribedSpeed, .hydrostatics = s.dofs == Dofs::All,
-          .water_density = s.water_density, .gravity = s.gravity, .water_level = s.water_level,
-          .added_mass_surge = s.added_mass_surge * d.mass, .added_mass_heave = s.added_mass_heave * d.mass,
-          .heave_damping = d.heave_damping, .initial_surge_speed = s.mode == MotionMode::Thrust ? s.speed : 0.0};
+  return {.hull = d.hull,
+          .mass = d.mass,
+          .centre_of_mass = d.centre_of_mass,
+          .inertia = d.inertia,
+          .hull_origin = Vec3(s.start_x, s.start_y, s.water_level - s.draft + s.initial_heave),
+          .dofs = s.dofs,
+          .kinematic = s.mode == MotionMode::PrescribedSpeed,
+          .hydrostatics = s.dofs == Dofs::All,
+          .water_density = s.water_density,
+          .gravity = s.gravity,
+          .water_level = s.water_level,
+          .added_mass_surge = s.added_mass_surge * d.mass,
+          .added_mass_heave = s.added_mass_heave * d.mass,
+          .heave_damping = d.heave_damping,
+          .initial_surge_speed = s.mode == MotionMode::Thrust ? s.speed : 0.0};
 }
 
 MotionConfig motion_config(const ShipSpec& s, const ShipDerived& d) {

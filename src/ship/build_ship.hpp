@@ -15,9 +15,9 @@
 namespace periship::ship {
 
 struct ShipDerived {
-  HullMesh hull;               // hull frame, validated
-  Hydrostatics design;         // level at the design draft
-  double mass = 0.0;           // kg
+  HullMesh hull;                       // hull frame, validated
+  Hydrostatics design;                 // level at the design draft
+  double mass = 0.0;                   // kg
   Vec3 centre_of_mass = Vec3::Zero();  // hull frame
   Vec3 inertia = Vec3::Zero();         // kg m^2
   double waterline_length = 0.0;       // m

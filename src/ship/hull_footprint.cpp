@@ -27,7 +27,7 @@ HullFootprint::HullFootprint(const ship::HullMesh& mesh, double z_low, double z_
     xmax = std::max(xmax, b[2]);
     ymax = std::max(ymax, b[3]);
   }
-  if (boxes.empty()) return;  // no hull at the ice's height: nothing is ever near
+  if (boxes.empty()) return;            // no hull at the ice's height: nothing is ever near
   const double grow = distance + cell;  // whole cells beyond the distance
   x0_ = xmin - grow;
   y0_ = ymin - grow;

@@ -13,8 +13,7 @@ Vec3 HullMesh::area_vector(std::size_t t) const {
 
 double signed_volume(const HullMesh& mesh) {
   double six_v = 0.0;  // V = (1/6) sum a . (b x c) over the triangles (divergence theorem)
-  for (const auto& t : mesh.triangles)
-    six_v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
+  for (const auto& t : mesh.triangles) six_v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
   return six_v / 6.0;
 }
 

@@ -6,8 +6,8 @@ namespace periship::ship {
 namespace {
 
 struct Sums {
-  Vec3 vol = Vec3::Zero();       // oint x n_x, y n_y, z n_z
-  Vec3 first = Vec3::Zero();     // int x dV, int y dV, int z dV (z from the level)
+  Vec3 vol = Vec3::Zero();                 // oint x n_x, y n_y, z n_z
+  Vec3 first = Vec3::Zero();               // int x dV, int y dV, int z dV (z from the level)
   double wet = 0, a = 0, ay = 0, ayy = 0;  // waterplane integrals
 };
 

@@ -24,10 +24,10 @@ struct Pose {
 };
 
 struct Hydrostatics {
-  double volume = 0.0;                       // from the z direction
-  Vec3 volume_by_axis = Vec3::Zero();        // from x, y and z
-  Vec3 centre_of_buoyancy = Vec3::Zero();    // world
-  double wetted_area = 0.0;                  // underwater hull surface
+  double volume = 0.0;                     // from the z direction
+  Vec3 volume_by_axis = Vec3::Zero();      // from x, y and z
+  Vec3 centre_of_buoyancy = Vec3::Zero();  // world
+  double wetted_area = 0.0;                // underwater hull surface
   double waterplane_area = 0.0;
   // Second moment of the waterplane about the world x axis through its centroid, for BM_T.
   double waterplane_ixx = 0.0;  // int (y - yc)^2 dA

@@ -122,7 +122,8 @@ HullMesh parse_ascii(const std::string& text, const std::string& name) {
       throw fail("unexpected '" + word + "'");
     }
   }
-  if (in_facet) throw MeshError(name + ":" + std::to_string(facet_line) + ": facet never closed (missing 'endfacet'): the file is truncated");
+  if (in_facet)
+    throw MeshError(name + ":" + std::to_string(facet_line) + ": facet never closed (missing 'endfacet'): the file is truncated");
   if (!saw_solid) throw MeshError(name + ": holds no STL data (only blank lines)");
   if (!saw_end)
     throw MeshError(name + ":" + std::to_string(line_no) + ": the file ends without 'endsolid' after " +

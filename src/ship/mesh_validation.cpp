@@ -26,13 +26,16 @@ std::string point(const Vec3& v) {
 
 void validate_mesh(const HullMesh& m, const std::string& source) {
   if (m.triangles.empty()) throw MeshError(source + ": the mesh holds no triangle (an empty file?)");
-  if (m.triangles.size() < 4) throw MeshError(source + ": a closed hull needs at least 4 triangles, found " + std::to_string(m.triangles.size()));
+  if (m.triangles.size() < 4)
+    throw MeshError(source + ": a closed hull needs at least 4 triangles, found " + std::to_string(m.triangles.size()));
   for (std::size_t i = 0; i < m.vertices.size(); ++i) {
-    if (!m.vertices[i].allFinite()) throw MeshError(source + ": vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+    if (!m.vertices[i].allFinite())
+      throw MeshError(source + ": vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
     // Finite but huge (a float32 overflow reads as 3e38): the volume would overflow to inf
     // and pass the outward test below.
     if (m.vertices[i].cwiseAbs().maxCoeff() > kMaxHullCoordinate)
-      throw MeshError(source + ": vertex " + std::to_string(i) + " at " + point(m.vertices[i]) + " has a coordinate beyond 1e9 in magnitude; "
+      throw MeshError(source + ": vertex " + std::to_string(i) + " at " + point(m.vertices[i]) +
+                      " has a coordinate beyond 1e9 in magnitude; "
                       "a hull's coordinates must stay within +-1e9 (in the file's units)");
   }
   const auto box = bounds(m);
@@ -59,7 +62,8 @@ void validate_mesh(const HullMesh& m, const std::string& source) {
       const auto [it, fresh] = directed.emplace(key, t);
       if (!fresh) {
         const bool three = directed.count({key.second, key.first}) > 0;
-        throw MeshError(where(m, source, t) + ": its edge " + point(m.vertices[key.first]) + " - " + point(m.vertices[key.second]) +
+        throw MeshError(where(m, source, t) + ": its edge " + point(m.vertices[key.first]) + " - " +
+                        point(m.vertices[key.second]) +
                         (three ? " is shared by more than two triangles (not a closed surface)"
                                : " runs the same way as in triangle " + std::to_string(it->second) +
                                      ": the normals are not consistently oriented"));
@@ -67,8 +71,8 @@ void validate_mesh(const HullMesh& m, const std::string& source) {
     }
   for (const auto& [edge, t] : directed)
     if (!directed.count({edge.second, edge.first}))
-      throw MeshError(where(m, source, t) + ": its edge " + point(m.vertices[edge.first]) + " - " + point(m.vertices[edge.second]) +
-                      " belongs to no other triangle: the surface is not closed (a hole)");
+      throw MeshError(where(m, source, t) + ": its edge " + point(m.vertices[edge.first]) + " - " +
+                      point(m.vertices[edge.second]) + " belongs to no other triangle: the surface is not closed (a hole)");
   const double v = signed_volume(m);
   if (!(v > 0.0))
     throw MeshError(source + ": the normals point inwards (enclosed volume " + std::to_string(v) +

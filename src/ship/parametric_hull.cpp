@@ -23,9 +23,10 @@ ContainerHullParams ContainerHullParams::table1(double length, double triangle_s
 HullMesh container_hull(const ContainerHullParams& p) {
   const double L = p.length, T = p.draft;
   if (!(p.depth > T)) throw std::invalid_argument("container hull: the depth must exceed the draft");
-  if (p.entrance_fraction + p.run_fraction > 1.0) throw std::invalid_argument("container hull: entrance and run longer than the hull");
+  if (p.entrance_fraction + p.run_fraction > 1.0)
+    throw std::invalid_argument("container hull: entrance and run longer than the hull");
   const double tan_rake = std::tan(p.stem_rake_deg * std::numbers::pi / 180.0);
-  const double x_aft = -0.5 * L;                        // transom at the AP
+  const double x_aft = -0.5 * L;                         // transom at the AP
   const double x_f = 0.5 * L - p.entrance_fraction * L;  // forward shoulder: the entrance starts here
   const double x_m = x_aft + p.run_fraction * L;         // aft shoulder
   const double x_start = p.bow_length > 0 ? 0.5 * L - p.bow_length : x_aft;

@@ -16,12 +16,12 @@
 namespace periship::ship {
 
 struct ContainerHullParams {
-  double length = 230.0;   // Lpp
+  double length = 230.0;  // Lpp
   double breadth = 32.2;
-  double draft = 10.8;     // design draft T
-  double depth = 19.0;     // keel to deck (assumed: not in Table 1)
+  double draft = 10.8;  // design draft T
+  double depth = 19.0;  // keel to deck (assumed: not in Table 1)
   double triangle_size = 2.0;
-  double stem_rake_deg = 30.0;   // from the vertical
+  double stem_rake_deg = 30.0;  // from the vertical
   double entrance_fraction = 0.40;
   double run_fraction = 0.44;
   double entrance_exponent = 1.8;

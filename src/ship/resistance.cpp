@@ -17,9 +17,7 @@ double ResistanceModel::operator()(double v) const {
     case ResistanceKind::Ittc1957:
       r = 0.5 * water_density * wetted_area * u * u * (1.0 + form_factor) * ittc1957_cf(u * length / kinematic_viscosity);
       break;
-    case ResistanceKind::Quadratic:
-      r = reference_force * (u / reference_speed) * (u / reference_speed);
-      break;
+    case ResistanceKind::Quadratic: r = reference_force * (u / reference_speed) * (u / reference_speed); break;
     case ResistanceKind::Table: {
       if (speeds.empty()) break;
       if (u >= speeds.back()) {

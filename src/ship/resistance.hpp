@@ -16,10 +16,10 @@ enum class ResistanceKind { Ittc1957, Table, Quadratic };
 struct ResistanceModel {
   ResistanceKind kind = ResistanceKind::Ittc1957;
   // ittc1957
-  double water_density = 1000.0;         // kg/m^3
-  double wetted_area = 0.0;              // S, m^2
-  double length = 0.0;                   // L for Re (the waterline length), m
-  double form_factor = 0.0;              // k
+  double water_density = 1000.0;           // kg/m^3
+  double wetted_area = 0.0;                // S, m^2
+  double length = 0.0;                     // L for Re (the waterline length), m
+  double form_factor = 0.0;                // k
   double kinematic_viscosity = 1.1386e-6;  // m^2/s: fresh water at 15 C (ITTC 7.5-02-01-03)
   // table
   std::vector<double> speeds, forces;

@@ -72,8 +72,14 @@ struct ShipBody::Impl {
     body->setFlags(body->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
     body->setActivationState(DISABLE_DEACTIVATION);
     switch (c.dofs) {
-      case Dofs::Surge: body->setLinearFactor(btVector3(1, 0, 0)); body->setAngularFactor(btVector3(0, 0, 0)); break;
-      case Dofs::SurgeSwayYaw: body->setLinearFactor(btVector3(1, 1, 0)); body->setAngularFactor(btVector3(0, 0, 1)); break;
+      case Dofs::Surge:
+        body->setLinearFactor(btVector3(1, 0, 0));
+        body->setAngularFactor(btVector3(0, 0, 0));
+        break;
+      case Dofs::SurgeSwayYaw:
+        body->setLinearFactor(btVector3(1, 1, 0));
+        body->setAngularFactor(btVector3(0, 0, 1));
+        break;
       case Dofs::All: break;
     }
     if (!c.kinematic) body->setLinearVelocity(btVector3(c.initial_surge_speed, 0, 0));  // heading +x at t = 0
@@ -126,7 +132,8 @@ void ShipBody::step(double dt) {
   // Angular momentum L = I_world w before the step, plus the torque impulse Bullet adds.
   const bool free_rotation = !c.kinematic && c.dofs == Dofs::All;
   Vec3 angular_momentum = Vec3::Zero();
-  if (free_rotation) angular_momentum = inertia_world(pose().rotation, c.inertia) * angular_velocity() + dt * eig(s.body->getTotalTorque());
+  if (free_rotation)
+    angular_momentum = inertia_world(pose().rotation, c.inertia) * angular_velocity() + dt * eig(s.body->getTotalTorque());
   s.world.stepSimulation(dt, 0);  // maxSubSteps = 0: exactly one step of dt
   // Bullet turns the body at constant w, so I_world w drifts as the inertia turns with it; set
   // w from the conserved L at the new attitude (a torque-free body then keeps L to round-off).
@@ -142,7 +149,7 @@ void ShipBody::apply_impulse(const Vec3& linear, const Vec3& angular) {
   if (c.kinematic) return;
   const bool added_mass = c.added_mass_surge != 0.0 || c.added_mass_heave != 0.0;
   const Vec3 j = added_mass ? s.added_mass_scaled(pose().rotation, linear) : linear;
-  s.body->applyCentralImpulse(bt(j));   // v += J m^-1, times the linear factor (held dofs)
+  s.body->applyCentralImpulse(bt(j));       // v += J m^-1, times the linear factor (held dofs)
   s.body->applyTorqueImpulse(bt(angular));  // w += I^-1 L, times the angular factor
 }
 
@@ -156,9 +163,7 @@ Pose ShipBody::hull_pose() const {
 
 Vec3 ShipBody::linear_velocity() const { return eig(impl_->body->getLinearVelocity()); }
 Vec3 ShipBody::angular_velocity() const { return eig(impl_->body->getAngularVelocity()); }
-Vec3 ShipBody::velocity_at(const Vec3& p) const {
-  return linear_velocity() + angular_velocity().cross(p - pose().translation);
-}
+Vec3 ShipBody::velocity_at(const Vec3& p) const { return linear_velocity() + angular_velocity().cross(p - pose().translation); }
 
 ShipBody::State ShipBody::state() const {
   return {pose(), linear_velocity(), angular_velocity(), pose_of(impl_->motion->target), impl_->time};

@@ -22,24 +22,24 @@ namespace periship::ship {
 enum class Dofs { Surge, SurgeSwayYaw, All };
 
 struct ShipBodyConfig {
-  HullMesh hull;                      // hull frame
-  double mass = 0.0;                  // kg
-  Vec3 centre_of_mass = Vec3::Zero(); // hull frame
-  Vec3 inertia = Vec3::Zero();        // principal moments about the centre of mass, body axes, kg m^2
-  Vec3 hull_origin = Vec3::Zero();    // world position of the hull frame's origin at t = 0
+  HullMesh hull;                       // hull frame
+  double mass = 0.0;                   // kg
+  Vec3 centre_of_mass = Vec3::Zero();  // hull frame
+  Vec3 inertia = Vec3::Zero();         // principal moments about the centre of mass, body axes, kg m^2
+  Vec3 hull_origin = Vec3::Zero();     // world position of the hull frame's origin at t = 0
   Dofs dofs = Dofs::Surge;
-  bool kinematic = false;             // moved by set_kinematic_pose; Bullet derives its velocity
-  bool hydrostatics = false;          // buoyancy of the clipped hull every step (for dofs All)
-  double water_density = 1000.0;      // kg/m^3
-  double gravity = 9.81;              // m/s^2, along -z
-  double water_level = 0.0;           // z of the calm water plane
+  bool kinematic = false;         // moved by set_kinematic_pose; Bullet derives its velocity
+  bool hydrostatics = false;      // buoyancy of the clipped hull every step (for dofs All)
+  double water_density = 1000.0;  // kg/m^3
+  double gravity = 9.81;          // m/s^2, along -z
+  double water_level = 0.0;       // z of the calm water plane
   // Added mass along the body x (surge) and z (heave) axes, kg: the body then obeys
   // (m + a) dV/dt = F along those axes. Realised by scaling the acceleration Bullet sees:
   // the applied force is S (F + m g) - m g with S = R diag(m/(m+a_x), 1, m/(m+a_z)) R^T.
   double added_mass_surge = 0.0;
   double added_mass_heave = 0.0;
-  double heave_damping = 0.0;         // linear damping force -c w_z along z, N s/m
-  double initial_surge_speed = 0.0;   // dynamic bodies: velocity along x at t = 0, m/s
+  double heave_damping = 0.0;        // linear damping force -c w_z along z, N s/m
+  double initial_surge_speed = 0.0;  // dynamic bodies: velocity along x at t = 0, m/s
 };
 
 class ShipBody {
@@ -60,9 +60,9 @@ class ShipBody {
   // Exactly one Bullet step of dt seconds.
   void step(double dt);
 
-  Pose pose() const;        // body frame (centre of mass) -> world
-  Pose hull_pose() const;   // hull frame -> world
-  Vec3 linear_velocity() const;  // of the centre of mass, world
+  Pose pose() const;              // body frame (centre of mass) -> world
+  Pose hull_pose() const;         // hull frame -> world
+  Vec3 linear_velocity() const;   // of the centre of mass, world
   Vec3 angular_velocity() const;  // world
   Vec3 velocity_at(const Vec3& world_point) const;
   const HullMesh& body_mesh() const;  // the hull in the body frame
@@ -72,9 +72,9 @@ class ShipBody {
 
   // Everything a step depends on, for checkpoints: restoring it continues the motion bitwise.
   struct State {
-    Pose pose;                 // body frame -> world
+    Pose pose;  // body frame -> world
     Vec3 linear_velocity = Vec3::Zero(), angular_velocity = Vec3::Zero();
-    Pose kinematic_target;     // the pose a kinematic body's next step ends at
+    Pose kinematic_target;  // the pose a kinematic body's next step ends at
     double time = 0.0;
   };
   State state() const;

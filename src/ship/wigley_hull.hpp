@@ -9,8 +9,8 @@ namespace periship::ship {
 struct WigleyParams {
   double length = 1.0;
   double breadth = 0.1;
-  double draft = 0.0625;  // the T of the formula
-  double depth = 0.09375;  // deck height above the keel, > draft
+  double draft = 0.0625;        // the T of the formula
+  double depth = 0.09375;       // deck height above the keel, > draft
   double triangle_size = 0.01;  // target edge length
 };
 

@@ -247,7 +247,7 @@ TEST(SleepingFloes, ASleepingFloatingFloeHeavesAndSpinsAsFullPeridynamicsMovesIt
   approx::SleepOptions options = eager(0.5);
   options.check_every = 20;
   approx::SleepingFloes sleeping(options, sleepy.ice, sleepy.conditions,
-                                   ship::HullFootprint(sleepy.ship->body().body_mesh(), -1, 1, 0.5, 0.05), &wet_sleepy);
+                                 ship::HullFootprint(sleepy.ship->body().body_mesh(), -1, 1, 0.5, 0.05), &wet_sleepy);
   sleepy.start(&wet_sleepy, &sleeping);
   full.start(&wet_full);
   auto centre_z = [](const peri::Particles& p) {
@@ -290,7 +290,7 @@ TEST(SleepingFloes, WakingTakesTheCurrentShapeAsUndeformedAndBooksTheStrainEnerg
   const double strain = peri::elastic_energy(p, box.ice.bonds, box.ice.material.law);
   ASSERT_GT(strain, 0.0);
   approx::SleepingFloes sleeping(eager(0.5), box.ice, box.conditions,
-                                   ship::HullFootprint(box.ship->body().body_mesh(), -1, 1, 0.5, 0.05), nullptr);
+                                 ship::HullFootprint(box.ship->body().body_mesh(), -1, 1, 0.5, 0.05), nullptr);
   ship::Pose far, on_it;
   on_it.translation = V3(20.5, 0.5, 0.25);  // the hull's centre in the floe
   // measured 0 (all velocities are 0); 1e-15 J, far below the strain's 1.04 J

@@ -55,8 +55,8 @@ std::map<std::string, std::string> option_lines(const std::string& help) {
 }  // namespace
 
 TEST(CommandLine, EachOptionFillsItsField) {
-  auto c = read({"run", "--set", "a.b=1", "case.yaml", "--set", "c=[0,0,1]", "--out", "d1", "--out", "d2",
-                 "--threads", "3", "--quiet", "--profile", "--resume"});
+  auto c = read({"run", "--set", "a.b=1", "case.yaml", "--set", "c=[0,0,1]", "--out", "d1", "--out", "d2", "--threads", "3",
+                 "--quiet", "--profile", "--resume"});
   ASSERT_FALSE(c.exit_code);
   EXPECT_EQ(c.command, "run");
   EXPECT_EQ(c.run.case_file, "case.yaml");  // --set takes one value: the case file after it stays the case file
@@ -68,8 +68,8 @@ TEST(CommandLine, EachOptionFillsItsField) {
   EXPECT_TRUE(c.run.resume);
   EXPECT_FALSE(c.run.overwrite);
 
-  c = read({"sweep", "case.yaml", "--vary", "ship.speed=0.5,1", "--vary", "conditions[1].velocity=[0,0,-0.1],[0,0,-0.2]",
-            "--out", "d", "--jobs", "4", "--threads", "2", "--overwrite", "--set", "x=1"});
+  c = read({"sweep", "case.yaml", "--vary", "ship.speed=0.5,1", "--vary", "conditions[1].velocity=[0,0,-0.1],[0,0,-0.2]", "--out",
+            "d", "--jobs", "4", "--threads", "2", "--overwrite", "--set", "x=1"});
   ASSERT_FALSE(c.exit_code);
   EXPECT_EQ(c.command, "sweep");
   EXPECT_EQ(c.sweep.case_file, "case.yaml");
@@ -141,8 +141,7 @@ TEST(CommandLine, VersionIsTheProjectsAndNamesTheCommit) {
   const Outcome o = run_periship("--version");
   EXPECT_EQ(o.exit_code, 0) << o.output;
   std::smatch m;
-  ASSERT_TRUE(std::regex_match(o.output, m, std::regex(R"(periship (\S+) \(commit ([0-9a-f]{7,40}|unknown)\)\n)")))
-      << o.output;
+  ASSERT_TRUE(std::regex_match(o.output, m, std::regex(R"(periship (\S+) \(commit ([0-9a-f]{7,40}|unknown)\)\n)"))) << o.output;
   EXPECT_EQ(m[1], project[1].str());
   // From a git checkout the commit is one of the repository's (the one the build was configured
   // at, which need not be the newest).

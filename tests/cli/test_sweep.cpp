@@ -64,8 +64,8 @@ TEST(Sweep, RunsEveryVariantAndTabulatesWhatADirectRunGives) {
                                  " --set ship.speed=1.0 --set material.failure=none");
   ASSERT_EQ(d.exit_code, 0) << d.output;
   const periship::io::Json s = summary_json(direct);
-  const std::size_t peak_column =
-      static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), "ice_force_peak_N") - rows[0].begin());
+  const std::size_t peak_column = static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), "ice_force_peak_N") -
+                                                           rows[0].begin());
   ASSERT_LT(peak_column, rows[0].size());
   EXPECT_EQ(std::stod(rows[4][peak_column]), s.at("ice_force_peak_N").at("total").get<double>());
   EXPECT_GT(std::stod(rows[4][peak_column]), 0.0);
@@ -125,8 +125,9 @@ TEST(Study, MovesOneSettingAtATimeAndComparesWithTheFinestRun) {
   // are the variants' own outputs: each ran with its setting (its resolved case), and its
   // deviation is its own summary.json's mean over the reference run's.
   const auto dir = fresh_dir("study");
-  const Outcome o = run_periship("study " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
-                                 " --jobs 2 --threads 1 --set solver.end_time=0.1s --set bodies[0].channel.x_min=4.8m --set ship.ramp_time=0s");
+  const Outcome o = run_periship(
+      "study " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
+      " --jobs 2 --threads 1 --set solver.end_time=0.1s --set bodies[0].channel.x_min=4.8m --set ship.ramp_time=0s");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const auto rows = read_csv(dir / "sweep.csv");
   ASSERT_EQ(rows.size(), 11u);  // header + 10 settings

@@ -19,7 +19,10 @@ inline ship::HullMesh box_hull(double a, double b, double c) {
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i) m.vertices.emplace_back(i * a, j * b, k * c);
-  auto quad = [&](int p, int q, int r, int s) { m.triangles.push_back({p, q, r}); m.triangles.push_back({p, r, s}); };
+  auto quad = [&](int p, int q, int r, int s) {
+    m.triangles.push_back({p, q, r});
+    m.triangles.push_back({p, r, s});
+  };
   quad(0, 2, 3, 1);
   quad(4, 5, 7, 6);
   quad(0, 1, 5, 4);
@@ -43,8 +46,10 @@ struct CoupledBox {
              const coupling::HullContactOptions& contact = {}, double dt_fraction = 0.5) {
     ice.material.youngs_modulus = 1.8e7;
     ice.fracture = false;
-    peri::fill_box(ice.points, peri::Box{{floe_min.x(), floe_min.y(), floe_min.z()},
-                                         {floe_min.x() + 1.0, floe_min.y() + 1.0, floe_min.z() + 0.5}}, kDx, 0);
+    peri::fill_box(
+        ice.points,
+        peri::Box{{floe_min.x(), floe_min.y(), floe_min.z()}, {floe_min.x() + 1.0, floe_min.y() + 1.0, floe_min.z() + 0.5}}, kDx,
+        0);
     ice.build_bonds();
     for (std::size_t i = 0; i < ice.points.size(); ++i) {
       ice.points.vx[i] = floe_velocity.x();

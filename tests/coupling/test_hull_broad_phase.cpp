@@ -36,14 +36,20 @@ std::vector<Vec3> probe_points(const ship::HullMesh& mesh, std::size_t count, st
   auto [lo, hi] = ship::bounds(mesh);
   std::vector<Vec3> q;
   while (q.size() < count) {
-    const auto& t = mesh.triangles[static_cast<std::size_t>(unit(rng) * static_cast<double>(mesh.triangles.size())) %
-                                   mesh.triangles.size()];
+    const auto& t =
+        mesh.triangles[static_cast<std::size_t>(unit(rng) * static_cast<double>(mesh.triangles.size())) % mesh.triangles.size()];
     const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
     const Vec3 n = (b - a).cross(c - a).normalized();
     double u = unit(rng), v = unit(rng);
-    if (u + v > 1.0) { u = 1.0 - u; v = 1.0 - v; }
+    if (u + v > 1.0) {
+      u = 1.0 - u;
+      v = 1.0 - v;
+    }
     switch (q.size() % 4) {
-      case 0: q.push_back(lo + (hi - lo + Vec3::Constant(2.0)).cwiseProduct(Vec3(unit(rng), unit(rng), unit(rng))) - Vec3::Constant(1.0)); break;
+      case 0:
+        q.push_back(lo + (hi - lo + Vec3::Constant(2.0)).cwiseProduct(Vec3(unit(rng), unit(rng), unit(rng))) -
+                    Vec3::Constant(1.0));
+        break;
       case 1: q.push_back(a + u * (b - a) + v * (c - a) + off(rng) * n); break;
       case 2: q.push_back(a + off(rng) * n); break;
       default: q.push_back(0.5 * (a + b) + off(rng) * n); break;
@@ -204,8 +210,8 @@ TEST(HullBroadPhase, DroppingFarBlocksKeepsWhatThePointByPointFilterKeeps) {
   broad.keep(p, 0, static_cast<std::int64_t>(p.size()), pose, kept);
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(p.size()); ++i) broad.keep(p, i, i + 1, pose, one_by_one);
   EXPECT_EQ(kept, one_by_one);
-  EXPECT_GT(kept.size(), 1000u);            // measured 6764: the bow is in the field
-  EXPECT_LT(kept.size(), p.size() / 4);     // of 96000: most of the field is far from it
+  EXPECT_GT(kept.size(), 1000u);         // measured 6764: the bow is in the field
+  EXPECT_LT(kept.size(), p.size() / 4);  // of 96000: most of the field is far from it
 }
 
 // Who touched at the last call is state: a point that did not touch and is then found deep

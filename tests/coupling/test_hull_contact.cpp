@@ -21,7 +21,10 @@ ship::HullMesh box_mesh(double a, double b, double c) {
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i) m.vertices.emplace_back(i * a, j * b, k * c);
-  auto quad = [&](int p, int q, int r, int s) { m.triangles.push_back({p, q, r}); m.triangles.push_back({p, r, s}); };
+  auto quad = [&](int p, int q, int r, int s) {
+    m.triangles.push_back({p, q, r});
+    m.triangles.push_back({p, r, s});
+  };
   quad(0, 2, 3, 1);  // z = 0, normal -z
   quad(4, 5, 7, 6);  // z = c, normal +z
   quad(0, 1, 5, 4);  // y = 0, normal -y
@@ -51,7 +54,8 @@ TEST(HullContact, ClosestPointOnATriangleMatchesADenseSearch) {
     double brute = 1e9;
     const int n = 400;
     for (int i = 0; i <= n; ++i)
-      for (int j = 0; i + j <= n; ++j) brute = std::min(brute, (p - (a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n))).norm());
+      for (int j = 0; i + j <= n; ++j)
+        brute = std::min(brute, (p - (a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n))).norm());
     EXPECT_LE(exact, brute + 1e-12);  // the exact minimum; 1e-12 for the round-off of two distances of up to 2.4 m
     // A priori: distance is 1-Lipschitz and each point of the triangle lies within 2.5e-3 of a
     // node of the grid (steps of 2.5e-3 along both edges); measured at most 1.8e-5
@@ -129,7 +133,9 @@ TEST(HullContact, BinnedSearchEqualsAllTrianglesAndIsThreadIndependent) {
     const bool inside = q.x() > 0 && q.x() < 4 && q.y() > 0 && q.y() < 2 && q.z() > 0 && q.z() < 1;
     double best = 1e9;
     for (const auto& t : mesh.triangles)
-      best = std::min(best, (q - coupling::closest_point_on_triangle(q, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]])).norm());
+      best = std::min(
+          best,
+          (q - coupling::closest_point_on_triangle(q, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]])).norm());
     if (inside ? best > r : best > 2 * r) continue;
     const Vec3 w = pose.apply(q);
     p.add(w.x(), w.y(), w.z(), kDx, 0);
@@ -141,14 +147,17 @@ TEST(HullContact, BinnedSearchEqualsAllTrianglesAndIsThreadIndependent) {
   std::size_t expected_count = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const bool touched = one.fx[i] != 0.0 || one.fy[i] != 0.0 || one.fz[i] != 0.0;
-    EXPECT_EQ(touched, expected[i]) << "point " << i << " body " << (pose.rotation.transpose() * (Vec3(p.x[i], p.y[i], p.z[i]) - pose.translation)).transpose();
+    EXPECT_EQ(touched, expected[i])
+        << "point " << i << " body "
+        << (pose.rotation.transpose() * (Vec3(p.x[i], p.y[i], p.z[i]) - pose.translation)).transpose();
     expected_count += expected[i];
   }
   EXPECT_EQ(r1.points_in_contact, expected_count);
   EXPECT_GT(expected_count, 1000u);  // measured 3037 of the 5000 points: the shell is mostly in contact
   Vec3 sum = Vec3::Zero();
   for (std::size_t i = 0; i < p.size(); ++i) sum += p.volume[i] * Vec3(one.fx[i], one.fy[i], one.fz[i]);
-  EXPECT_LT((sum + r1.on_ship.force).norm(), 1e-12 * sum.norm());  // measured 0 (same sum, same order); 1e-12 if the order differs
+  EXPECT_LT((sum + r1.on_ship.force).norm(),
+            1e-12 * sum.norm());  // measured 0 (same sum, same order); 1e-12 if the order differs
   for (const int threads : {2, 3}) {
     restore.set(threads);
     peri::Particles other = p;

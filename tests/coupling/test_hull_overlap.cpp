@@ -61,7 +61,10 @@ TEST(HullOverlap, TheWigleyHullOverlapsItsOwnVolume) {
   const ship::HullMesh hull = ship::wigley_hull({});
   const double h = 0.005;
   Vec3 lo = hull.vertices.front(), hi = lo;
-  for (const Vec3& v : hull.vertices) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+  for (const Vec3& v : hull.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
   peri::Particles p;
   for (double x = lo.x() + h / 2; x < hi.x(); x += h)
     for (double y = lo.y() + h / 2; y < hi.y(); y += h)

@@ -286,7 +286,8 @@ TEST(HullPanels, TheFilteredForceIsThePanelsAverageOverTheWindow) {
       HullPanels copy(centred_box(), o);
       copy.restore(panels.state());
       for (int m = 151; m <= 300; ++m) copy.add_step(0.01 * m, {{at, Vec3(0, -2e3, 0)}});
-      for (std::size_t k = 0; k < copy.sizes(); ++k) EXPECT_EQ(copy.peaks()[k].filtered_force, 1e6 / 80.0 > 2e3 ? 1e6 / 80.0 : 2e3);
+      for (std::size_t k = 0; k < copy.sizes(); ++k)
+        EXPECT_EQ(copy.peaks()[k].filtered_force, 1e6 / 80.0 > 2e3 ? 1e6 / 80.0 : 2e3);
     }
   }
   for (std::size_t k = 0; k < panels.sizes(); ++k) {
@@ -300,7 +301,8 @@ TEST(HullPanels, TheFilteredForceIsThePanelsAverageOverTheWindow) {
   }
   // Without the spike, the steady load is its own average once a window lies inside it.
   HullPanels steady(centred_box(), o);
-  for (int n = 1; n <= 200; ++n) steady.add_step(0.01 * n, n > 100 ? std::vector<HullContactPoint>{{at, Vec3(0, -2e3, 0)}} : std::vector<HullContactPoint>{});
+  for (int n = 1; n <= 200; ++n)
+    steady.add_step(0.01 * n, n > 100 ? std::vector<HullContactPoint>{{at, Vec3(0, -2e3, 0)}} : std::vector<HullContactPoint>{});
   for (const auto& peak : steady.peaks()) EXPECT_NEAR(peak.filtered_force, 2e3, 1e-9);
   // No filter asked for: nothing filtered, the raw peaks as before.
   HullPanels raw(centred_box());
@@ -358,8 +360,8 @@ TEST(HullPanels, TheForcePassListsItsContactsWithoutChangingItsResults) {
     sum += pose.rotation * c.force;
     const Vec3& q = c.on_hull;
     // On the box's surface: one coordinate at a face. Measured 0; 1e-12 m for rounding.
-    const double to_face = std::min({std::abs(std::abs(q.x()) - kL / 2), std::abs(std::abs(q.y()) - kB / 2),
-                                     std::abs(q.z()), std::abs(q.z() - kD)});
+    const double to_face = std::min(
+        {std::abs(std::abs(q.x()) - kL / 2), std::abs(std::abs(q.y()) - kB / 2), std::abs(q.z()), std::abs(q.z() - kD)});
     EXPECT_LT(to_face, 1e-12);
   }
   // measured 2e-15 relative (the forces rotated to the body frame and back); 1e-12 for rounding

@@ -33,8 +33,8 @@ Vec3 angular_momentum(const CoupledBox& s) {
 struct Hit {
   double worst_momentum = 0, worst_angular = 0, worst_energy = 0;
   double ship_speed_after = 0, floe_speed_after = 0, peak_force = 0;
-  double kept = 0;         // energy beyond the two bodies' x translation after the strike, J
-  double ship_turning = 0; // of it: the ship's rotation (and any y, z motion), J
+  double kept = 0;          // energy beyond the two bodies' x translation after the strike, J
+  double ship_turning = 0;  // of it: the ship's rotation (and any y, z motion), J
   std::size_t touching_after = 0;
 };
 
@@ -87,11 +87,12 @@ TEST(ShipIceCoupling, AFreeShipHitByAFloeConservesMomentumAndEnergy) {
   const double e = std::sqrt(1.0 - a.kept / (0.5 * mu * kFloeSpeed * kFloeSpeed));
   const double ship_closed = kFloeMass * kFloeSpeed * (1.0 + e) / (kShipMass + kFloeMass);
   const double floe_closed = (kFloeMass - e * kShipMass) * kFloeSpeed / (kShipMass + kFloeMass);
-  std::printf("[measured] strike: momentum %.2e, angular %.2e, energy %.2e (dt) %.2e (dt/2) ratio %.2f; "
-              "ship %.5f m/s (closed form %.5f), floe %.5f m/s (%.5f) after, e = %.4f, kept %.2f J (ship's turn %.2f J); "
-              "peak force %.0f N\n",
-              a.worst_momentum, a.worst_angular, a.worst_energy, b.worst_energy, a.worst_energy / b.worst_energy,
-              a.ship_speed_after, ship_closed, a.floe_speed_after, floe_closed, e, a.kept, a.ship_turning, a.peak_force);
+  std::printf(
+      "[measured] strike: momentum %.2e, angular %.2e, energy %.2e (dt) %.2e (dt/2) ratio %.2f; "
+      "ship %.5f m/s (closed form %.5f), floe %.5f m/s (%.5f) after, e = %.4f, kept %.2f J (ship's turn %.2f J); "
+      "peak force %.0f N\n",
+      a.worst_momentum, a.worst_angular, a.worst_energy, b.worst_energy, a.worst_energy / b.worst_energy, a.ship_speed_after,
+      ship_closed, a.floe_speed_after, floe_closed, e, a.kept, a.ship_turning, a.peak_force);
   ASSERT_EQ(a.touching_after, 0u) << "the floe must have left the hull";
   // The worst energy error (2.1e-3 of 225 J) moves e by up to 1.4e-3, the ship's speed by 7e-4
   // and the floe's, 2.7x more sensitive to e, by 2e-3. Ship: measured 4.2e-4, tolerance 2e-3.
@@ -140,14 +141,16 @@ TEST(ShipIceCoupling, AFloePushedAgainstARestingHullIsHeldByAnEqualContactForce)
     if (n >= steps - window) sum += s.coupling->contact().on_ship.force;
   }
   const Vec3 mean = sum / static_cast<double>(window);
-  const double c_sh = contact.stiffness_factor * peri::micromodulus(s.ice.material, s.ice.family.horizon_factor * CoupledBox::kDx);
+  const double c_sh = contact.stiffness_factor *
+                      peri::micromodulus(s.ice.material, s.ice.family.horizon_factor * CoupledBox::kDx);
   const double v = CoupledBox::kDx * CoupledBox::kDx * CoupledBox::kDx, k = c_sh * v * v / s.hull->contact_radius();
   const double at_rest = push / (8.0 * k), rigid_overshoot = std::sqrt(2.0 * push * 0.1 / (8.0 * k));
   const double final_depth = s.coupling->contact().max_penetration;
-  std::printf("[measured] pressed floe: mean contact force (%.3f, %.3f, %.3f) N for a %.0f N push; "
-              "depth at rest %.4e m (closed form %.4e m, %zu points), deepest %.3e m (rigid undamped %.3e m)\n",
-              mean.x(), mean.y(), mean.z(), push, final_depth, at_rest, s.coupling->contact().points_in_contact, deepest,
-              rigid_overshoot);
+  std::printf(
+      "[measured] pressed floe: mean contact force (%.3f, %.3f, %.3f) N for a %.0f N push; "
+      "depth at rest %.4e m (closed form %.4e m, %zu points), deepest %.3e m (rigid undamped %.3e m)\n",
+      mean.x(), mean.y(), mean.z(), push, final_depth, at_rest, s.coupling->contact().points_in_contact, deepest,
+      rigid_overshoot);
   // measured 3.6e-4: what is left of the settling over the last second; 2e-3 (5x), it is repeatable
   EXPECT_TRUE(near_rel(mean.x(), -push, 2e-3));  // the hull is pushed along -x
   // measured 3.6e-14 and 1.7e-14 N (the symmetric load's round-off); 1e-12 of the push allows

@@ -74,7 +74,10 @@ TEST(VoronoiCells, EveryProbeLiesInTheCellOfItsNearestSeed) {
     double best = 1e300;
     for (std::size_t i = 0; i < seeds.size(); ++i) {
       const double d = std::hypot(q[0] - seeds[i][0], q[1] - seeds[i][1]);
-      if (d < best) { best = d; nearest = i; }
+      if (d < best) {
+        best = d;
+        nearest = i;
+      }
     }
     EXPECT_TRUE(polygon_contains(cells[nearest], q[0], q[1])) << q[0] << ", " << q[1];
   }
@@ -132,7 +135,10 @@ TEST(RubbleField, FloesStartAtTheGivenBottomWithWholeLayers) {
   s.bottom = -0.4390243902;
   const Built b = build(s);
   double lo = 1e300, hi = -1e300;
-  for (const double z : b.points.z) { lo = std::min(lo, z); hi = std::max(hi, z); }
+  for (const double z : b.points.z) {
+    lo = std::min(lo, z);
+    hi = std::max(hi, z);
+  }
   EXPECT_TRUE(near_rel(lo - 0.5 * s.spacing, s.bottom, 1e-12));
   EXPECT_TRUE(near_rel(hi + 0.5 * s.spacing, s.bottom + s.thickness, 1e-12));
   EXPECT_EQ(b.field.layers, 4);
@@ -166,7 +172,7 @@ TEST(RubbleField, MinimumFloeAreaHoldsAndTheTargetsStillMeet) {
   RubbleSpec s = paper_like(0.8, 4);
   s.min_floe_area = 12.0;
   const Built b = build(s);
-  EXPECT_GE(b.stats.min_area, 12.0);  // a hard limit: measured 12.8 m^2
+  EXPECT_GE(b.stats.min_area, 12.0);              // a hard limit: measured 12.8 m^2
   EXPECT_NEAR(b.stats.concentration, 0.8, 1e-3);  // measured exact, as above
   // measured 0.63 %: 53 floes; the generator draws again until the count is within 2 %
   // (rubble_field.cpp), so 2 %.
@@ -185,6 +191,6 @@ TEST(RubbleField, AnUnreachableConcentrationIsAClearError) {
     EXPECT_EQ(e.key(), "concentration");
     EXPECT_NE(std::string(e.what()).find("cannot be reached"), std::string::npos) << e.what();
   }
-  s.contact_radius = 0.9 * s.spacing;  // a full cover is possible on the lattice
+  s.contact_radius = 0.9 * s.spacing;                    // a full cover is possible on the lattice
   EXPECT_NEAR(build(s).stats.concentration, 1.0, 1e-3);  // measured exact, as above
 }

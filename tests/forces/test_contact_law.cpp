@@ -52,7 +52,9 @@ TEST(ContactLaw, FrictionStaysWithinMuTimesTheNormalForceAndReachesItWhileSlidin
     EXPECT_LE(ft, 0.3 * fn * (1.0 + 4e-16)) << "slip = " << slip;
     // Equal to it while sliding, mu |f_n| |u_t| / floor below the floor (the same in another
     // order: four roundings, 1e-15).
-    if (slip >= forces::ContactLaw::kSlipFloor) EXPECT_TRUE(near_rel(ft, 0.3 * fn, 4e-16)) << "slip = " << slip;
-    else EXPECT_TRUE(near_rel(ft, 0.3 * fn * slip / forces::ContactLaw::kSlipFloor, 1e-15)) << "slip = " << slip;
+    if (slip >= forces::ContactLaw::kSlipFloor)
+      EXPECT_TRUE(near_rel(ft, 0.3 * fn, 4e-16)) << "slip = " << slip;
+    else
+      EXPECT_TRUE(near_rel(ft, 0.3 * fn * slip / forces::ContactLaw::kSlipFloor, 1e-15)) << "slip = " << slip;
   }
 }

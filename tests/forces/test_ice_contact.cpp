@@ -20,9 +20,7 @@ using periship::test::near_rel;
 
 namespace {
 
-double micromodulus_of(const peri::Solid& s, double dx) {
-  return peri::micromodulus(s.material, s.family.horizon_factor * dx);
-}
+double micromodulus_of(const peri::Solid& s, double dx) { return peri::micromodulus(s.material, s.family.horizon_factor * dx); }
 
 // Two floes of 4 x 4 x 2 points (dx = 0.25 m) a gap `gap` apart along x, soft (E = 18 MPa: the
 // contact law scales with c, so the test keeps its meaning at a 10x larger step).
@@ -57,7 +55,7 @@ struct Collision {
   double worst_energy = 0.0;    // max |E(t) - E(0)| / E(0)
   double least_distance = 1e9;  // between points of the two floes, m
   double va_end = 0, vb_end = 0;
-  double vibration = 0.0;  // energy left in the floes beyond their translation, / E(0)
+  double vibration = 0.0;      // energy left in the floes beyond their translation, / E(0)
   double rigid_overlap = 0.0;  // the rigid floes' deepest overlap d - r (closed form), m
   std::int64_t rebuilds = 0;
 };
@@ -115,7 +113,10 @@ TEST(IceContact, PairListEqualsBruteForceAndSkipsIntactBonds) {
   peri::Solid s = two_floes(0.2);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> jiggle(-0.06, 0.06);
-  for (std::size_t i = 0; i < s.points.size(); ++i) { s.points.x[i] += jiggle(rng); s.points.y[i] += jiggle(rng); }
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    s.points.x[i] += jiggle(rng);
+    s.points.y[i] += jiggle(rng);
+  }
   // Break the bonds of point 5 within its floe: its lattice neighbours become candidates.
   for (const std::int64_t k : s.bonds.of(5)) {
     s.bonds.stiffness[k] = 0;
@@ -161,7 +162,7 @@ TEST(IceContact, PairListEqualsBruteForceAndSkipsIntactBonds) {
 // While floes sleep the test of whether to rebuild reads only the awake points: a sleeping
 // point moves only when the sleeping floes catch up, and they say so (ActivePoints::sleeper_moves).
 TEST(IceContact, WhileFloesSleepTheRebuildTestReadsTheAwakePointsAndAllOnceTheSleepersMove) {
-  peri::Solid s = two_floes(0.5);  // farther apart than the list's reach
+  peri::Solid s = two_floes(0.5);                // farther apart than the list's reach
   const std::size_t half = s.points.size() / 2;  // floe A: [0, half), floe B (asleep): the rest
   auto& a = s.active;
   a.some_asleep = true;
@@ -175,7 +176,9 @@ TEST(IceContact, WhileFloesSleepTheRebuildTestReadsTheAwakePointsAndAllOnceTheSl
   ASSERT_EQ(contact.rebuilds(), 1);
   auto pairs_across = [&] {
     std::size_t n = 0;
-    contact.for_each_pair_within_reach(s.points, [&](std::int32_t i, std::int32_t j) { n += (i < static_cast<std::int32_t>(half)) != (j < static_cast<std::int32_t>(half)); });
+    contact.for_each_pair_within_reach(s.points, [&](std::int32_t i, std::int32_t j) {
+      n += (i < static_cast<std::int32_t>(half)) != (j < static_cast<std::int32_t>(half));
+    });
     return n;
   };
   EXPECT_EQ(pairs_across(), 0u);
@@ -238,10 +241,11 @@ TEST(IceContact, ASkinTooWideForTheBreakingStretchIsRefused) {
 // is 0.4865 m/s, 2.7 % below 0.5, because the PD floes ring after the impact.
 TEST(IceContact, TwoFloesCollidingHeadOnConserveMomentumAndEnergyAndSeparate) {
   const Collision coarse = collide(0.5), fine = collide(0.25);
-  std::printf("[measured] head-on: momentum %.2e, energy %.2e at 0.5 dt_stable; least distance %.4f m (rigid %.4f m), "
-              "v after %.5f / %.5f m/s, vibration %.4f of E0 (%.4f at dt/2), %lld list builds\n",
-              coarse.worst_momentum, coarse.worst_energy, coarse.least_distance, 0.225 - coarse.rigid_overlap,
-              coarse.va_end, coarse.vb_end, coarse.vibration, fine.vibration, static_cast<long long>(coarse.rebuilds));
+  std::printf(
+      "[measured] head-on: momentum %.2e, energy %.2e at 0.5 dt_stable; least distance %.4f m (rigid %.4f m), "
+      "v after %.5f / %.5f m/s, vibration %.4f of E0 (%.4f at dt/2), %lld list builds\n",
+      coarse.worst_momentum, coarse.worst_energy, coarse.least_distance, 0.225 - coarse.rigid_overlap, coarse.va_end,
+      coarse.vb_end, coarse.vibration, fine.vibration, static_cast<long long>(coarse.rebuilds));
   // measured 1.6e-15; 1e-13 leaves 60x for round-off summed in another order (SIMD width, FMA)
   EXPECT_LT(coarse.worst_momentum, 1e-13);
   // measured 1.24e-3; 2.5e-3 (2x): the error is the step's, repeatable; the margin covers the

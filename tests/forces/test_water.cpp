@@ -22,14 +22,16 @@ forces::WaterSpec still_water(bool drag) {
 }
 double equilibrium_draft(const forces::WaterSpec& s) { return FloatingFloe::kThickness * 900.0 / s.density; }
 // Heave period of a floating block, 2 pi sqrt(draft / g) (no added mass in this model).
-double heave_period(const forces::WaterSpec& s) { return 2 * std::numbers::pi * std::sqrt(equilibrium_draft(s) / s.gravity_accel); }
+double heave_period(const forces::WaterSpec& s) {
+  return 2 * std::numbers::pi * std::sqrt(equilibrium_draft(s) / s.gravity_accel);
+}
 
 struct HeaveRecord {
-  double mean_bottom_late = 0.0;     // mean lower-face height over the last two periods
-  double amplitude_early = 0.0;      // half the range of the lower face over the first period
-  double amplitude_late = 0.0;       // ... over the last period
-  double late_time = 0.0;            // middle of the last period, s
-  double worst_energy_error = 0.0;   // max |E - E0|
+  double mean_bottom_late = 0.0;    // mean lower-face height over the last two periods
+  double amplitude_early = 0.0;     // half the range of the lower face over the first period
+  double amplitude_late = 0.0;      // ... over the last period
+  double late_time = 0.0;           // middle of the last period, s
+  double worst_energy_error = 0.0;  // max |E - E0|
 };
 
 // Releases a floe 4 cm above its equilibrium and follows its heave for `periods` periods.
@@ -46,9 +48,18 @@ HeaveRecord heave(int layers, bool drag, double periods, double dt_fraction = 0.
   for (long n = 1; n <= steps; ++n) {
     f.verlet->step(f.dt);
     const double t = n * f.dt, b = f.bottom();
-    if (t <= period) { lo_early = std::min(lo_early, b); hi_early = std::max(hi_early, b); }
-    if (t >= (periods - 1) * period) { lo_late = std::min(lo_late, b); hi_late = std::max(hi_late, b); }
-    if (t >= (periods - 2) * period) { late_sum += b; ++late_n; }
+    if (t <= period) {
+      lo_early = std::min(lo_early, b);
+      hi_early = std::max(hi_early, b);
+    }
+    if (t >= (periods - 1) * period) {
+      lo_late = std::min(lo_late, b);
+      hi_late = std::max(hi_late, b);
+    }
+    if (t >= (periods - 2) * period) {
+      late_sum += b;
+      ++late_n;
+    }
     if (!drag && n % 20 == 0) r.worst_energy_error = std::max(r.worst_energy_error, std::abs(f.energy() - e0));
   }
   r.mean_bottom_late = late_sum / late_n;

@@ -26,7 +26,7 @@ using namespace periship::test;
 namespace {
 
 const std::string kCase = source_path("cases/free_running/reduced_c60.yaml");
-constexpr double kWindowEnd = 13.0;  // the case's analysis.to_x, m
+constexpr double kWindowEnd = 13.0;                    // the case's analysis.to_x, m
 constexpr double kPilotSpeed = 2.0, kEntryGain = 0.4;  // m/s (above)
 
 std::string number(double v) {
@@ -79,8 +79,8 @@ TEST(FreeRunning, IceResistanceMatchesThePrescribedSpeedRun) {
   // +19.7 and +7.6 %, sd 18 %; 40 % is over two sd and still fails a ship blind to the ice (-100 %).
   EXPECT_TRUE(near_rel(r_ice, oracle, 0.40)) << "free running at " << v << " m/s under " << thrust << " N";
   std::cout << "free running: T = " << thrust << " N, V = " << v << " m/s, inertia fraction "
-            << summary_value(free, "inertia_fraction") << ", R_ice = " << r_ice << " N; prescribed at V: " << oracle
-            << " N (" << 100.0 * (r_ice / oracle - 1.0) << " %)\n";
+            << summary_value(free, "inertia_fraction") << ", R_ice = " << r_ice << " N; prescribed at V: " << oracle << " N ("
+            << 100.0 * (r_ice / oracle - 1.0) << " %)\n";
   for (const auto& d : {pilot, free, partner}) std::filesystem::remove_all(d);
 }
 

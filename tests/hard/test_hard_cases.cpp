@@ -25,8 +25,8 @@ TEST_P(HardCase, StaysStableAndPhysical) {
   const std::string name = sleeping ? param.substr(0, param.size() - 9) : param;
   const std::string extra = sleeping ? " --set sleeping.enabled=true --set sleeping.activation_distance=0.5m" : "";
   const auto dir = fresh_dir("hard_" + param);
-  const Outcome o =
-      run_periship("run " + source_path("cases/hard/" + name + ".yaml") + extra + " --out " + dir.string() + " --quiet");
+  const Outcome o = run_periship("run " + source_path("cases/hard/" + name + ".yaml") + extra + " --out " + dir.string() +
+                                 " --quiet");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const double ship_speed = std::abs(summary_value(dir, "final_speed_m_per_s"));
   const double fastest = summary_value(dir, "max_point_speed_m_per_s");

@@ -19,26 +19,133 @@ namespace periship::test {
 
 // Values that break naive parsers: non-finite, huge, tiny, negative, malformed numbers, wrong units.
 inline const std::vector<std::string>& nasty_values() {
-  static const std::vector<std::string> v{"nan", "NaN", ".nan", "inf", "-inf", ".inf", "1e308", "-1e308", "1e309", "0",
-                                          "-0", "-1", "1e-300", "-1e-320", "99999999999999999999999", "9223372036854775808",
-                                          "-9223372036854775809", "0x10", "1e", ".", "-", "+-3", "", "~", "null", "[]",
-                                          "{}", "[1, 2]", "[nan, 0, 0]", "1 m m", "5 kg", "3 parsecs", "1e400 m", "-1 m",
-                                          "0 m", "1e-30 m", "1e30 m^2", "true", "yes", "\"\"", "&a", "*a", "!!binary x",
-                                          "4294967296", "2147483648"};
+  static const std::vector<std::string> v{"nan",
+                                          "NaN",
+                                          ".nan",
+                                          "inf",
+                                          "-inf",
+                                          ".inf",
+                                          "1e308",
+                                          "-1e308",
+                                          "1e309",
+                                          "0",
+                                          "-0",
+                                          "-1",
+                                          "1e-300",
+                                          "-1e-320",
+                                          "99999999999999999999999",
+                                          "9223372036854775808",
+                                          "-9223372036854775809",
+                                          "0x10",
+                                          "1e",
+                                          ".",
+                                          "-",
+                                          "+-3",
+                                          "",
+                                          "~",
+                                          "null",
+                                          "[]",
+                                          "{}",
+                                          "[1, 2]",
+                                          "[nan, 0, 0]",
+                                          "1 m m",
+                                          "5 kg",
+                                          "3 parsecs",
+                                          "1e400 m",
+                                          "-1 m",
+                                          "0 m",
+                                          "1e-30 m",
+                                          "1e30 m^2",
+                                          "true",
+                                          "yes",
+                                          "\"\"",
+                                          "&a",
+                                          "*a",
+                                          "!!binary x",
+                                          "4294967296",
+                                          "2147483648"};
   return v;
 }
 
 // Keys of the case format, so inserted keys sometimes hit real ones in the wrong place.
 inline const std::vector<std::string>& case_keys() {
-  static const std::vector<std::string> k{
-      "name", "material", "youngs_modulus", "density", "failure", "bodies", "shape", "spacing", "min", "max", "centre",
-      "radius", "length", "vertices_x", "vertices_y", "z_min", "z_max", "channel", "x_min", "y_min", "width", "thickness",
-      "concentration", "mean_floe_area", "min_floe_area", "pattern", "lloyd_iterations", "seed", "contact_radius", "water",
-      "level", "current", "drag", "buoyancy", "gravity", "contact", "ice_ice", "ice_skin_factor", "regions", "conditions",
-      "region", "kind", "velocity", "force", "force_density", "components", "ramp_time", "solver", "method", "time_step",
-      "end_time", "steps", "safety_factor", "stop_after_drop", "output", "history_every", "snapshots", "analysis", "ship",
-      "hull", "path", "scale", "draft", "mode", "speed", "thrust", "thrust_curve", "resistance", "dofs", "start_x",
-      "start_y", "kg", "gyration_radii", "derived", "safty_factor", "Spacing", "<<"};
+  static const std::vector<std::string> k{"name",
+                                          "material",
+                                          "youngs_modulus",
+                                          "density",
+                                          "failure",
+                                          "bodies",
+                                          "shape",
+                                          "spacing",
+                                          "min",
+                                          "max",
+                                          "centre",
+                                          "radius",
+                                          "length",
+                                          "vertices_x",
+                                          "vertices_y",
+                                          "z_min",
+                                          "z_max",
+                                          "channel",
+                                          "x_min",
+                                          "y_min",
+                                          "width",
+                                          "thickness",
+                                          "concentration",
+                                          "mean_floe_area",
+                                          "min_floe_area",
+                                          "pattern",
+                                          "lloyd_iterations",
+                                          "seed",
+                                          "contact_radius",
+                                          "water",
+                                          "level",
+                                          "current",
+                                          "drag",
+                                          "buoyancy",
+                                          "gravity",
+                                          "contact",
+                                          "ice_ice",
+                                          "ice_skin_factor",
+                                          "regions",
+                                          "conditions",
+                                          "region",
+                                          "kind",
+                                          "velocity",
+                                          "force",
+                                          "force_density",
+                                          "components",
+                                          "ramp_time",
+                                          "solver",
+                                          "method",
+                                          "time_step",
+                                          "end_time",
+                                          "steps",
+                                          "safety_factor",
+                                          "stop_after_drop",
+                                          "output",
+                                          "history_every",
+                                          "snapshots",
+                                          "analysis",
+                                          "ship",
+                                          "hull",
+                                          "path",
+                                          "scale",
+                                          "draft",
+                                          "mode",
+                                          "speed",
+                                          "thrust",
+                                          "thrust_curve",
+                                          "resistance",
+                                          "dofs",
+                                          "start_x",
+                                          "start_y",
+                                          "kg",
+                                          "gyration_radii",
+                                          "derived",
+                                          "safty_factor",
+                                          "Spacing",
+                                          "<<"};
   return k;
 }
 
@@ -48,7 +155,9 @@ class Mutator {
 
   std::size_t below(std::size_t n) { return n == 0 ? 0 : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_); }
   template <class T>
-  const T& pick(const std::vector<T>& v) { return v[below(v.size())]; }
+  const T& pick(const std::vector<T>& v) {
+    return v[below(v.size())];
+  }
 
   // One to three stacked mutations; `text` says whether to favour line- and token-level ones.
   std::string mutate(std::string s, bool text) {
@@ -118,12 +227,15 @@ class Mutator {
       case 9: {  // replace a number (or a value after ':') with a nasty value
         std::vector<std::size_t> starts;
         for (std::size_t i = 0; i < s.size(); ++i)
-          if ((std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '-') && (i == 0 || !std::isalnum(static_cast<unsigned char>(s[i - 1]))))
+          if ((std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '-') &&
+              (i == 0 || !std::isalnum(static_cast<unsigned char>(s[i - 1]))))
             starts.push_back(i);
         if (starts.empty()) return s;
         const std::size_t at = pick(starts);
         std::size_t end = at + 1;
-        while (end < s.size() && (std::isalnum(static_cast<unsigned char>(s[end])) || s[end] == '.' || s[end] == '-' || s[end] == '+')) ++end;
+        while (end < s.size() &&
+               (std::isalnum(static_cast<unsigned char>(s[end])) || s[end] == '.' || s[end] == '-' || s[end] == '+'))
+          ++end;
         s.replace(at, end - at, pick(nasty_values()));
         return s;
       }

@@ -78,7 +78,9 @@ TEST(CaseChecks, TheSeedCasesPass) {
 
 TEST(CaseChecks, SpacingLargerThanTheIceThickness) {
   const std::string e = read_error(kCoupled, {"bodies[0].spacing=0.6 m"});
-  EXPECT_TRUE(has(e, "--set bodies[0].spacing=0.6 m: key 'bodies[0].spacing': the spacing 0.6 m is larger than the ice thickness 0.5 m")) << e;
+  EXPECT_TRUE(
+      has(e, "--set bodies[0].spacing=0.6 m: key 'bodies[0].spacing': the spacing 0.6 m is larger than the ice thickness 0.5 m"))
+      << e;
   EXPECT_TRUE(has(e, "accepted: a spacing of at most the thickness")) << e;
   std::string text = kCoupled;
   text.replace(text.find("spacing: 0.25 m"), 15, "spacing: 1 m");
@@ -99,7 +101,8 @@ TEST(CaseChecks, FloesSmallerThanAPoint) {
 }
 
 TEST(CaseChecks, ChannelNarrowerThanTheShipOrThanTwoPoints) {
-  std::string e = read_error(kCoupled, {"bodies[0].channel.width=0.9 m", "bodies[0].concentration=1", "bodies[0].mean_floe_area=1 m^2"});
+  std::string e = read_error(kCoupled,
+                             {"bodies[0].channel.width=0.9 m", "bodies[0].concentration=1", "bodies[0].mean_floe_area=1 m^2"});
   EXPECT_TRUE(has(e, "key 'bodies[0].channel.width': the channel (0.9 m wide) is narrower than the ship's beam (1 m)")) << e;
   e = read_error(kCoupled, {"bodies[0].channel.width=0.3 m"});
   EXPECT_TRUE(has(e, "less than two lattice spacings")) << e;
@@ -123,7 +126,8 @@ TEST(CaseChecks, ShipAgainstTheIce) {
   EXPECT_EQ(read_error(kCoupled, {"ship.start_y=10 m", "water.current=[0, 0.2, 0]"}), "(no InputError)");
   // A model-scale hull in full-scale ice: the ice reaches below the keel.
   e = read_error(kCoupled, {"ship.draft=0.3 m"});
-  EXPECT_TRUE(has(e, "key 'ship.draft': the ice of bodies[0] reaches 0.439 m below the waterline, deeper than the ship's keel")) << e;
+  EXPECT_TRUE(has(e, "key 'ship.draft': the ice of bodies[0] reaches 0.439 m below the waterline, deeper than the ship's keel"))
+      << e;
   // Two waters.
   e = read_error(kCoupled, {"ship.water_density=1000 kg/m^3"});
   EXPECT_TRUE(has(e, "key 'ship.water_density'")) << e;
@@ -141,15 +145,18 @@ TEST(CaseChecks, IceDenserThanWaterSinks) {
 
 TEST(CaseChecks, TooManyPointsForTheMachine) {
   const std::string e = read_error(kBoxes, {"bodies[1].spacing=1 mm"});
-  EXPECT_TRUE(has(e, "--set bodies[1].spacing=1 mm: key 'bodies[1].spacing': the case would hold about 5e+08 lattice points")) << e;
+  EXPECT_TRUE(has(e, "--set bodies[1].spacing=1 mm: key 'bodies[1].spacing': the case would hold about 5e+08 lattice points"))
+      << e;
   EXPECT_TRUE(has(e, "is the spacing in the right unit?")) << e;
 }
 
 TEST(CaseChecks, ThinCylinderAndPolygon) {
-  const char* cyl = "bodies:\n  - {shape: cylinder, centre: [0, 0, 0], radius: 0.1, length: 1, spacing: 0.25}\nsolver: {steps: 1}\n";
+  const char* cyl =
+      "bodies:\n  - {shape: cylinder, centre: [0, 0, 0], radius: 0.1, length: 1, spacing: 0.25}\nsolver: {steps: 1}\n";
   EXPECT_TRUE(has(read_error(cyl), "diameter is smaller than one lattice spacing")) << read_error(cyl);
-  const char* poly = "bodies:\n  - {shape: polygon, vertices_x: [0, 1, 2], vertices_y: [0, 1, 2], z_min: 0, z_max: 1, spacing: 0.25}\n"
-                     "solver: {steps: 1}\n";
+  const char* poly =
+      "bodies:\n  - {shape: polygon, vertices_x: [0, 1, 2], vertices_y: [0, 1, 2], z_min: 0, z_max: 1, spacing: 0.25}\n"
+      "solver: {steps: 1}\n";
   EXPECT_TRUE(has(read_error(poly), "key 'bodies[0].vertices_x': the polygon encloses 0")) << read_error(poly);
 }
 
@@ -174,8 +181,9 @@ TEST(CaseChecks, AnalysisKeysAgainstTheConditions) {
   text += "analysis:\n  kind: compression\n  region: top\n  area: 1 m^2\n  gauge_length: 1 m\n";
   std::string e = read_error(text);
   EXPECT_TRUE(has(e, "case.yaml:27: key 'analysis.region': region 'top' carries no fixed or velocity condition")) << e;
-  const std::string bar = std::string(kBoxes) +
-                          "analysis: {kind: bar_tension, area: 1, force: 1, line_start: [0, 0, 0], line_end: [1, 0, 0], exclude_ends: 0.6}\n";
+  const std::string bar =
+      std::string(kBoxes) +
+      "analysis: {kind: bar_tension, area: 1, force: 1, line_start: [0, 0, 0], line_end: [1, 0, 0], exclude_ends: 0.6}\n";
   e = read_error(bar);
   EXPECT_TRUE(has(e, "key 'analysis.exclude_ends'")) << e;
   EXPECT_TRUE(has(e, "accepted: exclude_ends < half the line")) << e;

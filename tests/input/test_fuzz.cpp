@@ -102,9 +102,9 @@ struct Seed {
 
 std::vector<Seed> seeds() {
   std::vector<Seed> s;
-  for (const char* c : {"cases/calibration/compression.yaml", "cases/calibration/cantilever_adr.yaml", "cases/rubble/small_field.yaml",
-                        "cases/coupling/rubble_transit.yaml", "cases/coupling/bow_pushes_floe.yaml", "cases/ship/heave_decay.yaml",
-                        "cases/ship/open_water.yaml"})
+  for (const char* c : {"cases/calibration/compression.yaml", "cases/calibration/cantilever_adr.yaml",
+                        "cases/rubble/small_field.yaml", "cases/coupling/rubble_transit.yaml",
+                        "cases/coupling/bow_pushes_floe.yaml", "cases/ship/heave_decay.yaml", "cases/ship/open_water.yaml"})
     s.push_back({Kind::Case, c, slurp(fs::path(PERISHIP_SOURCE_DIR) / c)});
   s.push_back({Kind::Case, "tiny", kTinyCase});
   // Hulls: a unit cube (12 triangles) and a coarse Wigley hull, each as ASCII STL, binary STL, OBJ.

@@ -181,8 +181,9 @@ TEST(HullFiles, CheckGivesExitCode2AndNamesTheKeyAndTheFile) {
   HullMesh mm = wigley();
   for (auto& v : mm.vertices) v *= 1e6;
   write_stl_binary(mm, dir / "hull_um.stl");
-  std::ofstream(dir / "case_um.yaml") << "name: hull\nship:\n  hull: {kind: file, path: hull_um.stl}\n  draft: 0.05 m\n  speed: 1 m/s\n"
-                                         "solver: {end_time: 1 s}\n";
+  std::ofstream(dir / "case_um.yaml")
+      << "name: hull\nship:\n  hull: {kind: file, path: hull_um.stl}\n  draft: 0.05 m\n  speed: 1 m/s\n"
+         "solver: {end_time: 1 s}\n";
   const auto u = periship::test::run_periship("check " + (dir / "case_um.yaml").string());
   EXPECT_EQ(u.exit_code, 2) << u.output;
   EXPECT_TRUE(has(u.output, "key 'ship.hull.scale': the hull is 1e+06 m long after scale 1")) << u.output;

@@ -52,13 +52,13 @@ struct Bad {
   std::string name, args;  // --set arguments that break kGood
 };
 const Bad kBad[] = {
-    {"read_time", "--set bodies[0].spacing=50mm"},                                  // thicker than the box
-    {"unknown_key", "--set solver.safty_factor=0.5"},                                // a typo
-    {"build_time", "--set regions[0].min=[1,1,1] --set regions[0].max=[2,2,2]"},     // region holds no point
-    {"end_time", "--set solver.steps=0 --set solver.end_time=1ns"},                  // shorter than the stable step
+    {"read_time", "--set bodies[0].spacing=50mm"},                                // thicker than the box
+    {"unknown_key", "--set solver.safty_factor=0.5"},                             // a typo
+    {"build_time", "--set regions[0].min=[1,1,1] --set regions[0].max=[2,2,2]"},  // region holds no point
+    {"end_time", "--set solver.steps=0 --set solver.end_time=1ns"},               // shorter than the stable step
     {"hull_file", "--set ship.hull.kind=file --set ship.hull.path=missing.stl --set ship.draft=1mm --set ship.speed=0"},
-    {"checkpoint_every", "--set output.checkpoint_every=-5"},                        // negative
-    {"checkpoint_every_fraction", "--set output.checkpoint_every=2.5"},             // not a whole number of steps
+    {"checkpoint_every", "--set output.checkpoint_every=-5"},            // negative
+    {"checkpoint_every_fraction", "--set output.checkpoint_every=2.5"},  // not a whole number of steps
 };
 
 }  // namespace

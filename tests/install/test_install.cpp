@@ -39,8 +39,8 @@ std::string quoted(const fs::path& p) {
 const fs::path& prefix() {
   static const fs::path p = [] {
     const fs::path dir = fresh_dir("install_prefix");
-    const Outcome o = run_command(std::string(PERISHIP_CMAKE) + " --install " + quoted(PERISHIP_BUILD_DIR) +
-                                  " --prefix " + quoted(dir));
+    const Outcome o = run_command(std::string(PERISHIP_CMAKE) + " --install " + quoted(PERISHIP_BUILD_DIR) + " --prefix " +
+                                  quoted(dir));
     EXPECT_EQ(o.exit_code, 0) << o.output;
     return dir;
   }();

@@ -50,8 +50,7 @@ inline H5Handle open_readonly(const std::filesystem::path& p) {
 
 // Reads a whole dataset of `mem_type`; `dims` receives its shape.
 template <class T>
-std::vector<T> read_dataset(hid_t file, const std::string& path, hid_t mem_type,
-                            std::vector<hsize_t>& dims) {
+std::vector<T> read_dataset(hid_t file, const std::string& path, hid_t mem_type, std::vector<hsize_t>& dims) {
   const H5Handle d = h5_own(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2 " + path, "");
   const H5Handle s = h5_own(H5Dget_space(d.get()), H5Sclose, "H5Dget_space", "");
   dims.assign(static_cast<std::size_t>(H5Sget_simple_extent_ndims(s.get())), 0);
@@ -69,18 +68,17 @@ inline std::vector<double> read_doubles(hid_t file, const std::string& path, std
 
 template <class T>
 T read_scalar_attribute(hid_t file, const std::string& object, const std::string& name, hid_t mem_type) {
-  const H5Handle a = h5_own(H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
-                            H5Aclose, "H5Aopen_by_name " + name, "");
+  const H5Handle a = h5_own(H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                            "H5Aopen_by_name " + name, "");
   T value{};
   h5_check(H5Aread(a.get(), mem_type, &value), "H5Aread", "");
   return value;
 }
 
 // Fixed-length string attribute (scalar or 1-D), NUL padding stripped.
-inline std::vector<std::string> read_string_attribute(hid_t file, const std::string& object,
-                                                      const std::string& name) {
-  const H5Handle a = h5_own(H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
-                            H5Aclose, "H5Aopen_by_name " + name, "");
+inline std::vector<std::string> read_string_attribute(hid_t file, const std::string& object, const std::string& name) {
+  const H5Handle a = h5_own(H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                            "H5Aopen_by_name " + name, "");
   const H5Handle t = h5_own(H5Aget_type(a.get()), H5Tclose, "H5Aget_type", "");
   const H5Handle s = h5_own(H5Aget_space(a.get()), H5Sclose, "H5Aget_space", "");
   const std::size_t width = H5Tget_size(t.get());

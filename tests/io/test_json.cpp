@@ -41,14 +41,15 @@ void expect_round_trip(double v) {
 
 TEST(Json, EscapesQuotesBackslashAndControlCharacters) {
   const Json j(std::string("a\"b\\c/\n\r\t\b\f\x01\x1f\x7f") + "\xc3\xa9");
-  EXPECT_EQ(j.dump(), R"("a\"b\\c/\n\r\t\b\f\u0001\u001f)" "\x7f\xc3\xa9\"");
+  EXPECT_EQ(j.dump(), R"("a\"b\\c/\n\r\t\b\f\u0001\u001f)"
+                      "\x7f\xc3\xa9\"");
   EXPECT_EQ(Json(std::string("nul\0x", 5)).dump(), R"("nul\u0000x")");
 }
 
 TEST(Json, DoublesRoundTripExactly) {
-  for (const double v : {0.1, 1e-300, 1.0 / 3.0, -2.0 / 3.0, 6.02214076e23, DBL_MAX, DBL_MIN,
-                         std::numeric_limits<double>::denorm_min(), 0.0, -0.0, 1.0, 123456789.0,
-                         0.30000000000000004, 5e-324, 9007199254740993.0})
+  for (const double v :
+       {0.1, 1e-300, 1.0 / 3.0, -2.0 / 3.0, 6.02214076e23, DBL_MAX, DBL_MIN, std::numeric_limits<double>::denorm_min(), 0.0, -0.0,
+        1.0, 123456789.0, 0.30000000000000004, 5e-324, 9007199254740993.0})
     expect_round_trip(v);
   // Random bit patterns over the whole range of finite doubles.
   std::mt19937_64 bits(12345);
@@ -133,7 +134,7 @@ TEST(Json, FileTextLayout) {
 
 TEST(Json, FileTextReplacesBytesThatAreNotUtf8) {
   Json j;
-  j["case"] = std::string("glace \xe9paisse");  // Latin-1 e-acute
+  j["case"] = std::string("glace \xe9paisse");               // Latin-1 e-acute
   EXPECT_THROW((void)j.dump(), nlohmann::json::type_error);  // what json_file_text avoids
   EXPECT_EQ(periship::io::json_file_text(j), "{\n  \"case\": \"glace \xef\xbf\xbdpaisse\"\n}\n");
 }

@@ -16,9 +16,7 @@ using io::test::ScratchDir;
 namespace {
 
 // Distinct, non-trivial values per row and column, so a misplaced row or column shows up.
-std::array<double, 3> history_row(int i) {
-  return {i * 1e-3, std::sin(0.01 * i) * 1e6, 1.0 / (i + 3)};
-}
+std::array<double, 3> history_row(int i) { return {i * 1e-3, std::sin(0.01 * i) * 1e6, 1.0 / (i + 3)}; }
 
 struct Points {
   std::vector<double> x, y, z, ux, uy, uz, damage, vx, vy, vz;
@@ -112,8 +110,7 @@ TEST(ResultsFile, HistorySnapshotsAndAttributesReadBackExactly) {
             (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5, 6}));
 
   EXPECT_EQ(io::test::read_scalar_attribute<double>(file.get(), "/", "dt", H5T_NATIVE_DOUBLE), 2e-7);
-  EXPECT_EQ(io::test::read_string_attribute(file.get(), "/", "case"),
-            (std::vector<std::string>{"ridge \"A\""}));
+  EXPECT_EQ(io::test::read_string_attribute(file.get(), "/", "case"), (std::vector<std::string>{"ridge \"A\""}));
 }
 
 TEST(ResultsFile, WritesXdmfBesideTheFile) {
@@ -225,8 +222,7 @@ TEST(ResultsFile, ReadableUpToLastFlushWhenNeverClosed) {
   ASSERT_EQ(fx.size(), std::size_t(kFlushed));
   for (int i = 0; i < kFlushed; ++i) ASSERT_EQ(fx[i], history_row(i)[1]) << "row " << i;
   expect_snapshot(file.get(), "/snapshots/000000", p, 0.125, 42);
-  EXPECT_NE(io::test::read_text(dir / "results.xdmf").find("results.h5:/snapshots/000000/position"),
-            std::string::npos);
+  EXPECT_NE(io::test::read_text(dir / "results.xdmf").find("results.h5:/snapshots/000000/position"), std::string::npos);
 }
 
 // history_column reads back every row written and buffered, in order, also after a reopen and a

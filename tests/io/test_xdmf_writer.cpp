@@ -35,8 +35,7 @@ TEST(Xdmf, TemporalCollectionOfPolyvertexGrids) {
   EXPECT_NE(x.find("<DataItem Dimensions=\"10\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">"
                    "results.h5:/xdmf/polyvertex_10</DataItem>"),
             std::string::npos);
-  EXPECT_NE(x.find("<Attribute Name=\"displacement\" AttributeType=\"Vector\" Center=\"Node\">"),
-            std::string::npos);
+  EXPECT_NE(x.find("<Attribute Name=\"displacement\" AttributeType=\"Vector\" Center=\"Node\">"), std::string::npos);
   EXPECT_NE(x.find("results.h5:/snapshots/000000/displacement"), std::string::npos);
   EXPECT_NE(x.find("<Attribute Name=\"damage\" AttributeType=\"Scalar\" Center=\"Node\">"), std::string::npos);
   EXPECT_NE(x.find("<DataItem Dimensions=\"10\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
@@ -64,15 +63,15 @@ TEST(Xdmf, EmptyListIsStillAValidDocument) {
 TEST(Xdmf, WrittenAtomically) {
   io::test::ScratchDir dir;
   io::write_xdmf_for_snapshots(dir / "results.xdmf", "results.h5", {{"/snapshots/000000", 0.0, 1, ""}});
-  EXPECT_EQ(io::test::read_text(dir / "results.xdmf"),
-            io::xdmf_for_snapshots("results.h5", {{"/snapshots/000000", 0.0, 1, ""}}));
+  EXPECT_EQ(io::test::read_text(dir / "results.xdmf"), io::xdmf_for_snapshots("results.h5", {{"/snapshots/000000", 0.0, 1, ""}}));
   EXPECT_FALSE(std::filesystem::exists(dir / "results.xdmf.tmp"));
 }
 
 // With a hull each time step is a spatial collection of the ice points and the hull; the
 // ice grid carries velocity and the hull's contact force beside displacement and damage.
 TEST(Xdmf, WithAHullEachTimeStepIsASpatialCollectionOfTheIceAndTheHull) {
-  io::SnapshotInfo s0{"/snapshots/000000", 0.0, 10, "/xdmf/polyvertex_10"}, s1{"/snapshots/000001", 0.25, 10, "/xdmf/polyvertex_10"};
+  io::SnapshotInfo s0{"/snapshots/000000", 0.0, 10, "/xdmf/polyvertex_10"},
+      s1{"/snapshots/000001", 0.25, 10, "/xdmf/polyvertex_10"};
   for (io::SnapshotInfo* s : {&s0, &s1}) {
     s->velocity = true;
     s->hull_vertices = 7;
@@ -80,28 +79,33 @@ TEST(Xdmf, WithAHullEachTimeStepIsASpatialCollectionOfTheIceAndTheHull) {
   }
   const std::string x = io::xdmf_for_snapshots("results.h5", {s0, s1});
   EXPECT_EQ(count(x, "CollectionType=\"Temporal\""), 1u);
-  EXPECT_EQ(count(x, "<Grid Name=\"000001\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-                     "        <Time Value=\"0.25\"/>\n"
-                     "        <Grid Name=\"ice\" GridType=\"Uniform\">\n"
-                     "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"10\" NodesPerElement=\"1\">\n"),
+  EXPECT_EQ(count(x,
+                  "<Grid Name=\"000001\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+                  "        <Time Value=\"0.25\"/>\n"
+                  "        <Grid Name=\"ice\" GridType=\"Uniform\">\n"
+                  "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"10\" NodesPerElement=\"1\">\n"),
             1u);
   EXPECT_EQ(count(x, "<Time "), 2u);  // one per time step, on the collection
   EXPECT_EQ(count(x, "<Grid Name=\"ice\" GridType=\"Uniform\">"), 2u);
   EXPECT_EQ(count(x, "<Grid Name=\"hull\" GridType=\"Uniform\">"), 2u);
-  EXPECT_EQ(count(x, "<Topology TopologyType=\"Triangle\" NumberOfElements=\"12\">\n"
-                     "            <DataItem Dimensions=\"12 3\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">"
-                     "results.h5:/hull/triangles</DataItem>"),
+  EXPECT_EQ(count(x,
+                  "<Topology TopologyType=\"Triangle\" NumberOfElements=\"12\">\n"
+                  "            <DataItem Dimensions=\"12 3\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">"
+                  "results.h5:/hull/triangles</DataItem>"),
             2u);
-  EXPECT_EQ(count(x, "<DataItem Dimensions=\"7 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-                     "results.h5:/snapshots/000001/hull_position</DataItem>"),
+  EXPECT_EQ(count(x,
+                  "<DataItem Dimensions=\"7 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+                  "results.h5:/snapshots/000001/hull_position</DataItem>"),
             1u);
-  EXPECT_EQ(count(x, "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
-                     "            <DataItem Dimensions=\"10 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-                     "results.h5:/snapshots/000000/velocity</DataItem>"),
+  EXPECT_EQ(count(x,
+                  "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
+                  "            <DataItem Dimensions=\"10 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+                  "results.h5:/snapshots/000000/velocity</DataItem>"),
             1u);
-  EXPECT_EQ(count(x, "<Attribute Name=\"hull_contact_force\" AttributeType=\"Vector\" Center=\"Node\">\n"
-                     "            <DataItem Dimensions=\"10 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-                     "results.h5:/snapshots/000001/hull_contact_force</DataItem>"),
+  EXPECT_EQ(count(x,
+                  "<Attribute Name=\"hull_contact_force\" AttributeType=\"Vector\" Center=\"Node\">\n"
+                  "            <DataItem Dimensions=\"10 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+                  "results.h5:/snapshots/000001/hull_contact_force</DataItem>"),
             1u);
   EXPECT_EQ(count(x, "<Grid "), count(x, "</Grid>"));
   EXPECT_EQ(count(x, "<DataItem "), count(x, "</DataItem>"));

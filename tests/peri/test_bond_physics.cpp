@@ -34,8 +34,7 @@ double energy_density(const Solid& s, std::size_t i) {
   double w = 0.0;
   for (const std::int64_t k : s.bonds.of(i)) {
     const auto j = s.bonds.neighbour[k];
-    const double dx = s.points.x[j] - s.points.x[i], dy = s.points.y[j] - s.points.y[i],
-                 dz = s.points.z[j] - s.points.z[i];
+    const double dx = s.points.x[j] - s.points.x[i], dy = s.points.y[j] - s.points.y[i], dz = s.points.z[j] - s.points.z[i];
     const double sb = (std::sqrt(dx * dx + dy * dy + dz * dz) - s.bonds.length[k]) / s.bonds.length[k];
     w += s.material.law.energy(sb, s.bonds.stiffness[k], s.bonds.length[k]);
   }
@@ -167,13 +166,17 @@ TEST(PmbLaw, InternalForcesSumToZero) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-2e-6, 2e-6);
   for (std::size_t i = 0; i < s.points.size(); ++i) {
-    s.points.x[i] += jitter(rng); s.points.y[i] += jitter(rng); s.points.z[i] += jitter(rng);
+    s.points.x[i] += jitter(rng);
+    s.points.y[i] += jitter(rng);
+    s.points.z[i] += jitter(rng);
   }
   s.compute_bond_forces();
   double sum[3] = {0, 0, 0}, mag = 0.0;
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     const double v = s.points.volume[i];
-    sum[0] += v * s.points.fx[i]; sum[1] += v * s.points.fy[i]; sum[2] += v * s.points.fz[i];
+    sum[0] += v * s.points.fx[i];
+    sum[1] += v * s.points.fy[i];
+    sum[2] += v * s.points.fz[i];
     mag += v * (std::abs(s.points.fx[i]) + std::abs(s.points.fy[i]) + std::abs(s.points.fz[i]));
   }
   ASSERT_GT(mag, 0.0);
@@ -189,7 +192,9 @@ TEST(PmbLaw, InternalForcesSumToZero) {
   double unbalanced[3] = {0, 0, 0};
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     const double v = s.points.volume[i];
-    unbalanced[0] += v * s.points.fx[i]; unbalanced[1] += v * s.points.fy[i]; unbalanced[2] += v * s.points.fz[i];
+    unbalanced[0] += v * s.points.fx[i];
+    unbalanced[1] += v * s.points.fy[i];
+    unbalanced[2] += v * s.points.fz[i];
   }
   EXPECT_GT(std::abs(unbalanced[0]) + std::abs(unbalanced[1]) + std::abs(unbalanced[2]), 1e-15 * mag);
 }
@@ -206,8 +211,7 @@ TEST(PmbLaw, DamageCountsBrokenNeighbourVolume) {
   EXPECT_DOUBLE_EQ(phi[kCentre], 1.0);
   const std::size_t right = kCentre + 1;  // bonded to the centre at distance 1 (beta = 1)
   double all = 0.0;
-  for (const std::int64_t k : s.bonds.of(right))
-    all += partial_volume_fraction(s.bonds.length[k], 3.015, 1.0);
+  for (const std::int64_t k : s.bonds.of(right)) all += partial_volume_fraction(s.bonds.length[k], 3.015, 1.0);
   EXPECT_NEAR(phi[right], 1.0 / all, 1e-14);  // measured 1.9e-17; a sum of 122 fractions of ~0.01 rounds to ~3e-16
   EXPECT_EQ(phi[0], 0.0);
 }

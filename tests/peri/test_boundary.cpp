@@ -35,8 +35,8 @@ Solid block(int nx, int ny, int nz) {
   return s;
 }
 
-BoundaryCondition condition(ConditionKind kind, std::vector<std::int32_t> points, std::array<bool, 3> components,
-                            Vec3 value, double ramp_time) {
+BoundaryCondition condition(ConditionKind kind, std::vector<std::int32_t> points, std::array<bool, 3> components, Vec3 value,
+                            double ramp_time) {
   BoundaryCondition bc;
   bc.kind = kind;
   bc.points = std::move(points);
@@ -68,8 +68,12 @@ TEST(Conditions, FixedHoldsOnlyItsNamedComponents) {
   const std::vector<BoundaryCondition> bcs{condition(ConditionKind::Fixed, region, {true, false, true}, {0, 0, 0}, 0)};
   // Every point moved and moving in every direction.
   for (std::size_t i = 0; i < p.size(); ++i) {
-    p.x[i] += 0.01; p.y[i] += 0.02; p.z[i] += 0.03;
-    p.vx[i] = 1; p.vy[i] = 2; p.vz[i] = 3;
+    p.x[i] += 0.01;
+    p.y[i] += 0.02;
+    p.z[i] += 0.03;
+    p.vx[i] = 1;
+    p.vy[i] = 2;
+    p.vz[i] = 3;
   }
   constrain_positions(p, bcs, 0.5);
   constrain_velocities(p, bcs, 0.5);
@@ -100,7 +104,7 @@ TEST(Conditions, ConstrainedComponentsFlagExactlyTheHeldOnes) {
   std::size_t held = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     // Hand rule from the positions: left layer y only, right layer x and z, nothing else.
-    const bool l = p.x0[i] < 1, r = p.x0[i] > 3;
+    const bool l = p.x0[i]<1, r = p.x0[i]> 3;
     EXPECT_EQ(flags[3 * i + 0], r ? 1 : 0) << i;
     EXPECT_EQ(flags[3 * i + 1], l ? 1 : 0) << i;
     EXPECT_EQ(flags[3 * i + 2], r ? 1 : 0) << i;
@@ -140,14 +144,18 @@ TEST(Conditions, RegionForceIsTheVolumeWeightedSumOfForceDensities) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> d(-1, 1);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    p.fx[i] = d(rng); p.fy[i] = d(rng); p.fz[i] = d(rng);
+    p.fx[i] = d(rng);
+    p.fy[i] = d(rng);
+    p.fz[i] = d(rng);
     p.volume[i] = 1.0 + 0.1 * static_cast<double>(i % 3);  // unequal volumes: V_i must weigh in
   }
   const std::vector<std::int32_t> region{0, 3, 7, 11, 30, 39};
   const Vec3 f = region_force(p, region);
   Vec3 hand{0, 0, 0};
   for (const auto i : region) {
-    hand[0] += p.volume[i] * p.fx[i]; hand[1] += p.volume[i] * p.fy[i]; hand[2] += p.volume[i] * p.fz[i];
+    hand[0] += p.volume[i] * p.fx[i];
+    hand[1] += p.volume[i] * p.fy[i];
+    hand[2] += p.volume[i] * p.fz[i];
   }
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(f[c], hand[c], 1e-14) << c;  // the same sum, maybe reordered
   EXPECT_EQ(region_force(p, {}), (Vec3{0, 0, 0}));
@@ -185,7 +193,9 @@ TEST(Conditions, BoundaryPowerIsMinusReactionDotPrescribedVelocityPlusBodyForceP
   Solid s = block(4, 3, 2);
   auto& p = s.points;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    p.vx[i] = 0.1 * i; p.vy[i] = -0.2 + 0.01 * i; p.vz[i] = 0.3;
+    p.vx[i] = 0.1 * i;
+    p.vy[i] = -0.2 + 0.01 * i;
+    p.vz[i] = 0.3;
     p.volume[i] = 1.0 + 0.5 * static_cast<double>(i % 2);
   }
   const double T = 0.4, t = 0.1, r = ramp_factor(t, T);
@@ -211,7 +221,9 @@ TEST(Conditions, ConstrainedKineticEnergyCountsOnlyPrescribedVelocityComponents)
   Solid s = block(4, 3, 2);
   auto& p = s.points;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    p.vx[i] = 1.0 + i; p.vy[i] = 2.0; p.vz[i] = -3.0;
+    p.vx[i] = 1.0 + i;
+    p.vy[i] = 2.0;
+    p.vz[i] = -3.0;
     p.volume[i] = 0.5 + 0.25 * static_cast<double>(i % 4);
   }
   const double rho = 917.0;
@@ -221,18 +233,22 @@ TEST(Conditions, ConstrainedKineticEnergyCountsOnlyPrescribedVelocityComponents)
       condition(ConditionKind::BodyForce, {5, 6}, {true, true, true}, {1, 1, 1}, 0)};
   double hand = 0.0;
   for (const std::int32_t i : {2, 3, 4}) hand += 0.5 * rho * p.volume[i] * (2.0 * 2.0 + 3.0 * 3.0);  // y and z only
-  EXPECT_NEAR(constrained_kinetic_energy(p, bcs, rho), hand, 1e-13 * hand);  // six terms: rounding only
+  EXPECT_NEAR(constrained_kinetic_energy(p, bcs, rho), hand, 1e-13 * hand);                          // six terms: rounding only
 }
 
 TEST(Conditions, AddBodyForcesAddsTheRampedDensityToTheNamedComponents) {
   Solid s = block(4, 3, 2);
   auto& p = s.points;
-  for (std::size_t i = 0; i < p.size(); ++i) { p.fx[i] = 1; p.fy[i] = 2; p.fz[i] = 3; }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.fx[i] = 1;
+    p.fy[i] = 2;
+    p.fz[i] = 3;
+  }
   const double T = 0.2, t = 0.05, r = ramp_factor(t, T);
   const std::vector<BoundaryCondition> bcs{
       condition(ConditionKind::BodyForce, {1, 2}, {true, false, true}, {10, 20, 30}, T),
       condition(ConditionKind::BodyForce, {2, 5}, {false, true, false}, {0, 40, 0}, 0),  // overlaps point 2: adds
-      condition(ConditionKind::Velocity, {7}, {true, true, true}, {9, 9, 9}, 0)};       // not a force
+      condition(ConditionKind::Velocity, {7}, {true, true, true}, {9, 9, 9}, 0)};        // not a force
   add_body_forces(p, bcs, t);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const bool a = i == 1 || i == 2, b = i == 2 || i == 5;

@@ -15,7 +15,11 @@ namespace {
 
 struct Cloud {
   std::vector<double> x, y, z;
-  void add(double px, double py, double pz) { x.push_back(px); y.push_back(py); z.push_back(pz); }
+  void add(double px, double py, double pz) {
+    x.push_back(px);
+    y.push_back(py);
+    z.push_back(pz);
+  }
 };
 
 // For every point: the points within r found through the cell list (each visited once) must

@@ -35,15 +35,16 @@ TEST(Family, CellListEqualsBruteForceOnJitteredCloudWithTwoBodies) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-0.004, 0.004);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    p.x0[i] += jitter(rng); p.y0[i] += jitter(rng); p.z0[i] += jitter(rng);
+    p.x0[i] += jitter(rng);
+    p.y0[i] += jitter(rng);
+    p.z0[i] += jitter(rng);
   }
   FamilyOptions o;
   o.horizon_factor = 2.5;
   const Bonds cell = find_families(p, o);
   expect_same_bonds(cell, find_families_brute_force(p, o));
   for (std::size_t i = 0; i < p.size(); ++i)
-    for (const std::int64_t k : cell.of(i))
-      EXPECT_EQ(p.body[i], p.body[cell.neighbour[k]]);
+    for (const std::int64_t k : cell.of(i)) EXPECT_EQ(p.body[i], p.body[cell.neighbour[k]]);
 }
 
 TEST(Family, InteriorPointHas122NeighboursAndBondsAreSymmetric) {
@@ -77,11 +78,11 @@ TEST(Family, PartialVolumeLatticeSumIs089OfContinuum) {
     double sum = 0.0;
     for (const std::int64_t k : b.of(centre)) sum += b.length[k] * b.stiffness[k];
     const double continuum = M_PI * std::pow(3.015, 4);
-    const double shells[8][2] = {{1, 6}, {std::sqrt(2), 12}, {std::sqrt(3), 8}, {2, 6},
-                                 {std::sqrt(5), 24}, {std::sqrt(6), 24}, {std::sqrt(8), 12}, {3, 30}};
+    const double shells[8][2] = {
+        {1, 6}, {std::sqrt(2), 12}, {std::sqrt(3), 8}, {2, 6}, {std::sqrt(5), 24}, {std::sqrt(6), 24}, {std::sqrt(8), 12},
+        {3, 30}};
     double hand = 0.0;
-    for (const auto& s : shells)
-      hand += s[1] * s[0] * (partial ? partial_volume_fraction(s[0], 3.015, 1.0) : 1.0);
+    for (const auto& s : shells) hand += s[1] * s[0] * (partial ? partial_volume_fraction(s[0], 3.015, 1.0) : 1.0);
     // measured 9.3e-9 (with) and 6e-16 (without partial volumes, whole-number fractions): the
     // stiffness is stored in single precision, 6e-8 per bond at most; 1e-7.
     EXPECT_NEAR(sum, hand, 1e-7 * hand);

@@ -22,8 +22,7 @@ Solid vibrating_block(bool fracture) {
   s.fracture = fracture;
   fill_box(s.points, Box{{0, 0, 0}, {0.04, 0.04, 0.08}}, 0.005, 0);
   s.build_bonds();
-  for (std::size_t i = 0; i < s.points.size(); ++i)
-    s.points.vz[i] = 0.05 * std::sin(std::numbers::pi * s.points.z0[i] / 0.08);
+  for (std::size_t i = 0; i < s.points.size(); ++i) s.points.vz[i] = 0.05 * std::sin(std::numbers::pi * s.points.z0[i] / 0.08);
   return s;
 }
 
@@ -96,7 +95,7 @@ TEST(Verlet, BitwiseIdenticalForOneTwoAndThreeThreads) {
   };
   const Solid one = run(1);
   EXPECT_LT(intact_bond_count(one.bonds), one.initial_bonds);  // fracture happened
-  for (const int threads : {2, 3}) {  // other splits of the points among the threads
+  for (const int threads : {2, 3}) {                           // other splits of the points among the threads
     const Solid other = run(threads);
     EXPECT_EQ(one.points.x, other.points.x) << threads;
     EXPECT_EQ(one.points.z, other.points.z) << threads;
@@ -200,7 +199,9 @@ TEST(Verlet, WhilePointsSleepOnlyTheAwakeOnesMoveAndExactlyAsWithNoneAsleep) {
   const std::vector<BoundaryCondition> none;
   VerletIntegrator vi_all(all, none), vi_some(some, none);
   for (auto* v : {&vi_all, &vi_some})  // a uniform body force, so every point is pushed
-    v->add_force_stage([](Particles& p, double) { for (auto& f : p.fz) f -= 9000.0; });
+    v->add_force_stage([](Particles& p, double) {
+      for (auto& f : p.fz) f -= 9000.0;
+    });
   const Particles before = some.points;
   vi_all.start(0.0);
   vi_some.start(0.0);

@@ -16,8 +16,8 @@ TEST(MemoryBytes, PointsAndBondsCountEveryArrayTheyHold) {
   EXPECT_GE(p.bytes(), p.size() * (14 * sizeof(double) + sizeof(std::int32_t)));
   const Particles tight = p.without(std::vector<bool>(p.size(), false));  // a copy with capacities of its own
   std::size_t by_hand = 0;
-  for (const auto* v : {&tight.x0, &tight.y0, &tight.z0, &tight.x, &tight.y, &tight.z, &tight.vx, &tight.vy, &tight.vz,
-                        &tight.fx, &tight.fy, &tight.fz, &tight.volume, &tight.spacing})
+  for (const auto* v : {&tight.x0, &tight.y0, &tight.z0, &tight.x, &tight.y, &tight.z, &tight.vx, &tight.vy, &tight.vz, &tight.fx,
+                        &tight.fy, &tight.fz, &tight.volume, &tight.spacing})
     by_hand += v->capacity() * sizeof(double);
   by_hand += tight.body.capacity() * sizeof(std::int32_t);
   EXPECT_EQ(tight.bytes(), by_hand);

@@ -120,8 +120,7 @@ TEST(StableTimeStep, ExtraStiffnessIsAddedToEachPointsSum) {
   const std::size_t lone = s.points.size() - 1;
   const double rho = s.material.density;
   // No extra: the plain overload, bit for bit; the lone point has no bound.
-  EXPECT_EQ(stable_time_step(s.points, s.bonds, rho, [](std::size_t) { return 0.0; }),
-            stable_time_step(s.points, s.bonds, rho));
+  EXPECT_EQ(stable_time_step(s.points, s.bonds, rho, [](std::size_t) { return 0.0; }), stable_time_step(s.points, s.bonds, rho));
   // The same extra X on every point: min over i of sqrt(2 rho / (S_i + X)), now including the
   // lone point's sqrt(2 rho / X).
   double largest = 0.0;

@@ -23,8 +23,8 @@ using periship::test::near_rel;
 
 namespace {
 
-constexpr int kSide = 16;        // points along x and y
-constexpr double kDx = 0.25;     // m
+constexpr int kSide = 16;     // points along x and y
+constexpr double kDx = 0.25;  // m
 constexpr double kStrain = 1e-5;
 
 Solid plate(bool surface_correction) {
@@ -68,8 +68,8 @@ struct Probe {
   const char* name;
   std::size_t i;
   Strain strain;
-  double tolerance;      // of the corrected ratio against 1
-  double uncorrected_off; // the uncorrected ratio is off by more than this
+  double tolerance;        // of the corrected ratio against 1
+  double uncorrected_off;  // the uncorrected ratio is off by more than this
 };
 
 }  // namespace

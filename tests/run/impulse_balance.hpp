@@ -24,7 +24,7 @@ inline std::vector<double> history_column(const H5Contents& h5, const std::strin
 }
 
 struct ImpulseBalance {
-  std::size_t rows = 0;                   // of both tables (0: they differ or are missing)
+  std::size_t rows = 0;                     // of both tables (0: they differ or are missing)
   std::array<double, 3> momentum_change{};  // of the ice, first row to last, kg m/s
   std::array<double, 3> contact{};          // hull on ice, N s
   std::array<double, 3> water{};            // gravity, buoyancy and drag, N s

@@ -15,9 +15,9 @@
 #include "tolerance.hpp"
 
 using namespace periship;
+using periship::test::near_rel;
 using run::CentreLine;
 using run::LoadAnalysis;
-using periship::test::near_rel;
 using scene::AnalysisKind;
 
 namespace {
@@ -153,7 +153,10 @@ TEST(LoadAnalysis, BendingStrengthAndFirstDamageOfKnownBrokenBonds) {
   int cut = 0;
   for (const auto& [from, to] : {std::pair{i, j}, std::pair{j, i}})
     for (const std::int64_t k : m.solid.bonds.of(from))
-      if (static_cast<std::size_t>(m.solid.bonds.neighbour[k]) == to) { m.solid.bonds.stiffness[k] = 0; ++cut; }
+      if (static_cast<std::size_t>(m.solid.bonds.neighbour[k]) == to) {
+        m.solid.bonds.stiffness[k] = 0;
+        ++cut;
+      }
   ASSERT_EQ(cut, 2);
   feed(a, m, 12, 21);
   io::Json s = io::Json::object();
@@ -230,7 +233,7 @@ scene::Scene bar_scene(AnalysisKind kind) {
   sc.analysis.height = 0.02;
   sc.analysis.line_start = {0.01, 0.01, 0.005};  // the first layer's height ...
   sc.analysis.line_end = {0.01, 0.01, 0.195};    // ... to the last's
-  sc.analysis.exclude_ends = 0.025;  // leaves out the layers at s = 0, 0.01, 0.02 and their mirror
+  sc.analysis.exclude_ends = 0.025;              // leaves out the layers at s = 0, 0.01, 0.02 and their mirror
   sc.analysis.deflection_axis = 0;
   return sc;
 }

@@ -15,8 +15,8 @@
 using namespace periship::test;
 
 namespace {
-double run_and_read(const std::string& name, const std::string& case_file, const std::string& sets,
-                    const std::string& key, std::filesystem::path* dir_out = nullptr) {
+double run_and_read(const std::string& name, const std::string& case_file, const std::string& sets, const std::string& key,
+                    std::filesystem::path* dir_out = nullptr) {
   const auto dir = fresh_dir(name);
   const Outcome o = run_periship("run " + source_path(case_file) + " --out " + dir.string() + " --quiet " + sets);
   EXPECT_EQ(o.exit_code, 0) << o.output;
@@ -106,8 +106,8 @@ TEST(Calibration, CantileverAdrPinnedAndMatchesEulerBernoulliAwayFromTheEnds) {
   // (summary.json: max_rel_error, max_rel_error_timoshenko):
   //   periship run cases/calibration/cantilever_adr.yaml --out DIR
   std::filesystem::path dir;
-  const double timoshenko = run_and_read("cantilever", "cases/calibration/cantilever_adr.yaml", "",
-                                         "max_rel_error_timoshenko", &dir);
+  const double timoshenko = run_and_read("cantilever", "cases/calibration/cantilever_adr.yaml", "", "max_rel_error_timoshenko",
+                                         &dir);
   const double euler_bernoulli = summary_value(dir, "max_rel_error");
   // Pins: measured 0.0055473 (Timoshenko) and 0.041934 (Euler-Bernoulli). Converging 10x
   // further (solver.adr_tolerance=1e-7, 6x the iterations) moves them by 6.7e-4 and 1.0e-4 of

@@ -53,7 +53,7 @@ TEST(Determinism, ACoupledRunIsBitwiseTheSameOnOneTwoAndThreeThreadsAndWhenRepea
 }
 
 TEST(Determinism, ARunWithSleepingFloesIsBitwiseTheSameOnOneTwoAndThreeThreads) {
-  const fs::path one =
-      expect_bitwise_same_on(kCoupled + " --set sleeping.enabled=true --set sleeping.check_every=20", "det_sleep", {1, 2, 3});
+  const fs::path one = expect_bitwise_same_on(kCoupled + " --set sleeping.enabled=true --set sleeping.check_every=20",
+                                              "det_sleep", {1, 2, 3});
   EXPECT_GE(summary_value(one, "sleeps"), 1.0);
 }

@@ -25,14 +25,14 @@ struct Impact {
   double peak_force = 0.0;       // largest |ice load x|, N
   double contact_time = 0.0;     // steps with a contact times the step, s
   double points = 0;
-  bool separated = false;        // no contact over the last tenth of the run
+  bool separated = false;  // no contact over the last tenth of the run
   ImpulseBalance balance;
 };
 
 Impact run_impact(const std::string& name, const std::string& sets) {
   const auto out = fresh_dir(name);
-  const Outcome o = run_periship("run " + source_path("cases/coupling/floe_impact.yaml") + " --out " + out.string() +
-                                 " --quiet" + sets);
+  const Outcome o = run_periship("run " + source_path("cases/coupling/floe_impact.yaml") + " --out " + out.string() + " --quiet" +
+                                 sets);
   Impact r;
   EXPECT_EQ(o.exit_code, 0) << o.output;
   if (o.exit_code != 0) return r;

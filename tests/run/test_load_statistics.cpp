@@ -96,7 +96,8 @@ TEST(LoadStatistics, ARunsSummaryCarriesThemFromItsOwnHistory) {
   EXPECT_NEAR(summary_value(out, w + "filtered.width_s"), 3.015 * 0.25 / 1.5, 1.51 * dt);
   const double panel_width = summary_value(out, "hull_pressure_area.filter_width_s");
   EXPECT_NEAR(panel_width, 3.015 * 0.25 / 1.5, 3.015 * 0.25 / 1.5 / 8 + dt);
-  EXPECT_LE(summary_value(out, "hull_pressure_area.filtered_peak_force_N"), summary_value(out, "hull_pressure_area.peak_force_N"));
+  EXPECT_LE(summary_value(out, "hull_pressure_area.filtered_peak_force_N"),
+            summary_value(out, "hull_pressure_area.peak_force_N"));
   EXPECT_GE(summary_value(out, a + "from_s"), 0.3);
   EXPECT_LT(summary_value(out, a + "from_s"), 0.3 + 1.01 * dt);
   EXPECT_LT(summary_value(out, a + "samples"), summary_value(out, w + "samples"));

@@ -13,9 +13,7 @@ using namespace periship::test;
 
 namespace {
 
-bool paraview_python_present() {
-  return std::system("/usr/bin/python3 -c 'import paraview.simple, h5py' > /dev/null 2>&1") == 0;
-}
+bool paraview_python_present() { return std::system("/usr/bin/python3 -c 'import paraview.simple, h5py' > /dev/null 2>&1") == 0; }
 
 }  // namespace
 
@@ -31,8 +29,8 @@ TEST(ParaView, OpensACoupledRunWithTheHullBesideTheIceAtEveryTimeStep) {
                    " --quiet --set ship.mode=thrust --set ship.thrust=2kN --set ship.dofs=all"
                    " --set solver.end_time=0.5s --set output.snapshots=3");
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  const std::string cmd = "/usr/bin/python3 " + source_path("tests/run/paraview_results_xdmf.py") + " " +
-                          impact.string() + " " + free.string() + " 2>&1";
+  const std::string cmd = "/usr/bin/python3 " + source_path("tests/run/paraview_results_xdmf.py") + " " + impact.string() + " " +
+                          free.string() + " 2>&1";
   Outcome check;
   FILE* pipe = popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);

@@ -18,7 +18,7 @@ double stage_seconds(const periship::io::Json& summary, const std::string& stage
   return profile->at(stage).at("seconds").get<double>();
 }
 const char* const kCoupledStages[] = {"bonds and fracture", "ice-ice contact", "ship-ice contact", "water",
-                                      "integration", "ship (Bullet)", "ledger", "guard and output"};
+                                      "integration",        "ship (Bullet)",   "ledger",           "guard and output"};
 }  // namespace
 
 TEST(Profile, AnIceOnlyRunTimesOnlyTheStagesItHas) {

@@ -84,7 +84,8 @@ TEST(ResistanceWindow, ThrustModeFiguresAgainstClosedForms) {
 TEST(ResistanceWindow, PrescribedModeIsTheMeanIceLoad) {
   ResistanceWindow w(7.0, 17.0);
   feed(w, 0, 12000);
-  EXPECT_TRUE(near_rel(number(w.summary(quadratic(), kMass, false), "ice_resistance_N"), -expected(7.0, 17.0, 12000).mean_f, 1e-12));
+  EXPECT_TRUE(
+      near_rel(number(w.summary(quadratic(), kMass, false), "ice_resistance_N"), -expected(7.0, 17.0, 12000).mean_f, 1e-12));
 }
 
 TEST(ResistanceWindow, IncompleteWhenTheShipStopsShort) {

@@ -36,7 +36,8 @@ const std::string kCoupled = source_path("cases/coupling/rubble_transit.yaml") +
 const std::int64_t kCoupledHistoryEvery = 50;
 std::vector<double> coupled_history(const fs::path& dir, const std::string& column) {
   const H5Contents all = read_all_datasets((dir / "results.h5").string());
-  const std::vector<double> v = all.count("history/coupled/" + column) ? all.at("history/coupled/" + column) : std::vector<double>{};
+  const std::vector<double> v = all.count("history/coupled/" + column) ? all.at("history/coupled/" + column)
+                                                                       : std::vector<double>{};
   const auto steps = static_cast<std::size_t>(summary_value(dir, "steps"));  // 10,127 here
   EXPECT_EQ(v.size(), steps / kCoupledHistoryEvery + 2) << column;
   return v;
@@ -56,8 +57,8 @@ std::string threads(int n) { return " --threads " + std::to_string(n); }
 // kill itself with SIGKILL right after that step (after the step's checkpoint, if it has one).
 // True if it died so. With --resume in ARGS it continues DIR first.
 bool run_killed_after(std::int64_t step, const std::string& args, const fs::path& dir, int n) {
-  const std::string cmd = "exec env PERISHIP_ABORT_AT_STEP=" + std::to_string(step) + " " + PERISHIP_BINARY + " run " +
-                          args + " --out " + dir.string() + threads(n) + " > /dev/null 2>&1";
+  const std::string cmd = "exec env PERISHIP_ABORT_AT_STEP=" + std::to_string(step) + " " + PERISHIP_BINARY + " run " + args +
+                          " --out " + dir.string() + threads(n) + " > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());  // `exec`: the status is periship's own
   return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
 }
@@ -76,13 +77,15 @@ void resume_from(std::int64_t from, const std::string& args, const fs::path& dir
 void drop_clock_figures(periship::io::Json& j) {
   auto clock_dependent = [](const std::string& k) {
     const auto has = [&](const char* part) { return k.find(part) != std::string::npos; };
-    return has("wall_time_s") || has("cpu_time_s") || has("peak_process_bytes") || has("resumed_at_step") ||
-           k == "threads" || (k.size() >= 6 && k.compare(k.size() - 6, 6, "_per_s") == 0);
+    return has("wall_time_s") || has("cpu_time_s") || has("peak_process_bytes") || has("resumed_at_step") || k == "threads" ||
+           (k.size() >= 6 && k.compare(k.size() - 6, 6, "_per_s") == 0);
   };
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end();)
-      if (!it->is_structured() && clock_dependent(it.key())) it = j.erase(it);
-      else drop_clock_figures(*it++);
+      if (!it->is_structured() && clock_dependent(it.key()))
+        it = j.erase(it);
+      else
+        drop_clock_figures(*it++);
   } else if (j.is_array()) {
     for (auto& v : j) drop_clock_figures(v);
   }

@@ -21,7 +21,7 @@ TEST(RunGuard, AnUnstableRunStopsWithExitCode3AndKeepsTheLastGoodState) {
   EXPECT_NE(o.output.find(" of body 0"), std::string::npos);
   EXPECT_NE(o.output.find("last good state"), std::string::npos);
   EXPECT_NE(o.output.find("solver.safety_factor"), std::string::npos);  // what to do about it
-  EXPECT_FALSE(fs::exists(out / "summary.json"));  // no figures from a failed run
+  EXPECT_FALSE(fs::exists(out / "summary.json"));                       // no figures from a failed run
   const hid_t f = H5Fopen((out / "results.h5").string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0) << "results.h5 stays readable";
   const hid_t g = H5Gopen2(f, "/snapshots", H5P_DEFAULT);
@@ -68,6 +68,6 @@ TEST(RunGuard, AHealthyRunWithFractureStaysWellInsideTheEnergyBalance) {
                                  " --quiet --set conditions[1].velocity=[0,0,-0.2] --set conditions[1].ramp_time=0.5ms");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const double work = summary_value(out, "boundary_work_J"), growth = summary_value(out, "energy_growth_J");
-  EXPECT_GT(work, 1.0);  // measured 7.27 J: the run did load the specimen
+  EXPECT_GT(work, 1.0);                      // measured 7.27 J: the run did load the specimen
   EXPECT_LT(std::abs(growth), 0.10 * work);  // 2x the measured 4.93 %, for that step dependence
 }

@@ -62,9 +62,8 @@ namespace {
 std::string floe_ahead(double x_min) {
   const double x_max = x_min + 2.0;
   return "run " + source_path("cases/coupling/bow_pushes_floe.yaml") + " --quiet --threads 1" +
-         " --set solver.end_time=3s --set output.history_every=10" +
-         " --set bodies[0].min=[" + std::to_string(x_min) + ",-1,-0.43902] --set bodies[0].max=[" + std::to_string(x_max) +
-         ",1,0.06098] --out ";
+         " --set solver.end_time=3s --set output.history_every=10" + " --set bodies[0].min=[" + std::to_string(x_min) +
+         ",-1,-0.43902] --set bodies[0].max=[" + std::to_string(x_max) + ",1,0.06098] --out ";
 }
 const std::string kWakeEarly = " --set sleeping.enabled=true --set sleeping.activation_distance=0.5m";
 
@@ -110,7 +109,8 @@ TEST(SleepingRun, AFloeThatSleptAndWokeLoadsTheHullAsAFloeThatNeverSlept) {
   // woke without the vibration it had when it fell asleep (7e-5 J dropped); 1e-3 allows 20x
   // that physical gap and stays far below the control's 0.26.
   EXPECT_LT(load_history_gap(full, woken), 1e-3);
-  EXPECT_TRUE(near_rel(summary_value(woken, "ice_force_mean_N.x"), summary_value(full, "ice_force_mean_N.x"), 1e-4));  // 4e-8 measured
+  EXPECT_TRUE(
+      near_rel(summary_value(woken, "ice_force_mean_N.x"), summary_value(full, "ice_force_mean_N.x"), 1e-4));  // 4e-8 measured
   // The negative control: the floe that never slept, started 1 mm farther ahead, is told apart
   // by the same check (0.26 measured), so a woken floe 1 mm out of place would fail it.
   ASSERT_EQ(run_periship(floe_ahead(6.801) + shifted.string()).exit_code, 0);
@@ -119,8 +119,8 @@ TEST(SleepingRun, AFloeThatSleptAndWokeLoadsTheHullAsAFloeThatNeverSlept) {
 
 TEST(SleepingRun, IsRefusedWithoutAShipNamingTheKey) {
   const auto dir = fresh_dir("sleep_no_ship");
-  const Outcome o = run_periship("run " + source_path("cases/rubble/small_field.yaml") +
-                                 " --set sleeping.enabled=true --out " + dir.string());
+  const Outcome o = run_periship("run " + source_path("cases/rubble/small_field.yaml") + " --set sleeping.enabled=true --out " +
+                                 dir.string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("sleeping.enabled"), std::string::npos) << o.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "results.h5"));

@@ -179,7 +179,8 @@ TEST(SnapshotHull, EachSnapshotHoldsTheHullMeshAtTheShipsPoseAndTheContactForceO
   for (double x : {-2.0, 0.0})
     for (double y : {-2.0, 2.0})
       for (double z : {0.0, 1.0}) given.push_back({x, y, z});
-  for (std::size_t v = 0; v < 8; ++v) stored.push_back({body[3 * v] + com[0], body[3 * v + 1] + com[1], body[3 * v + 2] + com[2]});
+  for (std::size_t v = 0; v < 8; ++v)
+    stored.push_back({body[3 * v] + com[0], body[3 * v + 1] + com[1], body[3 * v + 2] + com[2]});
   std::sort(stored.begin(), stored.end());
   EXPECT_EQ(stored, given);  // exact: small integers and halves
 
@@ -233,8 +234,8 @@ TEST(SnapshotHull, APitchingAndRollingHullIsStoredAtItsRotation) {
   for (const Snapshot& s : r.snapshots) expect_hull_at_pose(r, s, every);
   // The last snapshot's step is the last history row whatever its step (records_last_step).
   const Snapshot& last = r.snapshots.back();
-  const Vec rc = rotate(last.rotation, {r.at("hull/centre_of_mass")[0], r.at("hull/centre_of_mass")[1],
-                                        r.at("hull/centre_of_mass")[2]});
+  const Vec rc = rotate(last.rotation,
+                        {r.at("hull/centre_of_mass")[0], r.at("hull/centre_of_mass")[1], r.at("hull/centre_of_mass")[2]});
   EXPECT_NEAR(last.translation[0] - rc[0], r.at("history/coupled/ship_x_m").back(), 1e-12);
   // Measured at 0.5 s: pitch term R(0,2) = 1.9e-4, roll R(1,2) = 5.4e-3.
   EXPECT_GT(std::abs(last.rotation[2]), 1e-5);

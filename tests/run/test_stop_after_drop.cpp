@@ -80,7 +80,10 @@ TEST(StopAfterDrop, EndsAtTheFirstSampleWhereBondsHaveBrokenAndTheLoadHasFallen)
     peak = std::max(peak, load[r]);
     const bool fallen = peak > 0.0 && load[r] < kDrop * peak;
     if (fallen && broken[r] == 0.0 && swing_row == load.size()) swing_row = r;
-    if (fallen && broken[r] > 0.0) { stop_row = r; break; }
+    if (fallen && broken[r] > 0.0) {
+      stop_row = r;
+      break;
+    }
   }
   ASSERT_LT(stop_row, load.size()) << "the run never met its stop condition";
   EXPECT_EQ(stop_row, load.size() - 1) << "the run went on past the row where it should have stopped";

@@ -17,7 +17,6 @@ namespace {
 
 Section load(const std::string& yaml) { return Section::load_string(yaml, "case.yaml"); }
 
-
 TEST(InputErrorFormat, FileLineKeyMessage) {
   const InputError e("case.yaml", 12, "solver.dt", "must be > 0");
   EXPECT_STREQ(e.what(), "case.yaml:12: key 'solver.dt': must be > 0");
@@ -26,8 +25,7 @@ TEST(InputErrorFormat, FileLineKeyMessage) {
   EXPECT_EQ(e.key(), "solver.dt");
   EXPECT_EQ(e.message(), "must be > 0");
   // Unknown line and whole-file errors leave those parts out.
-  EXPECT_STREQ(InputError("x.yaml", 0, "", "the case file is empty").what(),
-               "x.yaml: the case file is empty");
+  EXPECT_STREQ(InputError("x.yaml", 0, "", "the case file is empty").what(), "x.yaml: the case file is empty");
 }
 
 TEST(CaseReader, QuantitiesFromNumbersAndUnitStrings) {
@@ -67,11 +65,11 @@ TEST(CaseReader, RangeErrorsInSi) {
             "case.yaml:2: key 'b': must be >= 0 (got -3000 mm = -3 m)");
   EXPECT_EQ(error_of([&] { s.quantity("c", Dimension::Length, 1, Range::between(0.1, 1)); }),
             "case.yaml:3: key 'c': must be in [0.1 m, 1 m] (got 1.5 m)");
-  EXPECT_EQ(error_of([&] { s.quantity("d", Dimension::Time, 1, {0, 1, false, false}); }),
-            "case.yaml:4: key 'd': must be in (0, 1 s) (got 0 s)");
   EXPECT_EQ(error_of([&] {
-              s.quantity("e", Dimension::Dimensionless, 1, Range::between(0, 1));
+              s.quantity("d", Dimension::Time, 1, {0, 1, false, false});
             }),
+            "case.yaml:4: key 'd': must be in (0, 1 s) (got 0 s)");
+  EXPECT_EQ(error_of([&] { s.quantity("e", Dimension::Dimensionless, 1, Range::between(0, 1)); }),
             "case.yaml:5: key 'e': must be in [0, 1] (got 150 % = 1.5)");
   // The bounds themselves are accepted when inclusive.
   EXPECT_EQ(s.quantity("d", Dimension::Time, 1, Range::non_negative()), 0.0);
@@ -105,8 +103,7 @@ TEST(CaseReader, UnknownKeyWithoutCloseMatchListsAcceptedKeys) {
   Section s = load("dt: 1\nhorizon: 3\nbanana: 2\n");
   s.quantity("dt", Dimension::Time, 0);
   s.quantity("horizon", Dimension::Length, 0);
-  EXPECT_EQ(error_of([&] { s.finish(); }),
-            "case.yaml:3: key 'banana': unknown key 'banana' (accepted here: dt, horizon)");
+  EXPECT_EQ(error_of([&] { s.finish(); }), "case.yaml:3: key 'banana': unknown key 'banana' (accepted here: dt, horizon)");
 }
 
 TEST(CaseReader, FinishChecksOnlyItsOwnLevel) {
@@ -115,8 +112,7 @@ TEST(CaseReader, FinishChecksOnlyItsOwnLevel) {
   root.text("name", "");
   EXPECT_NO_THROW(root.finish());  // the typo is one level down
   solver.quantity("dt", Dimension::Time, 0);
-  EXPECT_EQ(error_of([&] { solver.finish(); }),
-            "case.yaml:2: key 'solver.dtt': unknown key 'dtt' (did you mean 'dt'?)");
+  EXPECT_EQ(error_of([&] { solver.finish(); }), "case.yaml:2: key 'solver.dtt': unknown key 'dtt' (did you mean 'dt'?)");
   // A second view of the same child shares the record of read keys.
   Section again = root.child("solver");
   again.quantity("dtt", Dimension::Time, 0);
@@ -127,8 +123,7 @@ TEST(CaseReader, DuplicateKeyIsAnError) {
   Section s = load("dt: 1\nhorizon: 3\ndt: 2\n");
   s.quantity("dt", Dimension::Time, 0);
   s.quantity("horizon", Dimension::Length, 0);
-  EXPECT_EQ(error_of([&] { s.finish(); }),
-            "case.yaml:3: key 'dt': duplicate key (first given on line 1)");
+  EXPECT_EQ(error_of([&] { s.finish(); }), "case.yaml:3: key 'dt': duplicate key (first given on line 1)");
 }
 
 TEST(CaseReader, WrongYamlTypes) {
@@ -138,8 +133,7 @@ TEST(CaseReader, WrongYamlTypes) {
             "got a mapping");
   EXPECT_EQ(error_of([&] { s.quantity("list", Dimension::Dimensionless, 0); }),
             "case.yaml:3: key 'list': expected a number, got a sequence");
-  EXPECT_EQ(error_of([&] { s.text("name", ""); }),
-            "case.yaml:4: key 'name': expected text, got a sequence");
+  EXPECT_EQ(error_of([&] { s.text("name", ""); }), "case.yaml:4: key 'name': expected text, got a sequence");
   EXPECT_EQ(error_of([&] { s.quantity("empty", Dimension::Length, 0); }),
             "case.yaml:5: key 'empty': has no value; expected a length "
             "(accepted units: m, mm, cm, km)");
@@ -150,15 +144,12 @@ TEST(CaseReader, WrongYamlTypes) {
 
 TEST(CaseReader, IntegerIsStrict) {
   Section s = load("a: 2.5\nb: abc\nc: +12\nd: 0\ne: 1e3\n");
-  EXPECT_EQ(error_of([&] { s.integer("a", 0, 0, 100); }),
-            "case.yaml:1: key 'a': \"2.5\" is not a whole number");
-  EXPECT_EQ(error_of([&] { s.integer("b", 0, 0, 100); }),
-            "case.yaml:2: key 'b': \"abc\" is not a whole number");
+  EXPECT_EQ(error_of([&] { s.integer("a", 0, 0, 100); }), "case.yaml:1: key 'a': \"2.5\" is not a whole number");
+  EXPECT_EQ(error_of([&] { s.integer("b", 0, 0, 100); }), "case.yaml:2: key 'b': \"abc\" is not a whole number");
   EXPECT_THROW(s.integer("e", 0, 0, 10000), InputError);
   EXPECT_EQ(s.integer("c", 0, 0, 100), 12);
   EXPECT_EQ(s.integer("missing", 7, 0, 100), 7);
-  EXPECT_EQ(error_of([&] { s.integer("d", 0, 1, 64); }),
-            "case.yaml:4: key 'd': must be in [1, 64] (got 0)");
+  EXPECT_EQ(error_of([&] { s.integer("d", 0, 1, 64); }), "case.yaml:4: key 'd': must be in [1, 64] (got 0)");
 }
 
 TEST(CaseReader, FlagIsTrueOrFalseOnly) {
@@ -166,13 +157,14 @@ TEST(CaseReader, FlagIsTrueOrFalseOnly) {
   EXPECT_TRUE(s.flag("a", false));
   EXPECT_FALSE(s.flag("b", true));
   EXPECT_TRUE(s.flag("missing", true));
-  EXPECT_EQ(error_of([&] { s.flag("c", false); }),
-            "case.yaml:3: key 'c': expected true or false, got \"yes\"");
+  EXPECT_EQ(error_of([&] { s.flag("c", false); }), "case.yaml:3: key 'c': expected true or false, got \"yes\"");
 }
 
 TEST(CaseReader, ChoiceListsAllowedAndSuggests) {
   Section s = load("integrator: implict\nname: Floe 1\n");
-  EXPECT_EQ(error_of([&] { s.choice("integrator", "explicit", {"explicit", "implicit"}); }),
+  EXPECT_EQ(error_of([&] {
+              s.choice("integrator", "explicit", {"explicit", "implicit"});
+            }),
             "case.yaml:1: key 'integrator': unknown value \"implict\"; accepted values: "
             "explicit, implicit (did you mean \"implicit\"?)");
   EXPECT_EQ(s.choice("scheme", "verlet", {"verlet", "euler"}), "verlet");
@@ -194,13 +186,11 @@ TEST(CaseReader, Vector3AndLists) {
   EXPECT_EQ(p[1], 0.2);
   EXPECT_EQ(p[2], 0.0);
   EXPECT_EQ(s.vector3("missing", Dimension::Length, {4, 5, 6})[2], 6.0);
-  EXPECT_EQ(error_of([&] { s.vector3("short", Dimension::Length, {}); }),
-            "case.yaml:2: key 'short': expected 3 values, got 2");
+  EXPECT_EQ(error_of([&] { s.vector3("short", Dimension::Length, {}); }), "case.yaml:2: key 'short': expected 3 values, got 2");
   EXPECT_EQ(error_of([&] { s.required_vector3("bad", Dimension::Length); }),
             "case.yaml:5: key 'bad[1]': \"2 kg\" has unit \"kg\", which is a mass; expected a "
             "length (accepted units: m, mm, cm, km)");
-  EXPECT_EQ(s.quantity_list("depths", Dimension::Length),
-            (std::vector<double>{1.0, 2.0, 3.0, 4.0}));
+  EXPECT_EQ(s.quantity_list("depths", Dimension::Length), (std::vector<double>{1.0, 2.0, 3.0, 4.0}));
   EXPECT_TRUE(s.quantity_list("missing_list", Dimension::Length).empty());
   EXPECT_THROW(s.required_vector3("absent", Dimension::Length), InputError);
 }
@@ -279,8 +269,7 @@ TEST(CaseReader, LoadFile) {
   Section root = Section::load_file(path);
   Section solver = root.child("solver");
   EXPECT_EQ(solver.quantity("dt", Dimension::Time, 0), 2e-3);
-  EXPECT_EQ(error_of([&] { solver.finish(); }),
-            path.string() + ":4: key 'solver.dtt': unknown key 'dtt' (did you mean 'dt'?)");
+  EXPECT_EQ(error_of([&] { solver.finish(); }), path.string() + ":4: key 'solver.dtt': unknown key 'dtt' (did you mean 'dt'?)");
   std::filesystem::remove(path);
 }
 

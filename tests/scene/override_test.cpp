@@ -21,7 +21,6 @@ const char* const kCase =
 
 Section load() { return Section::load_string(kCase, "case.yaml"); }
 
-
 TEST(Override, ReplacesExistingValues) {
   Section root = load();
   root.apply_override("solver.safety_factor=0.5");
@@ -56,10 +55,7 @@ TEST(Override, ValueErrorsNameTheAssignment) {
   Section root = load();
   root.apply_override("solver.safety_factor=-1");
   root.apply_override("bodies[0].spacing=4 mps");
-  EXPECT_EQ(error_of([&] {
-              root.child("solver").quantity("safety_factor", Dimension::Dimensionless, 0,
-                                            Range::positive());
-            }),
+  EXPECT_EQ(error_of([&] { root.child("solver").quantity("safety_factor", Dimension::Dimensionless, 0, Range::positive()); }),
             "--set solver.safety_factor=-1: key 'solver.safety_factor': must be > 0 (got -1)");
   EXPECT_EQ(error_of([&] { root.children("bodies")[0].quantity("spacing", Dimension::Length, 0); }),
             "--set bodies[0].spacing=4 mps: key 'bodies[0].spacing': unknown unit \"mps\"; "
@@ -101,8 +97,7 @@ TEST(Override, MalformedAssignments) {
   check("solver.safety_factor.x=1",
         "--set: key 'solver.safety_factor.x': 'solver.safety_factor' is \"0.8\", not a mapping, "
         "so it has no key 'x'");
-  check("bodies[5].spacing=1",
-        "--set: key 'bodies[5].spacing': 'bodies' has 2 entries, so it has no entry [5]");
+  check("bodies[5].spacing=1", "--set: key 'bodies[5].spacing': 'bodies' has 2 entries, so it has no entry [5]");
   check("bodies.spacing=1",
         "--set: key 'bodies.spacing': 'bodies' is a sequence; pick an entry with bodies[N], so "
         "it has no key 'spacing'");
@@ -110,8 +105,9 @@ TEST(Override, MalformedAssignments) {
         "--set: key 'solver': 'solver' is a mapping; set its keys one at a time "
         "(solver.KEY=VALUE)");
   check("solver.dt=", "--set: key 'solver.dt': no value after '='");
-  check("solver.dt=[1, 2", "--set: key 'solver.dt': value \"[1, 2\" is not valid YAML: "
-                           "end of sequence flow not found");
+  check("solver.dt=[1, 2",
+        "--set: key 'solver.dt': value \"[1, 2\" is not valid YAML: "
+        "end of sequence flow not found");
   // Nothing was changed by the failed attempts.
   EXPECT_EQ(root.child("solver").quantity("safety_factor", Dimension::Dimensionless, 0), 0.8);
 }

@@ -26,24 +26,42 @@ struct Case {
 TEST(Units, EveryUnitConvertsToSi) {
   using D = Dimension;
   const std::vector<Case> cases{
-      {"5 %", D::Dimensionless, 0.05},     {"2 m", D::Length, 2.0},
-      {"70 mm", D::Length, 0.07},          {"3 cm", D::Length, 0.03},
-      {"1.5 km", D::Length, 1500.0},       {"30 m^2", D::Area, 30.0},
-      {"30 m2", D::Area, 30.0},            {"5 mm^2", D::Area, 5e-6},
-      {"4 cm^2", D::Area, 4e-4},           {"2 m^3", D::Volume, 2.0},
-      {"8 mm^3", D::Volume, 8e-9},         {"6 cm^3", D::Volume, 6e-6},
-      {"3 L", D::Volume, 3e-3},            {"1 s", D::Time, 1.0},
-      {"5 ms", D::Time, 5e-3},             {"20 us", D::Time, 2e-5},
-      {"2 min", D::Time, 120.0},           {"1.5 h", D::Time, 5400.0},
-      {"3 m/s", D::Velocity, 3.0},         {"40 mm/s", D::Velocity, 0.04},
-      {"36 km/h", D::Velocity, 10.0},      {"9.81 m/s^2", D::Acceleration, 9.81},
-      {"12 N", D::Force, 12.0},            {"3 kN", D::Force, 3000.0},
-      {"2 MN", D::Force, 2e6},             {"100 Pa", D::Pressure, 100.0},
-      {"5 kPa", D::Pressure, 5000.0},      {"0.5 MPa", D::Pressure, 5e5},
-      {"1.8 GPa", D::Pressure, 1.8e9},     {"917 kg/m^3", D::Density, 917.0},
-      {"0.917 g/cm^3", D::Density, 917.0}, {"1e4 N/m^3", D::ForceDensity, 1e4},
-      {"200 N/m", D::Stiffness, 200.0},    {"3 kN/m", D::Stiffness, 3000.0},
-      {"80 kg", D::Mass, 80.0},            {"2.5 t", D::Mass, 2500.0},
+      {"5 %", D::Dimensionless, 0.05},
+      {"2 m", D::Length, 2.0},
+      {"70 mm", D::Length, 0.07},
+      {"3 cm", D::Length, 0.03},
+      {"1.5 km", D::Length, 1500.0},
+      {"30 m^2", D::Area, 30.0},
+      {"30 m2", D::Area, 30.0},
+      {"5 mm^2", D::Area, 5e-6},
+      {"4 cm^2", D::Area, 4e-4},
+      {"2 m^3", D::Volume, 2.0},
+      {"8 mm^3", D::Volume, 8e-9},
+      {"6 cm^3", D::Volume, 6e-6},
+      {"3 L", D::Volume, 3e-3},
+      {"1 s", D::Time, 1.0},
+      {"5 ms", D::Time, 5e-3},
+      {"20 us", D::Time, 2e-5},
+      {"2 min", D::Time, 120.0},
+      {"1.5 h", D::Time, 5400.0},
+      {"3 m/s", D::Velocity, 3.0},
+      {"40 mm/s", D::Velocity, 0.04},
+      {"36 km/h", D::Velocity, 10.0},
+      {"9.81 m/s^2", D::Acceleration, 9.81},
+      {"12 N", D::Force, 12.0},
+      {"3 kN", D::Force, 3000.0},
+      {"2 MN", D::Force, 2e6},
+      {"100 Pa", D::Pressure, 100.0},
+      {"5 kPa", D::Pressure, 5000.0},
+      {"0.5 MPa", D::Pressure, 5e5},
+      {"1.8 GPa", D::Pressure, 1.8e9},
+      {"917 kg/m^3", D::Density, 917.0},
+      {"0.917 g/cm^3", D::Density, 917.0},
+      {"1e4 N/m^3", D::ForceDensity, 1e4},
+      {"200 N/m", D::Stiffness, 200.0},
+      {"3 kN/m", D::Stiffness, 3000.0},
+      {"80 kg", D::Mass, 80.0},
+      {"2.5 t", D::Mass, 2500.0},
   };
   // measured 0 ulps for all 36; DOUBLE_EQ's 4 ulps allow a compound unit's factor rounded in another order
   for (const Case& c : cases) EXPECT_DOUBLE_EQ(parse_quantity(c.text, c.dim), c.si) << c.text;
@@ -68,8 +86,7 @@ TEST(Units, NumberGrammarAccepts) {
 }
 
 TEST(Units, NumberGrammarRejects) {
-  for (const char* bad : {"1.2.3", "abc", "", "   ", "nan", "inf", "-inf", "+-3", "1,5", "0x10",
-                          "1e999", "mm", "3 4", ".inf"})
+  for (const char* bad : {"1.2.3", "abc", "", "   ", "nan", "inf", "-inf", "+-3", "1,5", "0x10", "1e999", "mm", "3 4", ".inf"})
     EXPECT_THROW(parse_quantity(bad, Dimension::Length), UnitError) << '"' << bad << '"';
   EXPECT_FALSE(parse_number("5 m").has_value());
   EXPECT_FALSE(parse_number("nan").has_value());
@@ -96,8 +113,7 @@ TEST(Units, WrongDimensionMessage) {
 }
 
 TEST(Units, UnknownUnitMessage) {
-  EXPECT_EQ(unit_error("3 mps", Dimension::Velocity),
-            "unknown unit \"mps\"; accepted for a velocity: m/s, mm/s, cm/s, km/h, kn");
+  EXPECT_EQ(unit_error("3 mps", Dimension::Velocity), "unknown unit \"mps\"; accepted for a velocity: m/s, mm/s, cm/s, km/h, kn");
   // Capitalisation slips get a suggestion.
   EXPECT_EQ(unit_error("2 Mpa", Dimension::Pressure),
             "unknown unit \"Mpa\"; accepted for a pressure: Pa, kPa, MPa, GPa "

@@ -126,9 +126,8 @@ TEST(ContainerHull, Table1DimensionsAndBlockCoefficient) {
   EXPECT_NEAR(p.draft, 0.2051, 0.00005);
   EXPECT_TRUE(near_rel(box[1].y() - box[0].y(), p.breadth, 1e-12));
   const double cb = h.volume / (p.length * p.breadth * p.draft);
-  std::printf("container: CB %.4f, Awp %.4f m^2, S %.4f m^2, LCB %.4f m, KB %.4f m, %zu triangles\n", cb,
-              h.waterplane_area, h.wetted_area, h.centre_of_buoyancy.x(), h.centre_of_buoyancy.z() + p.draft,
-              m.triangles.size());
+  std::printf("container: CB %.4f, Awp %.4f m^2, S %.4f m^2, LCB %.4f m, KB %.4f m, %zu triangles\n", cb, h.waterplane_area,
+              h.wetted_area, h.centre_of_buoyancy.x(), h.centre_of_buoyancy.z() + p.draft, m.triangles.size());
   EXPECT_NEAR(cb, 0.65, 0.005);  // Table 1, "about 0.65": measured 0.6489; +-0.005, a two-digit figure's rounding
   // The stem at the waterline stands at the FP (x = Lpp/2), raked forward above it.
   EXPECT_TRUE(near_rel(box[1].x(), 0.5 * p.length + (p.depth - p.draft) * std::tan(p.stem_rake_deg * M_PI / 180), 1e-12));

@@ -32,9 +32,7 @@ Hydrostatics level(const HullMesh& m, double draft) {
 std::string error_of(const fs::path& file) { return periship::test::mesh_error_of(file); }
 
 // A unit tetrahedron, outward, as OBJ text, with `faces` replacing its face lines.
-std::string tetra_obj(const std::string& faces) {
-  return "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n" + faces;
-}
+std::string tetra_obj(const std::string& faces) { return "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n" + faces; }
 const std::string kGoodFaces = "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
 
 fs::path write(const std::string& name, const std::string& text) {
@@ -52,11 +50,15 @@ TEST(MeshIo, RoundTripKeepsHydrostatics) {
   write_stl_ascii(hull, temp("hull_ascii.stl"));
   write_stl_binary(hull, temp("hull_binary.stl"));
   write_obj(hull, temp("hull.obj"));
-  struct Case { HullMesh mesh; double tol; };
+  struct Case {
+    HullMesh mesh;
+    double tol;
+  };
   // ASCII and OBJ carry 17 digits, which give each double back exactly: measured 0; 1e-14
   // allows a different order of the sums only. Binary STL stores float32 (6e-8 relative per
   // coordinate): measured 2.6e-7 at most (the LCB, a small difference of coordinates of ~2 m); 1e-6.
-  const Case cases[] = {{read_stl(temp("hull_ascii.stl")), 1e-14}, {read_stl(temp("hull_binary.stl")), 1e-6},
+  const Case cases[] = {{read_stl(temp("hull_ascii.stl")), 1e-14},
+                        {read_stl(temp("hull_binary.stl")), 1e-6},
                         {read_obj(temp("hull.obj")), 1e-14}};
   for (const Case& c : cases) {
     ASSERT_NO_THROW(validate_mesh(c.mesh, "round trip"));
@@ -71,14 +73,13 @@ TEST(MeshIo, RoundTripKeepsHydrostatics) {
   }
 }
 
-TEST(MeshIo, GoodTetrahedronIsAccepted) {
-  EXPECT_EQ(error_of(write("good.obj", tetra_obj(kGoodFaces))), "(no MeshError)");
-}
+TEST(MeshIo, GoodTetrahedronIsAccepted) { EXPECT_EQ(error_of(write("good.obj", tetra_obj(kGoodFaces))), "(no MeshError)"); }
 
 TEST(MeshIo, HoleIsReported) {
   // A square pyramid (base in two triangles) with one side missing.
-  const std::string e = error_of(write("hole.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
-                                                   "f 1 3 2\nf 1 4 3\nf 1 2 5\nf 2 3 5\nf 3 4 5\n"));
+  const std::string e = error_of(write("hole.obj",
+                                       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
+                                       "f 1 3 2\nf 1 4 3\nf 1 2 5\nf 2 3 5\nf 3 4 5\n"));
   EXPECT_NE(e.find("hole.obj:"), std::string::npos) << e;
   EXPECT_NE(e.find("not closed"), std::string::npos) << e;
 }
@@ -97,19 +98,25 @@ TEST(MeshIo, InwardNormalsAreReported) {
 
 TEST(MeshIo, DegenerateTriangleIsReported) {
   // A fifth vertex on the edge 1-2 makes a zero-area sliver.
-  const std::string e = error_of(write("degenerate.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0.5 0 0\n"
-                                                         "f 1 3 2\nf 1 5 4\nf 5 2 4\nf 2 3 4\nf 1 4 3\nf 1 2 5\n"));
+  const std::string e = error_of(write("degenerate.obj",
+                                       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0.5 0 0\n"
+                                       "f 1 3 2\nf 1 5 4\nf 5 2 4\nf 2 3 4\nf 1 4 3\nf 1 2 5\n"));
   EXPECT_NE(e.find("degenerate.obj:11: triangle 5 is degenerate"), std::string::npos) << e;
 }
 
 TEST(MeshIo, NonFiniteAndMalformedNumbersAreReported) {
-  EXPECT_NE(error_of(write("nan.obj", "v 0 0 0\nv nan 0 0\n")).find("nan.obj:2: coordinate 'nan' is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(write("nan.obj", "v 0 0 0\nv nan 0 0\n")).find("nan.obj:2: coordinate 'nan' is not a finite number"),
+            std::string::npos);
   EXPECT_NE(error_of(write("bad.obj", "v 0 0 0\nv 1 x 0\n")).find("bad.obj:2: 'x' is not a number"), std::string::npos);
-  EXPECT_NE(error_of(write("index.obj", tetra_obj("f 1 3 9\n"))).find("index.obj:5: face index 9 refers to a vertex not defined"), std::string::npos);
-  const std::string stl = "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 inf\n  vertex 0 1 0\n endloop\nendfacet\nendsolid\n";
+  EXPECT_NE(error_of(write("index.obj", tetra_obj("f 1 3 9\n"))).find("index.obj:5: face index 9 refers to a vertex not defined"),
+            std::string::npos);
+  const std::string stl =
+      "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 inf\n  vertex 0 1 0\n "
+      "endloop\nendfacet\nendsolid\n";
   EXPECT_NE(error_of(write("inf.stl", stl)).find("inf.stl:5: coordinate 'inf' is not a finite number"), std::string::npos);
   EXPECT_NE(error_of(write("junk.stl", "hello\n")).find("junk.stl:1: not an STL file"), std::string::npos);
-  const std::string two = "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n endloop\nendfacet\nendsolid\n";
+  const std::string two =
+      "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n endloop\nendfacet\nendsolid\n";
   EXPECT_NE(error_of(write("two.stl", two)).find("two.stl:7: a facet needs exactly 3 vertices"), std::string::npos);
 }
 

@@ -25,7 +25,6 @@ using periship::test::summary_value;
 
 namespace {
 
-
 // ITTC-1957 written out again, independently of ship::ResistanceModel.
 double ittc_speed(double thrust, double rho, double S, double L, double k, double nu) {
   double lo = 0.0, hi = 10.0;
@@ -62,7 +61,8 @@ const std::string kShipOnly =
 
 TEST(ShipCase, OpenWaterCaseSettlesWhereThrustEqualsResistance) {
   const auto dir = test::fresh_dir("open_water");
-  const test::Outcome o = test::run_periship("run " + test::source_path("cases/ship/open_water.yaml") + " --out " + dir.string() + " --quiet");
+  const test::Outcome o = test::run_periship("run " + test::source_path("cases/ship/open_water.yaml") + " --out " + dir.string() +
+                                             " --quiet");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const double v = summary_value(dir, "final_speed_m_per_s");
   // The oracle: V where 5 N = R(V), with the hull's wetted area, L = Lpp, k = 0.2, fresh water.
@@ -84,7 +84,8 @@ TEST(ShipCase, OpenWaterCaseSettlesWhereThrustEqualsResistance) {
   EXPECT_EQ(history(dir, "heave_m").back(), 0.0);  // dofs: surge
   // The resolved case reads back as a case, and the output folder is not overwritten.
   EXPECT_EQ(test::run_periship("check " + (dir / "case.resolved.yaml").string()).exit_code, 0);
-  const test::Outcome again = test::run_periship("run " + test::source_path("cases/ship/open_water.yaml") + " --out " + dir.string());
+  const test::Outcome again = test::run_periship("run " + test::source_path("cases/ship/open_water.yaml") + " --out " +
+                                                 dir.string());
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.output.find("is not empty"), std::string::npos) << again.output;
 }
@@ -109,8 +110,9 @@ TEST(ShipCase, WigleyDerivedValuesMatchClosedForm) {
 }
 
 TEST(ShipCase, BowSegmentAndGyrationRadiiThroughTheScene) {
-  const std::string bow = "ship:\n  hull: {kind: container_bow, triangle_size: 50 mm}\n  speed: 0.5 m/s\n"
-                          "  gyration_radii: [0.2 m, 1 m, 1.1 m]\n  kg: 0.15 m\nsolver: {end_time: 1 s}\n";
+  const std::string bow =
+      "ship:\n  hull: {kind: container_bow, triangle_size: 50 mm}\n  speed: 0.5 m/s\n"
+      "  gyration_radii: [0.2 m, 1 m, 1.1 m]\n  kg: 0.15 m\nsolver: {end_time: 1 s}\n";
   const std::string whole = "ship:\n  hull: {kind: container, triangle_size: 50 mm}\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
   const auto b = ship::derive_ship(*scene::read_scene_string(bow, "bow.yaml", {}).ship);
   const auto w = ship::derive_ship(*scene::read_scene_string(whole, "whole.yaml", {}).ship);
@@ -133,7 +135,8 @@ TEST(ShipCase, FileHullGivesTheSameShipAsTheGeneratedOne) {
   ship::write_stl_binary(ship::container_hull(ship::ContainerHullParams::table1(4.3671, 0.05)), hull);
   const std::string file_case = "ship:\n  hull: {kind: file, path: " + hull.filename().string() +
                                 "}\n  draft: 0.2050638260869565 m\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
-  const std::string gen_case = "ship:\n  hull: {kind: container, triangle_size: 50 mm}\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
+  const std::string gen_case =
+      "ship:\n  hull: {kind: container, triangle_size: 50 mm}\n  speed: 0.5 m/s\nsolver: {end_time: 1 s}\n";
   const auto a = ship::derive_ship(*scene::read_scene(write_case("file", file_case), {}).ship);
   const auto b = ship::derive_ship(*scene::read_scene_string(gen_case, "gen.yaml", {}).ship);
   // Binary STL stores float32 coordinates (6e-8 relative each): measured 5.1e-9 on the mass and
@@ -152,15 +155,18 @@ TEST(ShipCase, InputErrorsNameFileLineAndKey) {
   const std::string e2 = error_of(read(unit));
   EXPECT_NE(e2.find("c.yaml:3: key 'ship.speed'"), std::string::npos) << e2;
   EXPECT_NE(e2.find("expected a velocity"), std::string::npos) << e2;
-  const std::string both = "ship:\n  mode: thrust\n  thrust: 1 N\n  thrust_curve: {time: [0], force: [1 N]}\nsolver: {end_time: 1 s}\n";
+  const std::string both =
+      "ship:\n  mode: thrust\n  thrust: 1 N\n  thrust_curve: {time: [0], force: [1 N]}\nsolver: {end_time: 1 s}\n";
   EXPECT_NE(error_of(read(both)).find("key 'ship.thrust_curve'"), std::string::npos);
   const std::string dofs = "ship:\n  speed: 1 m/s\n  dofs: heave\nsolver: {end_time: 1 s}\n";
   EXPECT_NE(error_of(read(dofs)).find("c.yaml:3: key 'ship.dofs'"), std::string::npos);
   const std::string bow = "ship:\n  hull: {kind: container_bow, bow_length: 1 m}\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n";
   EXPECT_NE(error_of(read(bow)).find("c.yaml:2: key 'ship.hull.bow_length'"), std::string::npos) << error_of(read(bow));
   const std::string kin = "ship:\n  speed: 1 m/s\n  dofs: all\nsolver: {end_time: 1 s}\n";
-  EXPECT_NE(error_of(read(kin)).find("c.yaml:3: key 'ship.dofs': a prescribed-speed ship is moved kinematically"), std::string::npos);
-  const std::string draft = "ship:\n  hull: {kind: wigley, length: 1 m, depth: 0.05 m}\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n";
+  EXPECT_NE(error_of(read(kin)).find("c.yaml:3: key 'ship.dofs': a prescribed-speed ship is moved kinematically"),
+            std::string::npos);
+  const std::string draft =
+      "ship:\n  hull: {kind: wigley, length: 1 m, depth: 0.05 m}\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n";
   EXPECT_NE(error_of(read(draft)).find("the draft must be below the deck"), std::string::npos);
 }
 
@@ -169,12 +175,17 @@ TEST(ShipCase, BrokenHullFileExitsWithCode2AndSaysWhere) {
   std::ofstream(hole) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
                          "f 1 3 2\nf 1 4 3\nf 1 2 5\nf 2 3 5\nf 3 4 5\n";
   const std::string c = write_case("hole", "ship:\n  hull:\n    kind: file\n    path: " + hole.filename().string() +
-                                           "\n  draft: 0.2 m\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n");
+                                               "\n  draft: 0.2 m\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n");
   const test::Outcome o = test::run_periship("run " + c + " --out " + test::fresh_dir("hole").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find("_hole.yaml:4: key 'ship.hull.path': bad hull mesh: " + hole.filename().string() + ":"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("_hole.yaml:4: key 'ship.hull.path': bad hull mesh: " + hole.filename().string() + ":"),
+            std::string::npos)
+      << o.output;
   EXPECT_NE(o.output.find("not closed (a hole)"), std::string::npos) << o.output;
-  const test::Outcome missing = test::run_periship("check " + write_case("missing", "ship:\n  hull: {kind: file, path: nothing.stl}\n  draft: 1 m\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n"));
+  const test::Outcome missing = test::run_periship(
+      "check " +
+      write_case("missing",
+                 "ship:\n  hull: {kind: file, path: nothing.stl}\n  draft: 1 m\n  speed: 1 m/s\nsolver: {end_time: 1 s}\n"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.output.find("key 'ship.hull.path': no hull file"), std::string::npos) << missing.output;
 }
@@ -191,7 +202,8 @@ TEST(ShipCase, HeaveDecayCaseOscillatesWithTheNaturalPeriod) {
   // high. Period from the upward zero crossings of the heave against 2 pi sqrt(m / (rho g A_wp))
   // with the closed-form A_wp = 2/3 L B and with the mesh's (summary.json), m the mesh's.
   const auto dir = test::fresh_dir("heave_decay");
-  const test::Outcome o = test::run_periship("run " + test::source_path("cases/ship/heave_decay.yaml") + " --out " + dir.string() + " --quiet");
+  const test::Outcome o = test::run_periship("run " + test::source_path("cases/ship/heave_decay.yaml") + " --out " +
+                                             dir.string() + " --quiet");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const auto t = history(dir, "time_s"), z = history(dir, "heave_m"), roll = history(dir, "roll_rad");
   std::vector<double> up;

@@ -81,9 +81,9 @@ double heave_energy(const ShipBody& b) {
 }
 
 struct HeaveRun {
-  double period = 0.0;         // mean of the upward zero crossings' intervals
-  double mean_draft = 0.0;     // midway between the extremes of the keel depth
-  double energy_error = 0.0;   // max |E - E0| / (1/2 k z0^2)
+  double period = 0.0;        // mean of the upward zero crossings' intervals
+  double mean_draft = 0.0;    // midway between the extremes of the keel depth
+  double energy_error = 0.0;  // max |E - E0| / (1/2 k z0^2)
   double first_period_error = 0.0, last_period_error = 0.0;
 };
 
@@ -201,7 +201,8 @@ TEST(Thrust, SettlesWhereThrustEqualsIttcResistance) {
   EXPECT_TRUE(near_rel(r.balance_speed(T), v_bal, 1e-13));
   Ship s(container_body(355.0, false), thrust_motion(T, r));
   while (s.time() < 600.0 - 1e-9) s.step(0.01);
-  std::printf("thrust, ITTC-1957: V = %.6f m/s against %.6f (T = R): %.2e\n", s.surge_speed(), v_bal, s.surge_speed() / v_bal - 1);
+  std::printf("thrust, ITTC-1957: V = %.6f m/s against %.6f (T = R): %.2e\n", s.surge_speed(), v_bal,
+              s.surge_speed() / v_bal - 1);
   // measured 7.3e-7: what is left after 600 s of the approach from rest, whose time constant
   // (m + a) / R'(V) is 39 s (15 of them); the step itself has T = R(V) as its fixed point. 3e-6.
   EXPECT_TRUE(near_rel(s.surge_speed(), v_bal, 3e-6));
@@ -223,9 +224,9 @@ TEST(Resistance, IttcLineValues) {
   table.kind = ResistanceKind::Table;
   table.speeds = {0.5, 1.0};
   table.forces = {2.0, 6.0};
-  EXPECT_TRUE(near_rel(table(0.25), 1.0, 1e-15));   // from R(0) = 0
+  EXPECT_TRUE(near_rel(table(0.25), 1.0, 1e-15));  // from R(0) = 0
   EXPECT_TRUE(near_rel(table(0.75), 4.0, 1e-15));
-  EXPECT_TRUE(near_rel(table(2.0), 24.0, 1e-15));   // V^2 beyond the table
+  EXPECT_TRUE(near_rel(table(2.0), 24.0, 1e-15));  // V^2 beyond the table
   TimeCurve step{{0, 10, 10, 20}, {1, 1, 3, 3}};
   EXPECT_EQ(step(9.999), 1.0);
   EXPECT_EQ(step(10.0), 3.0);
@@ -303,10 +304,11 @@ TEST(Heave, NaturalPeriodAndEnergy) {
     const double t_n = 2 * std::numbers::pi * std::sqrt(m * (1 + a) / k);
     const double t_mesh = 2 * std::numbers::pi * std::sqrt(m_mesh * (1 + a) / k_mesh);
     const HeaveRun r = run_heave(p, t_n / 400, a, 10);
-    std::printf("heave (a = %.1f m): period %.5f s against %.5f (mesh): %.2e, %.5f (closed form): %.2e; mean draft error %.2e; "
-                "energy error %.2e of (1/2) k z0^2, last/first period %.5f\n",
-                a, r.period, t_mesh, r.period / t_mesh - 1, t_n, r.period / t_n - 1, r.mean_draft / p.draft - 1, r.energy_error,
-                r.last_period_error / r.first_period_error);
+    std::printf(
+        "heave (a = %.1f m): period %.5f s against %.5f (mesh): %.2e, %.5f (closed form): %.2e; mean draft error %.2e; "
+        "energy error %.2e of (1/2) k z0^2, last/first period %.5f\n",
+        a, r.period, t_mesh, r.period / t_mesh - 1, t_n, r.period / t_n - 1, r.mean_draft / p.draft - 1, r.energy_error,
+        r.last_period_error / r.first_period_error);
     // measured +1.4e-4: the mesh's sections are straight between vertex levels, so A_wp falls
     // linearly below the waterline (wall-sided above), a one-sided softening whose period shift
     // goes as triangle size x amplitude (halving either halves it); 2e-4.
