@@ -1,5 +1,6 @@
 """Reads a periship run folder from Python: summary.json, the history tables and snapshots of
-results.h5, the case as run (case.resolved.yaml) and the ship's pose and waterline.
+results.h5, the case as run (case.resolved.yaml), the ship's pose and the hull a coupled run
+stores (/hull and each snapshot's pose), with its waterline.
 
 The scripts in tools/ import it from beside them. From elsewhere, put tools/ on the path:
 `PYTHONPATH=/path/to/periship/tools /usr/bin/python3 my_script.py`, or in the script
@@ -13,11 +14,12 @@ The scripts in tools/ import it from beside them. From elsewhere, put tools/ on 
     snap = run.snapshot(-1)                        # the last snapshot
     snap.time, snap.position[:, 0], snap.damage    # points x 3 and per-point arrays
     run.case["ship"]["hull"]["kind"]               # case.resolved.yaml as a dict
-    run.ship_pose(snap.time).x                     # the hull frame's origin at that time
-    run.hull_outline(snap.time)                    # the waterline polygons, world x-y
+    run.hull_pose(snap).translation                # the ship's centre of mass then (world)
+    run.hull_outline(snap)                         # the waterline polygons then, world x-y
 
 Each call reads the file again (nothing is held open), except `summary`, `case`, the
-snapshot index, the ship's pose history and the hull's waterline, which are read once. A missing file or table raises RunError naming it.
+snapshot index, the ship's pose history and the hull mesh, which are read once. A missing
+file or table raises RunError naming it.
 """
 import csv
 import json
@@ -29,8 +31,6 @@ from pathlib import Path
 import h5py
 import numpy as np
 import yaml
-
-import hull_waterline
 
 
 class RunError(Exception):
@@ -70,11 +70,32 @@ class ShipPose:
     y: float
     yaw: float
 
-    def to_world(self, xy):
-        """Hull-frame x-y points (n x 2) to world x-y."""
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        xy = np.asarray(xy, dtype=float)
-        return np.column_stack((self.x + c * xy[:, 0] - s * xy[:, 1], self.y + s * xy[:, 0] + c * xy[:, 1]))
+
+@dataclass(frozen=True)
+class HullMesh:
+    """The hull of a coupled run, /hull: `vertices` (V x 3, m) in the ship's body frame (x
+    forward, y port, z up, origin at the centre of mass), `triangles` (T x 3 vertex indices)
+    and `centre_of_mass` (3, m: that origin in the frame the case gives the hull in)."""
+    vertices: np.ndarray
+    triangles: np.ndarray
+    centre_of_mass: np.ndarray
+
+
+@dataclass(frozen=True)
+class HullPose:
+    """The ship's pose at a snapshot: `translation` (3, m: the centre of mass, world) and
+    `rotation` (3 x 3, body to world)."""
+    translation: np.ndarray
+    rotation: np.ndarray
+
+    def to_world(self, vertices):
+        """Body-frame points (n x 3) to world."""
+        return np.asarray(vertices, dtype=float) @ self.rotation.T + self.translation
+
+    @property
+    def yaw(self):
+        """The heading of the body's x axis seen from above (rad, anticlockwise from world x)."""
+        return math.atan2(self.rotation[1, 0], self.rotation[0, 0])
 
 
 class Run:
@@ -194,7 +215,8 @@ class Run:
         """The hull frame's pose at `time` (s), or None without a ship. A ship alone stores
         x, y and yaw in /history/ship; a coupled run stores only x (/history/coupled ship_x_m),
         so y and yaw are the case's start (exact for the surge-only motions, the default and
-        the only one at prescribed speed). Between history rows, linear in time."""
+        the only one at prescribed speed; hull_pose gives any motion, at the snapshots).
+        Between history rows, linear in time."""
         ship = self.case.get("ship")
         if not ship:
             return None
@@ -214,22 +236,88 @@ class Run:
             return t, h["ship_x_m"], np.full_like(t, float(ship.get("start_y", 0.0))), np.zeros_like(t)
         return np.zeros(1), np.array([float(ship.get("start_x", 0.0))]), np.array([float(ship.get("start_y", 0.0))]), np.zeros(1)
 
-    def hull_waterline(self):
-        """The hull's waterline in the hull frame: a list of closed polygons (n x 2, x-y in m),
-        computed from the case (hull_waterline.py), since results.h5 holds no hull."""
-        return [p.copy() for p in self._waterline]
+    @property
+    def water_level(self):
+        """z of the calm water (m, world): the case's water.level, 0 without water, as periship
+        floats the ship."""
+        return float((self.case.get("water") or {}).get("level", 0.0))
 
     @cached_property
-    def _waterline(self):
-        ship = self.case.get("ship")
-        if not ship:
-            raise RunError(f"{self.folder}: the case has no ship")
-        return hull_waterline.waterline(ship)
+    def hull_mesh(self):
+        """The stored hull (HullMesh), read once. RunError for a run without one: a ship alone,
+        ice alone, a coupled run without snapshots (/hull is written with the first), or a
+        file from a periship that did not store it."""
+        with self._h5() as f:
+            if "hull" not in f:
+                raise RunError(f"{self.folder / 'results.h5'}: no /hull (only a coupled run with output.snapshots >= 1 "
+                               "stores the hull; a ship alone or ice alone has none)")
+            g = f["hull"]
+            return HullMesh(g["vertices"][()], g["triangles"][()], g["centre_of_mass"][()])
 
-    def hull_outline(self, time):
-        """The waterline polygons in world x-y at the ship's pose at `time` (s)."""
-        pose = self.ship_pose(time)
-        return [pose.to_world(p) for p in self.hull_waterline()]
+    def _hull_datasets(self, snapshot, *names):
+        """Datasets of a snapshot's group (a Snapshot or an index), RunError if it holds no hull."""
+        self.hull_mesh  # noqa: B018 -- the clear error for a run without a hull, first
+        snap = snapshot if isinstance(snapshot, Snapshot) else self.snapshot(snapshot)
+        with self._h5() as f:
+            g = f["snapshots"][snap.name]
+            if "hull_position" not in g:
+                raise RunError(f"{self.folder / 'results.h5'}: snapshot {snap.name} holds no hull pose")
+            return [g[n][()] for n in names]
+
+    def hull_pose(self, snapshot):
+        """The ship's pose (HullPose) at a snapshot (a Snapshot or its index)."""
+        return HullPose(*self._hull_datasets(snapshot, "hull_translation", "hull_rotation"))
+
+    def hull_position(self, snapshot):
+        """The hull's vertices (V x 3, m, world) at a snapshot's pose, as stored."""
+        return self._hull_datasets(snapshot, "hull_position")[0]
+
+    def hull_outline(self, snapshot):
+        """The hull's waterline at a snapshot (a Snapshot or its index): the closed loops (n x 2,
+        world x-y, m) where the calm water plane z = water_level cuts the stored hull at the
+        snapshot's pose, whatever its heave, pitch, roll or yaw."""
+        return cut(self.hull_position(snapshot), self.hull_mesh.triangles, self.water_level)
+
+
+def cut(vertices, triangles, height):
+    """The closed loops (n x 2, x-y) where the plane z = height cuts a closed triangle mesh
+    (vertices n x 3, triangles m x 3 indices). A vertex counts as above the plane when
+    z >= height, so every cut triangle has exactly two cut edges, and the loops follow the
+    edges the triangles share."""
+    vertices, triangles = np.asarray(vertices, dtype=float), np.asarray(triangles)
+    above = vertices[:, 2] >= height
+    crossing = triangles[above[triangles].any(axis=1) & ~above[triangles].all(axis=1)]
+    point_of = {}  # edge (i, j), i < j -> its crossing point
+    links = {}     # edge -> the edges it shares a cut triangle with
+    for tri in crossing.tolist():
+        cut_edges = []
+        for a, b in ((tri[0], tri[1]), (tri[1], tri[2]), (tri[2], tri[0])):
+            if above[a] != above[b]:
+                e = (min(a, b), max(a, b))
+                if e not in point_of:
+                    p, q = vertices[e[0]], vertices[e[1]]
+                    w = (height - p[2]) / (q[2] - p[2])
+                    point_of[e] = p[:2] + w * (q[:2] - p[:2])
+                cut_edges.append(e)
+        links.setdefault(cut_edges[0], []).append(cut_edges[1])
+        links.setdefault(cut_edges[1], []).append(cut_edges[0])
+    loops, seen = [], set()
+    for start in links:
+        if start in seen:
+            continue
+        loop, previous, edge = [], None, start
+        while edge not in seen:
+            seen.add(edge)
+            loop.append(point_of[edge])
+            nxt = [e for e in links[edge] if e != previous and e not in seen]
+            if not nxt:
+                break
+            previous, edge = edge, nxt[0]
+        if len(loop) >= 3:
+            loops.append(np.asarray(loop))
+    if not loops:
+        raise RunError(f"the hull does not cross the water plane z = {height} m")
+    return loops
 
 
 def h5_datasets(path):

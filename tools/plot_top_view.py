@@ -6,8 +6,8 @@ the snapshot's time marked.
 
 usage: /usr/bin/python3 tools/plot_top_view.py OUT_DIR [--time T]   -> OUT_DIR/top_view.png
 The last snapshot by default; --time picks the snapshot nearest T (s).
-The hull comes from the case (hull_waterline.py) at the ship's x of the history at the
-snapshot's time; tools/animate.py draws the same view over every snapshot.
+The hull's waterline is the stored hull (results.h5 /hull) cut by the water plane at the
+snapshot's pose; tools/animate.py draws the same view over every snapshot.
 """
 import sys
 from pathlib import Path
@@ -70,7 +70,7 @@ def view_limits(run, snaps):
     """x and y limits that hold the ice of every snapshot in `snaps` and the hull at their times."""
     xy = [s.position[:, :2] for s in snaps]
     if run.case.get("ship"):
-        xy += [p for s in snaps for p in run.hull_outline(s.time)]
+        xy += [p for s in snaps for p in run.hull_outline(s)]
     xy = np.vstack(xy)
     lo, hi = xy.min(axis=0), xy.max(axis=0)
     margin = 0.03 * (hi - lo).max()
@@ -93,11 +93,6 @@ class TopView:
         self.ice = PolyCollection([], cmap=DAMAGE, norm=Normalize(0.0, 1.0), edgecolors="face", linewidths=0.3)
         ax.add_collection(self.ice)
         self.hull = []
-        if self.has_ship:
-            for loop in run.hull_waterline():
-                patch = Polygon(loop, closed=True, facecolor=HULL_FACE, edgecolor=HULL_EDGE, lw=0.8, zorder=3)
-                ax.add_patch(patch)
-                self.hull.append(patch)
         self.title = ax.set_title("", fontsize=9)
 
     def show(self, snap):
@@ -107,10 +102,14 @@ class TopView:
         self.ice.set_array(snap.damage[order])
         text = f"{self.run.case.get('name', '')}: t = {snap.time:.2f} s"
         if self.has_ship:
-            pose = self.run.ship_pose(snap.time)
-            for patch, loop in zip(self.hull, self.run.hull_outline(snap.time)):
-                patch.set_xy(loop)
-            text += f", hull origin at x = {pose.x:.2f} m"
+            for patch in self.hull:  # the waterline may have other loops at another pose
+                patch.remove()
+            self.hull = [self.ax.add_patch(Polygon(loop, closed=True, facecolor=HULL_FACE, edgecolor=HULL_EDGE,
+                                                   lw=0.8, zorder=3)) for loop in self.run.hull_outline(snap)]
+            # The hull's own origin (midship on the keel for the built-in hulls) lies at minus
+            # the centre of mass in the body frame.
+            origin = self.run.hull_pose(snap).to_world(-self.run.hull_mesh.centre_of_mass[None, :])[0]
+            text += f", hull origin at x = {origin[0]:.2f} m"
         self.title.set_text(text)
         return [self.ice, *self.hull, self.title]
 

@@ -1,12 +1,10 @@
 #!/usr/bin/python3
-"""tools/periship_results.py and tools/hull_waterline.py against what the built periship
-writes, read directly (json, yaml, h5py), and against closed forms.
+"""tools/periship_results.py against what the built periship writes, read directly (json,
+yaml, h5py), against periship's own hydrostatics of the hull, and against closed forms.
 
 usage: /usr/bin/python3 tests/tools/test_results.py PERISHIP_BINARY   (ctest: python.results)
 """
 import json
-import math
-import struct
 import unittest
 
 import tool_test
@@ -17,8 +15,7 @@ import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-import hull_waterline  # noqa: E402
-from periship_results import Run, RunError, h5_datasets  # noqa: E402
+from periship_results import Run, RunError, cut, h5_datasets  # noqa: E402
 
 SNAPSHOTS = 4
 SPEED, RAMP = 1.5, 0.3  # cases/coupling/rubble_transit.yaml's prescribed speed and ramp
@@ -30,10 +27,19 @@ def polygon_area(p):
 
 
 def setUpModule():
-    global COUPLED, SHIP
+    global COUPLED, FREE, BOX, SHIP
     COUPLED = tool_test.run_case(BINARY, "coupling/rubble_transit.yaml", "coupled", "solver.end_time=1 s",
                                  f"output.snapshots={SNAPSHOTS}")
+    # The same transit with the ship free in six degrees of freedom under a thrust, its centre
+    # of mass below the hull solid's: the rubble yaws it by about 1.2 degrees in 1 s and rolls
+    # and pitches it a little.
+    FREE = tool_test.run_case(BINARY, "coupling/rubble_transit.yaml", "free", "solver.end_time=1 s",
+                              f"output.snapshots={SNAPSHOTS}", "ship.dofs=all", "ship.mode=thrust",
+                              "ship.thrust=500 N", "ship.kg=0.3 m")
+    BOX = tool_test.run_case(BINARY, "coupling/floe_impact.yaml", "box", "output.snapshots=2")
     SHIP = tool_test.run_case(BINARY, "ship/open_water.yaml", "ship", "solver.end_time=100 s")
+    tool_test.run_case(BINARY, "coupling/rubble_transit.yaml", "ice", "ship=null", "solver.end_time=1 ms",
+                       "output.snapshots=1")
 
 
 class CoupledRun(unittest.TestCase):
@@ -102,11 +108,6 @@ class CoupledRun(unittest.TestCase):
             self.assertEqual((pose.y, pose.yaw), (0.0, 0.0))
         self.assertEqual(self.run.ship_pose(self.summary["sim_time_s"]).x, self.summary["ship"]["final_x_m"])
 
-    def test_hull_outline_is_the_waterline_moved_to_the_pose(self):
-        t = self.run.snapshot_times()[-1]
-        (local,), (world,) = self.run.hull_waterline(), self.run.hull_outline(t)
-        np.testing.assert_allclose(world, local + [self.run.ship_pose(t).x, 0.0], rtol=0, atol=1e-12)
-
     def test_h5_datasets_is_every_dataset(self):
         found = {}
         self.h5.visititems(lambda n, o: found.update({f"/{n}": o[()]}) if isinstance(o, h5py.Dataset) else None)
@@ -146,61 +147,79 @@ class Errors(unittest.TestCase):
             Run(empty).summary
 
 
-class Waterlines(unittest.TestCase):
-    """Each hull's waterline polygon against periship's own waterplane area and waterline
-    length of the hull's mesh (ship.derived of the resolved case, `periship check`)."""
+class StoredHull(unittest.TestCase):
+    """The hull of results.h5 (/hull, each snapshot's pose) and its waterline, the cut of the
+    hull at the snapshot's pose by the water plane."""
 
-    def resolved_ship(self, case, *sets):
-        options = [a for s in sets for a in ("--set", s)]
-        return yaml.safe_load(tool_test.periship(BINARY, "check", tool_test.CASES / case, *options))["ship"]
+    def test_mesh_and_pose_are_the_datasets(self):
+        run = Run(FREE)
+        with h5py.File(FREE / "results.h5", "r") as f:
+            for field in ("vertices", "triangles", "centre_of_mass"):
+                self.assertTrue(np.array_equal(getattr(run.hull_mesh, field), f["hull"][field][()]), field)
+            for snap in run.snapshots():
+                g = f["snapshots"][snap.name]
+                pose = run.hull_pose(snap)
+                self.assertTrue(np.array_equal(pose.translation, g["hull_translation"][()]))
+                self.assertTrue(np.array_equal(pose.rotation, g["hull_rotation"][()]))
+                self.assertTrue(np.array_equal(run.hull_position(snap.index), g["hull_position"][()]))
+                # The stored vertices are the body-frame mesh at the stored pose, to round-off.
+                np.testing.assert_allclose(pose.to_world(run.hull_mesh.vertices), run.hull_position(snap), rtol=0, atol=1e-12)
 
-    def check(self, ship, area_tolerance):
-        loops = hull_waterline.waterline(ship)
-        self.assertEqual(len(loops), 1)
-        area = polygon_area(loops[0])
-        self.assertLess(abs(area / ship["derived"]["waterplane_area"] - 1.0), area_tolerance)
-        x = loops[0][:, 0]
-        self.assertAlmostEqual(x.max() - x.min(), ship["derived"]["waterline_length"], delta=1e-9 * x.max())
-        self.assertLess(abs(loops[0][:, 1].sum()), 1e-9 * area)  # symmetric about y = 0
-        return area
+    def test_waterline_of_the_surge_only_transit_is_periships_waterplane(self):
+        # At prescribed speed the ship only surges, at its design draft: the cut is the mesh's
+        # own waterline, the polygon periship's hydrostatics measure (ship.derived), so the two
+        # agree to round-off (1e-12 relative) at every snapshot. The Wigley hull is symmetric
+        # about midship and its centre of mass lies there, so the outline's middle is the
+        # history's ship_x_m.
+        run = Run(COUPLED)
+        derived, coupled = run.case["ship"]["derived"], run.history("coupled")
+        self.assertEqual(run.water_level, 0.0)
+        for snap in run.snapshots():
+            (loop,) = run.hull_outline(snap)
+            self.assertLess(abs(polygon_area(loop) / derived["waterplane_area"] - 1.0), 1e-12)
+            x = loop[:, 0]
+            self.assertAlmostEqual(x.max() - x.min(), derived["waterline_length"], delta=1e-12)
+            ship_x = np.interp(snap.time, coupled["time_s"], coupled["ship_x_m"])
+            self.assertAlmostEqual(0.5 * (x.max() + x.min()), ship_x, delta=1e-12)
+            self.assertAlmostEqual(np.abs(loop[:, 1]).max(), 0.5 * run.case["ship"]["hull"]["breadth"], delta=1e-12)
+        bow = run.summary["ship"]["final_x_m"] + 0.5 * run.case["ship"]["hull"]["length"]
+        self.assertAlmostEqual(run.hull_outline(-1)[0][:, 0].max(), bow, delta=1e-12)
 
-    def test_wigley_is_two_thirds_of_l_b(self):
-        ship = self.resolved_ship("coupling/rubble_transit.yaml")
-        area = self.check(ship, 2e-4)  # the mesh's 100 stations and the polygon's 201 points
-        length, breadth = ship["hull"]["length"], ship["hull"]["breadth"]
-        self.assertLess(abs(area / (2.0 / 3.0 * length * breadth) - 1.0), 2e-4)
+    def test_waterline_of_a_yawed_rolled_pitched_ship_follows_its_pose(self):
+        # The Wigley hull's stems are vertical lines at x = ±L/2 on its centre plane, so its
+        # waterline ends where those lines, placed by the snapshot's pose, pierce the water
+        # plane: computed here from the pose alone, they must be vertices of the cut.
+        run = Run(FREE)
+        length = run.case["ship"]["hull"]["length"]
+        mesh = run.hull_mesh
+        pose = run.hull_pose(-1)
+        self.assertGreater(abs(np.degrees(pose.yaw)), 1.0)  # the stems 0.1 m off the surge-only line
+        self.assertGreater(abs(pose.rotation[2, 1]), 1e-3)  # rolled
+        self.assertGreater(abs(pose.rotation[2, 0]), 1e-3)  # pitched
+        (loop,) = run.hull_outline(-1)
+        R, t = pose.rotation, pose.translation
+        for end in (-0.5 * length, 0.5 * length):
+            xb, yb = end - mesh.centre_of_mass[0], -mesh.centre_of_mass[1]
+            zb = (run.water_level - t[2] - R[2, 0] * xb - R[2, 1] * yb) / R[2, 2]
+            stem = (R @ [xb, yb, zb] + t)[:2]
+            self.assertLess(np.hypot(*(loop - stem).T).min(), 1e-9, f"stem at x = {end}")
+        # Level and unturned at the start, the outline of the transit's.
+        np.testing.assert_allclose(run.hull_outline(0)[0], Run(COUPLED).hull_outline(0)[0], rtol=0, atol=1e-12)
 
-    def test_container(self):
-        self.check(self.resolved_ship("ship/open_water.yaml"), 1e-4)
+    def test_hull_file_without_water(self):
+        # flat_bow.obj is a 2 m x 4 m box; with no water the level is 0, the design waterline.
+        run = Run(BOX)
+        self.assertIsNone(run.case.get("water"))
+        for snap in run.snapshots():
+            (loop,) = run.hull_outline(snap)
+            self.assertAlmostEqual(polygon_area(loop), run.case["ship"]["derived"]["waterplane_area"], delta=1e-12)
+            self.assertEqual(polygon_area(loop), 8.0)
 
-    def test_container_bow(self):
-        self.check(self.resolved_ship("paper/5_1_concentration80_30m2_7kn.yaml"), 1e-4)
-
-    def test_container_at_other_drafts(self):
-        # Below the lines' own draft (0.2051 m here) the sections narrow; above it the raked
-        # stem reaches forward: the waterline is periship's at that draft either way. The
-        # mesh is linear between its layers, so the fine one (0.1 m: 1e-3 off at 30 mm, 1e-5
-        # at 5 mm).
-        for draft in ("0.1 m", "0.25 m"):
-            self.check(self.resolved_ship("ship/open_water.yaml", f"ship.draft={draft}", "ship.hull.triangle_size=5 mm"), 1e-4)
-
-    def test_hull_files_obj_and_stl(self):
-        ship = self.resolved_ship("coupling/floe_impact.yaml")
-        self.assertEqual(self.check(ship, 1e-12), 8.0)  # the 2 m x 4 m box of flat_bow.obj
-        # The same mesh written as binary and as ASCII STL, read by periship and by the tool.
-        vertices, triangles = hull_waterline.read_mesh(tool_test.CASES / "coupling/flat_bow.obj")
-        binary = tool_test.temp_dir() / "flat_bow.stl"
-        with binary.open("wb") as f:
-            f.write(b"\0" * 80 + struct.pack("<I", len(triangles)))
-            for t in triangles:
-                f.write(struct.pack("<12fH", 0, 0, 0, *vertices[t].ravel(), 0))
-        ascii_stl = tool_test.temp_dir() / "flat_bow_ascii.stl"
-        facets = "".join("facet normal 0 0 0\n outer loop\n" + "".join(f"  vertex {p[0]} {p[1]} {p[2]}\n" for p in vertices[t])
-                         + " endloop\nendfacet\n" for t in triangles)
-        ascii_stl.write_text(f"solid box\n{facets}endsolid box\n")
-        for path in (binary, ascii_stl):
-            stl_ship = self.resolved_ship("coupling/floe_impact.yaml", f"ship.hull.path={path}")
-            self.check(stl_ship, 1e-12)
+    def test_a_run_without_a_hull_says_so(self):
+        for run in (Run(SHIP), Run(COUPLED.parent / "ice")):
+            for call in (lambda: run.hull_mesh, lambda: run.hull_outline(0), lambda: run.hull_pose(0)):
+                with self.assertRaisesRegex(RunError, "no /hull .only a coupled run with output.snapshots >= 1"):
+                    call()
 
     def test_mesh_cut_of_a_tilted_square(self):
         # An octahedron with vertices at ±a on each axis: the cut at height z is the square
@@ -208,17 +227,12 @@ class Waterlines(unittest.TestCase):
         a, z = 1.0, 0.25
         v = np.array([[a, 0, 0], [0, a, 0], [-a, 0, 0], [0, -a, 0], [0, 0, a], [0, 0, -a]], dtype=float)
         t = np.array([[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4], [1, 0, 5], [2, 1, 5], [3, 2, 5], [0, 3, 5]])
-        (loop,) = hull_waterline.cut(v, t, z)
+        (loop,) = cut(v, t, z)
         self.assertEqual(len(loop), 4)
         self.assertAlmostEqual(polygon_area(loop), 2 * (a - z) ** 2, delta=1e-14)
         self.assertTrue(np.allclose(np.abs(loop).sum(axis=1), a - z))
-
-    def test_wigley_formula(self):
-        (p,) = [hull_waterline.wigley(10.0, 1.0)]
-        self.assertAlmostEqual(p[:, 1].max(), 0.5, delta=1e-12)  # the half-beam at midship
-        inside = np.abs(p[:, 0]) < 5.0
-        np.testing.assert_allclose(np.abs(p[inside, 1]), 0.5 * (1 - (p[inside, 0] / 5.0) ** 2), rtol=0, atol=1e-15)
-        self.assertTrue(math.isclose(p[:, 0].min(), -5.0) and math.isclose(p[:, 0].max(), 5.0))
+        with self.assertRaisesRegex(RunError, "does not cross the water plane z = 2"):
+            cut(v, t, 2.0)
 
 
 if __name__ == "__main__":
