@@ -4,16 +4,49 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <iostream>
 
-#include "run/cpu_clock.hpp"
-#include "run/profile_report.hpp"
 #include "run/progress.hpp"
 #include "run/run_guard.hpp"
 #include "run/snapshot.hpp"
 #include "peri/measures.hpp"
 
 namespace periship::run {
+namespace {
+
+// CPU time of the whole process (every thread), s. Next to the wall time in summary.json: on a
+// shared machine the wall time of a run grows with the other load, its CPU time much less, so
+// the study's cost column can be compared across variants that ran at different moments.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// `periship run --profile`: the share of a step each stage took, on stderr and in summary.json
+// ("profile": per stage, seconds and share of the run's wall time).
+void report_profile(const peri::StageProfile& profile, std::int64_t steps, double wall, io::Json& summary) {
+  io::Json j = io::Json::object();
+  double timed = 0.0;
+  for (const auto& [stage, seconds] : profile.totals()) timed += seconds;
+  std::cerr << "periship: profile over " << steps << " steps, " << wall << " s wall:\n";
+  char line[160];
+  std::snprintf(line, sizeof line, "  %-22s %10s %8s %14s\n", "stage", "total (s)", "share", "per step (ms)");
+  std::cerr << line;
+  auto row = [&](const std::string& stage, double seconds) {
+    std::snprintf(line, sizeof line, "  %-22s %10.3f %7.1f%% %14.4f\n", stage.c_str(), seconds,
+                  wall > 0 ? 100.0 * seconds / wall : 0.0, steps > 0 ? 1e3 * seconds / static_cast<double>(steps) : 0.0);
+    std::cerr << line;
+    j[stage] = {{"seconds", seconds}, {"share", wall > 0 ? seconds / wall : 0.0}};
+  };
+  for (const auto& [stage, seconds] : profile.totals()) row(stage, seconds);
+  row("untimed", wall - timed);  // the progress line, loop bookkeeping
+  summary["profile"] = j;
+}
+
+}  // namespace
 
 std::int64_t step_count(const scene::Scene& sc, double dt) {
   return sc.solver.max_steps > 0 ? sc.solver.max_steps : static_cast<std::int64_t>(std::ceil(sc.solver.end_time / dt - 1e-9));
@@ -98,7 +131,7 @@ void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json&
   const double cpu = process_cpu_seconds() - cpu_start;
   if (snapshots > 0) snapshot(run.time());
   summary_header(summary, sc, m, step, run.time(), wall, run.bond_updates(step));
-  summary["cpu_time_s"] = cpu;  // of the steps, every thread (cpu_clock.hpp)
+  summary["cpu_time_s"] = cpu;  // of the steps, every thread (process_cpu_seconds)
   summary["max_point_speed_m_per_s"] = guard.max_speed_seen();
   run.summarise(summary, step, wall);
   if (o.profile) report_profile(profile, step - (cont.from ? cont.at.step : 0), wall, summary);
