@@ -12,8 +12,6 @@
 namespace periship::run {
 namespace fs = std::filesystem;
 
-fs::path checkpoint_path(const fs::path& out_dir) { return out_dir / "checkpoint.h5"; }
-
 std::int64_t abort_at_step_from_environment() {
   const char* v = std::getenv("PERISHIP_ABORT_AT_STEP");
   if (!v || !*v) return 0;

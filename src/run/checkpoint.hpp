@@ -21,8 +21,6 @@
 
 namespace periship::run {
 
-std::filesystem::path checkpoint_path(const std::filesystem::path& out_dir);
-
 // Where the run stood: its step and how much of results.h5 belongs to it.
 struct RunPosition {
   std::int64_t step = 0;

@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <chrono>
-#include <cmath>
 #include <iostream>
 
 #include "run/analysis.hpp"
@@ -36,11 +35,6 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
 
 namespace {
 
-struct Timer {
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
-};
-
 void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on) {
   peri::AdrOptions o;
   o.max_iterations = sc.solver.adr_max_iterations;
@@ -49,10 +43,10 @@ void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& s
   o.progress = [&](std::int64_t it, double residual) {
     progress.update_relaxation(static_cast<long>(it), residual, o.tolerance);
   };
-  Timer timer;
+  const auto start = std::chrono::steady_clock::now();
   const peri::AdrResult r = peri::relax(m.solid, m.conditions, 0.0, o);
   progress.done();
-  const double wall = timer.seconds();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary_header(summary, sc, m, r.iterations, 0.0, wall,
                  static_cast<double>(m.solid.bonds.size()) * static_cast<double>(r.iterations));
   ice_ledger_summary(summary, m);
@@ -74,10 +68,6 @@ void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& s
   }
   if (sc.output.snapshots > 0) write_snapshot(out, m.solid, nullptr, 0.0, r.iterations);
 }
-
-}  // namespace
-
-namespace {
 
 // --resume: DIR must hold an unfinished run of this same case. With a checkpoint, the run
 // continues from it; without one (killed before the first), it starts again from the top.
@@ -124,7 +114,7 @@ int run_case(const RunOptions& o) {
     if (o.threads > 0) omp_set_num_threads(o.threads);
     m = ship_only ? ship_only_model(sc) : build_model(sc);
     if (is_coupled(sc)) set_coupled_time_step(sc, m);
-    cont.checkpoint = checkpoint_path(o.out_dir);
+    cont.checkpoint = o.out_dir / "checkpoint.h5";
     cont.resolved_case = resolved_case_yaml(sc, ship_only ? nullptr : &m);
     // ADR relaxations and ship-only runs are short and not checkpointed.
     const bool checkpointed = sc.solver.method == scene::Method::Verlet && !ship_only;

@@ -12,9 +12,8 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set key.path=value
   int threads = 0;                     // 0: OpenMP's default
   bool overwrite = false;
-  bool resume = false;
-  bool profile = false;  // time each stage of a step and report the shares (--profile)   // continue the unfinished run in
-                         // out_dir from its checkpoint
+  bool resume = false;   // continue the unfinished run in out_dir from its checkpoint
+  bool profile = false;  // time each stage of a step and report the shares (--profile)
   bool progress = true;  // progress line on stderr for runs longer than a few seconds
 };
 

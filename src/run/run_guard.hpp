@@ -40,7 +40,6 @@ class RunGuard {
   // the last good state stays the previous check's; a non-finite value is left to check().
   void check_energy(double growth, double work, double initial, const peri::Solid& solid, double t, std::int64_t step,
                     io::ResultsFile& out);
-  double speed_limit() const { return limit_; }
   // The largest point speed any check has seen, m/s (summary.json: max_point_speed_m_per_s).
   double max_speed_seen() const { return std::sqrt(max_v2_); }
   void restore_max_speed(double speed) { max_v2_ = speed * speed; }  // from a checkpoint
