@@ -11,8 +11,10 @@ namespace periship::run {
 using scene::AnalysisKind;
 
 LoadAnalysis::LoadAnalysis(const scene::Scene& sc, const Model& m) : spec_(sc.analysis) {
-  if (spec_.kind == AnalysisKind::Compression || spec_.kind == AnalysisKind::Bending)
-    condition_ = condition_on(m.conditions, spec_.region);
+  const auto& c = m.conditions;
+  const auto on_region = std::ranges::find(c, spec_.region, &peri::BoundaryCondition::region);  // the first match
+  if ((spec_.kind == AnalysisKind::Compression || spec_.kind == AnalysisKind::Bending) && on_region != c.end())
+    condition_ = static_cast<int>(on_region - c.begin());
   bottom_ = *std::min_element(m.solid.points.z0.begin(), m.solid.points.z0.end());
 }
 

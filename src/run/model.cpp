@@ -116,16 +116,6 @@ Model build_model(const scene::Scene& sc) {
   return m;
 }
 
-double finest_spacing(const scene::Scene& sc) {
-  double finest = sc.bodies.front().spacing;
-  for (const auto& b : sc.bodies) finest = std::min(finest, b.spacing);
-  return finest;
-}
-
-int condition_on(const std::vector<peri::BoundaryCondition>& conditions, const std::string& region) {
-  for (std::size_t c = 0; c < conditions.size(); ++c)
-    if (conditions[c].region == region) return static_cast<int>(c);
-  return -1;
-}
+double finest_spacing(const scene::Scene& sc) { return std::ranges::min(sc.bodies, {}, &scene::BodySpec::spacing).spacing; }
 
 }  // namespace periship::run

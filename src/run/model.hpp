@@ -45,7 +45,4 @@ Model build_model(const scene::Scene& scene);
 // The smallest lattice spacing of the scene's bodies (the stiffest contact's micromodulus).
 double finest_spacing(const scene::Scene& scene);
 
-// Index of the condition acting on the named region (first match), or -1.
-int condition_on(const std::vector<peri::BoundaryCondition>& conditions, const std::string& region);
-
 }  // namespace periship::run
