@@ -28,9 +28,7 @@ void write_rubble_summary(io::Json& summary, const scene::Scene& sc, const Model
     d["p75_m2"] = field::quantile(st.areas, 0.75);
     d["p90_m2"] = field::quantile(st.areas, 0.90);
     d["max_m2"] = st.max_area;
-    io::Json areas = io::Json::array();
-    for (const double a : st.areas) areas.push_back(a);
-    d["areas_m2"] = areas;
+    d["areas_m2"] = st.areas;
     f["floe_area_distribution"] = d;
     f["min_gap_between_floes_m"] = st.min_gap;
     f["contact_radius_m"] = r.spec.contact_radius;

@@ -48,25 +48,14 @@ coupling::HullPanelOptions panel_options(const scene::Scene& sc, const Model& m)
 // Columns of /history/ice_load (defined in CoupledRun's constructor) the statistics read back.
 constexpr std::size_t kLoadTime = 0, kLoadForceX = 1, kLoadForce = 4;
 
-io::Json vec_json(const V3& v, double total) {
-  io::Json j = io::Json::object();
-  j["x"] = v.x();
-  j["y"] = v.y();
-  j["z"] = v.z();
-  j["total"] = total;
-  return j;
-}
+io::Json vec_json(const V3& v, double total) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}, {"total", total}}; }
 V3 vec(const peri::Ledger::Vec& a) { return {a[0], a[1], a[2]}; }
 void put(peri::StateOut& out, const std::string& name, const V3& v) { out.put(name, std::span<const double>(v.data(), 3)); }
 V3 get(const peri::StateIn& in, const std::string& name) {
   const auto v = in.doubles(name, 3);
   return {v[0], v[1], v[2]};
 }
-io::Json vec_array(const V3& v) {
-  io::Json j = io::Json::array();
-  for (int d = 0; d < 3; ++d) j.push_back(v[d]);
-  return j;
-}
+io::Json vec_array(const V3& v) { return io::Json::array({v.x(), v.y(), v.z()}); }
 
 // Ice-load figures summed over every step (eq 24): peak of |each component| and of the
 // magnitude, and sums for the means; the rest comes from /history/ice_load at the end.
@@ -99,32 +88,6 @@ io::Json sleeping_summary(const approx::SleepOptions& o, const approx::SleepingF
   return j;
 }
 
-}  // namespace
-
-bool is_coupled(const scene::Scene& sc) { return sc.ship.has_value() && !sc.bodies.empty(); }
-
-coupling::HullContact hull_contact_for(const scene::Scene& sc, const Model& m, const ship::HullMesh& body_mesh) {
-  const double finest = finest_spacing(sc);  // c of the finest body: the stiffest contact
-  const double c = peri::micromodulus(m.solid.material, sc.family.horizon_factor * finest);
-  return coupling::HullContact(body_mesh, sc.contact.hull, c, finest, m.solid.material.density);
-}
-
-void set_coupled_time_step(const scene::Scene& sc, Model& m) {
-  const ship::ShipDerived& derived = *m.ship;  // build_model
-  ship::HullMesh body_mesh = derived.hull;
-  for (auto& v : body_mesh.vertices) v -= derived.centre_of_mass;
-  const coupling::HullContact hull = hull_contact_for(sc, m, body_mesh);
-  const auto& p = m.solid.points;
-  // The stable step with every contact spring a point may hold: ice-ice and one hull contact.
-  m.stable_time_step = peri::stable_time_step(p, m.solid.bonds, m.solid.material.density, [&](std::size_t i) {
-    const double hull_spring = hull.stiffness() * p.volume[i] / hull.contact_radius();
-    return hull_spring + (m.ice_contact ? m.ice_contact->stiffness_budget(p, i) : 0.0);
-  });
-  m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
-  check_run_length(sc, m.time_step);  // the contact springs make the step shorter
-}
-
-namespace {
 // Where the hull wakes sleeping floes: its footprint at the ice's heights, in the body frame
 // of the ship as it starts (upright), with 2 m of room for heave and pitch.
 ship::HullFootprint sleeping_footprint(const scene::Scene& sc, const peri::Solid& ice, ship::Ship& vessel) {
@@ -134,9 +97,6 @@ ship::HullFootprint sleeping_footprint(const scene::Scene& sc, const peri::Solid
   return ship::HullFootprint(vessel.body().body_mesh(), *z_low - centre_z - room, *z_high - centre_z + room, distance,
                              std::max(0.25 * distance, 0.5 * finest_spacing(sc)));
 }
-}  // namespace
-
-namespace {
 
 // The ship and the ice, one coupled substep per step (coupling/ship_ice_coupling.hpp).
 class CoupledRun final : public SteppedRun {
@@ -383,10 +343,10 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
     summary["resistance"] = window_.summary(vessel_.motion().resistance, derived_.mass + vessel_.body().config().added_mass_surge,
                                             spec_.mode == ship::MotionMode::Thrust);
   io::Json ledger = io::Json::object();
-  ledger["ice_contact_impulse_N_s"] = vec_array(vec(l.ice_contact_impulse));
-  ledger["ship_contact_impulse_N_s"] = vec_array(vec(l.ship_contact_impulse));
+  ledger["ice_contact_impulse_N_s"] = l.ice_contact_impulse;
+  ledger["ship_contact_impulse_N_s"] = l.ship_contact_impulse;
   ledger["contact_impulse_sum_N_s"] = vec_array(vec(l.ice_contact_impulse) + vec(l.ship_contact_impulse));
-  ledger["initial_momentum_kg_m_per_s"] = vec_array(vec(l.initial_momentum));
+  ledger["initial_momentum_kg_m_per_s"] = l.initial_momentum;
   ledger["momentum_kg_m_per_s"] = vec_array(vec(l.ice_momentum) + vec(l.ship_momentum));
   ledger["kinetic_J"] = l.ice_kinetic;
   ledger["elastic_J"] = l.elastic;
@@ -407,6 +367,29 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
 }
 
 }  // namespace
+
+bool is_coupled(const scene::Scene& sc) { return sc.ship.has_value() && !sc.bodies.empty(); }
+
+coupling::HullContact hull_contact_for(const scene::Scene& sc, const Model& m, const ship::HullMesh& body_mesh) {
+  const double finest = finest_spacing(sc);  // c of the finest body: the stiffest contact
+  const double c = peri::micromodulus(m.solid.material, sc.family.horizon_factor * finest);
+  return coupling::HullContact(body_mesh, sc.contact.hull, c, finest, m.solid.material.density);
+}
+
+void set_coupled_time_step(const scene::Scene& sc, Model& m) {
+  const ship::ShipDerived& derived = *m.ship;  // build_model
+  ship::HullMesh body_mesh = derived.hull;
+  for (auto& v : body_mesh.vertices) v -= derived.centre_of_mass;
+  const coupling::HullContact hull = hull_contact_for(sc, m, body_mesh);
+  const auto& p = m.solid.points;
+  // The stable step with every contact spring a point may hold: ice-ice and one hull contact.
+  m.stable_time_step = peri::stable_time_step(p, m.solid.bonds, m.solid.material.density, [&](std::size_t i) {
+    const double hull_spring = hull.stiffness() * p.volume[i] / hull.contact_radius();
+    return hull_spring + (m.ice_contact ? m.ice_contact->stiffness_budget(p, i) : 0.0);
+  });
+  m.time_step = sc.solver.time_step > 0.0 ? sc.solver.time_step : sc.solver.safety_factor * m.stable_time_step;
+  check_run_length(sc, m.time_step);  // the contact springs make the step shorter
+}
 
 void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
                  Continuation& cont) {

@@ -22,9 +22,7 @@ std::vector<std::string> history_columns(const Model& m, const LoadAnalysis& ana
     if (bc.kind != peri::ConditionKind::BodyForce)
       for (const char* c : {".reaction_x_N", ".reaction_y_N", ".reaction_z_N"}) cols.push_back(bc.region + c);
   for (const auto& c : analysis.columns()) cols.push_back(c);
-  cols.push_back("kinetic_J");
-  cols.push_back("elastic_J");
-  cols.push_back("broken_bond_fraction");
+  cols.insert(cols.end(), {"kinetic_J", "elastic_J", "broken_bond_fraction"});
   return cols;
 }
 
@@ -87,9 +85,7 @@ class IceRun final : public SteppedRun {
     const LoadAnalysis::Measures now{verlet_.time(), l.ice_kinetic, l.elastic,
                                      peri::broken_bond_fraction(m_.solid.bonds, m_.solid.initial_bonds)};
     for (const double v : analysis_.sample(m_, verlet_.reactions(), now)) row.push_back(v);
-    row.push_back(l.ice_kinetic);
-    row.push_back(l.elastic);
-    row.push_back(now.broken_fraction);
+    row.insert(row.end(), {l.ice_kinetic, l.elastic, now.broken_fraction});
     stages_.record(row);
     out_.append_history("loads", row);
     last_growth_ = l.residual();
@@ -148,9 +144,7 @@ void ice_ledger_summary(io::Json& s, const Model& m) {
     s["ice_contact_pairs"] = m.ice_contact->pairs_in_contact(m.solid.points);
     s["ice_contact_list_builds"] = m.ice_contact->rebuilds();
   }
-  io::Json mom = io::Json::array();
-  for (const double c : l.ice_momentum) mom.push_back(c);
-  ledger["momentum_kg_m_per_s"] = mom;
+  ledger["momentum_kg_m_per_s"] = l.ice_momentum;
   s["ledger"] = ledger;
   memory_summary(s, m);
 }

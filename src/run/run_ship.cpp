@@ -3,7 +3,6 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
-
 #include <stdexcept>
 
 #include "run/run_loop.hpp"
@@ -30,19 +29,6 @@ const std::vector<std::string> kColumns{"time_s",
 ship::Vec3 angles(const Eigen::Matrix3d& R) {
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
 }
-
-}  // namespace
-
-bool is_ship_only(const scene::Scene& sc) { return sc.ship.has_value() && sc.bodies.empty(); }
-
-Model ship_only_model(const scene::Scene& sc) {
-  Model m;
-  m.ship = ship::derive_ship(*sc.ship);
-  m.time_step = ship_time_step(sc);
-  return m;
-}
-
-namespace {
 
 class ShipRun final : public SteppedRun {
  public:
@@ -134,6 +120,15 @@ class ShipRun final : public SteppedRun {
 };
 
 }  // namespace
+
+bool is_ship_only(const scene::Scene& sc) { return sc.ship.has_value() && sc.bodies.empty(); }
+
+Model ship_only_model(const scene::Scene& sc) {
+  Model m;
+  m.ship = ship::derive_ship(*sc.ship);
+  m.time_step = ship_time_step(sc);
+  return m;
+}
 
 void run_ship(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
               Continuation& cont) {
