@@ -5,6 +5,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "run/model.hpp"
 #include "scene/input_error.hpp"
 #include "scene/units.hpp"
 
@@ -57,9 +58,7 @@ void check_no_point_held_twice(const scene::Scene& sc, const std::vector<peri::B
 void check_bodies_apart(const scene::Scene& sc, const peri::Particles& p, const std::vector<std::size_t>& first_point) {
   const std::size_t bodies = first_point.size() - 1;
   if (bodies < 2) return;
-  double finest = INFINITY;
-  for (const auto& b : sc.bodies) finest = std::min(finest, b.spacing);
-  const double limit = 0.5 * finest, cell = limit;  // pairs closer than `limit` lie in neighbouring cells
+  const double limit = 0.5 * finest_spacing(sc), cell = limit;  // pairs closer than `limit` lie in neighbouring cells
   auto key = [&](double v) { return static_cast<long long>(std::floor(v / cell)); };
   struct Hash {
     std::size_t operator()(const std::array<long long, 3>& k) const {

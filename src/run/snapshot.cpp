@@ -3,7 +3,6 @@
 #include "peri/measures.hpp"
 
 namespace periship::run {
-
 namespace {
 
 void write_hull_mesh(io::ResultsFile& out, const ShipAtSnapshot& ship) {
