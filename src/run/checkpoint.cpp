@@ -32,23 +32,16 @@ void CheckpointClock::abort_run() {
   std::abort();  // not reached
 }
 
-RunPosition position_of(io::ResultsFile& out, std::int64_t step, const std::vector<std::string>& tables) {
-  RunPosition at;
-  at.step = step;
-  for (const auto& t : tables) at.history_rows.emplace_back(t, out.history_rows(t));
-  at.snapshots = out.snapshot_count();
-  return at;
-}
-
-void save_position(io::StateWriter& w, const std::string& resolved_case, const RunPosition& at) {
+void save_position(io::StateWriter& w, const std::string& resolved_case, io::ResultsFile& out, std::int64_t step,
+                   const std::vector<std::string>& tables) {
   w.put_text("resolved_case", resolved_case);
-  w.put("step", static_cast<double>(at.step));
-  w.put("snapshots", static_cast<double>(at.snapshots));
+  w.put("step", static_cast<double>(step));
+  w.put("snapshots", static_cast<double>(out.snapshot_count()));
   std::string names;
   std::vector<std::int64_t> rows;
-  for (const auto& [t, n] : at.history_rows) {
+  for (const auto& t : tables) {
     names += t + "\n";
-    rows.push_back(n);
+    rows.push_back(out.history_rows(t));
   }
   w.put_text("history_tables", names);
   w.put("history_rows", std::span<const std::int64_t>(rows));

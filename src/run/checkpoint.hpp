@@ -27,9 +27,9 @@ struct RunPosition {
   std::vector<std::pair<std::string, std::int64_t>> history_rows;  // per table
   std::int64_t snapshots = 0;
 };
-RunPosition position_of(io::ResultsFile& out, std::int64_t step, const std::vector<std::string>& tables);
-
-void save_position(io::StateWriter& w, const std::string& resolved_case, const RunPosition& at);
+// Saves the run's identity and where it stands at `step` in `out` (its `tables` and snapshots).
+void save_position(io::StateWriter& w, const std::string& resolved_case, io::ResultsFile& out, std::int64_t step,
+                   const std::vector<std::string>& tables);
 // Throws InputError (key --resume) when the checkpoint belongs to another case.
 RunPosition restore_position(const io::StateReader& r, const std::string& resolved_case, const std::filesystem::path& checkpoint);
 

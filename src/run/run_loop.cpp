@@ -82,7 +82,7 @@ void run_steps(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json&
   auto save_checkpoint = [&] {
     out.flush();  // results.h5 must hold at least what the checkpoint says it does
     io::StateWriter w(cont.checkpoint);
-    save_position(w, cont.resolved_case, position_of(out, step, run.history_tables()));
+    save_position(w, cont.resolved_case, out, step, run.history_tables());
     CheckpointOut keyed(w);
     run.save(keyed);
     w.put("guard_max_speed", guard.max_speed_seen());
