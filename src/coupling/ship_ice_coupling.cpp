@@ -80,10 +80,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  drag_before_ = water_ ? water_->last_drag_power() : 0.0;
                  ship_half_kick(dt);
                },
-               impulses,
-               "",
-               {},
-               {}});
+               impulses});
   stages_.add({"ship (Bullet)",
                [this](double dt) { bullet_step(dt); },
                {"propulsion_work"},
@@ -113,10 +110,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  ship_half_kick(dt);
                  read_ship_kinematics();
                },
-               impulses,
-               "",
-               {},
-               {}});
+               impulses});
   stages_.add({"ledger",
                [this](double dt) { book_step_work(dt); },
                {"driven_work", "drag_work"},

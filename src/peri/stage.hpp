@@ -66,10 +66,10 @@ struct HistoryColumn {
 struct Stage {
   std::string name;  // its --profile row
   std::function<void(double dt)> run;
-  std::vector<std::string> ledger_terms;  // what it books in the ledger (peri/ledger.hpp)
-  std::string key;                        // its checkpoint entries' prefix; empty: no state of its own
-  std::function<void(StateOut&)> save;
-  std::function<void(const StateIn&)> restore;
+  std::vector<std::string> ledger_terms{};  // what it books in the ledger (peri/ledger.hpp)
+  std::string key{};                        // its checkpoint entries' prefix; empty: no state of its own
+  std::function<void(StateOut&)> save{};
+  std::function<void(const StateIn&)> restore{};
   std::vector<HistoryColumn> columns{};  // absent with the stage, so a run records only what it simulates
 };
 

@@ -31,15 +31,10 @@ VerletIntegrator::VerletIntegrator(Solid& solid, const std::vector<BoundaryCondi
                  b.released_energy = in.doubles("released_energy", static_cast<std::int64_t>(b.released_energy.size()));
                }});
   if (!bcs_.empty())
-    forces_.add({"boundary conditions",
-                 [this](double) {
+    forces_.add({"boundary conditions", [this](double) {
                    for (std::size_t c = 0; c < bcs_.size(); ++c) reactions_[c] = region_force(solid_.points, bcs_[c].points);
                    add_body_forces(solid_.points, bcs_, t_);
-                 },
-                 {},
-                 "",
-                 {},
-                 {}});
+                 }});
 }
 
 void VerletIntegrator::start(double t) {
@@ -68,7 +63,7 @@ Stage VerletIntegrator::first_half_stage() {
 }
 
 Stage VerletIntegrator::second_half_stage() {
-  return {"integration", [this](double dt) { second_half(dt); }, {}, "", {}, {}};
+  return {"integration", [this](double dt) { second_half(dt); }};
 }
 
 namespace {
@@ -115,16 +110,6 @@ void VerletIntegrator::first_half(double dt) {
 void VerletIntegrator::second_half(double dt) {
   half_kick(solid_.points, dt, solid_.material.density, solid_.active);
   constrain_velocities(solid_.points, bcs_, t_);
-}
-
-void VerletIntegrator::step(double dt) {
-  {
-    ScopedStage timed(profile_, "integration");
-    first_half(dt);
-  }
-  evaluate_forces();
-  ScopedStage timed(profile_, "integration");
-  second_half(dt);
 }
 
 }  // namespace periship::peri

@@ -20,11 +20,9 @@ class VerletIntegrator {
   using ForceStage = std::function<void(Particles&, double t)>;
   // name: the stage's row in a --profile ("ice-ice contact", "water", ...).
   void add_force_stage(ForceStage stage, const char* name = "other forces") {
-    forces_.add({name, [this, stage = std::move(stage)](double) { stage(solid_.points, t_); }, {}, "", {}, {}});
+    forces_.add({name, [this, stage = std::move(stage)](double) { stage(solid_.points, t_); }});
   }
   void add_force_stage(Stage stage) { forces_.add(std::move(stage)); }
-  // Times every stage of every step into `profile` from now on (null: no timing).
-  void set_profile(StageProfile* profile) { profile_ = profile; }
 
   // The step as stages: "integration" (the first half; it saves the points and the clock), the
   // force stages, "integration" (the second half). A caller that moves another body between the
@@ -42,10 +40,13 @@ class VerletIntegrator {
 
   // Forces at the start (t = 0); call once before the first step.
   void start(double t);
-  // One step of dt: exactly first_half(dt), evaluate_forces(), second_half(dt).
-  void step(double dt);
+  void step(double dt) {
+    first_half(dt);
+    evaluate_forces();
+    second_half(dt);
+  }
   void first_half(double dt);  // half kick, drift, t += dt, position constraints
-  void evaluate_forces() { forces_.run(0.0, profile_); }
+  void evaluate_forces() { forces_.run(0.0, nullptr); }
   void second_half(double dt);  // half kick, velocity constraints
   double time() const { return t_; }
   // Reaction force of each constrained region after the last force evaluation, N: the force the
@@ -57,7 +58,6 @@ class VerletIntegrator {
   const std::vector<BoundaryCondition>& bcs_;
   std::vector<Vec3> reactions_;
   Stages forces_;
-  StageProfile* profile_ = nullptr;
   double t_ = 0.0;
 };
 
