@@ -13,9 +13,9 @@ H5Handle open_or_create_group(hid_t loc, const std::string& name, const std::fil
   return h5_own(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "H5Gcreate2 " + name, file);
 }
 
-void write_dataset(hid_t loc, const std::string& name, hid_t type, std::span<const hsize_t> dims, const void* data,
+void write_dataset(hid_t loc, const std::string& name, hid_t type, std::initializer_list<hsize_t> dims, const void* data,
                    const std::filesystem::path& file) {
-  const H5Handle space = h5_own(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
+  const H5Handle space = h5_own(H5Screate_simple(static_cast<int>(dims.size()), dims.begin(), nullptr), H5Sclose,
                                 "H5Screate_simple " + name, file);
   const H5Handle dset = h5_own(H5Dcreate2(loc, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
                                "H5Dcreate2 " + name, file);

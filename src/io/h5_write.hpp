@@ -6,7 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <span>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -20,7 +20,7 @@ H5Handle open_or_create_group(hid_t loc, const std::string& name, const std::fil
 
 // Creates dataset `loc/name` of `type` (a native type, used for memory and file) with the given
 // dimensions and writes `data` (row-major, product(dims) elements). Fails if it exists.
-void write_dataset(hid_t loc, const std::string& name, hid_t type, std::span<const hsize_t> dims, const void* data,
+void write_dataset(hid_t loc, const std::string& name, hid_t type, std::initializer_list<hsize_t> dims, const void* data,
                    const std::filesystem::path& file);
 
 // Scalar / string attributes on `loc`; an existing attribute of that name is replaced.

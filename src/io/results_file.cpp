@@ -45,19 +45,35 @@ struct ResultsFile::Impl {
   std::size_t hull_vertices = 0, hull_triangles = 0;  // of /hull, once written (0: none)
   bool reopened = false;                              // define_history opens existing tables
 
+  HistoryTable& table(const std::string& name) {
+    const auto it = tables.find(name);
+    if (it == tables.end()) throw std::invalid_argument("ResultsFile: history table '" + name + "' was never defined");
+    return it->second;
+  }
+
   void write_xdmf() {
     std::filesystem::path xdmf = path;
     write_xdmf_for_snapshots(xdmf.replace_extension(".xdmf"), path.filename().string(), snapshots);
   }
 
-  // Rows of dataset `name` in group `loc` (its first dimension).
-  std::size_t rows_of(hid_t loc, const char* name) {
-    const H5Handle d = h5_own(H5Dopen2(loc, name, H5P_DEFAULT), H5Dclose, std::string("H5Dopen2 ") + name, path);
-    const H5Handle sp = h5_own(H5Dget_space(d.get()), H5Sclose, std::string("H5Dget_space ") + name, path);
-    hsize_t dims[2] = {0, 0};
-    if (H5Sget_simple_extent_ndims(sp.get()) < 1) return 0;
-    h5_check(H5Sget_simple_extent_dims(sp.get(), dims, nullptr), std::string("H5Sget_simple_extent_dims ") + name, path);
-    return static_cast<std::size_t>(dims[0]);
+  // Elements of dataset `d`.
+  std::size_t size_of(const H5Handle& d, const std::string& name) {
+    const H5Handle sp = h5_own(H5Dget_space(d.get()), H5Sclose, "H5Dget_space " + name, path);
+    return static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp.get()));
+  }
+  std::size_t size_of(hid_t loc, const std::string& name) {
+    return size_of(h5_own(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2 " + name, path), name);
+  }
+
+  // The results.xdmf entry of snapshot `name` with n points (and the hull at its pose when `hull`).
+  SnapshotInfo info(const char* name, double time, std::size_t n, bool velocity, bool hull) {
+    return {std::string("/snapshots/") + name,
+            time,
+            n,
+            n > 0 ? connectivity_for(n) : std::string(),
+            velocity,
+            hull ? hull_vertices : 0,
+            hull ? hull_triangles : 0};
   }
 
   void write_pending(HistoryTable& t) {
@@ -88,8 +104,7 @@ struct ResultsFile::Impl {
     if (h5_exists(group.get(), name, path)) return connectivity.emplace(n, "/xdmf/" + name).first->second;  // reopened
     std::vector<std::int64_t> index(n);
     std::iota(index.begin(), index.end(), std::int64_t{0});
-    const std::array<hsize_t, 1> dims{n};
-    write_dataset(group.get(), name, H5T_NATIVE_INT64, dims, index.data(), path);
+    write_dataset(group.get(), name, H5T_NATIVE_INT64, {n}, index.data(), path);
     return connectivity.emplace(n, "/xdmf/" + name).first->second;
   }
 };
@@ -116,18 +131,18 @@ ResultsFile ResultsFile::reopen(const std::filesystem::path& h5_path) {
   if (id < 0) throw std::runtime_error("cannot reopen results file '" + h5_path.string() + "' to resume the run");
   m.file = H5Handle(id, H5Fclose);
   if (h5_exists(m.file.get(), "hull", m.path)) {
-    const H5Handle hull = h5_own(H5Gopen2(m.file.get(), "hull", H5P_DEFAULT), H5Gclose, "H5Gopen2 hull", m.path);
-    m.hull_vertices = m.rows_of(hull.get(), "vertices");
-    m.hull_triangles = m.rows_of(hull.get(), "triangles");
+    const H5Handle hull = open_or_create_group(m.file.get(), "hull", m.path);
+    m.hull_vertices = m.size_of(hull.get(), "vertices") / 3;  // V x 3 and T x 3
+    m.hull_triangles = m.size_of(hull.get(), "triangles") / 3;
   }
   // The snapshots already there, in index order, for results.xdmf.
   if (h5_exists(m.file.get(), "snapshots", m.path)) {
-    const H5Handle snaps = h5_own(H5Gopen2(m.file.get(), "snapshots", H5P_DEFAULT), H5Gclose, "H5Gopen2 snapshots", m.path);
+    const H5Handle snaps = open_or_create_group(m.file.get(), "snapshots", m.path);
     for (std::size_t k = 0;; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "%06zu", k);
       if (!h5_exists(snaps.get(), name, m.path)) break;
-      const H5Handle g = h5_own(H5Gopen2(snaps.get(), name, H5P_DEFAULT), H5Gclose, "H5Gopen2 snapshot", m.path);
+      const H5Handle g = open_or_create_group(snaps.get(), name, m.path);
       if (!h5_exists(g.get(), "damage", m.path)) {  // the killed run was writing it (damage is last): drop it
         h5_check(H5Ldelete(snaps.get(), name, H5P_DEFAULT), "H5Ldelete snapshot", m.path);
         break;
@@ -135,33 +150,22 @@ ResultsFile ResultsFile::reopen(const std::filesystem::path& h5_path) {
       double time = 0.0;
       const H5Handle a = h5_own(H5Aopen(g.get(), "time", H5P_DEFAULT), H5Aclose, "H5Aopen time", m.path);
       h5_check(H5Aread(a.get(), H5T_NATIVE_DOUBLE, &time), "H5Aread time", m.path);
-      const H5Handle d = h5_own(H5Dopen2(g.get(), "damage", H5P_DEFAULT), H5Dclose, "H5Dopen2 damage", m.path);
-      const H5Handle sp = h5_own(H5Dget_space(d.get()), H5Sclose, "H5Dget_space damage", m.path);
-      const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp.get()));
-      SnapshotInfo info{std::string("/snapshots/") + name, time, n, n > 0 ? m.connectivity_for(n) : std::string()};
-      info.velocity = h5_exists(g.get(), "velocity", m.path);
-      if (h5_exists(g.get(), "hull_position", m.path)) {
-        info.hull_vertices = m.hull_vertices;
-        info.hull_triangles = m.hull_triangles;
-      }
-      m.snapshots.push_back(std::move(info));
+      const std::size_t n = m.size_of(g.get(), "damage");
+      m.snapshots.push_back(
+          m.info(name, time, n, h5_exists(g.get(), "velocity", m.path), h5_exists(g.get(), "hull_position", m.path)));
     }
   }
   return r;
 }
 
 std::int64_t ResultsFile::history_rows(const std::string& table) {
-  Impl& m = impl();
-  const auto it = m.tables.find(table);
-  if (it == m.tables.end()) throw std::invalid_argument("ResultsFile: history table '" + table + "' was never defined");
-  return static_cast<std::int64_t>(it->second.written + it->second.pending.front().size());
+  const HistoryTable& t = impl().table(table);
+  return static_cast<std::int64_t>(t.written + t.pending.front().size());
 }
 
 std::vector<double> ResultsFile::history_column(const std::string& table, std::size_t column) {
   Impl& m = impl();
-  const auto it = m.tables.find(table);
-  if (it == m.tables.end()) throw std::invalid_argument("ResultsFile: history table '" + table + "' was never defined");
-  HistoryTable& t = it->second;
+  HistoryTable& t = m.table(table);
   if (column >= t.columns.size())
     throw std::invalid_argument("ResultsFile: history table '" + table + "' has no column " + std::to_string(column));
   m.write_pending(t);
@@ -178,9 +182,7 @@ void ResultsFile::truncate(const std::vector<std::pair<std::string, std::int64_t
   Impl& m = impl();
   for (auto& [name, t] : m.tables) m.write_pending(t);
   for (const auto& [table, n] : rows) {
-    const auto it = m.tables.find(table);
-    if (it == m.tables.end()) throw std::invalid_argument("ResultsFile: history table '" + table + "' was never defined");
-    HistoryTable& t = it->second;
+    HistoryTable& t = m.table(table);
     const auto keep = static_cast<hsize_t>(n);
     if (keep > t.written)
       throw std::runtime_error("results file '" + m.path.string() + "' holds " + std::to_string(t.written) + " rows of '" +
@@ -239,8 +241,7 @@ void ResultsFile::define_history(const std::string& table, const std::vector<std
         throw std::runtime_error("results file '" + m.path.string() + "': table '" + table + "' has no column '" + c +
                                  "' (written by another version of the case?)");
       t.columns.push_back(h5_own(H5Dopen2(group.get(), c.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2 " + c, m.path));
-      const H5Handle sp = h5_own(H5Dget_space(t.columns.back().get()), H5Sclose, "H5Dget_space " + c, m.path);
-      const auto n = static_cast<hsize_t>(H5Sget_simple_extent_npoints(sp.get()));
+      const hsize_t n = m.size_of(t.columns.back(), c);
       t.written = t.columns.size() == 1 ? n : std::min(t.written, n);  // a kill between columns: the shortest
       t.pending.emplace_back().reserve(kHistoryChunk);
     }
@@ -267,9 +268,7 @@ void ResultsFile::define_history(const std::string& table, const std::vector<std
 
 void ResultsFile::append_history(const std::string& table, std::span<const double> row) {
   Impl& m = impl();
-  const auto it = m.tables.find(table);
-  if (it == m.tables.end()) throw std::invalid_argument("ResultsFile: history table '" + table + "' was never defined");
-  HistoryTable& t = it->second;
+  HistoryTable& t = m.table(table);
   if (row.size() != t.columns.size())
     throw std::invalid_argument("ResultsFile: history table '" + table + "' has " + std::to_string(t.columns.size()) +
                                 " columns, row has " + std::to_string(row.size()) + " values");
@@ -283,8 +282,7 @@ void ResultsFile::write_point_field_static(const std::string& name, std::span<co
   const H5Handle points = open_or_create_group(m.file.get(), "points", m.path);
   if (h5_exists(points.get(), name, m.path))
     throw std::invalid_argument("ResultsFile: point field '/points/" + name + "' written twice");
-  const std::array<hsize_t, 1> dims{values.size()};
-  write_dataset(points.get(), name, H5T_NATIVE_INT, dims, values.data(), m.path);
+  write_dataset(points.get(), name, H5T_NATIVE_INT, {values.size()}, values.data(), m.path);
 }
 
 void ResultsFile::write_snapshot(double time, std::int64_t step, const SnapshotFields& f, const SnapshotHull* hull) {
@@ -321,27 +319,20 @@ void ResultsFile::write_snapshot(double time, std::int64_t step, const SnapshotF
       buf[3 * i + 1] = b[i];
       buf[3 * i + 2] = c[i];
     }
-    const std::array<hsize_t, 2> dims3{n, 3};
-    write_dataset(group.get(), dataset, H5T_NATIVE_DOUBLE, dims3, buf.data(), m.path);
+    write_dataset(group.get(), dataset, H5T_NATIVE_DOUBLE, {n, 3}, buf.data(), m.path);
   };
   write_vectors("position", f.x, f.y, f.z);
   write_vectors("displacement", f.ux, f.uy, f.uz);
   write_vectors("velocity", f.vx, f.vy, f.vz);
-  SnapshotInfo info{std::string("/snapshots/") + name, time, n, n > 0 ? m.connectivity_for(n) : std::string()};
-  info.velocity = true;
+  SnapshotInfo info = m.info(name, time, n, true, hull != nullptr);
   if (hull) {
     write_vectors("hull_contact_force", hull->fx, hull->fy, hull->fz);
-    const std::array<hsize_t, 1> dims_t{3};
-    const std::array<hsize_t, 2> dims_r{3, 3}, dims_v{m.hull_vertices, 3};
-    write_dataset(group.get(), "hull_translation", H5T_NATIVE_DOUBLE, dims_t, hull->translation.data(), m.path);
-    write_dataset(group.get(), "hull_rotation", H5T_NATIVE_DOUBLE, dims_r, hull->rotation.data(), m.path);
-    write_dataset(group.get(), "hull_position", H5T_NATIVE_DOUBLE, dims_v, hull->vertices.data(), m.path);
-    info.hull_vertices = m.hull_vertices;
-    info.hull_triangles = m.hull_triangles;
+    write_dataset(group.get(), "hull_translation", H5T_NATIVE_DOUBLE, {3}, hull->translation.data(), m.path);
+    write_dataset(group.get(), "hull_rotation", H5T_NATIVE_DOUBLE, {3, 3}, hull->rotation.data(), m.path);
+    write_dataset(group.get(), "hull_position", H5T_NATIVE_DOUBLE, {m.hull_vertices, 3}, hull->vertices.data(), m.path);
   }
   // Last: reopen() takes a snapshot with damage for a whole one.
-  const std::array<hsize_t, 1> dims1{n};
-  write_dataset(group.get(), "damage", H5T_NATIVE_DOUBLE, dims1, f.damage.data(), m.path);
+  write_dataset(group.get(), "damage", H5T_NATIVE_DOUBLE, {n}, f.damage.data(), m.path);
 
   m.snapshots.push_back(std::move(info));
   flush();
@@ -361,11 +352,9 @@ void ResultsFile::write_hull_mesh(std::span<const double> vertices, std::span<co
                                   " vertices");
   if (h5_exists(m.file.get(), "hull", m.path)) throw std::invalid_argument("ResultsFile: /hull written twice");
   const H5Handle group = open_or_create_group(m.file.get(), "hull", m.path);
-  const std::array<hsize_t, 2> dims_v{v, 3}, dims_t{triangles.size() / 3, 3};
-  const std::array<hsize_t, 1> dims_c{3};
-  write_dataset(group.get(), "vertices", H5T_NATIVE_DOUBLE, dims_v, vertices.data(), m.path);
-  write_dataset(group.get(), "triangles", H5T_NATIVE_INT64, dims_t, triangles.data(), m.path);
-  write_dataset(group.get(), "centre_of_mass", H5T_NATIVE_DOUBLE, dims_c, centre_of_mass.data(), m.path);
+  write_dataset(group.get(), "vertices", H5T_NATIVE_DOUBLE, {v, 3}, vertices.data(), m.path);
+  write_dataset(group.get(), "triangles", H5T_NATIVE_INT64, {triangles.size() / 3, 3}, triangles.data(), m.path);
+  write_dataset(group.get(), "centre_of_mass", H5T_NATIVE_DOUBLE, {3}, centre_of_mass.data(), m.path);
   m.hull_vertices = v;
   m.hull_triangles = triangles.size() / 3;
 }
@@ -373,15 +362,13 @@ void ResultsFile::write_hull_mesh(std::span<const double> vertices, std::span<co
 bool ResultsFile::has_hull_mesh() { return impl().hull_vertices > 0; }
 
 void ResultsFile::set_attribute(const std::string& name, double value) {
-  Impl& m = impl();
   check_name(name, "attribute");
-  write_attribute(m.file.get(), name, value, m.path);
+  write_attribute(impl().file.get(), name, value, impl().path);
 }
 
 void ResultsFile::set_attribute(const std::string& name, const std::string& value) {
-  Impl& m = impl();
   check_name(name, "attribute");
-  write_attribute(m.file.get(), name, value, m.path);
+  write_attribute(impl().file.get(), name, value, impl().path);
 }
 
 void ResultsFile::flush() {
@@ -395,24 +382,21 @@ void ResultsFile::close() {
   // Take ownership first: whatever fails below, the handles are released and close() is done.
   std::unique_ptr<Impl> m = std::move(impl_);
   std::exception_ptr first_error;
-  try {
-    for (auto& [name, t] : m->tables) m->write_pending(t);
-  } catch (...) {
-    first_error = std::current_exception();
-  }
-  m->tables.clear();  // closes the datasets before the file
-  if (H5Fclose(m->file.release()) < 0 && !first_error) {
+  const auto attempt = [&first_error](auto&& f) {
     try {
-      throw_h5_error("H5Fclose", m->path);
+      f();
     } catch (...) {
-      first_error = std::current_exception();
+      if (!first_error) first_error = std::current_exception();
     }
-  }
-  try {  // the .xdmf is still useful if only the last history block was lost
-    m->write_xdmf();
-  } catch (...) {
-    if (!first_error) first_error = std::current_exception();
-  }
+  };
+  attempt([&] {
+    for (auto& [name, t] : m->tables) m->write_pending(t);
+  });
+  m->tables.clear();  // closes the datasets before the file
+  attempt([&] {
+    if (H5Fclose(m->file.release()) < 0) throw_h5_error("H5Fclose", m->path);
+  });
+  attempt([&] { m->write_xdmf(); });  // the .xdmf is still useful if only the last history block was lost
   if (first_error) std::rethrow_exception(first_error);
 }
 

@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <array>
 #include <stdexcept>
 
 #include "io/h5_handle.hpp"
@@ -36,27 +35,18 @@ StateWriter::~StateWriter() {
   fs::remove(impl_->tmp_path, ec);
 }
 
-namespace {
-template <class T>
-void put_array(hid_t file, const std::string& name, hid_t type, std::span<const T> v, const fs::path& path) {
-  const std::array<hsize_t, 1> dims{v.size()};
-  write_dataset(file, name, type, dims, v.data(), path);
-}
-}  // namespace
-
 void StateWriter::put(const std::string& name, std::span<const double> v) {
-  put_array(impl_->file.get(), name, H5T_NATIVE_DOUBLE, v, impl_->tmp_path);
+  write_dataset(impl_->file.get(), name, H5T_NATIVE_DOUBLE, {v.size()}, v.data(), impl_->tmp_path);
 }
 void StateWriter::put(const std::string& name, std::span<const float> v) {
-  put_array(impl_->file.get(), name, H5T_NATIVE_FLOAT, v, impl_->tmp_path);
+  write_dataset(impl_->file.get(), name, H5T_NATIVE_FLOAT, {v.size()}, v.data(), impl_->tmp_path);
 }
 void StateWriter::put(const std::string& name, std::span<const std::int64_t> v) {
-  put_array(impl_->file.get(), name, H5T_NATIVE_INT64, v, impl_->tmp_path);
+  write_dataset(impl_->file.get(), name, H5T_NATIVE_INT64, {v.size()}, v.data(), impl_->tmp_path);
 }
 void StateWriter::put_text(const std::string& name, const std::string& text) {
   // A byte dataset, not an attribute: attributes are limited to 64 KiB.
-  put_array(impl_->file.get(), name, H5T_NATIVE_UCHAR,
-            std::span<const unsigned char>(reinterpret_cast<const unsigned char*>(text.data()), text.size()), impl_->tmp_path);
+  write_dataset(impl_->file.get(), name, H5T_NATIVE_UCHAR, {text.size()}, text.data(), impl_->tmp_path);
 }
 
 void StateWriter::commit() {
