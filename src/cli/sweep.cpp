@@ -51,18 +51,9 @@ std::vector<Variant> combinations(const SweepOptions& o) {
 pid_t start(const SweepOptions& o, const Variant& v, const fs::path& log) {
   std::vector<std::string> args{
       fs::read_symlink("/proc/self/exe").string(), "run", o.case_file.string(), "--out", v.dir.string(), "--quiet"};
-  if (o.threads > 0) {
-    args.push_back("--threads");
-    args.push_back(std::to_string(o.threads));
-  }
-  for (const auto& s : o.overrides) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-  for (const auto& s : v.sets) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
+  if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
+  for (const auto* sets : {&o.overrides, &v.sets})
+    for (const auto& s : *sets) args.insert(args.end(), {"--set", s});
   const pid_t pid = fork();
   if (pid == 0) {
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -118,28 +109,32 @@ bool wait_for(Ready ready, double seconds) {
   return ready();
 }
 
-// s[key], or s[key][sub]; nullptr when absent.
-const io::Json* member(const io::Json& s, const std::string& key, const std::string& sub = "") {
-  const auto n = s.find(key);  // end() on a value that is not an object
+// s at `path`, "key" or "key.sub"; nullptr when absent.
+const io::Json* member(const io::Json& s, const std::string& path) {
+  const auto dot = path.find('.');
+  const auto n = s.find(path.substr(0, dot));  // end() on a value that is not an object
   if (n == s.end()) return nullptr;
-  if (sub.empty()) return &*n;
-  const auto m = n->find(sub);
-  return m == n->end() ? nullptr : &*m;
+  return dot == std::string::npos ? &*n : member(*n, path.substr(dot + 1));
 }
 
 // A figure as the table shows it: a number or flag in the summary's own text, a string as it
 // is; empty when absent, null (a NaN) or not a single value.
-std::string figure(const io::Json& s, const std::string& key, const std::string& sub = "") {
-  const io::Json* m = member(s, key, sub);
+std::string figure(const io::Json& s, const std::string& path) {
+  const io::Json* m = member(s, path);
   if (!m || m->is_null() || m->is_structured()) return "";
   return m->is_string() ? m->get<std::string>() : m->dump();
 }
 
 // A number of a summary; NaN when absent or not a number.
-double number(const io::Json& s, const std::string& key, const std::string& sub) {
-  const io::Json* m = member(s, key, sub);
+double number(const io::Json& s, const std::string& path) {
+  const io::Json* m = member(s, path);
   return m && m->is_number() ? m->get<double>() : NAN;
 }
+
+// The summary figures of the table (points to ice_load_events), as paths for member().
+constexpr const char* kFigures =
+    "points steps sim_time_s wall_time_s cpu_time_s bond_updates_per_s damage_fraction ice_force_peak_N.total "
+    "ice_force_peak_N.x ice_force_mean_N.total ice_force_mean_N.x ice_load_events";
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"") == std::string::npos) return s;
@@ -202,17 +197,16 @@ int run_sweep(const SweepOptions& o) {
     std::cerr << "periship: rank " << ranks.rank << ": rank 0 did not start the sweep in " << o.out_dir.string() << "\n";
     return 1;
   }
+  // This rank's share: variants k with k mod ranks == rank (all of them when alone).
+  std::vector<std::size_t> mine;
   char name[32];
   for (std::size_t k = 0; k < variants.size(); ++k) {
     std::snprintf(name, sizeof name, "v%03zu", k);
     variants[k].dir = o.out_dir / name;
-    // Each rank clears only its own variants: another rank may already be running one.
-    if (o.overwrite && static_cast<int>(k % static_cast<std::size_t>(ranks.size)) == ranks.rank) fs::remove_all(variants[k].dir);
+    if (static_cast<int>(k % static_cast<std::size_t>(ranks.size)) != ranks.rank) continue;
+    mine.push_back(k);
+    if (o.overwrite) fs::remove_all(variants[k].dir);  // only its own: another rank may be running one
   }
-  // This rank's share: variants k with k mod ranks == rank (all of them when alone).
-  std::vector<std::size_t> mine;
-  for (std::size_t k = 0; k < variants.size(); ++k)
-    if (static_cast<int>(k % static_cast<std::size_t>(ranks.size)) == ranks.rank) mine.push_back(k);
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
   std::cerr << "periship: sweep of " << variants.size() << " variants, " << o.jobs << " at a time";
@@ -274,7 +268,7 @@ int run_sweep(const SweepOptions& o) {
   for (const auto& v : variants) {
     if (o.labelled.empty() || reference_peak_mean.count(v.group)) continue;
     const io::Json r = load_summary(v);
-    reference_peak_mean[v.group] = {number(r, "ice_force_peak_N", "total"), number(r, "ice_force_mean_N", "total")};
+    reference_peak_mean[v.group] = {number(r, "ice_force_peak_N.total"), number(r, "ice_force_mean_N.total")};
   }
   bool all_ok = true;
   for (const auto& v : variants) {
@@ -283,22 +277,11 @@ int run_sweep(const SweepOptions& o) {
     if (grouped) csv.append(",").append(csv_field(v.group));
     csv.append(",").append(std::to_string(v.exit_code));
     const io::Json s = load_summary(v);
-    for (const auto& [k, sub] : std::vector<std::pair<std::string, std::string>>{{"points", ""},
-                                                                                 {"steps", ""},
-                                                                                 {"sim_time_s", ""},
-                                                                                 {"wall_time_s", ""},
-                                                                                 {"cpu_time_s", ""},
-                                                                                 {"bond_updates_per_s", ""},
-                                                                                 {"damage_fraction", ""},
-                                                                                 {"ice_force_peak_N", "total"},
-                                                                                 {"ice_force_peak_N", "x"},
-                                                                                 {"ice_force_mean_N", "total"},
-                                                                                 {"ice_force_mean_N", "x"},
-                                                                                 {"ice_load_events", ""}})
-      csv.append(",").append(figure(s, k, sub));
+    std::istringstream figures(kFigures);
+    for (std::string path; figures >> path;) csv.append(",").append(figure(s, path));
     if (!o.labelled.empty()) {
-      const double peak = number(s, "ice_force_peak_N", "total");
-      const double mean = number(s, "ice_force_mean_N", "total");
+      const double peak = number(s, "ice_force_peak_N.total");
+      const double mean = number(s, "ice_force_mean_N.total");
       char rel[64];
       const auto [ref_peak, ref_mean] = reference_peak_mean.at(v.group);
       std::snprintf(rel, sizeof rel, ",%.6g,%.6g", peak / ref_peak - 1.0, mean / ref_mean - 1.0);
