@@ -140,11 +140,8 @@ void ShipIceCoupling::read_ship_kinematics() {
 
 void ShipIceCoupling::ship_half_kick(double dt) {
   const double h = 0.5 * dt;
-  V3 to_ship = vec(ledger_.ship_contact_impulse), to_ice = vec(ledger_.ice_contact_impulse);
-  to_ship += h * contact_.on_ship.force;
-  to_ice -= h * contact_.on_ship.force;
-  ledger_.ship_contact_impulse = vec(to_ship);
-  ledger_.ice_contact_impulse = vec(to_ice);
+  ledger_.ship_contact_impulse = vec(vec(ledger_.ship_contact_impulse) + h * contact_.on_ship.force);
+  ledger_.ice_contact_impulse = vec(vec(ledger_.ice_contact_impulse) - h * contact_.on_ship.force);
   ship_.body().apply_impulse(h * contact_.on_ship.force, h * contact_.on_ship.torque);
 }
 

@@ -12,6 +12,7 @@
 #include <map>
 #include <numeric>
 #include <stdexcept>
+#include <tuple>
 
 namespace periship::io {
 
@@ -67,13 +68,9 @@ struct ResultsFile::Impl {
 
   // The results.xdmf entry of snapshot `name` with n points (and the hull at its pose when `hull`).
   SnapshotInfo info(const char* name, double time, std::size_t n, bool velocity, bool hull) {
-    return {std::string("/snapshots/") + name,
-            time,
-            n,
-            n > 0 ? connectivity_for(n) : std::string(),
-            velocity,
-            hull ? hull_vertices : 0,
-            hull ? hull_triangles : 0};
+    SnapshotInfo s{std::string("/snapshots/") + name, time, n, n > 0 ? connectivity_for(n) : std::string(), velocity};
+    if (hull) std::tie(s.hull_vertices, s.hull_triangles) = std::tie(hull_vertices, hull_triangles);
+    return s;
   }
 
   void write_pending(HistoryTable& t) {
@@ -233,9 +230,12 @@ void ResultsFile::define_history(const std::string& table, const std::vector<std
   for (const auto& c : columns) check_name(c, "history column");
 
   const H5Handle history = open_or_create_group(m.file.get(), "history", m.path);
-  if (m.reopened && h5_exists(history.get(), table, m.path)) {
-    const H5Handle group = h5_own(H5Gopen2(history.get(), table.c_str(), H5P_DEFAULT), H5Gclose, "H5Gopen2 " + table, m.path);
-    HistoryTable t;
+  const bool existing = m.reopened && h5_exists(history.get(), table, m.path);
+  const H5Handle group = open_or_create_group(history.get(), table, m.path);
+  HistoryTable t;
+  t.pending.resize(columns.size());
+  for (auto& p : t.pending) p.reserve(kHistoryChunk);
+  if (existing) {
     for (const auto& c : columns) {
       if (!h5_exists(group.get(), c, m.path))
         throw std::runtime_error("results file '" + m.path.string() + "': table '" + table + "' has no column '" + c +
@@ -243,25 +243,17 @@ void ResultsFile::define_history(const std::string& table, const std::vector<std
       t.columns.push_back(h5_own(H5Dopen2(group.get(), c.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2 " + c, m.path));
       const hsize_t n = m.size_of(t.columns.back(), c);
       t.written = t.columns.size() == 1 ? n : std::min(t.written, n);  // a kill between columns: the shortest
-      t.pending.emplace_back().reserve(kHistoryChunk);
     }
-    m.tables.emplace(table, std::move(t));
-    return;
-  }
-  const H5Handle group = open_or_create_group(history.get(), table, m.path);
-  write_attribute(group.get(), "columns", columns, m.path);
-
-  const hsize_t initial = 0, unlimited = H5S_UNLIMITED;
-  const H5Handle space = h5_own(H5Screate_simple(1, &initial, &unlimited), H5Sclose, "H5Screate_simple (history)", m.path);
-  const H5Handle dcpl = h5_own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "H5Pcreate", m.path);
-  h5_check(H5Pset_chunk(dcpl.get(), 1, &kHistoryChunk), "H5Pset_chunk", m.path);
-
-  HistoryTable t;
-  for (const auto& c : columns) {
-    t.columns.push_back(
-        h5_own(H5Dcreate2(group.get(), c.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose,
-               "H5Dcreate2 /history/" + table + "/" + c, m.path));
-    t.pending.emplace_back().reserve(kHistoryChunk);
+  } else {
+    write_attribute(group.get(), "columns", columns, m.path);
+    const hsize_t initial = 0, unlimited = H5S_UNLIMITED;
+    const H5Handle space = h5_own(H5Screate_simple(1, &initial, &unlimited), H5Sclose, "H5Screate_simple (history)", m.path);
+    const H5Handle dcpl = h5_own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "H5Pcreate", m.path);
+    h5_check(H5Pset_chunk(dcpl.get(), 1, &kHistoryChunk), "H5Pset_chunk", m.path);
+    for (const auto& c : columns)
+      t.columns.push_back(
+          h5_own(H5Dcreate2(group.get(), c.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                 H5Dclose, "H5Dcreate2 /history/" + table + "/" + c, m.path));
   }
   m.tables.emplace(table, std::move(t));
 }

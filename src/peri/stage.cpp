@@ -3,19 +3,16 @@
 namespace periship::peri {
 std::string Stages::describe() const {
   std::string d;
+  // " [a, b]" of a list's names, nothing for an empty one.
+  const auto names = [&d](const char* open, const char* close, const auto& items, auto name) {
+    for (std::size_t k = 0; k < items.size(); ++k) d += (k ? ", " : open) + name(items[k]);
+    if (!items.empty()) d += close;
+  };
   for (const Stage& s : list_) {
     d += s.name;
-    if (!s.ledger_terms.empty()) {
-      d += " [";
-      for (std::size_t k = 0; k < s.ledger_terms.size(); ++k) d += (k ? ", " : "") + s.ledger_terms[k];
-      d += "]";
-    }
+    names(" [", "]", s.ledger_terms, [](const std::string& t) { return t; });
     if (s.save) d += " {" + s.key + "}";
-    if (!s.columns.empty()) {
-      d += " (";
-      for (std::size_t k = 0; k < s.columns.size(); ++k) d += (k ? ", " : "") + s.columns[k].name;
-      d += ")";
-    }
+    names(" (", ")", s.columns, [](const HistoryColumn& c) { return c.name; });
     d += "\n";
   }
   return d;
