@@ -14,10 +14,7 @@ V3 vec(const peri::Ledger::Vec& a) { return {a[0], a[1], a[2]}; }
 peri::Ledger::Vec vec(const V3& a) { return {a[0], a[1], a[2]}; }
 
 void put(peri::StateOut& out, const std::string& name, const V3& v) { out.put(name, std::span<const double>(v.data(), 3)); }
-V3 get(const peri::StateIn& in, const std::string& name) {
-  const auto v = in.doubles(name, 3);
-  return {v[0], v[1], v[2]};
-}
+V3 get(const peri::StateIn& in, const std::string& name) { return Eigen::Map<const V3>(in.doubles(name, 3).data()); }
 void put(peri::StateOut& out, const std::string& name, const ship::Pose& p) {
   put(out, name + "_translation", p.translation);
   const Eigen::Matrix3d r = p.rotation;  // column-major

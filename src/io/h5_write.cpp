@@ -36,8 +36,9 @@ void write_attribute_raw(hid_t loc, const std::string& name, hid_t type, hid_t s
   h5_check(H5Awrite(attr.get(), type, data), "H5Awrite " + name, file);
 }
 
-H5Handle scalar_space(const std::string& name, const std::filesystem::path& file) {
-  return h5_own(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate attribute " + name, file);
+void write_scalar_attribute(hid_t loc, const std::string& name, hid_t type, const void* data, const std::filesystem::path& file) {
+  const H5Handle space = h5_own(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate attribute " + name, file);
+  write_attribute_raw(loc, name, type, space.get(), data, file);
 }
 
 // Fixed-length C string type of `size` bytes (>= 1; HDF5 rejects size 0).
@@ -51,21 +52,16 @@ H5Handle string_type(std::size_t size, const std::string& name, const std::files
 }  // namespace
 
 void write_attribute(hid_t loc, const std::string& name, double value, const std::filesystem::path& file) {
-  const H5Handle space = scalar_space(name, file);
-  write_attribute_raw(loc, name, H5T_NATIVE_DOUBLE, space.get(), &value, file);
+  write_scalar_attribute(loc, name, H5T_NATIVE_DOUBLE, &value, file);
 }
 
 void write_attribute(hid_t loc, const std::string& name, std::int64_t value, const std::filesystem::path& file) {
-  const H5Handle space = scalar_space(name, file);
-  write_attribute_raw(loc, name, H5T_NATIVE_INT64, space.get(), &value, file);
+  write_scalar_attribute(loc, name, H5T_NATIVE_INT64, &value, file);
 }
 
 void write_attribute(hid_t loc, const std::string& name, const std::string& value, const std::filesystem::path& file) {
-  const H5Handle space = scalar_space(name, file);
   const H5Handle type = string_type(value.size(), name, file);
-  std::string padded = value;
-  padded.resize(std::max<std::size_t>(value.size(), 1), '\0');
-  write_attribute_raw(loc, name, type.get(), space.get(), padded.data(), file);
+  write_scalar_attribute(loc, name, type.get(), value.c_str(), file);  // an empty one: its 1-byte NUL
 }
 
 void write_attribute(hid_t loc, const std::string& name, const std::vector<std::string>& values,
