@@ -14,10 +14,7 @@ V3 vec(const peri::Ledger::Vec& a) { return {a[0], a[1], a[2]}; }
 peri::Ledger::Vec vec(const V3& a) { return {a[0], a[1], a[2]}; }
 
 void put(peri::StateOut& out, const std::string& name, const V3& v) { out.put(name, std::span<const double>(v.data(), 3)); }
-V3 get(const peri::StateIn& in, const std::string& name) {
-  const auto v = in.doubles(name, 3);
-  return {v[0], v[1], v[2]};
-}
+V3 get(const peri::StateIn& in, const std::string& name) { return Eigen::Map<const V3>(in.doubles(name, 3).data()); }
 void put(peri::StateOut& out, const std::string& name, const ship::Pose& p) {
   put(out, name + "_translation", p.translation);
   const Eigen::Matrix3d r = p.rotation;  // column-major
@@ -80,10 +77,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  drag_before_ = water_ ? water_->last_drag_power() : 0.0;
                  ship_half_kick(dt);
                },
-               impulses,
-               "",
-               {},
-               {}});
+               impulses});
   stages_.add({"ship (Bullet)",
                [this](double dt) { bullet_step(dt); },
                {"propulsion_work"},
@@ -113,10 +107,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  ship_half_kick(dt);
                  read_ship_kinematics();
                },
-               impulses,
-               "",
-               {},
-               {}});
+               impulses});
   stages_.add({"ledger",
                [this](double dt) { book_step_work(dt); },
                {"driven_work", "drag_work"},
@@ -146,11 +137,8 @@ void ShipIceCoupling::read_ship_kinematics() {
 
 void ShipIceCoupling::ship_half_kick(double dt) {
   const double h = 0.5 * dt;
-  V3 to_ship = vec(ledger_.ship_contact_impulse), to_ice = vec(ledger_.ice_contact_impulse);
-  to_ship += h * contact_.on_ship.force;
-  to_ice -= h * contact_.on_ship.force;
-  ledger_.ship_contact_impulse = vec(to_ship);
-  ledger_.ice_contact_impulse = vec(to_ice);
+  ledger_.ship_contact_impulse = vec(vec(ledger_.ship_contact_impulse) + h * contact_.on_ship.force);
+  ledger_.ice_contact_impulse = vec(vec(ledger_.ice_contact_impulse) - h * contact_.on_ship.force);
   ship_.body().apply_impulse(h * contact_.on_ship.force, h * contact_.on_ship.torque);
 }
 
