@@ -5,11 +5,21 @@
 namespace periship::run {
 namespace {
 
+// The mesh's vertices, each through `place`, as x, y, z triples.
+template <class Place>
+std::vector<double> vertex_triples(const ship::HullMesh& mesh, Place place) {
+  std::vector<double> triples;
+  triples.reserve(3 * mesh.vertices.size());
+  for (const ship::Vec3& v : mesh.vertices) {
+    const ship::Vec3 w = place(v);
+    triples.insert(triples.end(), {w.x(), w.y(), w.z()});
+  }
+  return triples;
+}
+
 void write_hull_mesh(io::ResultsFile& out, const ShipAtSnapshot& ship) {
   const ship::HullMesh& mesh = *ship.body_mesh;
-  std::vector<double> vertices;
-  vertices.reserve(3 * mesh.vertices.size());
-  for (const ship::Vec3& v : mesh.vertices) vertices.insert(vertices.end(), {v.x(), v.y(), v.z()});
+  const std::vector<double> vertices = vertex_triples(mesh, [](const ship::Vec3& v) { return v; });
   std::vector<std::int64_t> triangles;
   triangles.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles) triangles.insert(triangles.end(), {t[0], t[1], t[2]});
@@ -42,12 +52,7 @@ void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const PointM
     hull.translation[r] = pose.translation[r];
     for (int c = 0; c < 3; ++c) hull.rotation[3 * r + c] = pose.rotation(r, c);
   }
-  std::vector<double> vertices;
-  vertices.reserve(3 * ship->body_mesh->vertices.size());
-  for (const ship::Vec3& v : ship->body_mesh->vertices) {
-    const ship::Vec3 w = pose.apply(v);
-    vertices.insert(vertices.end(), {w.x(), w.y(), w.z()});
-  }
+  const std::vector<double> vertices = vertex_triples(*ship->body_mesh, [&pose](const ship::Vec3& v) { return pose.apply(v); });
   hull.vertices = vertices;
   std::vector<double> fx(n, 0.0), fy(n, 0.0), fz(n, 0.0);
   for (const coupling::HullContactPoint& c : ship->contacts) {  // one contact per point and pass

@@ -3,6 +3,7 @@
 // carry the same figures the run's ledger sums up in summary.json.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "cli_support.hpp"
@@ -12,12 +13,16 @@
 using namespace periship::test;
 
 namespace {
-H5Contents coupled_run(const std::string& name, const std::string& sets) {
+// Runs a case for its first steps into a fresh folder `name` and returns the folder.
+std::filesystem::path run_briefly(const std::string& name, const std::string& case_file, const std::string& sets) {
   const auto dir = fresh_dir(name);
-  const Outcome o = run_periship("run " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
-                                 " --quiet --set solver.end_time=0.02s" + sets);
+  const Outcome o = run_periship("run " + source_path(case_file) + " --out " + dir.string() + " --quiet" + sets);
   EXPECT_EQ(o.exit_code, 0) << o.output;
-  return read_all_datasets((dir / "results.h5").string());
+  return dir;
+}
+H5Contents results(const std::filesystem::path& dir) { return read_all_datasets((dir / "results.h5").string()); }
+H5Contents coupled_run(const std::string& name, const std::string& sets) {
+  return results(run_briefly(name, "cases/coupling/rubble_transit.yaml", " --set solver.end_time=0.02s" + sets));
 }
 bool has(const H5Contents& h, const std::string& table, const std::string& column) {
   return h.count("history/" + table + "/" + column) > 0;
@@ -26,11 +31,9 @@ const char* const kWaterColumns[] = {"water_potential_J", "water_force_x_N", "wa
 }  // namespace
 
 TEST(HistoryColumns, ACoupledRunRecordsTheColumnsOfTheStagesItHas) {
-  const auto dir = fresh_dir("columns_coupled");
-  const Outcome o = run_periship("run " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + dir.string() +
-                                 " --quiet --set solver.end_time=0.02s");
-  ASSERT_EQ(o.exit_code, 0) << o.output;
-  const H5Contents h = read_all_datasets((dir / "results.h5").string());
+  const auto dir = run_briefly("columns_coupled", "cases/coupling/rubble_transit.yaml", " --set solver.end_time=0.02s");
+  ASSERT_FALSE(HasFailure());
+  const H5Contents h = results(dir);
   for (const char* c : {"contact_J", "hull_contact_J", "time_s", "ice_momentum_x_kg_m_per_s"})
     EXPECT_TRUE(has(h, "coupled", c)) << c;
   for (const char* c : kWaterColumns) EXPECT_TRUE(has(h, "coupled", c)) << c;
@@ -68,11 +71,8 @@ TEST(HistoryColumns, AStageTheCaseSwitchesOffAddsNoColumns) {
 }
 
 TEST(HistoryColumns, AnIceRunWithoutContactOrWaterHasNeitherColumn) {
-  const auto dir = fresh_dir("columns_ice");
-  const Outcome o = run_periship("run " + source_path("cases/calibration/compression.yaml") + " --out " + dir.string() +
-                                 " --quiet --set solver.end_time=0.2ms");
-  ASSERT_EQ(o.exit_code, 0) << o.output;
-  const H5Contents h = read_all_datasets((dir / "results.h5").string());
+  const H5Contents h = results(run_briefly("columns_ice", "cases/calibration/compression.yaml", " --set solver.end_time=0.2ms"));
+  ASSERT_FALSE(HasFailure());
   EXPECT_TRUE(has(h, "loads", "elastic_J"));
   EXPECT_TRUE(has(h, "loads", "broken_bond_fraction"));
   EXPECT_FALSE(has(h, "loads", "contact_J"));
@@ -80,11 +80,8 @@ TEST(HistoryColumns, AnIceRunWithoutContactOrWaterHasNeitherColumn) {
 }
 
 TEST(HistoryColumns, AnIceRunInWaterRecordsTheWaterAndContactStagesColumns) {
-  const auto dir = fresh_dir("columns_rubble");
-  const Outcome o = run_periship("run " + source_path("cases/rubble/small_field.yaml") + " --out " + dir.string() +
-                                 " --quiet --set solver.end_time=0.01s");
-  ASSERT_EQ(o.exit_code, 0) << o.output;
-  const H5Contents h = read_all_datasets((dir / "results.h5").string());
+  const H5Contents h = results(run_briefly("columns_rubble", "cases/rubble/small_field.yaml", " --set solver.end_time=0.01s"));
+  ASSERT_FALSE(HasFailure());
   EXPECT_TRUE(has(h, "loads", "contact_J"));
   EXPECT_TRUE(has(h, "loads", "water_potential_J"));
   EXPECT_FALSE(has(h, "loads", "water_force_x_N")) << "the ice-alone run keeps no water force";
