@@ -15,6 +15,7 @@ import tool_test
 BINARY = tool_test.start("PIL")
 
 import h5py  # noqa: E402
+import yaml  # noqa: E402
 from PIL import Image  # noqa: E402
 
 from periship_results import Run, sweep_rows  # noqa: E402
@@ -89,6 +90,34 @@ class Scripts(unittest.TestCase):
         shutil.copytree(self.coupled, paper / "5_2_concentration60_10m2_3kn")
         out = self.writes("plot_paper_cases.py", [paper], paper / "paper_cases.png", paper / "paper_cases.md")
         self.assertIn("| 5_2_concentration60_10m2_3kn | 3 |", out)
+
+    def test_load_convergence_table(self):
+        # Copies of one run made into fields 1-3 at three safety factors, with a resistance
+        # R = 1000 N + 100 N x seed + 2e6 N/s x dt that is linear in the step: each field's fit
+        # extrapolates to 1000 + 100 seed (1200 N over the fields), the default's step
+        # (dt = 0.8e-4 s) lies 160 N above it on every field (+13.3 % with no scatter) and
+        # 120 N above the smallest step (mean 1240 N: +9.7 %). Field 4 lacks a step and is
+        # left out of the paired table.
+        batch = tool_test.temp_dir() / "convergence"
+        for seed, sf in [(s, f) for s in (1, 2, 3) for f in (0.8, 0.4, 0.2)] + [(4, 0.8)]:
+            run = batch / f"s{seed}_sf{sf}"
+            shutil.copytree(self.coupled, run)
+            summary = json.loads((run / "summary.json").read_text())
+            summary["time_step_s"] = sf * 1e-4
+            summary["ice_load_statistics"]["after_ramp"]["force_x"]["mean_N"] = -(1000 + 100 * seed + 2e6 * sf * 1e-4)
+            (run / "summary.json").write_text(json.dumps(summary))
+            case = Run(run).case
+            case["bodies"][0]["seed"], case["solver"]["safety_factor"] = seed, sf
+            (run / "case.resolved.yaml").write_text(yaml.safe_dump(case))
+        out = self.writes("load_convergence.py", [batch, "--csv", batch / "runs.csv"], batch / "runs.csv")
+        self.assertIn("| 0.25 | 0.8 | 3 | +9.7 ± 0.0 % | +13.3 ± 0.0 % |", out)
+        self.assertIn("| 0.25 | 0.2 | 3 | 0 | +3.3 ± 0.0 % |", out)
+        self.assertIn("| 0.25 | zero-step fit | 3 | | resistance 1200 N |", out)
+        self.assertIn("| 0.25 | 0.8 | 4 | 1410 ± ", out)  # 1160 + 100 (1 + 2 + 3 + 4) / 4
+        self.assertEqual(len((batch / "runs.csv").read_text().splitlines()), 1 + 10)
+        self.assertIn("| 0.25 | 0.8 | 2 | +10.1 ± 0.0 % |", self.writes("load_convergence.py", [batch, "--seeds", "1-2"]))
+        code, text = tool("load_convergence.py", batch, "--seeds", "one")
+        self.assertEqual((code, text.strip()), (2, "load_convergence.py: --seeds one: expected FIRST-LAST, e.g. 1-6"))
 
     def test_calibration_plots(self):
         compression = tool_test.run_case(BINARY, "calibration/compression.yaml", "compression", "solver.end_time=2 ms")
