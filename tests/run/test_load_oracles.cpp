@@ -6,8 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_support.hpp"
+#include "h5_compare.hpp"
 #include "impulse_balance.hpp"
 #include "tolerance.hpp"
 
@@ -123,4 +127,56 @@ TEST(LoadOracles, ADampedContactReturnsTheSpringDashpotRestitution) {
   EXPECT_TRUE(near_rel(r.exit_speed, (1.0 + e) * kBowSpeed, 5e-3));
   // Negative control: the undamped figure is 10 % away, far outside the tolerance above.
   EXPECT_FALSE(near_rel(r.exit_speed, 2.0 * kBowSpeed, 5e-3));
+}
+
+namespace {
+
+// Two equal unbreakable floes in line (2 m x 2 m x 0.5 m, 128 points each): the flat bow sends
+// the first off at 2U, and it strikes the second through the ice-ice contact at its default
+// stiffness (c_sh = 5c, no damping). Returns each floe's mean velocity along x at the end.
+std::pair<double, double> floe_strikes_floe(const std::string& name, const std::string& safety_factor) {
+  const std::string text = R"(name: floe_strikes_floe
+material: {youngs_modulus: 1.8 GPa, density: 900 kg/m^3, failure: none}
+bodies:
+  - {name: struck, shape: box, min: [0.02 m, -1 m, -0.25 m], max: [2.02 m, 1 m, 0.25 m], spacing: 0.25 m}
+  - {name: second, shape: box, min: [2.3 m, -1 m, -0.25 m], max: [4.3 m, 1 m, 0.25 m], spacing: 0.25 m}
+contact: {hull_stiffness_factor: 0.05}
+ship:
+  hull: {kind: file, path: )" +
+                           source_path("cases/coupling/flat_bow.obj") +
+                           R"(}
+  draft: 0.5 m
+  mode: prescribed_speed
+  speed: 1 m/s
+solver: {method: verlet, end_time: 0.3 s, safety_factor: )" +
+                           safety_factor + R"(}
+output: {history_every: 100, snapshots: 1}
+)";
+  const auto out = fresh_dir(name);
+  const Outcome o = run_periship("run " + write_case(name, text).string() + " --out " + out.string() + " --quiet");
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  const H5Contents h5 = read_all_datasets((out / "results.h5").string());
+  std::vector<double> v;  // the last snapshot's velocities, points x 3
+  for (const auto& [path, data] : h5)
+    if (path.starts_with("snapshots/") && path.ends_with("/velocity")) v = data;
+  const std::size_t n = v.size() / 3;
+  double first = 0.0, second = 0.0;
+  for (std::size_t i = 0; i < n; ++i) (i < n / 2 ? first : second) += v[3 * i] / static_cast<double>(n / 2);
+  return {first, second};
+}
+
+}  // namespace
+
+TEST(LoadOracles, AFloeStruckIntoAnotherPassesItsMomentumOnAtEveryStep) {
+  const auto [first_08, second_08] = floe_strikes_floe("floe_strikes_floe_08", "0.8");
+  const auto [first_02, second_02] = floe_strikes_floe("floe_strikes_floe_02", "0.2");
+  // Momentum: the two floes share the bow's 2 M U (measured to 2e-6 of it); 2e-4 m/s, 1e-4 of 2U.
+  EXPECT_NEAR(first_08 + second_08, 2.0 * kBowSpeed, 2e-4);
+  EXPECT_NEAR(first_02 + second_02, 2.0 * kBowSpeed, 2e-4);
+  // Equal elastic bodies swap velocities; the second leaves with 0.974 of 2U (the rest stays in
+  // the struck floe, and as vibration). A precondition: the strike happened.
+  EXPECT_GT(second_08, 0.95 * 2.0 * kBowSpeed);
+  // The contact resolved in time: at the default step the momentum passed on is that of a
+  // quarter of the step to 9.0e-4 (1.94702 against 1.94877 m/s); 3e-3.
+  EXPECT_TRUE(near_rel(second_08, second_02, 3e-3)) << second_08 << " against " << second_02;
 }
