@@ -1,7 +1,5 @@
 // The key reference (docs/case-keys.md): the key description walked once, every branch taken,
 // one table per section.
-#include <limits>
-
 #include "scene/case_keys.hpp"
 
 namespace periship::scene {
@@ -37,9 +35,7 @@ class Reference : public KeyVisitor {
     row(k, unit_of(dim), def ? number_text(*def, dim) : "required", range_text(range, dim));
   }
   void integer(const Key& k, std::int64_t&, std::int64_t def, std::int64_t min, std::int64_t max) override {
-    row(k, "whole", std::to_string(def),
-        max == std::numeric_limits<std::int64_t>::max() ? ">= " + std::to_string(min)
-                                                        : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    row(k, "whole", std::to_string(def), range_text(min, max));
   }
   void flag(const Key& k, bool&, bool def) override { row(k, "flag", code(def ? "true" : "false"), ""); }
   void text(const Key& k, std::string&, const std::string& def) override {

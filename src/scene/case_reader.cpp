@@ -38,19 +38,6 @@ int line_of(const YAML::Node& node) {
   return mark.is_null() ? 0 : mark.line + 1;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return s;
-}
-
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
-
 // Case-insensitive edit distance: "Safety_Factor" is as much a typo as "safty_factor".
 std::size_t levenshtein(const std::string& a_in, const std::string& b_in) {
   const std::string a = lower(a_in), b = lower(b_in);
@@ -141,14 +128,6 @@ std::string describe(const YAML::Node& node) {
   }
 }
 
-// "a length (accepted units: m, mm, cm, km)", or "a number" when there is no unit to give.
-std::string expected_quantity(Dimension dim) {
-  if (dim == Dimension::Dimensionless) return "a number";
-  const std::string_view name = dimension_name(dim);
-  const bool vowel = std::string_view("aeiou").find(name.front()) != std::string_view::npos;
-  return std::string(vowel ? "an " : "a ") + std::string(name) + " (accepted units: " + accepted_units(dim) + ")";
-}
-
 // "a sequence of 3 lengths, such as [0, 0, 1]" (size 3), "a sequence of numbers, such as [1, 2]".
 std::string expected_sequence(Dimension dim, std::size_t size) {
   const std::string plural = dim == Dimension::Dimensionless ? "numbers" : std::string(dimension_name(dim)) + "s";
@@ -171,9 +150,15 @@ std::string range_text(const Range& r, Dimension dim) {
   return (r.max_inclusive ? "<= " : "< ") + bound(r.max, dim);
 }
 
+std::string range_text(std::int64_t min, std::int64_t max) {
+  if (min == std::numeric_limits<std::int64_t>::min()) return "<= " + std::to_string(max);
+  if (max == std::numeric_limits<std::int64_t>::max()) return ">= " + std::to_string(min);
+  return "in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+}
+
 namespace {
 
-std::optional<std::int64_t> parse_int(std::string s) {
+std::optional<std::int64_t> parse_int(std::string_view s) {
   s = trim(s);
   std::size_t start = 0;
   if (!s.empty() && s[0] == '+') {
@@ -217,7 +202,7 @@ std::vector<Step> parse_override_path(const std::string& path) {
     if (step.name.empty()) fail_override(path, malformed + "empty key name in the path");
     while (i < path.size() && path[i] == '[') {
       const auto close = path.find(']', i);
-      const std::string digits = close == std::string::npos ? "" : trim(path.substr(i + 1, close - i - 1));
+      const std::string digits(close == std::string::npos ? "" : trim(path.substr(i + 1, close - i - 1)));
       const auto index = all_digits(digits) ? parse_int(digits) : std::nullopt;
       if (!index) fail_override(path, malformed + "an index must be a whole number in brackets, such as [0]");
       step.indices.push_back(static_cast<std::size_t>(*index));
@@ -373,7 +358,7 @@ double Section::to_quantity(const YAML::Node& value, const std::string& full_key
   if (!range.contains(v)) {
     // Show the SI value the bounds are in; also the user's text when it used another unit.
     const std::string si = format_quantity(v, dim);
-    const std::string written = trim(text);
+    const std::string written(trim(text));
     const bool same = written == si || parse_number(written).has_value();
     throw error_at(full_key, line, "must be " + range_text(range, dim) + " (got " + (same ? si : written + " = " + si) + ")");
   }
@@ -437,16 +422,7 @@ std::int64_t Section::integer(const std::string& key, std::int64_t default_value
   if (!e.value.IsScalar()) throw error_at(path, e.line, "expected a whole number, got " + describe(e.value));
   const auto v = parse_int(e.value.Scalar());
   if (!v) throw error_at(path, e.line, "\"" + e.value.Scalar() + "\" is not a whole number");
-  if (*v < min || *v > max) {
-    std::string range;
-    if (min == std::numeric_limits<std::int64_t>::min())
-      range = "<= " + std::to_string(max);
-    else if (max == std::numeric_limits<std::int64_t>::max())
-      range = ">= " + std::to_string(min);
-    else
-      range = "in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
-    throw error_at(path, e.line, "must be " + range + " (got " + std::to_string(*v) + ")");
-  }
+  if (*v < min || *v > max) throw error_at(path, e.line, "must be " + range_text(min, max) + " (got " + std::to_string(*v) + ")");
   return *v;
 }
 
@@ -539,12 +515,12 @@ void Section::finish() const {
 
 void Section::apply_override(const std::string& assignment_in) {
   if (!path_.empty()) throw std::logic_error("Section::apply_override: only the root section takes overrides");
-  const std::string assignment = trim(assignment_in);
+  const std::string assignment(trim(assignment_in));
 
   const auto eq = assignment.find('=');
   if (eq == std::string::npos) fail_override("", "expected KEY.PATH=VALUE, got \"" + assignment + "\"");
-  const std::string path_text = trim(assignment.substr(0, eq));
-  const std::string value_text = trim(assignment.substr(eq + 1));
+  const std::string path_text(trim(assignment.substr(0, eq)));
+  const std::string value_text(trim(assignment.substr(eq + 1)));
   if (path_text.empty()) fail_override("", "expected KEY.PATH=VALUE, got \"" + assignment + "\" (the key path is empty)");
   const std::vector<Step> steps = parse_override_path(path_text);
   const std::string key = canonical(steps);

@@ -39,6 +39,8 @@ struct Range {
 // "in [0, 1]", "> 0", "<= 5 m": the range as messages and the key reference state it; "" for
 // no bound.
 std::string range_text(const Range& r, Dimension dim);
+// The same for whole numbers in [min, max]: "in [1, 1000]", ">= 0".
+std::string range_text(std::int64_t min, std::int64_t max);
 
 // A view of one YAML mapping in a case file. Every read records its key, so that finish()
 // can reject keys nobody asked for (usually typos). Copies are cheap and share the document,

@@ -79,27 +79,12 @@ const Unit* find_unit(std::string_view symbol) {
   return nullptr;
 }
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  return s;
-}
-
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // A unit starts with a letter, '%' or a non-ASCII byte (µ). Anything else after the number
 // ("1.2.3", "1,5", "3-") means the number itself is malformed.
 bool can_start_unit(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '%' || static_cast<unsigned char>(c) >= 0x80;
-}
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return out;
 }
 
 std::string with_article(std::string_view noun) {
@@ -136,12 +121,31 @@ std::optional<Split> split(std::string_view text) {
 std::string not_a_number(std::string_view text, Dimension expected) {
   std::string msg = text.empty() ? std::string("empty value; expected a number")
                                  : "\"" + std::string(text) + "\" is not a number";
-  if (expected != Dimension::Dimensionless)
-    msg += "; expected " + with_article(dimension_name(expected)) + " (accepted units: " + accepted_units(expected) + ")";
+  if (expected != Dimension::Dimensionless) msg += "; expected " + expected_quantity(expected);
   return msg;
 }
 
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
 }  // namespace
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+std::string expected_quantity(Dimension dim) {
+  if (dim == Dimension::Dimensionless) return "a number";
+  return with_article(dimension_name(dim)) + " (accepted units: " + accepted_units(dim) + ")";
+}
 
 std::optional<double> parse_number(std::string_view text) {
   const auto s = split(trim(text));

@@ -54,4 +54,11 @@ std::string accepted_units(Dimension dim);
 // Shortest text that parses back to exactly si: "0.07 m", "1.8e+09 Pa", "0.5".
 std::string format_quantity(double si, Dimension dim);
 
+// "a length (accepted units: m, mm, cm, km)", or "a number" when there is no unit to give.
+std::string expected_quantity(Dimension dim);
+
+// The text helpers of case files: white space (" \t\r\n") trimmed from both ends; ASCII lower case.
+std::string_view trim(std::string_view s);
+std::string lower(std::string_view s);
+
 }  // namespace periship::scene
