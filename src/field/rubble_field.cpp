@@ -61,13 +61,7 @@ std::vector<std::vector<Point2>> rasterise(const std::vector<Polygon2>& cells, d
   for (std::size_t f = 0; f < cells.size(); ++f) {
     if (cells[f].empty()) continue;
     const Polygon2 poly = scaled_about(cells[f], centroid(cells[f]), factor);
-    double x0 = poly[0][0], x1 = x0, y0 = poly[0][1], y1 = y0;
-    for (const auto& v : poly) {
-      x0 = std::min(x0, v[0]);
-      x1 = std::max(x1, v[0]);
-      y0 = std::min(y0, v[1]);
-      y1 = std::max(y1, v[1]);
-    }
+    const auto [x0, y0, x1, y1] = peri::polygon_bounds(poly);
     for (long j = g.index_y(y0); j <= g.index_y(y1) + 1 && j < g.ny; ++j)
       for (long i = g.index_x(x0); i <= g.index_x(x1) + 1 && i < g.nx; ++i) {
         if (!peri::polygon_contains(poly, g.x(i), g.y(j))) continue;

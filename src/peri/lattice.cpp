@@ -62,23 +62,26 @@ bool polygon_contains(const std::vector<std::array<double, 2>>& v, double px, do
   return inside;
 }
 
+std::array<double, 4> polygon_bounds(const std::vector<std::array<double, 2>>& v) {
+  std::array<double, 4> b{v[0][0], v[0][1], v[0][0], v[0][1]};
+  for (const auto& p : v) b = {std::min(b[0], p[0]), std::min(b[1], p[1]), std::max(b[2], p[0]), std::max(b[3], p[1])};
+  return b;
+}
+
+double polygon_area(const std::vector<std::array<double, 2>>& v) {
+  double twice = 0.0;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) twice += v[j][0] * v[i][1] - v[i][0] * v[j][1];
+  return 0.5 * std::abs(twice);
+}
+
 std::size_t fill_extruded_polygon(Particles& p, const ExtrudedPolygon& poly, double dx, std::int32_t body_id) {
   require_positive_spacing(dx);
   if (poly.vertices.size() < 3) throw std::invalid_argument("polygon needs at least 3 vertices");
-  Vec3 lo{poly.vertices[0][0], poly.vertices[0][1], poly.z_min};
-  Vec3 hi{lo[0], lo[1], poly.z_max};
-  for (const auto& v : poly.vertices) {
-    lo[0] = std::min(lo[0], v[0]);
-    lo[1] = std::min(lo[1], v[1]);
-    hi[0] = std::max(hi[0], v[0]);
-    hi[1] = std::max(hi[1], v[1]);
-  }
+  const auto [x0, y0, x1, y1] = polygon_bounds(poly.vertices);
   // Snap the bounding box to the global lattice (multiples of dx) so neighbouring polygons
   // filled separately share one lattice and never place two points in one cell.
-  lo[0] = std::floor(lo[0] / dx) * dx;
-  lo[1] = std::floor(lo[1] / dx) * dx;
-  hi[0] = std::ceil(hi[0] / dx) * dx;
-  hi[1] = std::ceil(hi[1] / dx) * dx;
+  const Vec3 lo{std::floor(x0 / dx) * dx, std::floor(y0 / dx) * dx, poly.z_min};
+  const Vec3 hi{std::ceil(x1 / dx) * dx, std::ceil(y1 / dx) * dx, poly.z_max};
   return fill_cells(p, lo, hi, dx, body_id, [&](double x, double y) { return polygon_contains(poly.vertices, x, y); });
 }
 

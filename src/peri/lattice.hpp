@@ -31,5 +31,9 @@ std::size_t fill_extruded_polygon(Particles& p, const ExtrudedPolygon& poly, dou
 
 // Even-odd rule; points on an edge count as inside for a consistent fill of shared edges.
 bool polygon_contains(const std::vector<std::array<double, 2>>& vertices, double px, double py);
+// The vertices' bounding rectangle {x_min, y_min, x_max, y_max}; at least one vertex.
+std::array<double, 4> polygon_bounds(const std::vector<std::array<double, 2>>& vertices);
+// The enclosed area, either orientation (shoelace formula).
+double polygon_area(const std::vector<std::array<double, 2>>& vertices);
 
 }  // namespace periship::peri

@@ -180,11 +180,9 @@ void body(KeyVisitor& io, BodySpec& b) {
     if (!(p.z_max > p.z_min)) throw s->error("z_max", "z_max must exceed z_min");
     if (p.z_max - p.z_min < b.spacing * (1 - 1e-9))
       throw s->error("spacing", "the polygon's thickness z_max - z_min is less than one lattice spacing; make spacing smaller");
-    double area2 = 0.0;  // twice the signed area (shoelace)
-    for (std::size_t i = 0, j = xs.size() - 1; i < xs.size(); j = i++) area2 += xs[j] * ys[i] - xs[i] * ys[j];
-    if (!(std::abs(area2) / 2 >= b.spacing * b.spacing))
+    if (const double area = peri::polygon_area(p.vertices); !(area >= b.spacing * b.spacing))
       throw s->error("vertices_x",
-                     "the polygon encloses " + format_quantity(std::abs(area2) / 2, D::Area) +
+                     "the polygon encloses " + format_quantity(area, D::Area) +
                          ", less than one point's area (spacing^2); are the vertices collinear or in the wrong unit?");
   });
   io.when(b.shape == Shape::Rubble, "shape: rubble", [&] { rubble(io, b.rubble, b.spacing); });

@@ -34,14 +34,8 @@ Extent extent_of(const BodySpec& b, const Scene& sc) {
       return {c.cx - c.radius, c.cy - c.radius, c.cx + c.radius, c.cy + c.radius, c.z_min, c.z_max};
     }
     case Shape::Polygon: {
-      Extent e{INFINITY, INFINITY, -INFINITY, -INFINITY, b.polygon.z_min, b.polygon.z_max};
-      for (const auto& v : b.polygon.vertices) {
-        e.x0 = std::min(e.x0, v[0]);
-        e.x1 = std::max(e.x1, v[0]);
-        e.y0 = std::min(e.y0, v[1]);
-        e.y1 = std::max(e.y1, v[1]);
-      }
-      return e;
+      const auto [x0, y0, x1, y1] = peri::polygon_bounds(b.polygon.vertices);
+      return {x0, y0, x1, y1, b.polygon.z_min, b.polygon.z_max};
     }
     case Shape::Rubble: {
       const forces::WaterSpec w = sc.water.value_or(forces::WaterSpec{});
@@ -196,12 +190,7 @@ double estimated_points(const BodySpec& b) {
     case Shape::Box: return (b.box.max[0] - b.box.min[0]) * (b.box.max[1] - b.box.min[1]) * (b.box.max[2] - b.box.min[2]) / cell;
     case Shape::Cylinder:
       return std::numbers::pi * b.cylinder.radius * b.cylinder.radius * (b.cylinder.z_max - b.cylinder.z_min) / cell;
-    case Shape::Polygon: {
-      double area2 = 0.0;
-      const auto& v = b.polygon.vertices;
-      for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) area2 += v[j][0] * v[i][1] - v[i][0] * v[j][1];
-      return 0.5 * std::abs(area2) * (b.polygon.z_max - b.polygon.z_min) / cell;
-    }
+    case Shape::Polygon: return peri::polygon_area(b.polygon.vertices) * (b.polygon.z_max - b.polygon.z_min) / cell;
     case Shape::Rubble: {
       const auto& r = b.rubble;
       return r.concentration * (r.channel.x_max - r.channel.x_min) * (r.channel.y_max - r.channel.y_min) * r.thickness / cell;
