@@ -14,7 +14,6 @@ namespace periship::peri {
 // factor < 1 before use. Returns +inf for a body with no bonds.
 // extra_stiffness(i), N/m^4 like the sum: stiffness point i may gain from other sources (the
 // contact springs it can hold), added to its bond sum; 0 by default.
-double stable_time_step(const Particles& p, const Bonds& b, double density);
 template <class Extra>
 double stable_time_step(const Particles& p, const Bonds& b, double density, Extra extra_stiffness) {
   double dt = std::numeric_limits<double>::infinity();
@@ -23,6 +22,9 @@ double stable_time_step(const Particles& p, const Bonds& b, double density, Extr
     if (sum > 0.0) dt = std::min(dt, std::sqrt(2.0 * density / sum));
   }
   return dt;
+}
+inline double stable_time_step(const Particles& p, const Bonds& b, double density) {
+  return stable_time_step(p, b, density, [](std::size_t) { return 0.0; });
 }
 
 }  // namespace periship::peri

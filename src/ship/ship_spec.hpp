@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "ship/hull_mesh.hpp"
 #include "ship/resistance.hpp"
