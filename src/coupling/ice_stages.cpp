@@ -10,7 +10,7 @@ peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact, con
           {},
           "ice_contact",
           [&contact](peri::StateOut& out) {
-            const auto s = contact.list_state();
+            const auto& s = contact.list_state();
             out.put("offset", std::span<const std::int64_t>(s.offset));
             const std::vector<std::int64_t> other(s.other.begin(), s.other.end());
             out.put("other", std::span<const std::int64_t>(other));

@@ -126,22 +126,22 @@ void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b,
 }
 
 void IceContact::rebuild(const peri::Particles& p, const peri::Bonds& b) {
-  candidate_pairs(p, b, options_.distance_factor + options_.skin_factor, offset_, other_);
-  x_built_ = p.x;
-  y_built_ = p.y;
-  z_built_ = p.z;
-  ++rebuilds_;
+  candidate_pairs(p, b, options_.distance_factor + options_.skin_factor, list_.offset, list_.other);
+  list_.x = p.x;
+  list_.y = p.y;
+  list_.z = p.z;
+  ++list_.rebuilds;
   list_points();
 }
 
 void IceContact::list_points() {
   listed_.clear();
-  for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
-    if (offset_[i + 1] > offset_[i]) listed_.push_back(static_cast<std::int32_t>(i));
+  for (std::size_t i = 0; i + 1 < list_.offset.size(); ++i)
+    if (list_.offset[i + 1] > list_.offset[i]) listed_.push_back(static_cast<std::int32_t>(i));
 }
 
 bool IceContact::needs_rebuild(const peri::Particles& p, const peri::PointRanges* ranges) const {
-  if (x_built_.size() != p.size()) return true;
+  if (list_.x.size() != p.size()) return true;
   if (move_limit_points_ != p.size()) {  // points keep their spacing: read it once, not every step
     const double limit = 0.5 * options_.skin_factor * *std::min_element(p.spacing.begin(), p.spacing.end());
     move_limit2_ = limit * limit;
@@ -151,9 +151,9 @@ bool IceContact::needs_rebuild(const peri::Particles& p, const peri::PointRanges
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict z = p.z.data();
-  const double* __restrict x0 = x_built_.data();
-  const double* __restrict y0 = y_built_.data();
-  const double* __restrict z0 = z_built_.data();
+  const double* __restrict x0 = list_.x.data();
+  const double* __restrict y0 = list_.y.data();
+  const double* __restrict z0 = list_.z.data();
   auto moved_far = [&](std::int64_t first, std::int64_t last) {
     int far = 0;
 #pragma omp simd reduction(| : far)
@@ -197,8 +197,8 @@ void IceContact::add_listed_forces(peri::Particles& p, peri::PointFilter which) 
     const std::int64_t i = listed_[static_cast<std::size_t>(l)];
     if (!which.visits(static_cast<std::size_t>(i))) continue;
     double sx = 0.0, sy = 0.0, sz = 0.0;
-    for (std::int64_t k = offset_[i]; k < offset_[i + 1]; ++k) {
-      const std::int32_t j = other_[k];
+    for (std::int64_t k = list_.offset[i]; k < list_.offset[i + 1]; ++k) {
+      const std::int32_t j = list_.other[k];
       if (!which.visits(static_cast<std::size_t>(j))) continue;
       const double d = factor * 0.5 * (p.spacing[i] + p.spacing[j]);
       const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];

@@ -49,7 +49,7 @@ class IceContact {
   double potential_energy(const peri::Particles& p) const;
   // Pairs (i < j) within the contact distance now, from the current list.
   std::size_t pairs_in_contact(const peri::Particles& p) const;
-  std::int64_t rebuilds() const { return rebuilds_; }
+  std::int64_t rebuilds() const { return list_.rebuilds; }
   // Calls f(i, j) for each pair (i < j) of the list closer than the contact distance plus
   // half the skin: the sleeping floes' "is anything touching". Every pair in contact (within
   // the contact distance) is in the list, which is rebuilt before any point moves half the
@@ -74,17 +74,12 @@ class IceContact {
   };
   // Memory the list holds, bytes (summary.json memory), without copying it.
   std::size_t list_bytes() const {
-    return offset_.capacity() * sizeof(std::int64_t) + (other_.capacity() + listed_.capacity()) * sizeof(std::int32_t) +
-           (x_built_.capacity() + y_built_.capacity() + z_built_.capacity()) * sizeof(double);
+    return list_.offset.capacity() * sizeof(std::int64_t) + (list_.other.capacity() + listed_.capacity()) * sizeof(std::int32_t) +
+           (list_.x.capacity() + list_.y.capacity() + list_.z.capacity()) * sizeof(double);
   }
-  ListState list_state() const { return {offset_, other_, x_built_, y_built_, z_built_, rebuilds_}; }
+  const ListState& list_state() const { return list_; }
   void restore_list(ListState s) {
-    offset_ = std::move(s.offset);
-    other_ = std::move(s.other);
-    x_built_ = std::move(s.x);
-    y_built_ = std::move(s.y);
-    z_built_ = std::move(s.z);
-    rebuilds_ = s.rebuilds;
+    list_ = std::move(s);
     move_limit_points_ = 0;  // read the spacings again
     list_points();
     // Every point, as after a move of the sleeping floes: the same answer the run would give
@@ -119,24 +114,21 @@ class IceContact {
   void rebuild(const peri::Particles& p, const peri::Bonds& b);
   // ranges: the points that may have moved since the last full test (null: all of them).
   bool needs_rebuild(const peri::Particles& p, const peri::PointRanges* ranges) const;
-  void list_points();  // listed_ from offset_
+  void list_points();  // listed_ from list_.offset
   // Calls f(i, j) for each pair (i < j) of the list.
   template <class F>
   void for_each_listed_pair(F&& f) const {
-    for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
-      for (std::int64_t k = offset_[i]; k < offset_[i + 1]; ++k)
-        if (static_cast<std::size_t>(other_[k]) > i) f(i, static_cast<std::size_t>(other_[k]));
+    for (std::size_t i = 0; i + 1 < list_.offset.size(); ++i)
+      for (std::int64_t k = list_.offset[i]; k < list_.offset[i + 1]; ++k)
+        if (static_cast<std::size_t>(list_.other[k]) > i) f(i, static_cast<std::size_t>(list_.other[k]));
   }
   // The forces of the listed pairs of two points `which` visits.
   void add_listed_forces(peri::Particles& p, peri::PointFilter which) const;
 
   ContactOptions options_;
   ContactLaw law_;
-  std::vector<std::int64_t> offset_;  // CSR, each pair stored from both ends (a gather)
-  std::vector<std::int32_t> other_;
-  std::vector<double> x_built_, y_built_, z_built_;  // positions at the last build
-  std::vector<std::int32_t> listed_;                 // the points with at least one candidate, ascending
-  std::int64_t rebuilds_ = 0;
+  ListState list_;                    // CSR, each pair stored from both ends (a gather); its build positions
+  std::vector<std::int32_t> listed_;  // the points with at least one candidate, ascending
   // ActivePoints::sleeper_moves at the last call; when the count differs, the rebuild test
   // reads every point. kMovesUnknown (after a restore) differs from any count.
   static constexpr std::uint64_t kMovesUnknown = ~std::uint64_t{0};
