@@ -80,11 +80,8 @@ bool HullBroadPhase::block_far(const double* x, const double* y, const double* z
   if (nan) return false;
   // Body-frame cell coordinates of the world box's eight corners: by linearity every point of
   // the box lies in their bounds (up to rounding, far inside the margin).
-  double ulo[3], uhi[3];
-  for (int d = 0; d < 3; ++d) {
-    ulo[d] = std::numeric_limits<double>::infinity();
-    uhi[d] = -ulo[d];
-  }
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double ulo[3] = {inf, inf, inf}, uhi[3] = {-inf, -inf, -inf};
   const Eigen::Matrix3d r = pose.rotation.transpose();
   for (int corner = 0; corner < 8; ++corner) {
     const Vec3 w((corner & 1 ? hi : lo)[0], (corner & 2 ? hi : lo)[1], (corner & 4 ? hi : lo)[2]);

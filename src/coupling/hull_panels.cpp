@@ -49,34 +49,31 @@ long cell_index(double q, double origin, double cell, long cells) {
   return std::clamp(static_cast<long>(std::floor((q - origin) / cell)), 0L, cells - 1);
 }
 
-// Adds polygon p's area (on one side) to the cells of side s.cell it crosses. The outermost
-// cells along x and z are not clipped on their outer edge: the polygon lies within them, so
-// each piece lands in exactly one cell whatever the rounding at a cell edge.
+// Calls f(c, piece) for each cell c of side `cell` along `axis` that polygon p crosses, with
+// the piece of p in it. The outermost cells are not clipped on their outer edge: p lies within
+// them, so each piece lands in exactly one cell whatever the rounding at a cell edge.
+template <class F>
+void for_each_slab(const Polygon& p, int axis, double origin, double cell, long cells, F&& f) {
+  double lo = p.v[0][axis], hi = lo;
+  for (int k = 1; k < p.n; ++k) lo = std::min(lo, p.v[k][axis]), hi = std::max(hi, p.v[k][axis]);
+  const long c0 = cell_index(lo, origin, cell, cells), c1 = cell_index(hi, origin, cell, cells);
+  for (long c = c0; c <= c1; ++c) {
+    Polygon piece = p;
+    if (c > c0) piece = clip(piece, axis, origin + c * cell, true);
+    if (c < c1) piece = clip(piece, axis, origin + (c + 1) * cell, false);
+    if (piece.n >= 3) f(c, piece);
+  }
+}
+
+// Adds polygon p's area (on one side) to the cells of side s.cell it crosses.
 template <class Size>
 void add_area(Size& s, int side, const Polygon& p) {
   if (p.n < 3) return;
-  double lo[3], hi[3];
-  for (int d : {0, 2}) {
-    lo[d] = hi[d] = p.v[0][d];
-    for (int k = 1; k < p.n; ++k) lo[d] = std::min(lo[d], p.v[k][d]), hi[d] = std::max(hi[d], p.v[k][d]);
-  }
-  const long i0 = cell_index(lo[0], s.x0, s.cell, s.nx), i1 = cell_index(hi[0], s.x0, s.cell, s.nx);
-  for (long i = i0; i <= i1; ++i) {
-    Polygon strip = p;
-    if (i > i0) strip = clip(strip, 0, s.x0 + i * s.cell, true);
-    if (i < i1) strip = clip(strip, 0, s.x0 + (i + 1) * s.cell, false);
-    if (strip.n < 3) continue;
-    double zlo = strip.v[0].z(), zhi = zlo;
-    for (int k = 1; k < strip.n; ++k) zlo = std::min(zlo, strip.v[k].z()), zhi = std::max(zhi, strip.v[k].z());
-    const long j0 = cell_index(zlo, s.z0, s.cell, s.nz), j1 = cell_index(zhi, s.z0, s.cell, s.nz);
-    for (long j = j0; j <= j1; ++j) {
-      Polygon piece = strip;
-      if (j > j0) piece = clip(piece, 2, s.z0 + j * s.cell, true);
-      if (j < j1) piece = clip(piece, 2, s.z0 + (j + 1) * s.cell, false);
-      if (piece.n < 3) continue;
+  for_each_slab(p, 0, s.x0, s.cell, s.nx, [&](long i, const Polygon& strip) {
+    for_each_slab(strip, 2, s.z0, s.cell, s.nz, [&](long j, const Polygon& piece) {
       s.cell_area[static_cast<std::size_t>((side * s.nz + j) * s.nx + i)] += polygon_area(piece);
-    }
-  }
+    });
+  });
 }
 
 // Panel (side, pj, pi) covers cells pi-1..pi by pj-1..pj of its side (those inside the grid):

@@ -44,20 +44,9 @@ struct Particles {
   }
 
   void add(double px, double py, double pz, double dx, std::int32_t body_id) {
-    x0.push_back(px);
-    y0.push_back(py);
-    z0.push_back(pz);
-    x.push_back(px);
-    y.push_back(py);
-    z.push_back(pz);
-    vx.push_back(0.0);
-    vy.push_back(0.0);
-    vz.push_back(0.0);
-    fx.push_back(0.0);
-    fy.push_back(0.0);
-    fz.push_back(0.0);
-    volume.push_back(dx * dx * dx);
-    spacing.push_back(dx);
+    const double values[] = {px, py, pz, px, py, pz, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, dx * dx * dx, dx};  // as doubles() lists them
+    const auto arrays = doubles(*this);
+    for (std::size_t a = 0; a < arrays.size(); ++a) arrays[a]->push_back(values[a]);
     body.push_back(body_id);
   }
 

@@ -10,10 +10,11 @@ HullFootprint::HullFootprint(const ship::HullMesh& mesh, double z_low, double z_
     : cell_(cell) {
   const double lo = z_low - distance, hi = z_high + distance;
   std::vector<std::array<double, 4>> boxes;  // xy bounds of the triangles at the ice's height
-  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 4> all{inf, inf, -inf, -inf};  // their union
   for (const auto& t : mesh.triangles) {
-    double tz0 = std::numeric_limits<double>::infinity(), tz1 = -tz0;
-    std::array<double, 4> b{tz0, tz0, -tz0, -tz0};
+    double tz0 = inf, tz1 = -inf;
+    std::array<double, 4> b{inf, inf, -inf, -inf};
     for (const int v : t) {
       const ship::Vec3& p = mesh.vertices[v];
       tz0 = std::min(tz0, p.z());
@@ -22,12 +23,10 @@ HullFootprint::HullFootprint(const ship::HullMesh& mesh, double z_low, double z_
     }
     if (tz1 < lo || tz0 > hi) continue;
     boxes.push_back(b);
-    xmin = std::min(xmin, b[0]);
-    ymin = std::min(ymin, b[1]);
-    xmax = std::max(xmax, b[2]);
-    ymax = std::max(ymax, b[3]);
+    all = {std::min(all[0], b[0]), std::min(all[1], b[1]), std::max(all[2], b[2]), std::max(all[3], b[3])};
   }
-  if (boxes.empty()) return;            // no hull at the ice's height: nothing is ever near
+  if (boxes.empty()) return;  // no hull at the ice's height: nothing is ever near
+  const auto [xmin, ymin, xmax, ymax] = all;
   const double grow = distance + cell;  // whole cells beyond the distance
   x0_ = xmin - grow;
   y0_ = ymin - grow;
