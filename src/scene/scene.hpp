@@ -77,32 +77,23 @@ struct ContactSpec {
 
 struct SolverSpec {
   Method method = Method::Verlet;
-  double safety_factor = 0.8;  // times the Silling-Askari stable step
-  // The run guard stops a run whose total energy exceeds its start plus the work put in by
-  // more than this fraction of the work put in (0: no energy check).
-  double energy_growth_limit = 0.5;
-  double time_step = 0.0;      // s; 0: automatic
-  double end_time = 0.0;       // s (verlet)
-  std::int64_t max_steps = 0;  // 0: from end_time
-  // Stop once the load has fallen below this fraction of its peak after the peak (0: never).
-  double stop_after_drop = 0.0;
+  double safety_factor = 0.8;        // times the Silling-Askari stable step
+  double energy_growth_limit = 0.5;  // the run guard's energy check (0: off)
+  double time_step = 0.0;            // s; 0: automatic
+  double end_time = 0.0;             // s (verlet)
+  std::int64_t max_steps = 0;        // 0: from end_time
+  double stop_after_drop = 0.0;      // stop once the load has fallen below this fraction of its peak (0: never)
   std::int64_t adr_max_iterations = 200000;
   double adr_tolerance = 1e-6;
 };
 
 struct OutputSpec {
-  std::int64_t history_every = 10;  // steps between history rows
-  std::int64_t snapshots = 5;       // snapshots over the run (first and last included)
-  // Wall-clock seconds between checkpoints (DIR/checkpoint.h5, for `periship run --resume`);
-  // 0: none. Verlet and coupled runs only (ADR runs are short and restart instead).
-  double checkpoint_interval = 300.0;
-  // Steps between checkpoints (at every multiple of it), 0: none; with checkpoint_interval
-  // also set, either one triggers. Unlike the wall clock, it checkpoints at the same steps on
-  // every machine.
+  std::int64_t history_every = 10;     // steps between history rows
+  std::int64_t snapshots = 5;          // snapshots over the run (first and last included)
+  double checkpoint_interval = 300.0;  // wall-clock s between checkpoints (DIR/checkpoint.h5); 0: none
+  // Steps between checkpoints, 0: none; unlike the wall clock, the same steps on every machine.
   std::int64_t checkpoint_every = 0;
-  // Width of the moving average over the ice load and each hull panel's force, s; 0: the time
-  // the hull takes to pass one horizon at the ship's speed (run/load_statistics.hpp).
-  double load_filter = 0.0;
+  double load_filter = 0.0;  // s; 0: the time the hull takes to sail one horizon (run/load_statistics.hpp)
 };
 
 struct AnalysisSpec {
@@ -117,9 +108,7 @@ struct AnalysisSpec {
   Vec3 line_end{0, 0, 0};                        // ... to the loaded end
   double exclude_ends = 0.0;                     // bar/cantilever: length left out at each end, m
   int deflection_axis = 2;                       // cantilever: direction of the load and deflection
-  // resistance (a ship among ice): the steps while the hull frame's origin (midship, keel) is at
-  // world x in [from_x, to_x) make the measuring window (run/resistance_window.hpp), m
-  double from_x = 0.0, to_x = 0.0;
+  double from_x = 0.0, to_x = 0.0;               // resistance: the measuring window (run/resistance_window.hpp), m
 };
 
 struct Scene {
@@ -130,8 +119,7 @@ struct Scene {
   peri::FamilyOptions family;
   peri::StiffnessOptions stiffness;
   std::vector<BodySpec> bodies;
-  // Gravity, buoyancy and drag on every ice point; absent (no `water:` section): no water.
-  std::optional<forces::WaterSpec> water;
+  std::optional<forces::WaterSpec> water;  // absent: no water
   ContactSpec contact;
   std::vector<RegionSpec> regions;
   std::vector<ConditionSpec> conditions;
@@ -139,8 +127,7 @@ struct Scene {
   OutputSpec output;
   AnalysisSpec analysis;
   std::optional<ship::ShipSpec> ship;  // the `ship:` section (ship_keys.cpp)
-  // Rigid sleeping floes away from the hull (the `sleeping:` section; off unless asked for).
-  approx::SleepOptions sleeping;
+  approx::SleepOptions sleeping;       // the `sleeping:` section; off unless asked for
   // Origins of the keys checked only once the model is built, by dotted path
   // ("solver.end_time", "solver.steps", "solver.time_step").
   std::map<std::string, KeyOrigin> key_origins;
