@@ -16,66 +16,53 @@ struct Unit {
   Dimension dim;
   double num;
   double den;
-  bool listed;  // false for alternative spellings, which are accepted but not advertised
+  std::string_view alias = {};  // another spelling, accepted but not advertised
 };
 
 using D = Dimension;
 constexpr std::array kUnits{
-    Unit{"%", D::Dimensionless, 1, 100, true},
-    Unit{"m", D::Length, 1, 1, true},
-    Unit{"mm", D::Length, 1, 1e3, true},
-    Unit{"cm", D::Length, 1, 1e2, true},
-    Unit{"km", D::Length, 1e3, 1, true},
-    Unit{"m^2", D::Area, 1, 1, true},
-    Unit{"mm^2", D::Area, 1, 1e6, true},
-    Unit{"cm^2", D::Area, 1, 1e4, true},
-    Unit{"m2", D::Area, 1, 1, false},
-    Unit{"mm2", D::Area, 1, 1e6, false},
-    Unit{"cm2", D::Area, 1, 1e4, false},
-    Unit{"m^3", D::Volume, 1, 1, true},
-    Unit{"mm^3", D::Volume, 1, 1e9, true},
-    Unit{"cm^3", D::Volume, 1, 1e6, true},
-    Unit{"L", D::Volume, 1, 1e3, true},
-    Unit{"m3", D::Volume, 1, 1, false},
-    Unit{"mm3", D::Volume, 1, 1e9, false},
-    Unit{"cm3", D::Volume, 1, 1e6, false},
-    Unit{"l", D::Volume, 1, 1e3, false},
-    Unit{"s", D::Time, 1, 1, true},
-    Unit{"ms", D::Time, 1, 1e3, true},
-    Unit{"us", D::Time, 1, 1e6, true},
-    Unit{"min", D::Time, 60, 1, true},
-    Unit{"h", D::Time, 3600, 1, true},
-    Unit{"\u00b5s", D::Time, 1, 1e6, false},
-    Unit{"m/s", D::Velocity, 1, 1, true},
-    Unit{"mm/s", D::Velocity, 1, 1e3, true},
-    Unit{"cm/s", D::Velocity, 1, 1e2, true},
-    Unit{"km/h", D::Velocity, 1000, 3600, true},
-    Unit{"kn", D::Velocity, 1852, 3600, true},  // international knot: 1852 m per hour
-    Unit{"m/s^2", D::Acceleration, 1, 1, true},
-    Unit{"m/s2", D::Acceleration, 1, 1, false},
-    Unit{"N", D::Force, 1, 1, true},
-    Unit{"kN", D::Force, 1e3, 1, true},
-    Unit{"MN", D::Force, 1e6, 1, true},
-    Unit{"Pa", D::Pressure, 1, 1, true},
-    Unit{"kPa", D::Pressure, 1e3, 1, true},
-    Unit{"MPa", D::Pressure, 1e6, 1, true},
-    Unit{"GPa", D::Pressure, 1e9, 1, true},
-    Unit{"N/m^2", D::Pressure, 1, 1, false},
-    Unit{"kg/m^3", D::Density, 1, 1, true},
-    Unit{"g/cm^3", D::Density, 1000, 1, true},
-    Unit{"kg/m3", D::Density, 1, 1, false},
-    Unit{"g/cm3", D::Density, 1000, 1, false},
-    Unit{"N/m^3", D::ForceDensity, 1, 1, true},
-    Unit{"N/m3", D::ForceDensity, 1, 1, false},
-    Unit{"N/m", D::Stiffness, 1, 1, true},
-    Unit{"kN/m", D::Stiffness, 1e3, 1, true},
-    Unit{"kg", D::Mass, 1, 1, true},
-    Unit{"t", D::Mass, 1000, 1, true},  // metric tonne
+    Unit{"%", D::Dimensionless, 1, 100},
+    Unit{"m", D::Length, 1, 1},
+    Unit{"mm", D::Length, 1, 1e3},
+    Unit{"cm", D::Length, 1, 1e2},
+    Unit{"km", D::Length, 1e3, 1},
+    Unit{"m^2", D::Area, 1, 1, "m2"},
+    Unit{"mm^2", D::Area, 1, 1e6, "mm2"},
+    Unit{"cm^2", D::Area, 1, 1e4, "cm2"},
+    Unit{"m^3", D::Volume, 1, 1, "m3"},
+    Unit{"mm^3", D::Volume, 1, 1e9, "mm3"},
+    Unit{"cm^3", D::Volume, 1, 1e6, "cm3"},
+    Unit{"L", D::Volume, 1, 1e3, "l"},
+    Unit{"s", D::Time, 1, 1},
+    Unit{"ms", D::Time, 1, 1e3},
+    Unit{"us", D::Time, 1, 1e6, "\u00b5s"},
+    Unit{"min", D::Time, 60, 1},
+    Unit{"h", D::Time, 3600, 1},
+    Unit{"m/s", D::Velocity, 1, 1},
+    Unit{"mm/s", D::Velocity, 1, 1e3},
+    Unit{"cm/s", D::Velocity, 1, 1e2},
+    Unit{"km/h", D::Velocity, 1000, 3600},
+    Unit{"kn", D::Velocity, 1852, 3600},  // international knot: 1852 m per hour
+    Unit{"m/s^2", D::Acceleration, 1, 1, "m/s2"},
+    Unit{"N", D::Force, 1, 1},
+    Unit{"kN", D::Force, 1e3, 1},
+    Unit{"MN", D::Force, 1e6, 1},
+    Unit{"Pa", D::Pressure, 1, 1, "N/m^2"},
+    Unit{"kPa", D::Pressure, 1e3, 1},
+    Unit{"MPa", D::Pressure, 1e6, 1},
+    Unit{"GPa", D::Pressure, 1e9, 1},
+    Unit{"kg/m^3", D::Density, 1, 1, "kg/m3"},
+    Unit{"g/cm^3", D::Density, 1000, 1, "g/cm3"},
+    Unit{"N/m^3", D::ForceDensity, 1, 1, "N/m3"},
+    Unit{"N/m", D::Stiffness, 1, 1},
+    Unit{"kN/m", D::Stiffness, 1e3, 1},
+    Unit{"kg", D::Mass, 1, 1},
+    Unit{"t", D::Mass, 1000, 1},  // metric tonne
 };
 
 const Unit* find_unit(std::string_view symbol) {
   for (const Unit& u : kUnits)
-    if (u.symbol == symbol) return &u;
+    if (u.symbol == symbol || u.alias == symbol) return &u;
   return nullptr;
 }
 
@@ -165,14 +152,14 @@ double parse_quantity(std::string_view text, Dimension expected) {
                       ": " + accepted_units(expected);
     // The usual slip is capitalisation ("Mpa", "KN"), so offer a case-insensitive match.
     for (const Unit& u : kUnits)
-      if (u.dim == expected && u.listed && lower(u.symbol) == lower(s->unit)) {
+      if (u.dim == expected && lower(u.symbol) == lower(s->unit)) {
         msg += " (did you mean \"" + std::string(u.symbol) + "\"?)";
         break;
       }
     throw UnitError(msg);
   }
   if (unit->dim != expected)
-    throw UnitError("\"" + std::string(text) + "\" has unit \"" + std::string(unit->symbol) + "\", which is " +
+    throw UnitError("\"" + std::string(text) + "\" has unit \"" + std::string(s->unit) + "\", which is " +
                     with_article(dimension_name(unit->dim)) + "; expected " + with_article(dimension_name(expected)) +
                     " (accepted units: " + accepted_units(expected) + ")");
   return s->number * unit->num / unit->den;
@@ -187,9 +174,9 @@ std::string_view dimension_name(Dimension dim) {
 }
 
 std::string_view si_unit(Dimension dim) {
-  // The first listed unit with ratio 1 is the SI one; the table keeps it that way.
+  // The first unit with ratio 1 is the SI one; the table keeps it that way.
   for (const Unit& u : kUnits)
-    if (u.dim == dim && u.listed && u.num == 1 && u.den == 1) return u.symbol;
+    if (u.dim == dim && u.num == 1 && u.den == 1) return u.symbol;
   return "";
 }
 
@@ -197,7 +184,7 @@ std::string accepted_units(Dimension dim) {
   std::string out = dim == D::Dimensionless ? "none or " : "";
   const std::size_t start = out.size();
   for (const Unit& u : kUnits)
-    if (u.dim == dim && u.listed) out.append(out.size() > start ? ", " : "").append(u.symbol);
+    if (u.dim == dim) out.append(out.size() > start ? ", " : "").append(u.symbol);
   return out;
 }
 
