@@ -83,19 +83,14 @@ std::string join(const Strings& items) {
 // on a token that cannot start a value at the top level, e.g. a stray ',' (yaml-cpp issue
 // 1040, fixed upstream by pull request 1319). Here a document that starts where the previous
 // one started made no progress: the parser is stuck there.
-struct DocumentCount {
+class DocumentCounter : public YAML::EventHandler {
+ public:
   int documents = 0;
   YAML::Mark second;                   // start of the second document
   std::optional<YAML::Mark> stuck_at;  // where the parser stopped making progress
-};
-
-class DocumentCounter : public YAML::EventHandler {
- public:
-  DocumentCount count;
-  bool stuck() const { return count.stuck_at.has_value(); }
   void OnDocumentStart(const YAML::Mark& mark) override {
-    if (count.documents > 0 && mark.pos == last_.pos) count.stuck_at = mark;
-    if (++count.documents == 2) count.second = mark;
+    if (documents > 0 && mark.pos == last_.pos) stuck_at = mark;
+    if (++documents == 2) second = mark;
     last_ = mark;
   }
   void OnDocumentEnd() override {}
@@ -111,12 +106,12 @@ class DocumentCounter : public YAML::EventHandler {
   YAML::Mark last_;
 };
 
-DocumentCount count_documents(const std::string& yaml) {
+DocumentCounter count_documents(const std::string& yaml) {
   std::istringstream in(yaml);
   YAML::Parser parser(in);
   DocumentCounter counter;
-  while (!counter.stuck() && parser.HandleNextDocument(counter)) {}
-  return counter.count;
+  while (!counter.stuck_at && parser.HandleNextDocument(counter)) {}
+  return counter;
 }
 
 std::string describe(const YAML::Node& node) {
@@ -235,7 +230,7 @@ Section Section::load_string(const std::string& yaml, const std::string& pseudo_
   YAML::Node root;
   try {
     // yaml-cpp's Load() would silently drop every document after the first: count them.
-    const DocumentCount count = count_documents(yaml);
+    const DocumentCounter count = count_documents(yaml);
     if (count.stuck_at)
       throw InputError(pseudo_file_name, count.stuck_at->line + 1, "",
                        "YAML syntax error: " +

@@ -1,9 +1,6 @@
 // The keys of the `ship:` section (hull, draft, motion, thrust, resistance, degrees of freedom,
 // mass properties). A hull file is loaded and validated as it is read, so a broken mesh is an
 // input error (exit 2) that names the key, and the mesh file's own line or triangle.
-#include <algorithm>
-#include <cmath>
-
 #include "scene/case_keys.hpp"
 #include "ship/mesh_io_obj.hpp"
 #include "ship/mesh_io_stl.hpp"
@@ -32,8 +29,7 @@ const Names<ship::Dofs> kDofs{
     {"surge", ship::Dofs::Surge}, {"surge_sway_yaw", ship::Dofs::SurgeSwayYaw}, {"all", ship::Dofs::All}};
 
 std::shared_ptr<const ship::HullMesh> load_hull_file(Section& h, const std::filesystem::path& path, double scale) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lower(path.extension().string());
   if (ext != ".stl" && ext != ".obj")
     throw h.error("path", "a hull file must be .stl or .obj, not '" + path.filename().string() + "'");
   if (!std::filesystem::is_regular_file(path)) throw h.error("path", "no hull file '" + path.string() + "'");
