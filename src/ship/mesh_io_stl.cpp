@@ -117,8 +117,7 @@ HullMesh parse_ascii(const std::string& text, const std::string& name) {
     } else if (word == "endsolid") {
       if (in_facet) throw fail("'endsolid' inside the facet of line " + std::to_string(facet_line) + " (missing 'endfacet')");
       saw_end = true;
-    } else if (word == "outer" || word == "endloop") {
-    } else {
+    } else if (word != "outer" && word != "endloop") {
       throw fail("unexpected '" + word + "'");
     }
   }

@@ -71,16 +71,10 @@ struct ShipBody::Impl {
     // No implicit gyroscopic term: step() keeps the angular momentum itself (see there).
     body->setFlags(body->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
     body->setActivationState(DISABLE_DEACTIVATION);
-    switch (c.dofs) {
-      case Dofs::Surge:
-        body->setLinearFactor(btVector3(1, 0, 0));
-        body->setAngularFactor(btVector3(0, 0, 0));
-        break;
-      case Dofs::SurgeSwayYaw:
-        body->setLinearFactor(btVector3(1, 1, 0));
-        body->setAngularFactor(btVector3(0, 0, 1));
-        break;
-      case Dofs::All: break;
+    if (c.dofs != Dofs::All) {  // surge, or surge, sway and yaw
+      const double sway_yaw = c.dofs == Dofs::SurgeSwayYaw ? 1 : 0;
+      body->setLinearFactor(btVector3(1, sway_yaw, 0));
+      body->setAngularFactor(btVector3(0, 0, sway_yaw));
     }
     if (!c.kinematic) body->setLinearVelocity(btVector3(c.initial_surge_speed, 0, 0));  // heading +x at t = 0
     world.addRigidBody(body.get());
