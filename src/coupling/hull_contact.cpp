@@ -26,9 +26,8 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
     Vec3 on_hull;  // the closest point on the hull, body frame
   };
   // The points in chunks handed out as threads come free: the ice near the hull is a few
-  // floes, whose points a static half each would leave mostly to one thread (5.1: the first
-  // thread searched 1.6x what the second did). Contacts are kept per chunk and summed in
-  // chunk order, so the result is the same for any thread count.
+  // floes, whose points a static half each would leave mostly to one thread. Contacts are kept
+  // per chunk and summed in chunk order, so the result is the same for any thread count.
   constexpr std::int64_t kChunk = 1024;
   const std::int64_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(static_cast<std::size_t>(chunks));

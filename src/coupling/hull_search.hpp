@@ -30,9 +30,7 @@ class HullSearch {
  public:
   // The skin, in contact radii: triangles are binned, and their boxes grown, by the radius plus
   // the skin, so a search also tells how far (up to the skin) a point that does not touch is
-  // from touching. A point then skips the search until it has moved that far relative to
-  // the hull: on 5.1, a point two radii or more from the hull, passed by the bow at 3.6 m/s,
-  // skips about 430 steps.
+  // from touching. A point then skips the search until it has moved that far relative to the hull.
   static constexpr double kSkinRadii = 1.0;
 
   // body_mesh: the hull in the ship's body frame; radius: the contact radius r_sh.

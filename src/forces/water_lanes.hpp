@@ -1,11 +1,10 @@
 #pragma once
 // The water's force on four points at once (gravity, buoyancy, drag: water.hpp has the laws),
 // written with GCC's vector extensions: one source that g++ compiles to AVX2 operations here
-// and to narrower vectors or scalars on a machine without them. Point by point, with a branch
-// per face, the stage took 8 ns a point on two threads on the paper's field, a third of the
-// contact and water time; g++ does not vectorise that loop by itself (it mixes byte masks
-// with doubles). Every lane computes every term and the switches become selects, so a point
-// whose face is dry or bonded, or that the pass does not visit, adds exact zeros.
+// and to narrower vectors or scalars on a machine without them (g++ does not vectorise the
+// point-by-point loop, which mixes byte masks with doubles). Every lane computes every term and
+// the switches become selects, so a point whose face is dry or bonded, or that the pass does not
+// visit, adds exact zeros.
 #include <cstdint>
 #include <cstring>
 

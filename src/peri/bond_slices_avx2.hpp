@@ -3,8 +3,7 @@
 // reference, bond_forces_of_slice): one 4-wide vector per slice, lane l for point 4s + l,
 // one slot of the slice (a bond of each of the four points) per iteration. The arithmetic is
 // the reference's, operation for operation (fused multiply-adds where it has std::fma), so
-// both give the same bits. Measured against the loop it replaced, which vectorised over the
-// bonds of one point: 1.7x on a Zen 3 core (docs/performance.md).
+// both give the same bits (docs/performance.md).
 #if defined(__AVX2__) && defined(__FMA__)
 #define PERISHIP_BOND_SLICES_AVX2 1
 #include <immintrin.h>

@@ -7,10 +7,10 @@
 // in slices of kSliceWidth consecutive indices; slice s holds slots of kSliceWidth elements,
 // one per point, so the m-th bond of point i is element first(i) + kSliceWidth m. The bond
 // loop then takes four points at once with whole-vector loads of their bonds, and no point
-// has a remainder of odd bonds (docs/performance.md). A
-// point with fewer bonds than its slice's widest has padding slots past its count: neighbour
-// itself, length 1, stiffness 0, which the loop adds as exact zeros. Readers visit only the
-// real bonds: `for (const std::int64_t k : b.of(i))`, in ascending neighbour index.
+// has a remainder of odd bonds (docs/performance.md). A point with fewer bonds than its
+// slice's widest has padding slots past its count (neighbour itself, length 1, stiffness 0,
+// which the loop adds as exact zeros). Readers visit only the real bonds, in ascending
+// neighbour index: `for (const std::int64_t k : b.of(i))`.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -20,10 +20,9 @@
 namespace periship::peri {
 
 // Storage type of a bond's stiffness. Single precision: the bond loop is bound by memory
-// bandwidth, and 16 bytes a bond instead of 20 lets two threads scale (1.95x against 1.55x,
-// README "Speed"). A relative rounding of 6e-8 in a material constant is far below the
-// model's error; the two halves of a bond still hold the same value (one body has one point
-// volume), so action = reaction stays exact. Lengths and all arithmetic stay double.
+// bandwidth, and 16 bytes a bond instead of 20 lets two threads scale (README "Speed"). A
+// relative rounding of 6e-8 in a material constant is far below the model's error; the two
+// halves of a bond still hold the same value, so action = reaction stays exact.
 using BondStiffness = float;
 
 inline constexpr std::int64_t kSliceWidth = 4;
@@ -51,9 +50,8 @@ struct Bonds {
   std::vector<std::uint16_t> count;       // per point: its bonds
   std::vector<std::int32_t> neighbour;    // j of directed bond k (i -> j)
   std::vector<double> length;             // reference length |xi|, m
-  // Bond stiffness k = c * V_j * beta * G, N/m^3 per unit stretch: micromodulus c (eq 7) times
-  // the neighbour volume, the partial-volume
-  // fraction (Silling & Askari 2005) and the surface correction (Madenci & Oterkus 2014).
+  // Bond stiffness k = c * V_j * beta * G, N/m^3 per unit stretch: micromodulus c (eq 7) times the neighbour
+  // volume, the partial-volume fraction (Silling & Askari 2005) and the surface correction (Madenci & Oterkus 2014).
   // find_families leaves only V_j * beta here; apply_material (material.hpp) multiplies in c G.
   // Set to 0 when the bond breaks, which removes its force with no branch in the loop (eq 8).
   std::vector<BondStiffness> stiffness;

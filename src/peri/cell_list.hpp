@@ -3,11 +3,11 @@
 // within the radius lie in its own cell and the 26 around it (paper section 4.4).
 //
 // The grid's bucket count is bounded by the number of points: where the cloud's box would
-// need more cells than that (late in a ship run the bow drives floes far under and aside, and
-// the unfolded box held millions of cells for 51,200 points: docs/performance.md), the grid is
-// folded, cell k of an axis sharing a bucket with cells k + F, k + 2F, ... (the vertical first,
-// down to 8 layers, then the horizontal). A folded bucket also holds points of far cells; they
-// are visited too and fail the caller's distance test, so the answer does not change.
+// need more cells than that (late in a ship run the bow drives floes far under and aside:
+// docs/performance.md), the grid is folded, cell k of an axis sharing a bucket with cells
+// k + F, k + 2F, ... (the vertical first, down to 8 layers, then the horizontal). A folded
+// bucket also holds points of far cells; they are visited too and fail the caller's distance
+// test, so the answer does not change.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -68,10 +68,8 @@ Stage VerletIntegrator::second_half_stage() {
 
 namespace {
 // Calls pass(first, last) on every range of awake points: all of them at once, or, while
-// floes sleep, the awake ranges (a sleeping point is moved by its rigid floe instead). Only
-// the awake points' data is read: testing every point's flag streamed the sleeping half of
-// the field through the cache twice a step (5.1 with sleeping floes: 0.157 ms a step, 0.071
-// over the ranges).
+// floes sleep, the awake ranges (a sleeping point is moved by its rigid floe instead), so the
+// sleeping points' data is not streamed through the cache to test their flags.
 template <class Pass>
 void over_awake(const Particles& p, const Solid::ActivePoints& active, Pass pass) {
   for_each_range(static_cast<std::int64_t>(p.size()), active.some_asleep ? &active.awake_ranges : nullptr, pass);
