@@ -68,9 +68,6 @@ class WaterForces {
   // Net force (sum of V times the force density) the last add_forces added, N: gravity,
   // buoyancy and drag on the points it visited, for the ice's impulse balance.
   const Vec3& last_net_force() const { return last_net_force_; }
-  const WaterSpec& spec() const { return spec_; }
-  // Equilibrium draft of a free floe of thickness h: h rho_i / rho_w.
-  double draft(double thickness) const { return thickness * ice_density_ / spec_.density; }
 
   static constexpr std::uint16_t kNoFace = 0xFFFF;
 
