@@ -136,10 +136,12 @@ bool HullSearch::search(const Vec3& q, Hit& hit, bool within_radius_only, double
     idx[d] = static_cast<long>(u);
   }
   const std::size_t cell = static_cast<std::size_t>((idx[2] * dims_[1] + idx[1]) * dims_[0] + idx[0]);
-  double best = std::numeric_limits<double>::infinity();
-  Vec3 best_point = Vec3::Zero();
-  std::int32_t best_t = -1;
-  TriangleFeature best_feature = TriangleFeature::Face;
+  struct {
+    double d2 = std::numeric_limits<double>::infinity();
+    Vec3 point = Vec3::Zero();
+    std::int32_t t = -1;
+    TriangleFeature feature = TriangleFeature::Face;
+  } best;  // the nearest so far
   for (std::int64_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
     if (within_radius_only) {
       const GrownBox& b = slot_box_[static_cast<std::size_t>(s)];
@@ -151,28 +153,23 @@ bool HullSearch::search(const Vec3& q, Hit& hit, bool within_radius_only, double
     const auto& tri = mesh_.triangles[t];
     const Vec3 c = closest_point_on_triangle(q, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]], &feature);
     const double d2 = (q - c).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      best_point = c;
-      best_t = t;
-      best_feature = feature;
-    }
+    if (d2 < best.d2) best = {d2, c, t, feature};
   }
-  if (best_t < 0) return false;
+  if (best.t < 0) return false;
   // Every triangle within reach_ of q is binned in its cell and, in the within-radius search,
   // passes the box test: so none is nearer than min(best, reach_). The room lost to the
   // distance's rounding is in room_margin_.
-  if (room) *room = std::max(0.0, std::min(std::sqrt(best), reach_) - radius_);
+  if (room) *room = std::max(0.0, std::min(std::sqrt(best.d2), reach_) - radius_);
   // Beyond the radius, a subset's nearest triangle need not be the hull's, and its normal could
   // call an outside point inside: only contacts within the radius are answered.
-  if (within_radius_only && best >= radius_ * radius_) return false;
-  const Vec3& pseudo = pseudo_normal(best_t, best_feature);
-  const Vec3 away = q - best_point;
-  const double r = std::sqrt(best);
+  if (within_radius_only && best.d2 >= radius_ * radius_) return false;
+  const Vec3& pseudo = pseudo_normal(best.t, best.feature);
+  const Vec3 away = q - best.point;
+  const double r = std::sqrt(best.d2);
   const bool inside = away.dot(pseudo) < 0.0;
   hit.distance = inside ? -r : r;
   hit.normal = (inside || r < 1e-12 * cell_) ? Vec3(pseudo.normalized()) : Vec3(away / r);
-  hit.point = best_point;
+  hit.point = best.point;
   if (inside && room) *room = 0.0;
   return hit.distance < radius_;
 }
