@@ -25,11 +25,10 @@ struct RubbleSpec {
   double mean_floe_area = 30.0;  // A, m^2
   double min_floe_area = 0.0;    // floes smaller than this are removed and the field redrawn, m^2
   SeedPattern pattern = SeedPattern::Random;
-  int lloyd_iterations = 5;  // pattern lloyd
-  std::uint64_t seed = 1;    // random seed: the same seed gives the same field
-  double bottom = -0.45;     // z of the floes' lower face, m (waterline - equilibrium draft)
-  // Points of different floes start farther apart than this, m (the ice-ice contact distance).
-  double contact_radius = 0.225;
+  int lloyd_iterations = 5;       // pattern lloyd
+  std::uint64_t seed = 1;         // random seed: the same seed gives the same field
+  double bottom = -0.45;          // z of the floes' lower face, m (waterline - equilibrium draft)
+  double contact_radius = 0.225;  // points of different floes start farther apart, m (the ice-ice contact distance)
 };
 
 // A field that cannot be built as asked (e.g. a concentration the gaps cannot reach).

@@ -27,9 +27,8 @@ struct ContactOptions {
   // of Parks et al. 2008 (LAMMPS pair peri), so lattice neighbours dx apart do not touch.
   double distance_factor = 0.9;
   double stiffness_factor = 5.0;  // c_sh = 5 c (Madenci & Oterkus 2014; the paper, eq 23)
-  // Skin as a fraction of dx; must stay below (1 - s0c) - distance_factor (see above).
-  double skin_factor = 0.09;
-  double friction = 0.0;  // Coulomb mu against the sliding of i relative to j (contact_law.hpp)
+  double skin_factor = 0.09;      // skin / dx; must stay below (1 - s0c) - distance_factor (see above)
+  double friction = 0.0;          // Coulomb mu against the sliding of i relative to j (contact_law.hpp)
 };
 
 class IceContact {
@@ -95,9 +94,7 @@ class IceContact {
   }
 
   // The working arrays of a list build. A caller that builds again and again may keep them
-  // (the benchmark does, against page faults); IceContact does not: in a run the freed arrays
-  // come back from the heap without faults, and kept they would cost about 35 bytes a point
-  // for good, over the memory target (docs/performance.md).
+  // against page faults (the benchmark does); IceContact does not, for memory (docs/performance.md).
   struct PairSearch {
     peri::CellList cells;
     std::vector<double> xyz;                      // positions (x, y, z) in the grid's bucket order
@@ -133,8 +130,7 @@ class IceContact {
   // reads every point. kMovesUnknown (after a restore) differs from any count.
   static constexpr std::uint64_t kMovesUnknown = ~std::uint64_t{0};
   std::uint64_t sleeper_moves_seen_ = 0;
-  // (Half the skin times the least spacing)^2, read for move_limit_points_ points.
-  mutable double move_limit2_ = 0.0;
+  mutable double move_limit2_ = 0.0;  // (half the skin times the least spacing)^2, read for move_limit_points_ points
   mutable std::size_t move_limit_points_ = 0;
 };
 

@@ -13,8 +13,7 @@ namespace periship::peri {
 
 struct AdrOptions {
   std::int64_t max_iterations = 200000;
-  // Converged when |residual force| <= tolerance * |applied body force| (L2 over free DOFs).
-  double tolerance = 1e-6;
+  double tolerance = 1e-6;  // converged when |residual force| <= tolerance |applied body force| (L2, free DOFs)
   // Called every 200 iterations with the iteration and |residual| / |applied| (may be empty).
   std::function<void(std::int64_t, double)> progress;
 };

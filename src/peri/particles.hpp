@@ -17,18 +17,12 @@ struct PointFilter {
 };
 
 struct Particles {
-  // Reference (undeformed) positions, m.
-  std::vector<double> x0, y0, z0;
-  // Current positions, m. The bond stretch is computed from these directly (eq 5).
-  std::vector<double> x, y, z;
-  // Velocities, m/s.
-  std::vector<double> vx, vy, vz;
-  // Force density on each point, N/m^3 (bond forces + body forces), so that rho * a = f (eq 1).
-  std::vector<double> fx, fy, fz;
-  // Volume of each point, m^3, and its lattice spacing, m (the point "size" of eq 16).
-  std::vector<double> volume, spacing;
-  // Which body (lattice fill) a point belongs to; bonds never join two bodies.
-  std::vector<std::int32_t> body;
+  std::vector<double> x0, y0, z0;       // reference (undeformed) positions, m
+  std::vector<double> x, y, z;          // current positions, m; the bond stretch is computed from these (eq 5)
+  std::vector<double> vx, vy, vz;       // velocities, m/s
+  std::vector<double> fx, fy, fz;       // force density, N/m^3 (bond + body forces), so that rho a = f (eq 1)
+  std::vector<double> volume, spacing;  // m^3, and the lattice spacing, m (the point "size" of eq 16)
+  std::vector<std::int32_t> body;       // the body (lattice fill) of each point; bonds never join two bodies
 
   std::size_t size() const { return x.size(); }
   // The arrays of doubles of p (a Particles or a const one), in the order above.

@@ -20,22 +20,19 @@ struct Solid {
   StiffnessOptions stiffness;
   bool fracture = true;  // false: elastic bonds that never break (no test in the loop)
   std::size_t initial_bonds = 0;
-  // Sleeping floes (approx/sleeping_floes.hpp): when `some_asleep`, the step's passes visit
-  // only the awake points (the bond loop the `awake` list, ascending; the integrator the
-  // `awake_ranges`; the others test `asleep_flag`); the sleeping floes move as rigid bodies
-  // on their own clock.
+  // Sleeping floes (approx/sleeping_floes.hpp): when `some_asleep`, the step's passes visit only the awake
+  // points (the bond loop the `awake` list, ascending; the integrator the `awake_ranges`; the others test
+  // `asleep_flag`); the sleeping floes move as rigid bodies on their own clock.
   struct ActivePoints {
     bool some_asleep = false;
     std::vector<std::int32_t> awake;
-    // The awake points as ranges [first, last) of consecutive indices, at most
-    // kMaxRange long so that threads can share them out evenly. A floe's points are
-    // consecutive, so there are about as many ranges as awake pieces.
+    // The awake points as ranges [first, last) of consecutive indices, at most kMaxRange long so that
+    // threads can share them out evenly (a floe's points are consecutive: a range or so per awake piece).
     static constexpr std::int32_t kMaxRange = 1024;
     PointRanges awake_ranges;               // ranges_of(awake, kMaxRange)
     std::vector<std::uint8_t> asleep_flag;  // per point while some_asleep, else empty
-    // Bumped whenever sleeping points move (the sleeping floes catch up only at decisions), so
-    // a pass that follows only the awake points' motion (the ice-ice list's rebuild test)
-    // knows when to look at every point.
+    // Bumped whenever sleeping points move (the sleeping floes catch up only at decisions), so a pass
+    // that follows only the awake points' motion (the ice-ice list's rebuild test) knows when to look at all.
     std::uint64_t sleeper_moves = 0;
     PointFilter awake_points() const { return {some_asleep ? asleep_flag.data() : nullptr, false}; }
     PointFilter asleep_points() const { return {some_asleep ? asleep_flag.data() : nullptr, true}; }

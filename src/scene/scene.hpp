@@ -41,11 +41,9 @@ struct BodySpec {
   peri::Box box{};
   peri::Cylinder cylinder{};
   peri::ExtrudedPolygon polygon{};
-  // A field of floes, one body each; its lower face is set at build from the water (draft).
-  field::RubbleSpec rubble{};
-  double spacing = 0.0;  // lattice spacing dx, m
-  // Where the keys whose trouble shows only when the body is built (e.g. "concentration" of a
-  // rubble field) were written, so that error can name them.
+  field::RubbleSpec rubble{};  // floes, one body each; the lower face is set at build from the water (draft)
+  double spacing = 0.0;        // lattice spacing dx, m
+  // Where the keys checked only when the body is built were written, for those errors.
   std::map<std::string, KeyOrigin> key_origins;
 };
 
@@ -67,9 +65,7 @@ struct ConditionSpec {
 };
 
 struct ContactSpec {
-  // Ice-ice contact between points without an intact bond. Default: on when the case has
-  // more than one body (a rubble field is many), off for a single body.
-  bool ice_ice = false;
+  bool ice_ice = false;  // between points without an intact bond; by default on for more than one body
   forces::ContactOptions ice;
   coupling::HullContactOptions hull;  // ship-ice contact, when the case has a ship and ice
   double load_threshold = 0.0;        // N: ice-load events are up-crossings of this (0: half the peak)
