@@ -17,14 +17,12 @@ void put(peri::StateOut& out, const std::string& name, const V3& v) { out.put(na
 V3 get(const peri::StateIn& in, const std::string& name) { return Eigen::Map<const V3>(in.doubles(name, 3).data()); }
 void put(peri::StateOut& out, const std::string& name, const ship::Pose& p) {
   put(out, name + "_translation", p.translation);
-  const Eigen::Matrix3d r = p.rotation;  // column-major
-  out.put(name + "_rotation", std::span<const double>(r.data(), 9));
+  out.put(name + "_rotation", std::span<const double>(p.rotation.data(), 9));  // column-major
 }
 ship::Pose get_pose(const peri::StateIn& in, const std::string& name) {
   ship::Pose p;
   p.translation = get(in, name + "_translation");
-  const auto r = in.doubles(name + "_rotation", 9);
-  p.rotation = Eigen::Map<const Eigen::Matrix3d>(r.data());
+  p.rotation = Eigen::Map<const Eigen::Matrix3d>(in.doubles(name + "_rotation", 9).data());
   return p;
 }
 }  // namespace
