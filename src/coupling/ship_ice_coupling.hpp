@@ -1,22 +1,10 @@
 #pragma once
 // The substep protocol between the ice (peridynamic solid, velocity Verlet) and the ship
 // (Bullet): one ordered list of stages (peri/stage.hpp), built once from the case, with no lag
-// anywhere:
-//
-//   integration         ice half kick with the forces f(t), drift to x(t + dt)
-//   ship half kick      impulse dt/2 W(t) of the contact wrench on a dynamic ship
-//   ship (Bullet)       exactly one Bullet step (thrust, resistance, hydrostatics inside), then
-//                       the pose, velocity and angular velocity at t + dt, read from Bullet
-//   bonds [and fracture], boundary conditions (if any), ice-ice contact (if on),
-//   ship-ice contact (-> W(t + dt)), water (if any effect is on): the ice forces at t + dt
-//   integration         ice half kick with f(t + dt)
-//   ship half kick      impulse dt/2 W(t + dt)
-//   ledger              the work of a driven hull and of the drag over the step
-//   sleeping floes      (if on) their decisions, every check_every steps
-//
-// The contact force enters ice and ship as the same leapfrog half kicks, so their impulses
-// cancel to round-off every step and the closed system's momentum is conserved. A prescribed-
-// speed ship takes no kicks: the ice cannot slow it, and W is the ice load it feels (eq 24).
+// anywhere; docs/design.md ("Ice and ship") lists the stages and what each does. The contact
+// force enters ice and ship as the same leapfrog half kicks, so their impulses cancel to
+// round-off every step and the closed system's momentum is conserved. A prescribed-speed ship
+// takes no kicks: the ice cannot slow it, and W is the ice load it feels (eq 24).
 #include "approx/sleeping_floes.hpp"
 #include "coupling/hull_contact.hpp"
 #include "forces/ice_contact.hpp"
