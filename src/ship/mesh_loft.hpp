@@ -11,8 +11,7 @@ namespace periship::ship {
 // One section as a half loop on the starboard side (y <= 0): from the keel on the centreline
 // (y = 0) up the side to the deck edge and across the deck back to the centreline. The port
 // half is its mirror. Points of the loop that coincide (y = 0 at a stem, for instance) are
-// joined, so a station may shrink to a line or a point. All stations have the same number of
-// points.
+// joined, so a station may shrink to a line or a point. All stations have as many points.
 using HalfSection = std::vector<Vec3>;
 
 // Intervals of about `size` over `length`, at least `at_least`.
