@@ -10,6 +10,11 @@ namespace periship::run {
 
 using scene::AnalysisKind;
 
+namespace {
+// The bending stress 3 P L / (2 b h^2) of a three-point bending test under load P (eq 11).
+double bending_stress(const scene::AnalysisSpec& a, double P) { return 3.0 * P * a.span / (2.0 * a.width * a.height * a.height); }
+}  // namespace
+
 LoadAnalysis::LoadAnalysis(const scene::Scene& sc, const Model& m) : spec_(sc.analysis) {
   const auto& c = m.conditions;
   const auto on_region = std::ranges::find(c, spec_.region, &peri::BoundaryCondition::region);  // the first match
@@ -71,7 +76,7 @@ std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri:
     first_damage_height_ = (sum_z / static_cast<double>(count) - bottom_) / spec_.height;
   }
   if (spec_.kind == AnalysisKind::Compression) return {P, u, u / spec_.gauge_length, P / spec_.area};
-  return {P, u, 3.0 * P * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height)};
+  return {P, u, bending_stress(spec_, P)};
 }
 
 bool LoadAnalysis::finished(double stop_after_drop) const {
@@ -90,12 +95,12 @@ void LoadAnalysis::summarise(io::Json& s) const {
     s["apparent_modulus_Pa"] = peak_displacement_ > 0.0 ? peak_load_ / spec_.area / (peak_displacement_ / spec_.gauge_length)
                                                         : 0.0;
   } else {
-    s["strength_Pa"] = 3.0 * peak_load_ * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height);  // eq 11
+    s["strength_Pa"] = bending_stress(spec_, peak_load_);
     s["load_drop_after_peak"] = peak_load_ > 0.0 ? 1.0 - min_load_after_peak_ / peak_load_ : 0.0;
     s["first_damage_time_s"] = first_damage_time_;
     s["first_damage_height_fraction"] = first_damage_height_;  // 0: bottom (tension), 1: top
     s["first_damage_x_m"] = first_damage_x_;
-    s["first_damage_stress_Pa"] = 3.0 * first_damage_load_ * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height);
+    s["first_damage_stress_Pa"] = bending_stress(spec_, first_damage_load_);
   }
 }
 
