@@ -3,7 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "peri/material.hpp"
-#include "run/ship_resolved.hpp"
+#include "run/run_ship.hpp"
 #include "scene/case_keys.hpp"
 
 namespace periship::run {
@@ -88,6 +88,35 @@ void body_derived(YAML::Emitter& e, const scene::Scene& sc, const Model* m, std:
   e << YAML::EndMap;
 }
 
+void vec(YAML::Emitter& e, const char* key, const ship::Vec3& v) {
+  e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+}
+
+// The `derived` map of the section at path: "ship.resistance" (the ITTC line's wetted area and
+// length) or "ship" (mass, displacement, wetted and waterplane areas, ...).
+void ship_derived(YAML::Emitter& e, const scene::Scene& sc, const ship::ShipDerived& d, const std::string& path) {
+  const ship::ShipSpec& s = *sc.ship;
+  const ship::MotionConfig mc = ship::motion_config(s, d);
+  if (path == "ship.resistance") {
+    if (s.resistance.kind == ship::ResistanceKind::Ittc1957)
+      e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap << YAML::Key << "wetted_area" << YAML::Value
+        << mc.resistance.wetted_area << YAML::Key << "length" << YAML::Value << mc.resistance.length << YAML::EndMap;
+    return;
+  }
+  e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap << YAML::Key << "mass" << YAML::Value << d.mass << YAML::Key
+    << "displacement_volume" << YAML::Value << d.design.volume << YAML::Key << "wetted_area" << YAML::Value
+    << d.design.wetted_area << YAML::Key << "waterplane_area" << YAML::Value << d.design.waterplane_area << YAML::Key
+    << "waterline_length" << YAML::Value << d.waterline_length << YAML::Key << "block_coefficient" << YAML::Value
+    << d.block_coefficient;
+  vec(e, "centre_of_buoyancy", d.design.centre_of_buoyancy);
+  vec(e, "centre_of_mass", d.centre_of_mass);
+  vec(e, "inertia", d.inertia);
+  e << YAML::Key << "triangles" << YAML::Value << d.triangles << YAML::Key << "time_step" << YAML::Value << ship_time_step(sc);
+  if (s.mode == ship::MotionMode::Thrust)
+    e << YAML::Key << "balance_speed_at_final_thrust" << YAML::Value << mc.resistance.balance_speed(s.thrust.values.back());
+  e << YAML::EndMap;
+}
+
 void model_derived(YAML::Emitter& e, const Model& m) {
   e << YAML::Key << "derived" << YAML::Value << YAML::BeginMap << YAML::Key << "points" << YAML::Value << m.solid.points.size()
     << YAML::Key << "directed_bonds" << YAML::Value << m.solid.bonds.size() << YAML::Key << "stable_time_step" << YAML::Value
@@ -101,14 +130,14 @@ std::string resolved_case_yaml(const scene::Scene& sc, const Model* m) {
   e.SetDoublePrecision(17);
   e << YAML::Comment("resolved case: SI units, defaults filled in; derived values are for information");
   e << YAML::BeginMap;
-  std::optional<ShipDerivedYaml> ship;  // built once, for ship.resistance and ship
+  std::optional<ship::ShipDerived> ship;  // the hull built once, for ship.resistance and ship
   Writer writer(e, [&](const std::string& path) {
     if (path.empty() && m) model_derived(e, *m);
     for (std::size_t b = 0; b < sc.bodies.size(); ++b)
       if (path == "bodies[" + std::to_string(b) + "]") body_derived(e, sc, m, b);
     if (path.rfind("ship", 0) == 0) {
-      if (!ship) ship.emplace(sc);
-      ship->emit(e, path);
+      if (!ship) ship = ship::derive_ship(*sc.ship);
+      ship_derived(e, sc, *ship, path);
     }
   });
   scene::Scene copy = sc;  // the walk binds fields by reference; writing changes none

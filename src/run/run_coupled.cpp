@@ -120,28 +120,13 @@ class CoupledRun final : public SteppedRun {
     // The run's own columns, then its stages' (contact and water energies, the water's force,
     // the awake fraction: peri::Stage::columns). The ice's momentum and the hull's impulse on it
     // so far, with the water's force, give its impulse balance (trapezoid sums over every step).
-    std::vector<std::string> columns{"time_s",
-                                     "ship_x_m",
-                                     "ship_speed_m_per_s",
-                                     "thrust_N",
-                                     "resistance_N",
-                                     "torque_x_N_m",
-                                     "torque_y_N_m",
-                                     "torque_z_N_m",
-                                     "max_penetration_m",
-                                     "ice_kinetic_J",
-                                     "elastic_J",
-                                     "ship_kinetic_J",
-                                     "energy_residual_J",
-                                     "momentum_error_kg_m_per_s",
-                                     "broken_bond_fraction",
-                                     "ice_mean_velocity_x_m_per_s",
-                                     "ice_momentum_x_kg_m_per_s",
-                                     "ice_momentum_y_kg_m_per_s",
-                                     "ice_momentum_z_kg_m_per_s",
-                                     "ice_contact_impulse_x_N_s",
-                                     "ice_contact_impulse_y_N_s",
-                                     "ice_contact_impulse_z_N_s"};
+    std::vector<std::string> columns{"time_s", "ship_x_m", "ship_speed_m_per_s", "thrust_N", "resistance_N"};
+    columns.insert(columns.end(),
+                   {"torque_x_N_m", "torque_y_N_m", "torque_z_N_m", "max_penetration_m", "ice_kinetic_J", "elastic_J",
+                    "ship_kinetic_J", "energy_residual_J", "momentum_error_kg_m_per_s", "broken_bond_fraction"});
+    columns.insert(columns.end(), {"ice_mean_velocity_x_m_per_s", "ice_momentum_x_kg_m_per_s", "ice_momentum_y_kg_m_per_s",
+                                   "ice_momentum_z_kg_m_per_s", "ice_contact_impulse_x_N_s", "ice_contact_impulse_y_N_s",
+                                   "ice_contact_impulse_z_N_s"});
     for (std::string& c : coupled_.stages().column_names()) columns.push_back(std::move(c));
     out_.define_history("coupled", columns);
     for (const double v : m.solid.points.volume) ice_mass_ += m.solid.material.density * v;
@@ -217,13 +202,14 @@ class CoupledRun final : public SteppedRun {
     return s;
   }
 
+  double ship_x() const { return vessel_.body().hull_pose().translation.x(); }
+
   void record_load() {
     const auto& r = coupled_.contact();
     const V3 f = r.on_ship.force;
     load_.add(f);
     if (measure_resistance_)
-      window_.add(coupled_.time(), vessel_.body().hull_pose().translation.x(), vessel_.surge_speed(), f.x(),
-                  vessel_.last_thrust(), vessel_.last_resistance());
+      window_.add(coupled_.time(), ship_x(), vessel_.surge_speed(), f.x(), vessel_.last_thrust(), vessel_.last_resistance());
     load_.max_penetration = std::max(load_.max_penetration, r.max_penetration);
     panels_.add_step(coupled_.time(), hull_.contacts());
     out_.append_history("ice_load", std::vector<double>{coupled_.time(), f.x(), f.y(), f.z(), f.norm(),
@@ -237,28 +223,12 @@ class CoupledRun final : public SteppedRun {
     const peri::Solid& ice = m_.solid;
     const V3 ice_momentum = vec(l.ice_momentum), ice_impulse = vec(l.ice_contact_impulse);
     const V3 drift = ice_momentum + vec(l.ship_momentum) - vec(l.initial_momentum) - ice_impulse - vec(l.ship_contact_impulse);
-    std::vector<double> row{coupled_.time(),
-                            vessel_.body().hull_pose().translation.x(),
-                            vessel_.surge_speed(),
-                            vessel_.last_thrust(),
-                            vessel_.last_resistance(),
-                            r.on_ship.torque.x(),
-                            r.on_ship.torque.y(),
-                            r.on_ship.torque.z(),
-                            r.max_penetration,
-                            l.ice_kinetic,
-                            l.elastic,
-                            l.ship_kinetic,
-                            l.residual(),
-                            drift.norm(),
-                            peri::broken_bond_fraction(ice.bonds, ice.initial_bonds),
-                            ice_momentum.x() / ice_mass_,
-                            ice_momentum.x(),
-                            ice_momentum.y(),
-                            ice_momentum.z(),
-                            ice_impulse.x(),
-                            ice_impulse.y(),
-                            ice_impulse.z()};
+    const V3 torque = r.on_ship.torque;
+    std::vector<double> row{coupled_.time(), ship_x(), vessel_.surge_speed(), vessel_.last_thrust(), vessel_.last_resistance()};
+    row.insert(row.end(), {torque.x(), torque.y(), torque.z(), r.max_penetration, l.ice_kinetic, l.elastic, l.ship_kinetic,
+                           l.residual(), drift.norm(), peri::broken_bond_fraction(ice.bonds, ice.initial_bonds)});
+    row.insert(row.end(), {ice_momentum.x() / ice_mass_, ice_momentum.x(), ice_momentum.y(), ice_momentum.z(), ice_impulse.x(),
+                           ice_impulse.y(), ice_impulse.z()});
     coupled_.stages().record(row);
     out_.append_history("coupled", row);
   }
@@ -299,7 +269,7 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   // output.load_filter or one horizon at the ship's speed (run/load_statistics.hpp).
   {
     const double t_end = coupled_.time();
-    const double speed = t_end > 0.0 ? std::abs(vessel_.body().hull_pose().translation.x() - spec_.start_x) / t_end : 0.0;
+    const double speed = t_end > 0.0 ? std::abs(ship_x() - spec_.start_x) / t_end : 0.0;
     const double width = filter_width(sc_, speed);
     io::Json& stats = summary["ice_load_statistics"];
     stats["mean_ship_speed_m_per_s"] = speed;
@@ -336,7 +306,7 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   io::Json ship_json = io::Json::object();
   ship_json["mode"] = std::string(scene::to_string(spec_.mode));
   ship_json["mass_kg"] = derived_.mass;
-  ship_json["final_x_m"] = vessel_.body().hull_pose().translation.x();
+  ship_json["final_x_m"] = ship_x();
   ship_json["final_speed_m_per_s"] = vessel_.surge_speed();
   summary["ship"] = ship_json;
   if (measure_resistance_)

@@ -110,8 +110,6 @@ class IceRun final : public SteppedRun {
 
   double time() const override { return verlet_.time(); }
   void step(double dt) override { stages_.run(dt, profile_); }
-  void after_step(double) override {}
-  bool records_last_step() const override { return false; }
 
   EnergyCheck record() override {
     measure();

@@ -43,9 +43,9 @@ class SteppedRun {
   virtual double time() const = 0;
   virtual void step(double dt) = 0;
   // Bookkeeping every step, after it (timed as output).
-  virtual void after_step(double dt) = 0;
+  virtual void after_step(double) {}
   // Whether the last step writes a history row even off the history cadence.
-  virtual bool records_last_step() const = 0;
+  virtual bool records_last_step() const { return false; }
   // A history row; returns the energy books for the guard.
   virtual EnergyCheck record() = 0;
   // Whether the run is over before its last step (read after a history row).
@@ -54,11 +54,11 @@ class SteppedRun {
   virtual bool writes_snapshots() const { return true; }
   // The ship beside the ice now, for a snapshot (none: the run has no ship).
   virtual std::optional<ShipAtSnapshot> ship_at_snapshot() const { return std::nullopt; }
-  virtual void set_profile(peri::StageProfile* profile) = 0;
+  virtual void set_profile(peri::StageProfile*) {}
   // Its step's stages (peri::Stages::describe), which --profile prints; empty: not a list.
   virtual std::string stage_list() const { return ""; }
   // Bond updates made so far, for the rate in summary.json.
-  virtual double bond_updates(std::int64_t steps) const = 0;
+  virtual double bond_updates(std::int64_t) const { return 0.0; }
   // Its own figures, after the loop's common ones; `steps` is the last step taken and `wall`
   // the wall time of the steps, s.
   virtual void summarise(io::Json& summary, std::int64_t steps, double wall) = 0;

@@ -6,24 +6,10 @@
 #include <stdexcept>
 
 #include "run/run_loop.hpp"
-#include "run/ship_resolved.hpp"
 #include "ship/build_ship.hpp"
 
 namespace periship::run {
 namespace {
-
-const std::vector<std::string> kColumns{"time_s",
-                                        "x_m",
-                                        "y_m",
-                                        "heave_m",
-                                        "roll_rad",
-                                        "pitch_rad",
-                                        "yaw_rad",
-                                        "surge_speed_m_per_s",
-                                        "heave_speed_m_per_s",
-                                        "thrust_N",
-                                        "resistance_N",
-                                        "target_speed_m_per_s"};
 
 // Roll, pitch, yaw (x-y-z Tait-Bryan angles, R = Rz(yaw) Ry(pitch) Rx(roll)).
 ship::Vec3 angles(const Eigen::Matrix3d& R) {
@@ -39,7 +25,8 @@ class ShipRun final : public SteppedRun {
         out_(out),
         s_(ship::body_config(spec_, d_), ship::motion_config(spec_, d_)),
         z0_(s_.body().hull_pose().translation.z() - spec_.initial_heave) {  // the design floating position
-    out_.define_history("ship", kColumns);
+    out_.define_history("ship", {"time_s", "x_m", "y_m", "heave_m", "roll_rad", "pitch_rad", "yaw_rad", "surge_speed_m_per_s",
+                                 "heave_speed_m_per_s", "thrust_N", "resistance_N", "target_speed_m_per_s"});
     std::cerr << "periship: " << sc.name << ": ship only, " << d_.triangles << " hull triangles, mass " << d_.mass
               << " kg, dt = " << m.time_step << " s, " << step_count(sc, m.time_step) << " steps\n";
   }
@@ -52,31 +39,17 @@ class ShipRun final : public SteppedRun {
   void restore(const peri::StateIn&) override { throw std::logic_error("a ship-only run is not checkpointed"); }
   double time() const override { return s_.time(); }
   void step(double dt) override { s_.step(dt); }
-  void after_step(double) override {}
   bool records_last_step() const override { return true; }
 
   EnergyCheck record() override {
     const ship::Pose p = s_.body().hull_pose();
     const ship::Vec3 a = angles(p.rotation);
     const double t = s_.time();
-    const std::vector<double> row{t,
-                                  p.translation.x(),
-                                  p.translation.y(),
-                                  p.translation.z() - z0_,
-                                  a.x(),
-                                  a.y(),
-                                  a.z(),
-                                  s_.surge_speed(),
-                                  s_.body().linear_velocity().z(),
-                                  s_.last_thrust(),
-                                  s_.last_resistance(),
-                                  target(t)};
-    out_.append_history("ship", row);
+    out_.append_history("ship", std::vector<double>{t, p.translation.x(), p.translation.y(), p.translation.z() - z0_, a.x(),
+                                                    a.y(), a.z(), s_.surge_speed(), s_.body().linear_velocity().z(),
+                                                    s_.last_thrust(), s_.last_resistance(), target(t)});
     return {};  // no ice: nothing for the energy guard
   }
-
-  void set_profile(peri::StageProfile*) override {}
-  double bond_updates(std::int64_t) const override { return 0.0; }
 
   void summarise(io::Json& j, std::int64_t, double) override {
     const auto& motion = s_.motion();
@@ -120,6 +93,8 @@ class ShipRun final : public SteppedRun {
 };
 
 }  // namespace
+
+double ship_time_step(const scene::Scene& sc) { return sc.solver.time_step > 0 ? sc.solver.time_step : 0.01; }
 
 bool is_ship_only(const scene::Scene& sc) { return sc.ship.has_value() && sc.bodies.empty(); }
 

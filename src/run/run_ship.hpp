@@ -18,6 +18,9 @@ bool is_ship_only(const scene::Scene& sc);
 // ship::MeshError for a hull the case's proportions break.
 Model ship_only_model(const scene::Scene& sc);
 
+// The time step of a ship-only run: solver.time_step, or 10 ms when that is 0 (automatic).
+double ship_time_step(const scene::Scene& sc);
+
 // Runs the ship on its own; fills `summary`.
 void run_ship(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& options,
               Continuation& cont);
