@@ -9,7 +9,6 @@
 #include "cli/sweep.hpp"
 #include "run/run_case.hpp"
 #include "scene/case_keys.hpp"
-#include "scene/input_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace periship;
@@ -22,12 +21,8 @@ int main(int argc, char** argv) {
   if (c.command == "check") return cli::check_case(c.run.case_file, c.run.overrides);
   if (c.command == "run") return run::run_case(c.run);
   if (c.command == "study") {
-    try {
-      c.sweep.labelled = cli::study_variants(c.sweep);
-    } catch (const scene::InputError& e) {
-      std::cerr << "periship: " << e.what() << "\n";
-      return 2;
-    }
+    const int input = run::input_exit_code(c.sweep.case_file, [&] { c.sweep.labelled = cli::study_variants(c.sweep); });
+    if (input != 0) return input;
   }
   return cli::run_sweep(c.sweep);
 }

@@ -33,6 +33,18 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
     throw scene::InputError("--out", 0, "--out", "'" + dir.string() + "' is not empty; choose a new folder or pass --overwrite");
 }
 
+int input_exit_code(const fs::path& case_file, const std::function<void()>& f) {
+  try {
+    f();
+    return 0;
+  } catch (const scene::InputError& e) {
+    std::cerr << "periship: " << e.what() << "\n";
+  } catch (const ship::MeshError& e) {
+    std::cerr << "periship: " << case_file.string() << ": key 'ship.hull': bad hull mesh: " << e.what() << "\n";
+  }
+  return 2;
+}
+
 namespace {
 
 void run_adr(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, bool progress_on) {
@@ -98,7 +110,7 @@ int run_case(const RunOptions& o) {
   scene::Scene sc;
   Model m;
   Continuation cont;
-  try {
+  const int input = input_exit_code(o.case_file, [&] {
     cont.abort_at_step = abort_at_step_from_environment();  // before any work: a bad value is said at once
     sc = scene::read_scene(o.case_file, o.overrides);
     if (!o.resume) prepare_output_dir(o.out_dir, o.overwrite);
@@ -121,13 +133,8 @@ int run_case(const RunOptions& o) {
     cont.interval = checkpointed ? sc.output.checkpoint_interval : 0.0;
     cont.every = checkpointed ? sc.output.checkpoint_every : 0;
     if (o.resume) prepare_resume(o, cont);
-  } catch (const scene::InputError& e) {
-    std::cerr << "periship: " << e.what() << "\n";
-    return 2;
-  } catch (const ship::MeshError& e) {  // a parametric hull the given proportions break
-    std::cerr << "periship: " << o.case_file.string() << ": key 'ship.hull': bad hull mesh: " << e.what() << "\n";
-    return 2;
-  }
+  });
+  if (input != 0) return input;
   try {
     fs::create_directories(o.out_dir);
     const fs::path h5 = o.out_dir / "results.h5";

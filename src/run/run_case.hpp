@@ -1,6 +1,7 @@
 #pragma once
 // `periship run`: build the model, integrate (Verlet) or relax (ADR), write the results.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct RunOptions {
 // unstable (run/run_guard.hpp), 1 other failure.
 // Messages go to stderr.
 int run_case(const RunOptions& options);
+
+// Calls f; bad input, a scene::InputError or a ship::MeshError (a parametric hull the case's
+// proportions break), is said on stderr and gives 2, else 0.
+int input_exit_code(const std::filesystem::path& case_file, const std::function<void()>& f);
 
 // Refuses a non-empty output folder unless overwrite; throws scene::InputError (key "--out").
 void prepare_output_dir(const std::filesystem::path& dir, bool overwrite);
