@@ -202,18 +202,14 @@ void SleepingFloes::save(peri::StateOut& out) const {
   out.put("floe_points", std::span<const std::int64_t>(sizes));
   out.put("points", std::span<const std::int64_t>(points));
   out.put("mass", std::span<const double>(mass));
-  const auto put_fixed = [&](const char* name, auto member) {  // a matrix or vector per floe
+  const auto put_stacked = [&](const char* name, auto member) {  // a matrix, vector or place list per floe
     std::vector<double> v;
-    for (const auto& f : floes_) v.insert(v.end(), (f.*member).data(), (f.*member).data() + (f.*member).size());
+    for (const auto& f : floes_) v.insert(v.end(), std::data(f.*member), std::data(f.*member) + std::size(f.*member));
     out.put(name, std::span<const double>(v));
   };
-  for (const auto& [name, m] : kMatrices) put_fixed(name, m);
-  for (const auto& [name, a] : kVectors) put_fixed(name, a);
-  for (const auto& [name, r] : kPlaces) {
-    std::vector<double> v;
-    for (const auto& f : floes_) v.insert(v.end(), (f.*r).begin(), (f.*r).end());
-    out.put(name, std::span<const double>(v));
-  }
+  for (const auto& [name, m] : kMatrices) put_stacked(name, m);
+  for (const auto& [name, a] : kVectors) put_stacked(name, a);
+  for (const auto& [name, r] : kPlaces) put_stacked(name, r);
   out.put("quiet", std::span<const std::int64_t>(quiet_));
   out.put("sleeps", static_cast<double>(sleeps_));
   out.put("wakes", static_cast<double>(wakes_));

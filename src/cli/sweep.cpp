@@ -234,11 +234,8 @@ int run_sweep(const SweepOptions& o) {
     std::string done;
     for (const std::size_t k : mine) done += std::to_string(k) + " " + std::to_string(variants[k].exit_code) + "\n";
     io::write_text_file_atomically(o.out_dir / (".sweep_rank_" + std::to_string(ranks.rank)), done);
-    if (ranks.rank != 0) {
-      bool ok = true;
-      for (const std::size_t k : mine) ok = ok && variants[k].exit_code == 0;
-      return ok ? 0 : 1;
-    }
+    if (ranks.rank != 0)
+      return std::all_of(mine.begin(), mine.end(), [&](std::size_t k) { return variants[k].exit_code == 0; }) ? 0 : 1;
     for (int r = 1; r < ranks.size; ++r) {
       const fs::path report = o.out_dir / (".sweep_rank_" + std::to_string(r));
       if (!wait_for([&] { return fs::exists(report); }, 7.0 * 24 * 3600)) return 1;

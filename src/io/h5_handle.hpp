@@ -24,7 +24,6 @@ class H5Handle {
   H5Handle& operator=(const H5Handle&) = delete;
 
   hid_t get() const noexcept { return id_; }
-  explicit operator bool() const noexcept { return id_ >= 0; }
   hid_t release() noexcept;  // gives up ownership (to close it with a checked call)
   void reset() noexcept;     // closes now; errors are ignored (used on unwinding)
 

@@ -86,8 +86,6 @@ class ResultsFile {
   // other call after close() throws std::logic_error.
   void close();
 
-  const std::filesystem::path& path() const noexcept { return path_; }
-
  private:
   struct Impl;
   Impl& impl();

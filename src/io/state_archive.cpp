@@ -15,6 +15,10 @@ struct StateWriter::Impl {
   fs::path final_path, tmp_path;
   H5Handle file;
   bool committed = false;
+  template <class T>
+  void write(const std::string& name, hid_t type, std::span<const T> v) {
+    write_dataset(file.get(), name, type, {v.size()}, v.data(), tmp_path);
+  }
 };
 
 StateWriter::StateWriter(fs::path final_path) : impl_(std::make_unique<Impl>()) {
@@ -35,18 +39,12 @@ StateWriter::~StateWriter() {
   fs::remove(impl_->tmp_path, ec);
 }
 
-void StateWriter::put(const std::string& name, std::span<const double> v) {
-  write_dataset(impl_->file.get(), name, H5T_NATIVE_DOUBLE, {v.size()}, v.data(), impl_->tmp_path);
-}
-void StateWriter::put(const std::string& name, std::span<const float> v) {
-  write_dataset(impl_->file.get(), name, H5T_NATIVE_FLOAT, {v.size()}, v.data(), impl_->tmp_path);
-}
-void StateWriter::put(const std::string& name, std::span<const std::int64_t> v) {
-  write_dataset(impl_->file.get(), name, H5T_NATIVE_INT64, {v.size()}, v.data(), impl_->tmp_path);
-}
+void StateWriter::put(const std::string& name, std::span<const double> v) { impl_->write(name, H5T_NATIVE_DOUBLE, v); }
+void StateWriter::put(const std::string& name, std::span<const float> v) { impl_->write(name, H5T_NATIVE_FLOAT, v); }
+void StateWriter::put(const std::string& name, std::span<const std::int64_t> v) { impl_->write(name, H5T_NATIVE_INT64, v); }
+// A byte dataset, not an attribute: attributes are limited to 64 KiB.
 void StateWriter::put_text(const std::string& name, const std::string& text) {
-  // A byte dataset, not an attribute: attributes are limited to 64 KiB.
-  write_dataset(impl_->file.get(), name, H5T_NATIVE_UCHAR, {text.size()}, text.data(), impl_->tmp_path);
+  impl_->write(name, H5T_NATIVE_UCHAR, std::span<const char>(text));
 }
 
 void StateWriter::commit() {

@@ -8,15 +8,13 @@ namespace periship::run {
 namespace {
 
 io::Json interval_json(const numerics::MeanInterval& m, double sd) {
-  io::Json j = io::Json::object();
-  j["mean_N"] = m.mean;
-  j["ci95_half_width_N"] = m.half_width;
-  j["std_N"] = sd;
-  j["batches"] = m.batches;
-  j["batch_length_samples"] = m.batch_size;
-  j["batch_means_lag1"] = m.lag1;
-  j["interval_reliable"] = m.reliable;
-  return j;
+  return {{"mean_N", m.mean},
+          {"ci95_half_width_N", m.half_width},
+          {"std_N", sd},
+          {"batches", m.batches},
+          {"batch_length_samples", m.batch_size},
+          {"batch_means_lag1", m.lag1},
+          {"interval_reliable", m.reliable}};
 }
 
 }  // namespace
@@ -60,27 +58,23 @@ LoadStatistics load_statistics(const LoadSeries& s, double from, double to, doub
 }
 
 io::Json to_json(const LoadStatistics& s, const std::string& filter) {
-  io::Json j = io::Json::object();
-  j["from_s"] = s.from;
-  j["to_s"] = s.to;
-  j["samples"] = s.samples;
-  j["force_x"] = interval_json(s.force_x, s.std_x);
-  j["force"] = interval_json(s.force, s.std);
-  j["raw_peak_N"] = s.raw_peak;
+  io::Json j = {{"from_s", s.from},
+                {"to_s", s.to},
+                {"samples", s.samples},
+                {"force_x", interval_json(s.force_x, s.std_x)},
+                {"force", interval_json(s.force, s.std)},
+                {"raw_peak_N", s.raw_peak}};
   io::Json& f = j["filtered"];
-  f["filter"] = filter;
-  f["width_s"] = s.filter_width;
-  f["width_steps"] = s.filter_steps;
-  f["peak_N"] = s.filtered_peak;
-  f["std_N"] = s.filtered_std;
-  for (const Exceedance& e : s.exceedances) {
-    io::Json x = io::Json::object();
-    x["level"] = "mean + " + std::to_string(e.sds) + " std";
-    x["level_N"] = e.level;
-    x["upcrossings"] = e.upcrossings;
-    x["per_s"] = e.per_second;
-    f["exceedances"].push_back(x);
-  }
+  f = {{"filter", filter},
+       {"width_s", s.filter_width},
+       {"width_steps", s.filter_steps},
+       {"peak_N", s.filtered_peak},
+       {"std_N", s.filtered_std}};
+  for (const Exceedance& e : s.exceedances)
+    f["exceedances"].push_back({{"level", "mean + " + std::to_string(e.sds) + " std"},
+                                {"level_N", e.level},
+                                {"upcrossings", e.upcrossings},
+                                {"per_s", e.per_second}});
   return j;
 }
 

@@ -15,14 +15,12 @@ void memory_summary(io::Json& summary, const Model& m) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double n = static_cast<double>(std::max<std::size_t>(p.size(), 1));
-  io::Json j = io::Json::object();
-  j["points_bytes_per_point"] = points / n;
-  j["bonds_bytes_per_point"] = bonds / n;
-  j["contact_list_bytes_per_point"] = contact / n;
-  j["state_bytes_per_point"] = (points + bonds + contact) / n;
-  j["directed_bonds_per_point"] = static_cast<double>(b.size()) / n;
-  j["peak_process_bytes_per_point"] = static_cast<double>(usage.ru_maxrss) * 1024.0 / n;  // ru_maxrss is in KiB
-  summary["memory"] = j;
+  summary["memory"] = {{"points_bytes_per_point", points / n},
+                       {"bonds_bytes_per_point", bonds / n},
+                       {"contact_list_bytes_per_point", contact / n},
+                       {"state_bytes_per_point", (points + bonds + contact) / n},
+                       {"directed_bonds_per_point", static_cast<double>(b.size()) / n},
+                       {"peak_process_bytes_per_point", static_cast<double>(usage.ru_maxrss) * 1024.0 / n}};  // ru_maxrss: KiB
 }
 
 }  // namespace periship::run

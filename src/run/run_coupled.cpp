@@ -73,9 +73,7 @@ struct LoadRecord {
 };
 
 io::Json sleeping_summary(const approx::SleepOptions& o, const approx::SleepingFloes* s, double energy_dropped) {
-  io::Json j = io::Json::object();
-  j["enabled"] = s != nullptr;
-  j["mean_awake_fraction"] = s ? s->mean_awake_fraction() : 1.0;
+  io::Json j = {{"enabled", s != nullptr}, {"mean_awake_fraction", s ? s->mean_awake_fraction() : 1.0}};
   if (!s) return j;
   j["activation_distance_m"] = o.activation_distance;
   j["check_every_steps"] = o.check_every;
@@ -280,20 +278,18 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   // The pressure-area curve: per nominal panel area A the largest force on any panel over the
   // run, its nominal pressure F / A, the largest pressure over a panel's own hull area, and the
   // published local design curve at A for comparison (coupling/hull_panels.hpp).
-  for (const coupling::PanelPeak& p : panels_.peaks()) {
-    io::Json j = io::Json::object();
-    j["area_m2"] = p.nominal_area;
-    j["peak_force_N"] = p.force;
-    j["peak_force_time_s"] = p.force_time;
-    j["nominal_pressure_Pa"] = p.nominal_pressure();
-    j["peak_panel_pressure_Pa"] = p.pressure;
-    j["filtered_peak_force_N"] = p.filtered_force;
-    j["filtered_peak_time_s"] = p.filtered_time;
-    j["filtered_nominal_pressure_Pa"] = p.filtered_nominal_pressure();
-    j["filter_width_s"] = static_cast<double>(panels_.block_steps() * panels_.window_blocks()) * m_.time_step;
-    j["masterson_frederking_Pa"] = coupling::masterson_frederking_pressure(p.nominal_area);
-    summary["hull_pressure_area"].push_back(j);
-  }
+  for (const coupling::PanelPeak& p : panels_.peaks())
+    summary["hull_pressure_area"].push_back(
+        {{"area_m2", p.nominal_area},
+         {"peak_force_N", p.force},
+         {"peak_force_time_s", p.force_time},
+         {"nominal_pressure_Pa", p.nominal_pressure()},
+         {"peak_panel_pressure_Pa", p.pressure},
+         {"filtered_peak_force_N", p.filtered_force},
+         {"filtered_peak_time_s", p.filtered_time},
+         {"filtered_nominal_pressure_Pa", p.filtered_nominal_pressure()},
+         {"filter_width_s", static_cast<double>(panels_.block_steps() * panels_.window_blocks()) * m_.time_step},
+         {"masterson_frederking_Pa", coupling::masterson_frederking_pressure(p.nominal_area)}});
   // Stability figures (the hard cases): the deepest hull contact over the run and now,
   // against the contact radius (a point past r_sh has crossed the hull's surface).
   summary["hull_contact_radius_m"] = hull_.contact_radius();
@@ -303,12 +299,10 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   if (m_.ice_contact) summary["ice_contact_list_builds"] = m_.ice_contact->rebuilds();
   summary["sleeping"] = sleeping_summary(sc_.sleeping, sleeping_ ? &*sleeping_ : nullptr, l.sleep_loss);
   memory_summary(summary, m_);
-  io::Json ship_json = io::Json::object();
-  ship_json["mode"] = std::string(scene::to_string(spec_.mode));
-  ship_json["mass_kg"] = derived_.mass;
-  ship_json["final_x_m"] = ship_x();
-  ship_json["final_speed_m_per_s"] = vessel_.surge_speed();
-  summary["ship"] = ship_json;
+  summary["ship"] = {{"mode", std::string(scene::to_string(spec_.mode))},
+                     {"mass_kg", derived_.mass},
+                     {"final_x_m", ship_x()},
+                     {"final_speed_m_per_s", vessel_.surge_speed()}};
   if (measure_resistance_)
     summary["resistance"] = window_.summary(vessel_.motion().resistance, derived_.mass + vessel_.body().config().added_mass_surge,
                                             spec_.mode == ship::MotionMode::Thrust);

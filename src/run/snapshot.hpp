@@ -17,7 +17,6 @@ namespace periship::run {
 struct PointMotion {
   std::span<const double> x, y, z, vx, vy, vz;
 };
-inline PointMotion motion_of(const peri::Particles& p) { return {p.x, p.y, p.z, p.vx, p.vy, p.vz}; }
 
 // The ship beside the ice at one time: its hull in the body frame (the frame the hull contact
 // works in, origin at the centre of mass), the pose of that frame, and the contacts of the
@@ -36,7 +35,8 @@ void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const PointM
 // The points as they are now.
 inline void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const ShipAtSnapshot* ship, double t,
                            std::int64_t step) {
-  write_snapshot(out, solid, motion_of(solid.points), ship, t, step);
+  const peri::Particles& p = solid.points;
+  write_snapshot(out, solid, {p.x, p.y, p.z, p.vx, p.vy, p.vz}, ship, t, step);
 }
 
 // output.snapshots over a run of `steps` steps: the first at step 0 and the last at the end are
