@@ -158,14 +158,12 @@ int run_case(const RunOptions& o) {
         std::vector<int> body(m.solid.points.body.begin(), m.solid.points.body.end());
         out.write_point_field_static("body", body);
       }
-      if (is_ship_only(sc))
-        run_ship(sc, m, out, summary, o, cont);
-      else if (is_coupled(sc))
-        run_coupled(sc, m, out, summary, o, cont);
-      else if (sc.solver.method == scene::Method::Verlet)
-        run_ice(sc, m, out, summary, o, cont);
-      else
+      if (sc.solver.method == scene::Method::Verlet) {  // a ship-only or coupled run always steps in time
+        const auto run = is_ship_only(sc) ? ship_run(sc, m, out) : is_coupled(sc) ? coupled_run(sc, m, out) : ice_run(sc, m, out);
+        run_steps(sc, m, out, summary, o, cont, *run);
+      } else {
         run_adr(sc, m, out, summary, o.progress);
+      }
       out.close();
     }
     if (cont.from) summary["resumed_at_step"] = cont.at.step;

@@ -40,8 +40,7 @@ const char* filter_basis(const scene::Scene& sc) {
 // or the case's speed: the mean speed is known only at the end).
 coupling::HullPanelOptions panel_options(const scene::Scene& sc, const Model& m) {
   coupling::HullPanelOptions o;
-  const double width = filter_width(sc, 0.0);
-  if (m.time_step > 0.0) o.filter_steps = std::lround(width / m.time_step);
+  if (m.time_step > 0.0) o.filter_steps = std::lround(filter_width(sc, 0.0) / m.time_step);
   return o;
 }
 
@@ -50,11 +49,6 @@ constexpr std::size_t kLoadTime = 0, kLoadForceX = 1, kLoadForce = 4;
 
 io::Json vec_json(const V3& v, double total) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}, {"total", total}}; }
 V3 vec(const peri::Ledger::Vec& a) { return {a[0], a[1], a[2]}; }
-void put(peri::StateOut& out, const std::string& name, const V3& v) { out.put(name, std::span<const double>(v.data(), 3)); }
-V3 get(const peri::StateIn& in, const std::string& name) {
-  const auto v = in.doubles(name, 3);
-  return {v[0], v[1], v[2]};
-}
 io::Json vec_array(const V3& v) { return io::Json::array({v.x(), v.y(), v.z()}); }
 
 // Ice-load figures summed over every step (eq 24): peak of |each component| and of the
@@ -86,14 +80,20 @@ io::Json sleeping_summary(const approx::SleepOptions& o, const approx::SleepingF
   return j;
 }
 
-// Where the hull wakes sleeping floes: its footprint at the ice's heights, in the body frame
-// of the ship as it starts (upright), with 2 m of room for heave and pitch.
-ship::HullFootprint sleeping_footprint(const scene::Scene& sc, const peri::Solid& ice, ship::Ship& vessel) {
-  const auto [z_low, z_high] = std::minmax_element(ice.points.z.begin(), ice.points.z.end());
+// The sleeping floes when the case asks for them. The hull wakes them within its footprint at
+// the ice's heights, in the body frame of the ship as it starts (upright), with 2 m of room for
+// heave and pitch.
+std::optional<approx::SleepingFloes> sleeping_floes(const scene::Scene& sc, Model& m, ship::Ship& vessel) {
+  std::optional<approx::SleepingFloes> s;
+  if (!sc.sleeping.enabled) return s;
+  const auto [z_low, z_high] = std::minmax_element(m.solid.points.z.begin(), m.solid.points.z.end());
   const double centre_z = vessel.body().pose().translation.z(), room = 2.0;
   const double distance = sc.sleeping.activation_distance;
-  return ship::HullFootprint(vessel.body().body_mesh(), *z_low - centre_z - room, *z_high - centre_z + room, distance,
-                             std::max(0.25 * distance, 0.5 * finest_spacing(sc)));
+  s.emplace(sc.sleeping, m.solid, m.conditions,
+            ship::HullFootprint(vessel.body().body_mesh(), *z_low - centre_z - room, *z_high - centre_z + room, distance,
+                                std::max(0.25 * distance, 0.5 * finest_spacing(sc))),
+            m.water ? &*m.water : nullptr);
+  return s;
 }
 
 // The ship and the ice, one coupled substep per step (coupling/ship_ice_coupling.hpp).
@@ -143,8 +143,8 @@ class CoupledRun final : public SteppedRun {
 
   void save(peri::StateOut& out) const override {
     coupled_.stages().save(out);
-    put(out, "ice_load.peak", load_.peak);
-    put(out, "ice_load.sum", load_.sum);
+    out.put("ice_load.peak", std::span<const double>(load_.peak.data(), 3));
+    out.put("ice_load.sum", std::span<const double>(load_.sum.data(), 3));
     out.put("ice_load.peak_total", load_.peak_total);
     out.put("ice_load.sum_total", load_.sum_total);
     out.put("ice_load.max_penetration", load_.max_penetration);
@@ -156,8 +156,8 @@ class CoupledRun final : public SteppedRun {
 
   void restore(const peri::StateIn& in) override {
     coupled_.stages().restore(in);
-    load_.peak = get(in, "ice_load.peak");
-    load_.sum = get(in, "ice_load.sum");
+    load_.peak = V3(in.doubles("ice_load.peak", 3).data());
+    load_.sum = V3(in.doubles("ice_load.sum", 3).data());
     load_.peak_total = in.scalar("ice_load.peak_total");
     load_.sum_total = in.scalar("ice_load.sum_total");
     load_.max_penetration = in.scalar("ice_load.max_penetration");
@@ -193,13 +193,6 @@ class CoupledRun final : public SteppedRun {
   void summarise(io::Json& summary, std::int64_t steps, double wall) override;
 
  private:
-  static std::optional<approx::SleepingFloes> sleeping_floes(const scene::Scene& sc, Model& m, ship::Ship& vessel) {
-    std::optional<approx::SleepingFloes> s;
-    if (sc.sleeping.enabled)
-      s.emplace(sc.sleeping, m.solid, m.conditions, sleeping_footprint(sc, m.solid, vessel), m.water ? &*m.water : nullptr);
-    return s;
-  }
-
   double ship_x() const { return vessel_.body().hull_pose().translation.x(); }
 
   void record_load() {
@@ -355,10 +348,8 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m) {
   check_run_length(sc, m.time_step);  // the contact springs make the step shorter
 }
 
-void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
-                 Continuation& cont) {
-  CoupledRun run(sc, m, out);
-  run_steps(sc, m, out, summary, o, cont, run);
+std::unique_ptr<SteppedRun> coupled_run(const scene::Scene& sc, Model& m, io::ResultsFile& out) {
+  return std::make_unique<CoupledRun>(sc, m, out);
 }
 
 }  // namespace periship::run

@@ -3,12 +3,10 @@
 // (coupling/ship_ice_coupling.hpp). Writes summary.json (ice load peak and mean, load events,
 // the conservation ledger), results.h5 (/history/ice_load every step, /history/coupled,
 // snapshots) and case.resolved.yaml.
-#include "run/checkpoint.hpp"
-#include "run/model.hpp"
+#include <memory>
+
 #include "coupling/hull_contact.hpp"
-#include "run/run_case.hpp"
-#include "io/json.hpp"
-#include "io/results_file.hpp"
+#include "run/run_loop.hpp"
 
 namespace periship::run {
 
@@ -22,11 +20,7 @@ coupling::HullContact hull_contact_for(const scene::Scene& sc, const Model& m, c
 // m.time_step; call before writing the resolved case.
 void set_coupled_time_step(const scene::Scene& sc, Model& m);
 
-// Runs the coupled case on the built ice model (after set_coupled_time_step); fills `summary`.
-// Throws on a run failure.
-// Continues from cont.from when it is set and writes checkpoints when cont asks for them
-// (CheckpointClock, run/checkpoint.hpp).
-void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& options,
-                 Continuation& cont);
+// The run of the coupled case on the built ice model (after set_coupled_time_step).
+std::unique_ptr<SteppedRun> coupled_run(const scene::Scene& sc, Model& m, io::ResultsFile& out);
 
 }  // namespace periship::run

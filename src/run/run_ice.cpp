@@ -185,9 +185,8 @@ void ice_ledger_summary(io::Json& s, const Model& m) {
   memory_summary(s, m);
 }
 
-void run_ice(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o, Continuation& cont) {
-  IceRun run(sc, m, out);
-  run_steps(sc, m, out, summary, o, cont, run);
+std::unique_ptr<SteppedRun> ice_run(const scene::Scene& sc, Model& m, io::ResultsFile& out) {
+  return std::make_unique<IceRun>(sc, m, out);
 }
 
 }  // namespace periship::run

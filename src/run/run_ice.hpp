@@ -3,16 +3,13 @@
 // calibration tests, rubble fields on their own. Writes /history/loads (reactions of the
 // boundary conditions, the analysis's columns, energies, damage) and the energy balance of
 // the boundary work and the water drag.
-#include "run/checkpoint.hpp"
-#include "run/model.hpp"
-#include "run/run_case.hpp"
-#include "io/json.hpp"
-#include "io/results_file.hpp"
+#include <memory>
+
+#include "run/run_loop.hpp"
 
 namespace periship::run {
 
-void run_ice(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& options,
-             Continuation& cont);
+std::unique_ptr<SteppedRun> ice_run(const scene::Scene& sc, Model& m, io::ResultsFile& out);
 
 // The ice's energies and momentum now ("ledger") and its memory, for every ice-only run (ADR too).
 void ice_ledger_summary(io::Json& s, const Model& m);

@@ -105,10 +105,8 @@ Model ship_only_model(const scene::Scene& sc) {
   return m;
 }
 
-void run_ship(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
-              Continuation& cont) {
-  ShipRun run(sc, m, out);
-  run_steps(sc, m, out, summary, o, cont, run);
+std::unique_ptr<SteppedRun> ship_run(const scene::Scene& sc, Model& m, io::ResultsFile& out) {
+  return std::make_unique<ShipRun>(sc, m, out);
 }
 
 }  // namespace periship::run

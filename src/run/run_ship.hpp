@@ -2,12 +2,9 @@
 // `periship run` of a ship-only case (a `ship:` section and no ice bodies): the ship in open
 // water, one Bullet step per time step, through the run loop (run/run_loop.hpp). Writes
 // /history/ship and the ship's figures; it is not checkpointed (a run of seconds).
-#include "run/checkpoint.hpp"
-#include "run/model.hpp"
-#include "run/run_case.hpp"
-#include "io/json.hpp"
-#include "io/results_file.hpp"
-#include "scene/scene.hpp"
+#include <memory>
+
+#include "run/run_loop.hpp"
 
 namespace periship::run {
 
@@ -21,8 +18,7 @@ Model ship_only_model(const scene::Scene& sc);
 // The time step of a ship-only run: solver.time_step, or 10 ms when that is 0 (automatic).
 double ship_time_step(const scene::Scene& sc);
 
-// Runs the ship on its own; fills `summary`.
-void run_ship(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& options,
-              Continuation& cont);
+// The run of the ship on its own.
+std::unique_ptr<SteppedRun> ship_run(const scene::Scene& sc, Model& m, io::ResultsFile& out);
 
 }  // namespace periship::run
