@@ -5,7 +5,6 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <type_traits>
 
 #include "peri/measures.hpp"
 
@@ -229,23 +228,20 @@ void SleepingFloes::restore(const peri::StateIn& in, peri::Solid& ice) {
   for (std::size_t f = 0; f < floes_.size(); ++f) {
     floes_[f].mass = mass[f];
     floes_[f].points.assign(points.begin() + first, points.begin() + first + sizes[f]);
+    for (const auto& [name, r] : kPlaces) (floes_[f].*r).resize(static_cast<std::size_t>(sizes[f]));
     first += sizes[f];
   }
-  const auto get_fixed = [&](const char* name, auto member) {
-    using T = std::remove_reference_t<decltype(floes_[0].*member)>;
-    const auto v = in.doubles(name, T::SizeAtCompileTime * n);
-    for (std::size_t f = 0; f < floes_.size(); ++f) floes_[f].*member = Eigen::Map<const T>(v.data() + T::SizeAtCompileTime * f);
-  };
-  for (const auto& [name, m] : kMatrices) get_fixed(name, m);
-  for (const auto& [name, a] : kVectors) get_fixed(name, a);
-  for (const auto& [name, r] : kPlaces) {
-    const auto v = in.doubles(name, total);
-    first = 0;
-    for (std::size_t f = 0; f < floes_.size(); ++f) {
-      (floes_[f].*r).assign(v.begin() + first, v.begin() + first + sizes[f]);
-      first += sizes[f];
+  const auto get_stacked = [&](const char* name, auto member, std::int64_t count) {  // as save's put_stacked
+    const auto v = in.doubles(name, count);
+    auto from = v.begin();
+    for (auto& f : floes_) {
+      std::copy_n(from, std::size(f.*member), std::data(f.*member));
+      from += static_cast<std::ptrdiff_t>(std::size(f.*member));
     }
-  }
+  };
+  for (const auto& [name, m] : kMatrices) get_stacked(name, m, 9 * n);
+  for (const auto& [name, a] : kVectors) get_stacked(name, a, 3 * n);
+  for (const auto& [name, r] : kPlaces) get_stacked(name, r, total);
   quiet_ = in.int64s("quiet", static_cast<std::int64_t>(ice.points.size()));
   sleeps_ = static_cast<std::int64_t>(in.scalar("sleeps"));
   wakes_ = static_cast<std::int64_t>(in.scalar("wakes"));

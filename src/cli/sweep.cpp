@@ -83,13 +83,11 @@ Ranks ranks_from_environment() {
     const char* v = std::getenv(name);
     return v ? std::atoi(v) : fallback;
   };
-  if (std::getenv("OMPI_COMM_WORLD_SIZE")) {
-    r.rank = number("OMPI_COMM_WORLD_RANK", 0);
-    r.size = number("OMPI_COMM_WORLD_SIZE", 1);
-  } else if (std::getenv("PMI_SIZE")) {
-    r.rank = number("PMI_RANK", 0);
-    r.size = number("PMI_SIZE", 1);
-  }
+  for (const auto& [rank, size] : {std::pair{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"}, std::pair{"PMI_RANK", "PMI_SIZE"}})
+    if (std::getenv(size)) {
+      r = {number(rank, 0), number(size, 1), ""};
+      break;
+    }
   for (const char* id : {"PMIX_NAMESPACE", "OMPI_MCA_ess_base_jobid", "PMI_JOBID"})
     if (const char* v = std::getenv(id)) {
       r.job = v;

@@ -38,13 +38,17 @@ struct HistoryTable {
 }  // namespace
 
 struct ResultsFile::Impl {
+  Impl(const std::filesystem::path& p, bool reopened) : path(p), reopened(reopened) {
+    // Errors become exceptions with messages; HDF5's own stack dump on stderr would only confuse.
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
   std::filesystem::path path;
   H5Handle file;
   std::map<std::string, HistoryTable> tables;
   std::vector<SnapshotInfo> snapshots;
   std::map<std::size_t, std::string> connectivity;    // point count -> /xdmf index dataset
   std::size_t hull_vertices = 0, hull_triangles = 0;  // of /hull, once written (0: none)
-  bool reopened = false;                              // define_history opens existing tables
+  bool reopened;                                      // define_history opens existing tables
 
   HistoryTable& table(const std::string& name) {
     const auto it = tables.find(name);
@@ -106,10 +110,7 @@ struct ResultsFile::Impl {
   }
 };
 
-ResultsFile::ResultsFile(const std::filesystem::path& h5_path) : path_(h5_path), impl_(std::make_unique<Impl>()) {
-  // Errors become exceptions with messages; HDF5's own stack dump on stderr would only confuse.
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  impl_->path = h5_path;
+ResultsFile::ResultsFile(const std::filesystem::path& h5_path) : path_(h5_path), impl_(std::make_unique<Impl>(h5_path, false)) {
   if (std::filesystem::exists(h5_path))
     throw std::runtime_error("results file '" + h5_path.string() +
                              "' already exists; refusing to overwrite it (choose another --out)");
@@ -117,13 +118,10 @@ ResultsFile::ResultsFile(const std::filesystem::path& h5_path) : path_(h5_path),
 }
 
 ResultsFile ResultsFile::reopen(const std::filesystem::path& h5_path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   ResultsFile r;
   r.path_ = h5_path;
-  r.impl_ = std::make_unique<Impl>();
+  r.impl_ = std::make_unique<Impl>(h5_path, true);
   Impl& m = *r.impl_;
-  m.path = h5_path;
-  m.reopened = true;
   const hid_t id = H5Fopen(h5_path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (id < 0) throw std::runtime_error("cannot reopen results file '" + h5_path.string() + "' to resume the run");
   m.file = H5Handle(id, H5Fclose);

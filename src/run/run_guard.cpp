@@ -34,12 +34,7 @@ void RunGuard::check(const peri::Solid& solid, std::optional<ShipAtSnapshot> shi
       m << "has a non-finite position or velocity";
     fail(m, solid, out);
   }
-  x_ = p.x;
-  y_ = p.y;
-  z_ = p.z;
-  vx_ = p.vx;
-  vy_ = p.vy;
-  vz_ = p.vz;
+  good_ = {p.x, p.y, p.z, p.vx, p.vy, p.vz};
   ship_ = std::move(ship);
   good_time_ = t;
   good_step_ = step;
@@ -47,7 +42,8 @@ void RunGuard::check(const peri::Solid& solid, std::optional<ShipAtSnapshot> shi
 
 void RunGuard::fail(std::ostringstream& m, const peri::Solid& solid, io::ResultsFile& out) const {
   if (good_step_ >= 0) {
-    write_snapshot(out, solid, PointMotion{x_, y_, z_, vx_, vy_, vz_}, ship_ ? &*ship_ : nullptr, good_time_, good_step_);
+    write_snapshot(out, solid, PointMotion{good_[0], good_[1], good_[2], good_[3], good_[4], good_[5]}, ship_ ? &*ship_ : nullptr,
+                   good_time_, good_step_);
     out.flush();
     m << "; the last good state (t = " << good_time_ << " s, step " << good_step_ << ") is the last snapshot in results.h5";
   }

@@ -2,6 +2,7 @@
 // The run guard: a NaN or infinite value, or a point far faster than anything in the scene
 // could make it, stops the run (exit code 3) with what, where (point, body) and when, after
 // the last good state has been written to results.h5 as a snapshot.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -49,8 +50,8 @@ class RunGuard {
   double limit_;
   double energy_limit_;
   double max_v2_ = 0.0;
-  std::vector<double> x_, y_, z_, vx_, vy_, vz_;  // positions and velocities at the last good check
-  std::optional<ShipAtSnapshot> ship_;            // and the ship then
+  std::array<std::vector<double>, 6> good_;  // x, y, z, vx, vy, vz at the last good check
+  std::optional<ShipAtSnapshot> ship_;       // and the ship then
   double good_time_ = 0.0;
   std::int64_t good_step_ = -1;
 };
