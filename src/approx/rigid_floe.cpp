@@ -24,17 +24,12 @@ bool make_rigid_floe(const peri::Particles& p, double density, std::vector<std::
   f.centre = first_moment / f.mass;
   f.velocity = momentum / f.mass;
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-  const std::size_t n = f.points.size();
-  f.rx.resize(n);
-  f.ry.resize(n);
-  f.rz.resize(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::int32_t i = f.points[a];
+  for (const std::int32_t i : f.points) {
     const double m = density * p.volume[i];
     const V3 r = position(p, i) - f.centre;
-    f.rx[a] = r.x();
-    f.ry[a] = r.y();
-    f.rz[a] = r.z();
+    f.rx.push_back(r.x());
+    f.ry.push_back(r.y());
+    f.rz.push_back(r.z());
     inertia += m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
     f.angular_momentum += m * r.cross(velocity(p, i) - f.velocity);
   }

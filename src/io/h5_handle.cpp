@@ -8,17 +8,10 @@ namespace periship::io {
 H5Handle& H5Handle::operator=(H5Handle&& other) noexcept {
   if (this != &other) {
     reset();
-    id_ = other.id_;
     close_ = other.close_;
-    other.id_ = -1;
+    id_ = other.release();
   }
   return *this;
-}
-
-hid_t H5Handle::release() noexcept {
-  const hid_t id = id_;
-  id_ = -1;
-  return id;
 }
 
 void H5Handle::reset() noexcept {

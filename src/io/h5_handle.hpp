@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string_view>
+#include <utility>
 
 namespace periship::io {
 
@@ -24,8 +25,8 @@ class H5Handle {
   H5Handle& operator=(const H5Handle&) = delete;
 
   hid_t get() const noexcept { return id_; }
-  hid_t release() noexcept;  // gives up ownership (to close it with a checked call)
-  void reset() noexcept;     // closes now; errors are ignored (used on unwinding)
+  hid_t release() noexcept { return std::exchange(id_, -1); }  // gives up ownership (to close it with a checked call)
+  void reset() noexcept;                                       // closes now; errors are ignored (used on unwinding)
 
  private:
   hid_t id_ = -1;

@@ -10,14 +10,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "io/results_file.hpp"
 #include "io/state_archive.hpp"
-#include "peri/stage.hpp"
 
 namespace periship::run {
 
@@ -32,29 +30,6 @@ void save_position(io::StateWriter& w, const std::string& resolved_case, io::Res
                    const std::vector<std::string>& tables);
 // Throws InputError (key --resume) when the checkpoint belongs to another case.
 RunPosition restore_position(const io::StateReader& r, const std::string& resolved_case, const std::filesystem::path& checkpoint);
-
-// The stages' view of the checkpoint file.
-class CheckpointOut final : public peri::StateOut {
- public:
-  explicit CheckpointOut(io::StateWriter& w) : w_(w) {}
-
- private:
-  void write(const std::string& n, std::span<const double> v) override { w_.put(n, v); }
-  void write(const std::string& n, std::span<const float> v) override { w_.put(n, v); }
-  void write(const std::string& n, std::span<const std::int64_t> v) override { w_.put(n, v); }
-  io::StateWriter& w_;
-};
-class CheckpointIn final : public peri::StateIn {
- public:
-  explicit CheckpointIn(const io::StateReader& r) : r_(r) {}
-
- private:
-  std::vector<double> read_doubles(const std::string& n, std::int64_t e) const override { return r_.doubles(n, e); }
-  std::vector<float> read_floats(const std::string& n, std::int64_t e) const override { return r_.floats(n, e); }
-  std::vector<std::int64_t> read_int64s(const std::string& n, std::int64_t e) const override { return r_.int64s(n, e); }
-  bool exists(const std::string& n) const override { return r_.has(n); }
-  const io::StateReader& r_;
-};
 
 // How a run is continued and checkpointed, passed to the run loops.
 struct Continuation {

@@ -31,10 +31,6 @@ double filter_width(const scene::Scene& sc, double mean_speed) {
   if (sc.output.load_filter > 0.0) return sc.output.load_filter;
   return load_filter_width(sc.family.horizon_factor * finest_spacing(sc), filter_speed(*sc.ship, mean_speed));
 }
-const char* filter_basis(const scene::Scene& sc) {
-  return sc.output.load_filter > 0.0 ? "centred moving average of |F| over output.load_filter"
-                                     : "centred moving average of |F| over horizon / ship speed";
-}
 
 // The hull panels, their load filtered over filter_width (no filter without output.load_filter
 // or the case's speed: the mean speed is known only at the end).
@@ -265,8 +261,10 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
     io::Json& stats = summary["ice_load_statistics"];
     stats["mean_ship_speed_m_per_s"] = speed;
     stats["filter_speed_m_per_s"] = filter_speed(spec_, speed);
-    stats["whole_run"] = to_json(load_statistics(series, 0.0, t_end, width), filter_basis(sc_));
-    stats["after_ramp"] = to_json(load_statistics(series, spec_.ramp_time, t_end, width), filter_basis(sc_));
+    const char* basis = sc_.output.load_filter > 0.0 ? "centred moving average of |F| over output.load_filter"
+                                                     : "centred moving average of |F| over horizon / ship speed";
+    stats["whole_run"] = to_json(load_statistics(series, 0.0, t_end, width), basis);
+    stats["after_ramp"] = to_json(load_statistics(series, spec_.ramp_time, t_end, width), basis);
   }
   // The pressure-area curve: per nominal panel area A the largest force on any panel over the
   // run, its nominal pressure F / A, the largest pressure over a panel's own hull area, and the
@@ -299,28 +297,27 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   if (measure_resistance_)
     summary["resistance"] = window_.summary(vessel_.motion().resistance, derived_.mass + vessel_.body().config().added_mass_surge,
                                             spec_.mode == ship::MotionMode::Thrust);
-  io::Json ledger = io::Json::object();
-  ledger["ice_contact_impulse_N_s"] = l.ice_contact_impulse;
-  ledger["ship_contact_impulse_N_s"] = l.ship_contact_impulse;
-  ledger["contact_impulse_sum_N_s"] = vec_array(vec(l.ice_contact_impulse) + vec(l.ship_contact_impulse));
-  ledger["initial_momentum_kg_m_per_s"] = l.initial_momentum;
-  ledger["momentum_kg_m_per_s"] = vec_array(vec(l.ice_momentum) + vec(l.ship_momentum));
-  ledger["kinetic_J"] = l.ice_kinetic;
-  ledger["elastic_J"] = l.elastic;
-  ledger["contact_J"] = l.ice_contact + l.hull_contact;
-  ledger["water_potential_J"] = l.water_potential;
-  ledger["ship_kinetic_J"] = l.ship_kinetic;
-  ledger["propulsion_work_J"] = l.propulsion_work;
-  ledger["driven_hull_work_J"] = l.driven_work;
-  ledger["drag_work_J"] = l.drag_work;
-  ledger["work_magnitude_J"] = l.work_magnitude;
-  ledger["fracture_J"] = l.fracture;
-  ledger["sleep_loss_J"] = l.sleep_loss;
-  ledger["initial_energy_J"] = l.initial_energy;
-  ledger["energy_residual_J"] = l.residual();
-  ledger["energy_residual_relative"] = std::abs(l.residual()) / std::max({std::abs(l.work_in()), l.initial_energy, 1e-300});
-  ledger["residual_note"] = "E + fracture - E0 - work in: integration error and the energy lost to contact damping and friction";
-  summary["ledger"] = ledger;
+  summary["ledger"] = {
+      {"ice_contact_impulse_N_s", l.ice_contact_impulse},
+      {"ship_contact_impulse_N_s", l.ship_contact_impulse},
+      {"contact_impulse_sum_N_s", vec_array(vec(l.ice_contact_impulse) + vec(l.ship_contact_impulse))},
+      {"initial_momentum_kg_m_per_s", l.initial_momentum},
+      {"momentum_kg_m_per_s", vec_array(vec(l.ice_momentum) + vec(l.ship_momentum))},
+      {"kinetic_J", l.ice_kinetic},
+      {"elastic_J", l.elastic},
+      {"contact_J", l.ice_contact + l.hull_contact},
+      {"water_potential_J", l.water_potential},
+      {"ship_kinetic_J", l.ship_kinetic},
+      {"propulsion_work_J", l.propulsion_work},
+      {"driven_hull_work_J", l.driven_work},
+      {"drag_work_J", l.drag_work},
+      {"work_magnitude_J", l.work_magnitude},
+      {"fracture_J", l.fracture},
+      {"sleep_loss_J", l.sleep_loss},
+      {"initial_energy_J", l.initial_energy},
+      {"energy_residual_J", l.residual()},
+      {"energy_residual_relative", std::abs(l.residual()) / std::max({std::abs(l.work_in()), l.initial_energy, 1e-300})},
+      {"residual_note", "E + fracture - E0 - work in: integration error and the energy lost to contact damping and friction"}};
 }
 
 }  // namespace

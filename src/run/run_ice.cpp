@@ -14,17 +14,6 @@
 namespace periship::run {
 namespace {
 
-// The run's own columns; the stages' (peri::Stage::columns) follow them.
-std::vector<std::string> history_columns(const Model& m, const LoadAnalysis& analysis) {
-  std::vector<std::string> cols{"time_s"};
-  for (const auto& bc : m.conditions)
-    if (bc.kind != peri::ConditionKind::BodyForce)
-      for (const char* c : {".reaction_x_N", ".reaction_y_N", ".reaction_z_N"}) cols.push_back(bc.region + c);
-  for (const auto& c : analysis.columns()) cols.push_back(c);
-  cols.insert(cols.end(), {"kinetic_J", "elastic_J", "broken_bond_fraction"});
-  return cols;
-}
-
 // summary["rubble"], one object per rubble body (nothing when the case has none): concentration,
 // mean area and the floe-area distribution, measured from the points, beside their targets.
 void write_rubble_summary(io::Json& summary, const scene::Scene& sc, const Model& m) {
@@ -32,34 +21,31 @@ void write_rubble_summary(io::Json& summary, const scene::Scene& sc, const Model
   io::Json fields = io::Json::array();
   for (const auto& r : m.rubble) {
     const auto& st = r.stats;
-    io::Json f = io::Json::object();
-    f["body"] = sc.bodies[r.scene_body].name;
-    f["first_body_id"] = r.first_body;
-    f["floes"] = st.floes;
     std::size_t points = 0;
     for (const auto id : m.solid.points.body)
       points += id >= r.first_body && id < r.first_body + static_cast<std::int32_t>(st.floes);
-    f["points"] = points;
-    f["target_concentration"] = r.spec.concentration;
-    f["concentration"] = st.concentration;
-    f["target_mean_floe_area_m2"] = r.spec.mean_floe_area;
-    f["mean_floe_area_m2"] = st.mean_area;
-    io::Json d = io::Json::object();
-    d["std_m2"] = st.std_area;
-    d["min_m2"] = st.min_area;
-    d["p10_m2"] = field::quantile(st.areas, 0.10);
-    d["p25_m2"] = field::quantile(st.areas, 0.25);
-    d["median_m2"] = field::quantile(st.areas, 0.50);
-    d["p75_m2"] = field::quantile(st.areas, 0.75);
-    d["p90_m2"] = field::quantile(st.areas, 0.90);
-    d["max_m2"] = st.max_area;
-    d["areas_m2"] = st.areas;
-    f["floe_area_distribution"] = d;
-    f["min_gap_between_floes_m"] = st.min_gap;
-    f["contact_radius_m"] = r.spec.contact_radius;
-    f["shrink_factor"] = r.field.shrink_factor;
-    f["lower_face_z_m"] = r.spec.bottom;
-    fields.push_back(f);
+    const io::Json distribution = {{"std_m2", st.std_area},
+                                   {"min_m2", st.min_area},
+                                   {"p10_m2", field::quantile(st.areas, 0.10)},
+                                   {"p25_m2", field::quantile(st.areas, 0.25)},
+                                   {"median_m2", field::quantile(st.areas, 0.50)},
+                                   {"p75_m2", field::quantile(st.areas, 0.75)},
+                                   {"p90_m2", field::quantile(st.areas, 0.90)},
+                                   {"max_m2", st.max_area},
+                                   {"areas_m2", st.areas}};
+    fields.push_back({{"body", sc.bodies[r.scene_body].name},
+                      {"first_body_id", r.first_body},
+                      {"floes", st.floes},
+                      {"points", points},
+                      {"target_concentration", r.spec.concentration},
+                      {"concentration", st.concentration},
+                      {"target_mean_floe_area_m2", r.spec.mean_floe_area},
+                      {"mean_floe_area_m2", st.mean_area},
+                      {"floe_area_distribution", distribution},
+                      {"min_gap_between_floes_m", st.min_gap},
+                      {"contact_radius_m", r.spec.contact_radius},
+                      {"shrink_factor", r.field.shrink_factor},
+                      {"lower_face_z_m", r.spec.bottom}});
   }
   summary["rubble"] = fields;
 }
@@ -79,7 +65,13 @@ class IceRun final : public SteppedRun {
                  "ledger",
                  [this](peri::StateOut& o) { ledger_.save(o); },
                  [this](const peri::StateIn& in) { ledger_.restore(in); }});
-    std::vector<std::string> columns = history_columns(m_, analysis_);
+    // The run's own columns (as record() fills a row), then the stages' (peri::Stage::columns).
+    std::vector<std::string> columns{"time_s"};
+    for (const auto& bc : m_.conditions)
+      if (bc.kind != peri::ConditionKind::BodyForce)
+        for (const char* c : {".reaction_x_N", ".reaction_y_N", ".reaction_z_N"}) columns.push_back(bc.region + c);
+    for (const auto& c : analysis_.columns()) columns.push_back(c);
+    columns.insert(columns.end(), {"kinetic_J", "elastic_J", "broken_bond_fraction"});
     for (std::string& c : stages_.column_names()) columns.push_back(std::move(c));
     out_.define_history("loads", columns);
   }

@@ -16,6 +16,23 @@
 namespace periship::run {
 namespace {
 
+// The stages' view of the checkpoint file.
+struct CheckpointOut final : peri::StateOut {
+  explicit CheckpointOut(io::StateWriter& writer) : w(writer) {}
+  void write(const std::string& n, std::span<const double> v) override { w.put(n, v); }
+  void write(const std::string& n, std::span<const float> v) override { w.put(n, v); }
+  void write(const std::string& n, std::span<const std::int64_t> v) override { w.put(n, v); }
+  io::StateWriter& w;
+};
+struct CheckpointIn final : peri::StateIn {
+  explicit CheckpointIn(const io::StateReader& reader) : r(reader) {}
+  std::vector<double> read_doubles(const std::string& n, std::int64_t e) const override { return r.doubles(n, e); }
+  std::vector<float> read_floats(const std::string& n, std::int64_t e) const override { return r.floats(n, e); }
+  std::vector<std::int64_t> read_int64s(const std::string& n, std::int64_t e) const override { return r.int64s(n, e); }
+  bool exists(const std::string& n) const override { return r.has(n); }
+  const io::StateReader& r;
+};
+
 // CPU time of the whole process (every thread), s. Next to the wall time in summary.json: on a
 // shared machine the wall time of a run grows with the other load, its CPU time much less, so
 // the study's cost column can be compared across variants that ran at different moments.

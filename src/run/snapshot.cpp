@@ -46,14 +46,8 @@ void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const PointM
     return;
   }
   if (!out.has_hull_mesh()) write_hull_mesh(out, *ship);
-  io::SnapshotHull hull;
   const ship::Pose& pose = ship->pose;
-  for (int r = 0; r < 3; ++r) {
-    hull.translation[r] = pose.translation[r];
-    for (int c = 0; c < 3; ++c) hull.rotation[3 * r + c] = pose.rotation(r, c);
-  }
   const std::vector<double> vertices = vertex_triples(*ship->body_mesh, [&pose](const ship::Vec3& v) { return pose.apply(v); });
-  hull.vertices = vertices;
   std::vector<double> fx(n, 0.0), fy(n, 0.0), fz(n, 0.0);
   for (const coupling::HullContactPoint& c : ship->contacts) {  // one contact per point and pass
     const auto i = static_cast<std::size_t>(c.point);
@@ -61,9 +55,11 @@ void write_snapshot(io::ResultsFile& out, const peri::Solid& solid, const PointM
     fy[i] = c.on_point.y();
     fz[i] = c.on_point.z();
   }
-  hull.fx = fx;
-  hull.fy = fy;
-  hull.fz = fz;
+  io::SnapshotHull hull{.vertices = vertices, .fx = fx, .fy = fy, .fz = fz};
+  for (int r = 0; r < 3; ++r) {
+    hull.translation[r] = pose.translation[r];
+    for (int c = 0; c < 3; ++c) hull.rotation[3 * r + c] = pose.rotation(r, c);
+  }
   out.write_snapshot(t, step, fields, &hull);
 }
 
