@@ -1,7 +1,5 @@
 #include "approx/rigid_floe.hpp"
 
-#include <cmath>
-
 namespace periship::approx {
 
 using V3 = Eigen::Vector3d;

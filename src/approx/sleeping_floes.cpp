@@ -1,7 +1,6 @@
 #include "approx/sleeping_floes.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>

@@ -19,7 +19,6 @@
 //    energy the bonds held when the piece fell asleep is dropped.
 // Both drops are booked in the ledger (`sleep_loss`), so the energy balance still closes.
 #include <cstdint>
-#include <optional>
 #include <vector>
 
 #include "ship/hull_footprint.hpp"

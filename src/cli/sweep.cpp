@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
-#include <fstream>
 #include <iostream>
 #include <map>
 

@@ -5,7 +5,6 @@
 #include "io/xdmf_writer.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -205,15 +204,6 @@ ResultsFile::~ResultsFile() {
 }
 
 ResultsFile::ResultsFile(ResultsFile&&) noexcept = default;
-
-ResultsFile& ResultsFile::operator=(ResultsFile&& other) noexcept {
-  if (this != &other) {
-    ResultsFile old(std::move(*this));  // its destructor closes the file this one held
-    path_ = std::move(other.path_);
-    impl_ = std::move(other.impl_);
-  }
-  return *this;
-}
 
 ResultsFile::Impl& ResultsFile::impl() {
   if (!impl_) throw std::logic_error("ResultsFile '" + path_.string() + "' used after close()");

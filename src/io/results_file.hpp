@@ -43,7 +43,6 @@ class ResultsFile {
   // Same as close(), but errors are reported on stderr instead of thrown.
   ~ResultsFile();
   ResultsFile(ResultsFile&&) noexcept;
-  ResultsFile& operator=(ResultsFile&&) noexcept;  // closes the file this one held first
   ResultsFile(const ResultsFile&) = delete;
   ResultsFile& operator=(const ResultsFile&) = delete;
 

@@ -1,7 +1,6 @@
 #include "run/model.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "coupling/hull_overlap.hpp"
 #include "run/model_checks.hpp"

@@ -1,6 +1,5 @@
 #include "run/model_checks.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <unordered_map>

@@ -1,7 +1,5 @@
 #include "run/resistance_window.hpp"
 
-#include <cmath>
-#include <iterator>
 #include <stdexcept>
 
 namespace periship::run {

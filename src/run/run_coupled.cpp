@@ -9,7 +9,6 @@
 #include "run/memory_report.hpp"
 #include "run/model_checks.hpp"
 #include "run/resistance_window.hpp"
-#include "run/run_loop.hpp"
 #include "coupling/hull_panels.hpp"
 #include "coupling/ship_ice_coupling.hpp"
 #include "peri/material.hpp"

@@ -1,8 +1,6 @@
 #include "run/run_guard.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <sstream>
 
 namespace periship::run {
 

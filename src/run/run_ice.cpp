@@ -1,10 +1,7 @@
 #include "run/run_ice.hpp"
 
-#include <cmath>
-
 #include "run/analysis.hpp"
 #include "run/memory_report.hpp"
-#include "run/run_loop.hpp"
 #include "coupling/ice_stages.hpp"
 #include "peri/boundary.hpp"
 #include "peri/ledger.hpp"

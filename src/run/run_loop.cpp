@@ -10,7 +10,6 @@
 
 #include "run/progress.hpp"
 #include "run/run_guard.hpp"
-#include "run/snapshot.hpp"
 #include "peri/measures.hpp"
 
 namespace periship::run {

@@ -17,7 +17,6 @@
 #include "run/snapshot.hpp"
 #include "io/json.hpp"
 #include "io/results_file.hpp"
-#include "io/state_archive.hpp"
 #include "peri/stage.hpp"
 #include "scene/scene.hpp"
 

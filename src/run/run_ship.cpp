@@ -5,7 +5,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "run/run_loop.hpp"
 #include "ship/build_ship.hpp"
 
 namespace periship::run {
