@@ -18,9 +18,8 @@ std::vector<std::int32_t> pieces_of(const peri::Bonds& b) {
   // the limit to the last bit).
   for (std::int32_t i = 0; i < n; ++i)
     for (const std::int64_t k : b.of(i)) {
-      const std::int32_t j = b.neighbour[k];
       if (!b.intact(k)) continue;
-      const std::int32_t ri = find(i), rj = find(j);
+      const std::int32_t ri = find(i), rj = find(b.neighbour[k]);
       if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);  // a root is its set's least index
     }
   for (std::int32_t i = 0; i < n; ++i) parent[i] = find(i);

@@ -47,19 +47,17 @@ std::vector<std::pair<std::string, std::vector<std::string>>> settings_of(const 
 
 std::vector<LabelledVariant> study_variants(const SweepOptions& o) {
   const scene::Scene sc = scene::read_scene(o.case_file, o.overrides);
-  std::vector<LabelledVariant> out;
-  if (o.seeds.empty()) {
-    for (auto& [label, sets] : settings_of(sc)) out.push_back({label, "", sets});
-    return out;
-  }
   std::vector<std::size_t> rubble;
   for (std::size_t b = 0; b < sc.bodies.size(); ++b)
     if (sc.bodies[b].shape == scene::Shape::Rubble) rubble.push_back(b);
-  if (rubble.empty())
+  if (!o.seeds.empty() && rubble.empty())
     throw scene::InputError(o.case_file.string(), 0, "--seeds", "the case has no rubble body whose seed could vary");
-  for (const std::string& seed : o.seeds)
+  std::vector<LabelledVariant> out;
+  // Without --seeds, one group (no seed) with the case's own seeds.
+  for (const std::string& seed : o.seeds.empty() ? std::vector<std::string>{""} : o.seeds)
     for (auto& [label, sets] : settings_of(sc)) {
-      for (const std::size_t b : rubble) sets.push_back("bodies[" + std::to_string(b) + "].seed=" + seed);
+      if (!seed.empty())
+        for (const std::size_t b : rubble) sets.push_back("bodies[" + std::to_string(b) + "].seed=" + seed);
       out.push_back({label, seed, sets});
     }
   return out;

@@ -38,11 +38,19 @@ void append_data_item(std::string& out, const std::string& indent, const std::st
          ref + "</DataItem>\n";
 }
 
+// <tag attributes>, a data item, </tag>.
+void append_element(std::string& out, const std::string& indent, const std::string& tag, const std::string& attributes,
+                    const std::string& dims, const char* number_type, const std::string& ref) {
+  out += indent + "<" + tag + " " + attributes + ">\n";
+  append_data_item(out, indent + "  ", dims, number_type, ref);
+  out += indent + "</" + tag + ">\n";
+}
+
 void append_attribute(std::string& out, const std::string& indent, const char* name, bool vector, const std::string& n,
                       const std::string& ref) {
-  out += indent + "<Attribute Name=\"" + name + "\" AttributeType=\"" + (vector ? "Vector" : "Scalar") + "\" Center=\"Node\">\n";
-  append_data_item(out, indent + "  ", vector ? n + " 3" : n, "Float", ref);
-  out += indent + "</Attribute>\n";
+  const std::string type = vector ? "Vector" : "Scalar";
+  append_element(out, indent, "Attribute", "Name=\"" + std::string(name) + "\" AttributeType=\"" + type + "\" Center=\"Node\"",
+                 vector ? n + " 3" : n, "Float", ref);
 }
 
 // The ice points of one snapshot as a Uniform Polyvertex grid; `indent` is the grid's own.
@@ -53,17 +61,12 @@ void append_points_grid(std::string& out, const std::string& indent, const std::
   const std::string n = std::to_string(s.points);
   out += indent + "<Grid Name=\"" + name + "\" GridType=\"Uniform\">\n";
   if (!time.empty()) out += in + "<Time Value=\"" + time + "\"/>\n";
-  out += in + "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\"";
-  if (s.connectivity.empty()) {
-    out += "/>\n";
-  } else {
-    out += ">\n";
-    append_data_item(out, in + "  ", n, "Int", file + ":" + xml_escaped(s.connectivity));
-    out += in + "</Topology>\n";
-  }
-  out += in + "<Geometry GeometryType=\"XYZ\">\n";
-  append_data_item(out, in + "  ", n + " 3", "Float", group + "/position");
-  out += in + "</Geometry>\n";
+  const std::string topology = "TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\"";
+  if (s.connectivity.empty())
+    out += in + "<Topology " + topology + "/>\n";
+  else
+    append_element(out, in, "Topology", topology, n, "Int", file + ":" + xml_escaped(s.connectivity));
+  append_element(out, in, "Geometry", "GeometryType=\"XYZ\"", n + " 3", "Float", group + "/position");
   append_attribute(out, in, "displacement", true, n, group + "/displacement");
   if (s.velocity) append_attribute(out, in, "velocity", true, n, group + "/velocity");
   append_attribute(out, in, "damage", false, n, group + "/damage");
@@ -76,13 +79,10 @@ void append_hull_grid(std::string& out, const std::string& indent, const std::st
   const std::string in = indent + "  ";
   const std::string t = std::to_string(s.hull_triangles);
   out += indent + "<Grid Name=\"hull\" GridType=\"Uniform\">\n";
-  out += in + "<Topology TopologyType=\"Triangle\" NumberOfElements=\"" + t + "\">\n";
-  append_data_item(out, in + "  ", t + " 3", "Int", file + ":/hull/triangles");
-  out += in + "</Topology>\n";
-  out += in + "<Geometry GeometryType=\"XYZ\">\n";
-  append_data_item(out, in + "  ", std::to_string(s.hull_vertices) + " 3", "Float",
-                   file + ":" + xml_escaped(s.group) + "/hull_position");
-  out += in + "</Geometry>\n";
+  append_element(out, in, "Topology", "TopologyType=\"Triangle\" NumberOfElements=\"" + t + "\"", t + " 3", "Int",
+                 file + ":/hull/triangles");
+  append_element(out, in, "Geometry", "GeometryType=\"XYZ\"", std::to_string(s.hull_vertices) + " 3", "Float",
+                 file + ":" + xml_escaped(s.group) + "/hull_position");
   out += indent + "</Grid>\n";
 }
 

@@ -143,12 +143,8 @@ CentreLine centre_line_check(const scene::Scene& sc, const Model& m) {
   const int comp = a.kind == AnalysisKind::Cantilever ? a.deflection_axis : -1;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (dist[i] > nearest * (1 + 1e-9) + 1e-12 || along[i] < -1e-12 || along[i] > length + 1e-12) continue;
-    double u;
-    if (comp < 0) {
-      u = (p.x[i] - p.x0[i]) * axis[0] + (p.y[i] - p.y0[i]) * axis[1] + (p.z[i] - p.z0[i]) * axis[2];
-    } else {
-      u = comp == 0 ? p.x[i] - p.x0[i] : comp == 1 ? p.y[i] - p.y0[i] : p.z[i] - p.z0[i];
-    }
+    const double ux = p.x[i] - p.x0[i], uy = p.y[i] - p.y0[i], uz = p.z[i] - p.z0[i];
+    const double u = comp < 0 ? ux * axis[0] + uy * axis[1] + uz * axis[2] : comp == 0 ? ux : comp == 1 ? uy : uz;
     auto& row = rows[std::lround(along[i] * 1e9)];
     row.first += u;
     row.second += 1;

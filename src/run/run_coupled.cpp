@@ -143,10 +143,8 @@ class CoupledRun final : public SteppedRun {
     out.put("ice_load.peak_total", load_.peak_total);
     out.put("ice_load.sum_total", load_.sum_total);
     out.put("ice_load.max_penetration", load_.max_penetration);
-    const std::vector<double> panel_state = panels_.state();
-    out.put("hull_panels.peaks", std::span<const double>(panel_state));
-    const std::vector<double> window_state = window_.state();
-    out.put("resistance_window.state", std::span<const double>(window_state));
+    out.put("hull_panels.peaks", std::span<const double>(panels_.state()));
+    out.put("resistance_window.state", std::span<const double>(window_.state()));
   }
 
   void restore(const peri::StateIn& in) override {

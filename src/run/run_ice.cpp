@@ -87,8 +87,7 @@ class IceRun final : public SteppedRun {
   void save(peri::StateOut& out) const override {
     stages_.save(out);
     out.put("ice_run.energy_growth", last_growth_);
-    const auto a = analysis_.state();
-    out.put("ice_run.load_analysis", std::span<const double>(a));
+    out.put("ice_run.load_analysis", std::span<const double>(analysis_.state()));
   }
 
   void restore(const peri::StateIn& in) override {
