@@ -98,18 +98,18 @@ void check_bodies_apart(const scene::Scene& sc, const peri::Particles& p, const 
 void check_run_length(const scene::Scene& sc, double dt) {
   if (sc.solver.method != scene::Method::Verlet || sc.solver.max_steps > 0) return;
   const auto o = sc.key_origins.find("solver.end_time");
+  const scene::KeyOrigin& origin = o != sc.key_origins.end() ? o->second : scene::KeyOrigin{};
+  const std::string end_time = "end_time " + scene::format_quantity(sc.solver.end_time, scene::Dimension::Time);
+  const std::string step = scene::format_quantity(dt, scene::Dimension::Time);
   // The same bound as solver.steps: a step count that fits in 64 bits, with room to spare.
   if (!(sc.solver.end_time / dt <= kMaxSteps))
-    throw at(o != sc.key_origins.end() ? o->second : scene::KeyOrigin{}, sc, "solver.end_time",
-             "end_time " + scene::format_quantity(sc.solver.end_time, scene::Dimension::Time) +
-                 " is more than 2^40 time steps of " + scene::format_quantity(dt, scene::Dimension::Time) +
+    throw at(origin, sc, "solver.end_time",
+             end_time + " is more than 2^40 time steps of " + step +
                  "; accepted: at most 2^40 steps (is end_time in the right unit?)");
-  if (!(sc.solver.end_time < dt)) return;
-  throw at(o != sc.key_origins.end() ? o->second : scene::KeyOrigin{}, sc, "solver.end_time",
-           "end_time " + scene::format_quantity(sc.solver.end_time, scene::Dimension::Time) + " is shorter than one time step (" +
-               scene::format_quantity(dt, scene::Dimension::Time) +
-               ", from the stable step x safety_factor): the run would take no step; "
-               "accepted: end_time >= the time step");
+  if (sc.solver.end_time < dt)
+    throw at(origin, sc, "solver.end_time",
+             end_time + " is shorter than one time step (" + step +
+                 ", from the stable step x safety_factor): the run would take no step; accepted: end_time >= the time step");
 }
 
 }  // namespace periship::run

@@ -25,11 +25,10 @@ void ResistanceWindow::add(double t, double x, double speed, double ice_force_x,
 }
 
 io::Json ResistanceWindow::summary(const ship::ResistanceModel& open_water, double effective_mass, bool thrust_mode) const {
-  io::Json j = io::Json::object();
-  j["from_x_m"] = from_x_;
-  j["to_x_m"] = to_x_;
-  j["window_complete"] = passed_ && n_ >= 2.0;
-  j["window_samples"] = static_cast<std::int64_t>(n_);
+  io::Json j = {{"from_x_m", from_x_},
+                {"to_x_m", to_x_},
+                {"window_complete", passed_ && n_ >= 2.0},
+                {"window_samples", static_cast<std::int64_t>(n_)}};
   if (n_ < 2.0) return j;  // the ship never crossed the window: nothing to report
   const double mean_v = sv_ / n_, mean_f = sf_ / n_, mean_t = sthrust_ / n_;
   // Least-squares slope of V(t) over the window.

@@ -154,10 +154,7 @@ int run_case(const RunOptions& o) {
     io::Json summary = io::Json::object();
     {
       io::ResultsFile out = cont.from ? io::ResultsFile::reopen(h5) : io::ResultsFile(h5);
-      if (!cont.from && !is_ship_only(sc)) {
-        std::vector<int> body(m.solid.points.body.begin(), m.solid.points.body.end());
-        out.write_point_field_static("body", body);
-      }
+      if (!cont.from && !is_ship_only(sc)) out.write_point_field_static("body", m.solid.points.body);
       if (sc.solver.method == scene::Method::Verlet) {  // a ship-only or coupled run always steps in time
         const auto run = is_ship_only(sc) ? ship_run(sc, m, out) : is_coupled(sc) ? coupled_run(sc, m, out) : ice_run(sc, m, out);
         run_steps(sc, m, out, summary, o, cont, *run);

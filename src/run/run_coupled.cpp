@@ -251,18 +251,15 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   summary["ice_load_events"] = numerics::upcrossings(series.force, threshold);
   // The load's statistics: the whole run and the part after the ship's ramp; the filter spans
   // output.load_filter or one horizon at the ship's speed (run/load_statistics.hpp).
-  {
-    const double t_end = coupled_.time();
-    const double speed = t_end > 0.0 ? std::abs(ship_x() - spec_.start_x) / t_end : 0.0;
-    const double width = filter_width(sc_, speed);
-    io::Json& stats = summary["ice_load_statistics"];
-    stats["mean_ship_speed_m_per_s"] = speed;
-    stats["filter_speed_m_per_s"] = filter_speed(spec_, speed);
-    const char* basis = sc_.output.load_filter > 0.0 ? "centred moving average of |F| over output.load_filter"
-                                                     : "centred moving average of |F| over horizon / ship speed";
-    stats["whole_run"] = to_json(load_statistics(series, 0.0, t_end, width), basis);
-    stats["after_ramp"] = to_json(load_statistics(series, spec_.ramp_time, t_end, width), basis);
-  }
+  const double t_end = coupled_.time();
+  const double speed = t_end > 0.0 ? std::abs(ship_x() - spec_.start_x) / t_end : 0.0;
+  const double width = filter_width(sc_, speed);
+  const char* basis = sc_.output.load_filter > 0.0 ? "centred moving average of |F| over output.load_filter"
+                                                   : "centred moving average of |F| over horizon / ship speed";
+  summary["ice_load_statistics"] = {{"mean_ship_speed_m_per_s", speed},
+                                    {"filter_speed_m_per_s", filter_speed(spec_, speed)},
+                                    {"whole_run", to_json(load_statistics(series, 0.0, t_end, width), basis)},
+                                    {"after_ramp", to_json(load_statistics(series, spec_.ramp_time, t_end, width), basis)}};
   // The pressure-area curve: per nominal panel area A the largest force on any panel over the
   // run, its nominal pressure F / A, the largest pressure over a panel's own hull area, and the
   // published local design curve at A for comparison (coupling/hull_panels.hpp).

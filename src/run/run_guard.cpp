@@ -32,7 +32,8 @@ void RunGuard::check(const peri::Solid& solid, std::optional<ShipAtSnapshot> shi
       m << "has a non-finite position or velocity";
     fail(m, solid, out);
   }
-  good_ = {p.x, p.y, p.z, p.vx, p.vy, p.vz};
+  const std::vector<double>* now[] = {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz};
+  for (std::size_t k = 0; k < good_.size(); ++k) good_[k] = *now[k];  // into the arrays of the last check
   ship_ = std::move(ship);
   good_time_ = t;
   good_step_ = step;

@@ -159,9 +159,7 @@ class IceRun final : public SteppedRun {
 void ice_ledger_summary(io::Json& s, const Model& m) {
   peri::Ledger l;
   coupling::measure_ice(l, m.solid, m.ice_contact ? &*m.ice_contact : nullptr, m.water ? &*m.water : nullptr);
-  io::Json ledger = io::Json::object();
-  ledger["kinetic_J"] = l.ice_kinetic;
-  ledger["elastic_J"] = l.elastic;
+  io::Json ledger = {{"kinetic_J", l.ice_kinetic}, {"elastic_J", l.elastic}};
   if (m.water) ledger["water_potential_J"] = l.water_potential;
   if (m.ice_contact) {
     ledger["contact_J"] = l.ice_contact;
