@@ -83,10 +83,9 @@ void drift(RigidFloe& f, double dt) {
 }
 
 void write_positions(const RigidFloe& f, peri::Particles& p) {
-  const Eigen::Matrix3d& R = f.rotation;
   for (std::size_t a = 0; a < f.points.size(); ++a) {
     const std::int32_t i = f.points[a];
-    const V3 x = f.centre + R * V3(f.rx[a], f.ry[a], f.rz[a]);
+    const V3 x = f.centre + f.rotation * V3(f.rx[a], f.ry[a], f.rz[a]);
     p.x[i] = x.x();
     p.y[i] = x.y();
     p.z[i] = x.z();

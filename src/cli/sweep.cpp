@@ -173,7 +173,7 @@ int run_sweep(const SweepOptions& o) {
                                    [](const LabelledVariant& l) { return !l.group.empty(); });
   const Ranks ranks = ranks_from_environment();
   const fs::path marker = o.out_dir / ".sweep_started";
-  try {
+  const int input = run::input_exit_code(o.case_file, [&] {
     if (o.vary.empty() && o.labelled.empty())
       throw scene::InputError("--vary", 0, "", "a sweep needs at least one --vary key=v1,v2,...");
     for (auto& v : variants) {  // every variant must be a valid case before anything runs
@@ -182,10 +182,8 @@ int run_sweep(const SweepOptions& o) {
       scene::read_scene(o.case_file, sets);
     }
     if (ranks.rank == 0) run::prepare_output_dir(o.out_dir, o.overwrite);
-  } catch (const scene::InputError& e) {
-    std::cerr << "periship: " << e.what() << "\n";
-    return 2;
-  }
+  });
+  if (input != 0) return input;
   // Under mpirun, rank 0 prepares the folder and the others start once it says so.
   if (ranks.rank == 0) {
     fs::create_directories(o.out_dir);

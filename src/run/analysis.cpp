@@ -23,20 +23,6 @@ LoadAnalysis::LoadAnalysis(const scene::Scene& sc, const Model& m) : spec_(sc.an
   bottom_ = *std::min_element(m.solid.points.z0.begin(), m.solid.points.z0.end());
 }
 
-double LoadAnalysis::load(const std::vector<peri::Vec3>& reactions) const {
-  return condition_ < 0 ? 0.0 : std::abs(reactions[condition_][spec_.axis]);
-}
-
-double LoadAnalysis::mean_displacement(const Model& m) const {
-  if (condition_ < 0) return 0.0;
-  const auto& p = m.solid.points;
-  const double* x = spec_.axis == 0 ? p.x.data() : spec_.axis == 1 ? p.y.data() : p.z.data();
-  const double* x0 = spec_.axis == 0 ? p.x0.data() : spec_.axis == 1 ? p.y0.data() : p.z0.data();
-  double sum = 0.0;
-  for (const auto i : m.conditions[condition_].points) sum += x[i] - x0[i];
-  return std::abs(sum / static_cast<double>(m.conditions[condition_].points.size()));
-}
-
 std::vector<std::string> LoadAnalysis::columns() const {
   switch (spec_.kind) {
     case AnalysisKind::Compression: return {"load_N", "displacement_m", "strain", "stress_Pa"};
@@ -47,7 +33,14 @@ std::vector<std::string> LoadAnalysis::columns() const {
 
 std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri::Vec3>& reactions, const Measures& now) {
   if (condition_ < 0) return {};
-  const double t = now.time, P = load(reactions), u = mean_displacement(m);
+  // The load on the condition's region along the axis, and the region's mean displacement along it.
+  const auto& p = m.solid.points;
+  const double* x = spec_.axis == 0 ? p.x.data() : spec_.axis == 1 ? p.y.data() : p.z.data();
+  const double* x0 = spec_.axis == 0 ? p.x0.data() : spec_.axis == 1 ? p.y0.data() : p.z0.data();
+  double sum = 0.0;
+  for (const auto i : m.conditions[condition_].points) sum += x[i] - x0[i];
+  const double t = now.time, P = std::abs(reactions[condition_][spec_.axis]);
+  const double u = std::abs(sum / static_cast<double>(m.conditions[condition_].points.size()));
   last_load_ = P;
   broken_fraction_ = now.broken_fraction;
   if (P > peak_load_) {

@@ -31,8 +31,6 @@ class LoadAnalysis {
   void restore(const std::vector<double>& state);
 
  private:
-  double load(const std::vector<peri::Vec3>& reactions) const;
-  double mean_displacement(const Model& model) const;
   scene::AnalysisSpec spec_;
   int condition_ = -1;
   double peak_load_ = 0.0, peak_time_ = 0.0, peak_displacement_ = 0.0, last_load_ = 0.0;
