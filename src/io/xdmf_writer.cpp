@@ -25,13 +25,6 @@ std::string xml_escaped(const std::string& s) {
   return out;
 }
 
-// 17 significant digits so the time ParaView shows is the double that was written.
-std::string number_text(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-  return std::string(buf, res.ptr);
-}
-
 void append_data_item(std::string& out, const std::string& indent, const std::string& dims, const char* number_type,
                       const std::string& ref) {
   out += indent + "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + number_type + "\" Precision=\"8\" Format=\"HDF\">" +
@@ -99,7 +92,9 @@ std::string xdmf_for_snapshots(const std::string& h5_file_name, const std::vecto
   const std::string indent = "      ";
   for (const auto& s : snaps) {
     const std::string name = xml_escaped(s.group.substr(s.group.find_last_of('/') + 1));
-    const std::string time = number_text(s.time);
+    // 17 significant digits so the time ParaView shows is the double that was written.
+    char digits[32];
+    const std::string time(digits, std::to_chars(digits, digits + sizeof digits, s.time, std::chars_format::general, 17).ptr);
     if (s.hull_vertices == 0) {
       append_points_grid(out, indent, name, time, file, s);
       continue;
