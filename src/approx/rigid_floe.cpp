@@ -1,7 +1,5 @@
 #include "approx/rigid_floe.hpp"
 
-#include <cmath>
-
 namespace periship::approx {
 
 using V3 = Eigen::Vector3d;
@@ -24,17 +22,12 @@ bool make_rigid_floe(const peri::Particles& p, double density, std::vector<std::
   f.centre = first_moment / f.mass;
   f.velocity = momentum / f.mass;
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-  const std::size_t n = f.points.size();
-  f.rx.resize(n);
-  f.ry.resize(n);
-  f.rz.resize(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::int32_t i = f.points[a];
+  for (const std::int32_t i : f.points) {
     const double m = density * p.volume[i];
     const V3 r = position(p, i) - f.centre;
-    f.rx[a] = r.x();
-    f.ry[a] = r.y();
-    f.rz[a] = r.z();
+    f.rx.push_back(r.x());
+    f.ry.push_back(r.y());
+    f.rz.push_back(r.z());
     inertia += m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
     f.angular_momentum += m * r.cross(velocity(p, i) - f.velocity);
   }
@@ -90,10 +83,9 @@ void drift(RigidFloe& f, double dt) {
 }
 
 void write_positions(const RigidFloe& f, peri::Particles& p) {
-  const Eigen::Matrix3d& R = f.rotation;
   for (std::size_t a = 0; a < f.points.size(); ++a) {
     const std::int32_t i = f.points[a];
-    const V3 x = f.centre + R * V3(f.rx[a], f.ry[a], f.rz[a]);
+    const V3 x = f.centre + f.rotation * V3(f.rx[a], f.ry[a], f.rz[a]);
     p.x[i] = x.x();
     p.y[i] = x.y();
     p.z[i] = x.z();

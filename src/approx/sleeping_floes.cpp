@@ -1,11 +1,9 @@
 #include "approx/sleeping_floes.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
-#include <type_traits>
 
 #include "peri/measures.hpp"
 
@@ -202,18 +200,14 @@ void SleepingFloes::save(peri::StateOut& out) const {
   out.put("floe_points", std::span<const std::int64_t>(sizes));
   out.put("points", std::span<const std::int64_t>(points));
   out.put("mass", std::span<const double>(mass));
-  const auto put_fixed = [&](const char* name, auto member) {  // a matrix or vector per floe
+  const auto put_stacked = [&](const char* name, auto member) {  // a matrix, vector or place list per floe
     std::vector<double> v;
-    for (const auto& f : floes_) v.insert(v.end(), (f.*member).data(), (f.*member).data() + (f.*member).size());
+    for (const auto& f : floes_) v.insert(v.end(), std::data(f.*member), std::data(f.*member) + std::size(f.*member));
     out.put(name, std::span<const double>(v));
   };
-  for (const auto& [name, m] : kMatrices) put_fixed(name, m);
-  for (const auto& [name, a] : kVectors) put_fixed(name, a);
-  for (const auto& [name, r] : kPlaces) {
-    std::vector<double> v;
-    for (const auto& f : floes_) v.insert(v.end(), (f.*r).begin(), (f.*r).end());
-    out.put(name, std::span<const double>(v));
-  }
+  for (const auto& [name, m] : kMatrices) put_stacked(name, m);
+  for (const auto& [name, a] : kVectors) put_stacked(name, a);
+  for (const auto& [name, r] : kPlaces) put_stacked(name, r);
   out.put("quiet", std::span<const std::int64_t>(quiet_));
   out.put("sleeps", static_cast<double>(sleeps_));
   out.put("wakes", static_cast<double>(wakes_));
@@ -233,23 +227,20 @@ void SleepingFloes::restore(const peri::StateIn& in, peri::Solid& ice) {
   for (std::size_t f = 0; f < floes_.size(); ++f) {
     floes_[f].mass = mass[f];
     floes_[f].points.assign(points.begin() + first, points.begin() + first + sizes[f]);
+    for (const auto& [name, r] : kPlaces) (floes_[f].*r).resize(static_cast<std::size_t>(sizes[f]));
     first += sizes[f];
   }
-  const auto get_fixed = [&](const char* name, auto member) {
-    using T = std::remove_reference_t<decltype(floes_[0].*member)>;
-    const auto v = in.doubles(name, T::SizeAtCompileTime * n);
-    for (std::size_t f = 0; f < floes_.size(); ++f) floes_[f].*member = Eigen::Map<const T>(v.data() + T::SizeAtCompileTime * f);
-  };
-  for (const auto& [name, m] : kMatrices) get_fixed(name, m);
-  for (const auto& [name, a] : kVectors) get_fixed(name, a);
-  for (const auto& [name, r] : kPlaces) {
-    const auto v = in.doubles(name, total);
-    first = 0;
-    for (std::size_t f = 0; f < floes_.size(); ++f) {
-      (floes_[f].*r).assign(v.begin() + first, v.begin() + first + sizes[f]);
-      first += sizes[f];
+  const auto get_stacked = [&](const char* name, auto member, std::int64_t count) {  // as save's put_stacked
+    const auto v = in.doubles(name, count);
+    auto from = v.begin();
+    for (auto& f : floes_) {
+      std::copy_n(from, std::size(f.*member), std::data(f.*member));
+      from += static_cast<std::ptrdiff_t>(std::size(f.*member));
     }
-  }
+  };
+  for (const auto& [name, m] : kMatrices) get_stacked(name, m, 9 * n);
+  for (const auto& [name, a] : kVectors) get_stacked(name, a, 3 * n);
+  for (const auto& [name, r] : kPlaces) get_stacked(name, r, total);
   quiet_ = in.int64s("quiet", static_cast<std::int64_t>(ice.points.size()));
   sleeps_ = static_cast<std::int64_t>(in.scalar("sleeps"));
   wakes_ = static_cast<std::int64_t>(in.scalar("wakes"));

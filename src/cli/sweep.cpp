@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
-#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -83,13 +82,11 @@ Ranks ranks_from_environment() {
     const char* v = std::getenv(name);
     return v ? std::atoi(v) : fallback;
   };
-  if (std::getenv("OMPI_COMM_WORLD_SIZE")) {
-    r.rank = number("OMPI_COMM_WORLD_RANK", 0);
-    r.size = number("OMPI_COMM_WORLD_SIZE", 1);
-  } else if (std::getenv("PMI_SIZE")) {
-    r.rank = number("PMI_RANK", 0);
-    r.size = number("PMI_SIZE", 1);
-  }
+  for (const auto& [rank, size] : {std::pair{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"}, std::pair{"PMI_RANK", "PMI_SIZE"}})
+    if (std::getenv(size)) {
+      r = {number(rank, 0), number(size, 1), ""};
+      break;
+    }
   for (const char* id : {"PMIX_NAMESPACE", "OMPI_MCA_ess_base_jobid", "PMI_JOBID"})
     if (const char* v = std::getenv(id)) {
       r.job = v;
@@ -176,7 +173,7 @@ int run_sweep(const SweepOptions& o) {
                                    [](const LabelledVariant& l) { return !l.group.empty(); });
   const Ranks ranks = ranks_from_environment();
   const fs::path marker = o.out_dir / ".sweep_started";
-  try {
+  const int input = run::input_exit_code(o.case_file, [&] {
     if (o.vary.empty() && o.labelled.empty())
       throw scene::InputError("--vary", 0, "", "a sweep needs at least one --vary key=v1,v2,...");
     for (auto& v : variants) {  // every variant must be a valid case before anything runs
@@ -185,10 +182,8 @@ int run_sweep(const SweepOptions& o) {
       scene::read_scene(o.case_file, sets);
     }
     if (ranks.rank == 0) run::prepare_output_dir(o.out_dir, o.overwrite);
-  } catch (const scene::InputError& e) {
-    std::cerr << "periship: " << e.what() << "\n";
-    return 2;
-  }
+  });
+  if (input != 0) return input;
   // Under mpirun, rank 0 prepares the folder and the others start once it says so.
   if (ranks.rank == 0) {
     fs::create_directories(o.out_dir);
@@ -234,11 +229,8 @@ int run_sweep(const SweepOptions& o) {
     std::string done;
     for (const std::size_t k : mine) done += std::to_string(k) + " " + std::to_string(variants[k].exit_code) + "\n";
     io::write_text_file_atomically(o.out_dir / (".sweep_rank_" + std::to_string(ranks.rank)), done);
-    if (ranks.rank != 0) {
-      bool ok = true;
-      for (const std::size_t k : mine) ok = ok && variants[k].exit_code == 0;
-      return ok ? 0 : 1;
-    }
+    if (ranks.rank != 0)
+      return std::all_of(mine.begin(), mine.end(), [&](std::size_t k) { return variants[k].exit_code == 0; }) ? 0 : 1;
     for (int r = 1; r < ranks.size; ++r) {
       const fs::path report = o.out_dir / (".sweep_rank_" + std::to_string(r));
       if (!wait_for([&] { return fs::exists(report); }, 7.0 * 24 * 3600)) return 1;

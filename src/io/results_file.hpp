@@ -43,7 +43,6 @@ class ResultsFile {
   // Same as close(), but errors are reported on stderr instead of thrown.
   ~ResultsFile();
   ResultsFile(ResultsFile&&) noexcept;
-  ResultsFile& operator=(ResultsFile&&) noexcept;  // closes the file this one held first
   ResultsFile(const ResultsFile&) = delete;
   ResultsFile& operator=(const ResultsFile&) = delete;
 
@@ -85,8 +84,6 @@ class ResultsFile {
   // Flushes, closes the file and writes results.xdmf (same stem as the .h5). Idempotent; any
   // other call after close() throws std::logic_error.
   void close();
-
-  const std::filesystem::path& path() const noexcept { return path_; }
 
  private:
   struct Impl;

@@ -10,26 +10,17 @@ namespace periship::run {
 
 using scene::AnalysisKind;
 
+namespace {
+// The bending stress 3 P L / (2 b h^2) of a three-point bending test under load P (eq 11).
+double bending_stress(const scene::AnalysisSpec& a, double P) { return 3.0 * P * a.span / (2.0 * a.width * a.height * a.height); }
+}  // namespace
+
 LoadAnalysis::LoadAnalysis(const scene::Scene& sc, const Model& m) : spec_(sc.analysis) {
   const auto& c = m.conditions;
   const auto on_region = std::ranges::find(c, spec_.region, &peri::BoundaryCondition::region);  // the first match
   if ((spec_.kind == AnalysisKind::Compression || spec_.kind == AnalysisKind::Bending) && on_region != c.end())
     condition_ = static_cast<int>(on_region - c.begin());
   bottom_ = *std::min_element(m.solid.points.z0.begin(), m.solid.points.z0.end());
-}
-
-double LoadAnalysis::load(const std::vector<peri::Vec3>& reactions) const {
-  return condition_ < 0 ? 0.0 : std::abs(reactions[condition_][spec_.axis]);
-}
-
-double LoadAnalysis::mean_displacement(const Model& m) const {
-  if (condition_ < 0) return 0.0;
-  const auto& p = m.solid.points;
-  const double* x = spec_.axis == 0 ? p.x.data() : spec_.axis == 1 ? p.y.data() : p.z.data();
-  const double* x0 = spec_.axis == 0 ? p.x0.data() : spec_.axis == 1 ? p.y0.data() : p.z0.data();
-  double sum = 0.0;
-  for (const auto i : m.conditions[condition_].points) sum += x[i] - x0[i];
-  return std::abs(sum / static_cast<double>(m.conditions[condition_].points.size()));
 }
 
 std::vector<std::string> LoadAnalysis::columns() const {
@@ -42,7 +33,14 @@ std::vector<std::string> LoadAnalysis::columns() const {
 
 std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri::Vec3>& reactions, const Measures& now) {
   if (condition_ < 0) return {};
-  const double t = now.time, P = load(reactions), u = mean_displacement(m);
+  // The load on the condition's region along the axis, and the region's mean displacement along it.
+  const auto& p = m.solid.points;
+  const double* x = spec_.axis == 0 ? p.x.data() : spec_.axis == 1 ? p.y.data() : p.z.data();
+  const double* x0 = spec_.axis == 0 ? p.x0.data() : spec_.axis == 1 ? p.y0.data() : p.z0.data();
+  double sum = 0.0;
+  for (const auto i : m.conditions[condition_].points) sum += x[i] - x0[i];
+  const double t = now.time, P = std::abs(reactions[condition_][spec_.axis]);
+  const double u = std::abs(sum / static_cast<double>(m.conditions[condition_].points.size()));
   last_load_ = P;
   broken_fraction_ = now.broken_fraction;
   if (P > peak_load_) {
@@ -71,7 +69,7 @@ std::vector<double> LoadAnalysis::sample(const Model& m, const std::vector<peri:
     first_damage_height_ = (sum_z / static_cast<double>(count) - bottom_) / spec_.height;
   }
   if (spec_.kind == AnalysisKind::Compression) return {P, u, u / spec_.gauge_length, P / spec_.area};
-  return {P, u, 3.0 * P * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height)};
+  return {P, u, bending_stress(spec_, P)};
 }
 
 bool LoadAnalysis::finished(double stop_after_drop) const {
@@ -90,12 +88,12 @@ void LoadAnalysis::summarise(io::Json& s) const {
     s["apparent_modulus_Pa"] = peak_displacement_ > 0.0 ? peak_load_ / spec_.area / (peak_displacement_ / spec_.gauge_length)
                                                         : 0.0;
   } else {
-    s["strength_Pa"] = 3.0 * peak_load_ * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height);  // eq 11
+    s["strength_Pa"] = bending_stress(spec_, peak_load_);
     s["load_drop_after_peak"] = peak_load_ > 0.0 ? 1.0 - min_load_after_peak_ / peak_load_ : 0.0;
     s["first_damage_time_s"] = first_damage_time_;
     s["first_damage_height_fraction"] = first_damage_height_;  // 0: bottom (tension), 1: top
     s["first_damage_x_m"] = first_damage_x_;
-    s["first_damage_stress_Pa"] = 3.0 * first_damage_load_ * spec_.span / (2.0 * spec_.width * spec_.height * spec_.height);
+    s["first_damage_stress_Pa"] = bending_stress(spec_, first_damage_load_);
   }
 }
 
@@ -138,12 +136,8 @@ CentreLine centre_line_check(const scene::Scene& sc, const Model& m) {
   const int comp = a.kind == AnalysisKind::Cantilever ? a.deflection_axis : -1;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (dist[i] > nearest * (1 + 1e-9) + 1e-12 || along[i] < -1e-12 || along[i] > length + 1e-12) continue;
-    double u;
-    if (comp < 0) {
-      u = (p.x[i] - p.x0[i]) * axis[0] + (p.y[i] - p.y0[i]) * axis[1] + (p.z[i] - p.z0[i]) * axis[2];
-    } else {
-      u = comp == 0 ? p.x[i] - p.x0[i] : comp == 1 ? p.y[i] - p.y0[i] : p.z[i] - p.z0[i];
-    }
+    const double ux = p.x[i] - p.x0[i], uy = p.y[i] - p.y0[i], uz = p.z[i] - p.z0[i];
+    const double u = comp < 0 ? ux * axis[0] + uy * axis[1] + uz * axis[2] : comp == 0 ? ux : comp == 1 ? uy : uz;
     auto& row = rows[std::lround(along[i] * 1e9)];
     row.first += u;
     row.second += 1;

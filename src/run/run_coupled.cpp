@@ -9,7 +9,6 @@
 #include "run/memory_report.hpp"
 #include "run/model_checks.hpp"
 #include "run/resistance_window.hpp"
-#include "run/run_loop.hpp"
 #include "coupling/hull_panels.hpp"
 #include "coupling/ship_ice_coupling.hpp"
 #include "peri/material.hpp"
@@ -31,17 +30,12 @@ double filter_width(const scene::Scene& sc, double mean_speed) {
   if (sc.output.load_filter > 0.0) return sc.output.load_filter;
   return load_filter_width(sc.family.horizon_factor * finest_spacing(sc), filter_speed(*sc.ship, mean_speed));
 }
-const char* filter_basis(const scene::Scene& sc) {
-  return sc.output.load_filter > 0.0 ? "centred moving average of |F| over output.load_filter"
-                                     : "centred moving average of |F| over horizon / ship speed";
-}
 
 // The hull panels, their load filtered over filter_width (no filter without output.load_filter
 // or the case's speed: the mean speed is known only at the end).
 coupling::HullPanelOptions panel_options(const scene::Scene& sc, const Model& m) {
   coupling::HullPanelOptions o;
-  const double width = filter_width(sc, 0.0);
-  if (m.time_step > 0.0) o.filter_steps = std::lround(width / m.time_step);
+  if (m.time_step > 0.0) o.filter_steps = std::lround(filter_width(sc, 0.0) / m.time_step);
   return o;
 }
 
@@ -50,11 +44,6 @@ constexpr std::size_t kLoadTime = 0, kLoadForceX = 1, kLoadForce = 4;
 
 io::Json vec_json(const V3& v, double total) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}, {"total", total}}; }
 V3 vec(const peri::Ledger::Vec& a) { return {a[0], a[1], a[2]}; }
-void put(peri::StateOut& out, const std::string& name, const V3& v) { out.put(name, std::span<const double>(v.data(), 3)); }
-V3 get(const peri::StateIn& in, const std::string& name) {
-  const auto v = in.doubles(name, 3);
-  return {v[0], v[1], v[2]};
-}
 io::Json vec_array(const V3& v) { return io::Json::array({v.x(), v.y(), v.z()}); }
 
 // Ice-load figures summed over every step (eq 24): peak of |each component| and of the
@@ -73,9 +62,7 @@ struct LoadRecord {
 };
 
 io::Json sleeping_summary(const approx::SleepOptions& o, const approx::SleepingFloes* s, double energy_dropped) {
-  io::Json j = io::Json::object();
-  j["enabled"] = s != nullptr;
-  j["mean_awake_fraction"] = s ? s->mean_awake_fraction() : 1.0;
+  io::Json j = {{"enabled", s != nullptr}, {"mean_awake_fraction", s ? s->mean_awake_fraction() : 1.0}};
   if (!s) return j;
   j["activation_distance_m"] = o.activation_distance;
   j["check_every_steps"] = o.check_every;
@@ -88,14 +75,20 @@ io::Json sleeping_summary(const approx::SleepOptions& o, const approx::SleepingF
   return j;
 }
 
-// Where the hull wakes sleeping floes: its footprint at the ice's heights, in the body frame
-// of the ship as it starts (upright), with 2 m of room for heave and pitch.
-ship::HullFootprint sleeping_footprint(const scene::Scene& sc, const peri::Solid& ice, ship::Ship& vessel) {
-  const auto [z_low, z_high] = std::minmax_element(ice.points.z.begin(), ice.points.z.end());
+// The sleeping floes when the case asks for them. The hull wakes them within its footprint at
+// the ice's heights, in the body frame of the ship as it starts (upright), with 2 m of room for
+// heave and pitch.
+std::optional<approx::SleepingFloes> sleeping_floes(const scene::Scene& sc, Model& m, ship::Ship& vessel) {
+  std::optional<approx::SleepingFloes> s;
+  if (!sc.sleeping.enabled) return s;
+  const auto [z_low, z_high] = std::minmax_element(m.solid.points.z.begin(), m.solid.points.z.end());
   const double centre_z = vessel.body().pose().translation.z(), room = 2.0;
   const double distance = sc.sleeping.activation_distance;
-  return ship::HullFootprint(vessel.body().body_mesh(), *z_low - centre_z - room, *z_high - centre_z + room, distance,
-                             std::max(0.25 * distance, 0.5 * finest_spacing(sc)));
+  s.emplace(sc.sleeping, m.solid, m.conditions,
+            ship::HullFootprint(vessel.body().body_mesh(), *z_low - centre_z - room, *z_high - centre_z + room, distance,
+                                std::max(0.25 * distance, 0.5 * finest_spacing(sc))),
+            m.water ? &*m.water : nullptr);
+  return s;
 }
 
 // The ship and the ice, one coupled substep per step (coupling/ship_ice_coupling.hpp).
@@ -120,28 +113,13 @@ class CoupledRun final : public SteppedRun {
     // The run's own columns, then its stages' (contact and water energies, the water's force,
     // the awake fraction: peri::Stage::columns). The ice's momentum and the hull's impulse on it
     // so far, with the water's force, give its impulse balance (trapezoid sums over every step).
-    std::vector<std::string> columns{"time_s",
-                                     "ship_x_m",
-                                     "ship_speed_m_per_s",
-                                     "thrust_N",
-                                     "resistance_N",
-                                     "torque_x_N_m",
-                                     "torque_y_N_m",
-                                     "torque_z_N_m",
-                                     "max_penetration_m",
-                                     "ice_kinetic_J",
-                                     "elastic_J",
-                                     "ship_kinetic_J",
-                                     "energy_residual_J",
-                                     "momentum_error_kg_m_per_s",
-                                     "broken_bond_fraction",
-                                     "ice_mean_velocity_x_m_per_s",
-                                     "ice_momentum_x_kg_m_per_s",
-                                     "ice_momentum_y_kg_m_per_s",
-                                     "ice_momentum_z_kg_m_per_s",
-                                     "ice_contact_impulse_x_N_s",
-                                     "ice_contact_impulse_y_N_s",
-                                     "ice_contact_impulse_z_N_s"};
+    std::vector<std::string> columns{"time_s", "ship_x_m", "ship_speed_m_per_s", "thrust_N", "resistance_N"};
+    columns.insert(columns.end(),
+                   {"torque_x_N_m", "torque_y_N_m", "torque_z_N_m", "max_penetration_m", "ice_kinetic_J", "elastic_J",
+                    "ship_kinetic_J", "energy_residual_J", "momentum_error_kg_m_per_s", "broken_bond_fraction"});
+    columns.insert(columns.end(), {"ice_mean_velocity_x_m_per_s", "ice_momentum_x_kg_m_per_s", "ice_momentum_y_kg_m_per_s",
+                                   "ice_momentum_z_kg_m_per_s", "ice_contact_impulse_x_N_s", "ice_contact_impulse_y_N_s",
+                                   "ice_contact_impulse_z_N_s"});
     for (std::string& c : coupled_.stages().column_names()) columns.push_back(std::move(c));
     out_.define_history("coupled", columns);
     for (const double v : m.solid.points.volume) ice_mass_ += m.solid.material.density * v;
@@ -160,21 +138,19 @@ class CoupledRun final : public SteppedRun {
 
   void save(peri::StateOut& out) const override {
     coupled_.stages().save(out);
-    put(out, "ice_load.peak", load_.peak);
-    put(out, "ice_load.sum", load_.sum);
+    out.put("ice_load.peak", std::span<const double>(load_.peak.data(), 3));
+    out.put("ice_load.sum", std::span<const double>(load_.sum.data(), 3));
     out.put("ice_load.peak_total", load_.peak_total);
     out.put("ice_load.sum_total", load_.sum_total);
     out.put("ice_load.max_penetration", load_.max_penetration);
-    const std::vector<double> panel_state = panels_.state();
-    out.put("hull_panels.peaks", std::span<const double>(panel_state));
-    const std::vector<double> window_state = window_.state();
-    out.put("resistance_window.state", std::span<const double>(window_state));
+    out.put("hull_panels.peaks", std::span<const double>(panels_.state()));
+    out.put("resistance_window.state", std::span<const double>(window_.state()));
   }
 
   void restore(const peri::StateIn& in) override {
     coupled_.stages().restore(in);
-    load_.peak = get(in, "ice_load.peak");
-    load_.sum = get(in, "ice_load.sum");
+    load_.peak = V3(in.doubles("ice_load.peak", 3).data());
+    load_.sum = V3(in.doubles("ice_load.sum", 3).data());
     load_.peak_total = in.scalar("ice_load.peak_total");
     load_.sum_total = in.scalar("ice_load.sum_total");
     load_.max_penetration = in.scalar("ice_load.max_penetration");
@@ -210,20 +186,14 @@ class CoupledRun final : public SteppedRun {
   void summarise(io::Json& summary, std::int64_t steps, double wall) override;
 
  private:
-  static std::optional<approx::SleepingFloes> sleeping_floes(const scene::Scene& sc, Model& m, ship::Ship& vessel) {
-    std::optional<approx::SleepingFloes> s;
-    if (sc.sleeping.enabled)
-      s.emplace(sc.sleeping, m.solid, m.conditions, sleeping_footprint(sc, m.solid, vessel), m.water ? &*m.water : nullptr);
-    return s;
-  }
+  double ship_x() const { return vessel_.body().hull_pose().translation.x(); }
 
   void record_load() {
     const auto& r = coupled_.contact();
     const V3 f = r.on_ship.force;
     load_.add(f);
     if (measure_resistance_)
-      window_.add(coupled_.time(), vessel_.body().hull_pose().translation.x(), vessel_.surge_speed(), f.x(),
-                  vessel_.last_thrust(), vessel_.last_resistance());
+      window_.add(coupled_.time(), ship_x(), vessel_.surge_speed(), f.x(), vessel_.last_thrust(), vessel_.last_resistance());
     load_.max_penetration = std::max(load_.max_penetration, r.max_penetration);
     panels_.add_step(coupled_.time(), hull_.contacts());
     out_.append_history("ice_load", std::vector<double>{coupled_.time(), f.x(), f.y(), f.z(), f.norm(),
@@ -237,28 +207,12 @@ class CoupledRun final : public SteppedRun {
     const peri::Solid& ice = m_.solid;
     const V3 ice_momentum = vec(l.ice_momentum), ice_impulse = vec(l.ice_contact_impulse);
     const V3 drift = ice_momentum + vec(l.ship_momentum) - vec(l.initial_momentum) - ice_impulse - vec(l.ship_contact_impulse);
-    std::vector<double> row{coupled_.time(),
-                            vessel_.body().hull_pose().translation.x(),
-                            vessel_.surge_speed(),
-                            vessel_.last_thrust(),
-                            vessel_.last_resistance(),
-                            r.on_ship.torque.x(),
-                            r.on_ship.torque.y(),
-                            r.on_ship.torque.z(),
-                            r.max_penetration,
-                            l.ice_kinetic,
-                            l.elastic,
-                            l.ship_kinetic,
-                            l.residual(),
-                            drift.norm(),
-                            peri::broken_bond_fraction(ice.bonds, ice.initial_bonds),
-                            ice_momentum.x() / ice_mass_,
-                            ice_momentum.x(),
-                            ice_momentum.y(),
-                            ice_momentum.z(),
-                            ice_impulse.x(),
-                            ice_impulse.y(),
-                            ice_impulse.z()};
+    const V3 torque = r.on_ship.torque;
+    std::vector<double> row{coupled_.time(), ship_x(), vessel_.surge_speed(), vessel_.last_thrust(), vessel_.last_resistance()};
+    row.insert(row.end(), {torque.x(), torque.y(), torque.z(), r.max_penetration, l.ice_kinetic, l.elastic, l.ship_kinetic,
+                           l.residual(), drift.norm(), peri::broken_bond_fraction(ice.bonds, ice.initial_bonds)});
+    row.insert(row.end(), {ice_momentum.x() / ice_mass_, ice_momentum.x(), ice_momentum.y(), ice_momentum.z(), ice_impulse.x(),
+                           ice_impulse.y(), ice_impulse.z()});
     coupled_.stages().record(row);
     out_.append_history("coupled", row);
   }
@@ -297,33 +251,30 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   summary["ice_load_events"] = numerics::upcrossings(series.force, threshold);
   // The load's statistics: the whole run and the part after the ship's ramp; the filter spans
   // output.load_filter or one horizon at the ship's speed (run/load_statistics.hpp).
-  {
-    const double t_end = coupled_.time();
-    const double speed = t_end > 0.0 ? std::abs(vessel_.body().hull_pose().translation.x() - spec_.start_x) / t_end : 0.0;
-    const double width = filter_width(sc_, speed);
-    io::Json& stats = summary["ice_load_statistics"];
-    stats["mean_ship_speed_m_per_s"] = speed;
-    stats["filter_speed_m_per_s"] = filter_speed(spec_, speed);
-    stats["whole_run"] = to_json(load_statistics(series, 0.0, t_end, width), filter_basis(sc_));
-    stats["after_ramp"] = to_json(load_statistics(series, spec_.ramp_time, t_end, width), filter_basis(sc_));
-  }
+  const double t_end = coupled_.time();
+  const double speed = t_end > 0.0 ? std::abs(ship_x() - spec_.start_x) / t_end : 0.0;
+  const double width = filter_width(sc_, speed);
+  const char* basis = sc_.output.load_filter > 0.0 ? "centred moving average of |F| over output.load_filter"
+                                                   : "centred moving average of |F| over horizon / ship speed";
+  summary["ice_load_statistics"] = {{"mean_ship_speed_m_per_s", speed},
+                                    {"filter_speed_m_per_s", filter_speed(spec_, speed)},
+                                    {"whole_run", to_json(load_statistics(series, 0.0, t_end, width), basis)},
+                                    {"after_ramp", to_json(load_statistics(series, spec_.ramp_time, t_end, width), basis)}};
   // The pressure-area curve: per nominal panel area A the largest force on any panel over the
   // run, its nominal pressure F / A, the largest pressure over a panel's own hull area, and the
   // published local design curve at A for comparison (coupling/hull_panels.hpp).
-  for (const coupling::PanelPeak& p : panels_.peaks()) {
-    io::Json j = io::Json::object();
-    j["area_m2"] = p.nominal_area;
-    j["peak_force_N"] = p.force;
-    j["peak_force_time_s"] = p.force_time;
-    j["nominal_pressure_Pa"] = p.nominal_pressure();
-    j["peak_panel_pressure_Pa"] = p.pressure;
-    j["filtered_peak_force_N"] = p.filtered_force;
-    j["filtered_peak_time_s"] = p.filtered_time;
-    j["filtered_nominal_pressure_Pa"] = p.filtered_nominal_pressure();
-    j["filter_width_s"] = static_cast<double>(panels_.block_steps() * panels_.window_blocks()) * m_.time_step;
-    j["masterson_frederking_Pa"] = coupling::masterson_frederking_pressure(p.nominal_area);
-    summary["hull_pressure_area"].push_back(j);
-  }
+  for (const coupling::PanelPeak& p : panels_.peaks())
+    summary["hull_pressure_area"].push_back(
+        {{"area_m2", p.nominal_area},
+         {"peak_force_N", p.force},
+         {"peak_force_time_s", p.force_time},
+         {"nominal_pressure_Pa", p.nominal_pressure()},
+         {"peak_panel_pressure_Pa", p.pressure},
+         {"filtered_peak_force_N", p.filtered_force},
+         {"filtered_peak_time_s", p.filtered_time},
+         {"filtered_nominal_pressure_Pa", p.filtered_nominal_pressure()},
+         {"filter_width_s", static_cast<double>(panels_.block_steps() * panels_.window_blocks()) * m_.time_step},
+         {"masterson_frederking_Pa", coupling::masterson_frederking_pressure(p.nominal_area)}});
   // Stability figures (the hard cases): the deepest hull contact over the run and now,
   // against the contact radius (a point past r_sh has crossed the hull's surface).
   summary["hull_contact_radius_m"] = hull_.contact_radius();
@@ -333,37 +284,34 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   if (m_.ice_contact) summary["ice_contact_list_builds"] = m_.ice_contact->rebuilds();
   summary["sleeping"] = sleeping_summary(sc_.sleeping, sleeping_ ? &*sleeping_ : nullptr, l.sleep_loss);
   memory_summary(summary, m_);
-  io::Json ship_json = io::Json::object();
-  ship_json["mode"] = std::string(scene::to_string(spec_.mode));
-  ship_json["mass_kg"] = derived_.mass;
-  ship_json["final_x_m"] = vessel_.body().hull_pose().translation.x();
-  ship_json["final_speed_m_per_s"] = vessel_.surge_speed();
-  summary["ship"] = ship_json;
+  summary["ship"] = {{"mode", std::string(scene::to_string(spec_.mode))},
+                     {"mass_kg", derived_.mass},
+                     {"final_x_m", ship_x()},
+                     {"final_speed_m_per_s", vessel_.surge_speed()}};
   if (measure_resistance_)
     summary["resistance"] = window_.summary(vessel_.motion().resistance, derived_.mass + vessel_.body().config().added_mass_surge,
                                             spec_.mode == ship::MotionMode::Thrust);
-  io::Json ledger = io::Json::object();
-  ledger["ice_contact_impulse_N_s"] = l.ice_contact_impulse;
-  ledger["ship_contact_impulse_N_s"] = l.ship_contact_impulse;
-  ledger["contact_impulse_sum_N_s"] = vec_array(vec(l.ice_contact_impulse) + vec(l.ship_contact_impulse));
-  ledger["initial_momentum_kg_m_per_s"] = l.initial_momentum;
-  ledger["momentum_kg_m_per_s"] = vec_array(vec(l.ice_momentum) + vec(l.ship_momentum));
-  ledger["kinetic_J"] = l.ice_kinetic;
-  ledger["elastic_J"] = l.elastic;
-  ledger["contact_J"] = l.ice_contact + l.hull_contact;
-  ledger["water_potential_J"] = l.water_potential;
-  ledger["ship_kinetic_J"] = l.ship_kinetic;
-  ledger["propulsion_work_J"] = l.propulsion_work;
-  ledger["driven_hull_work_J"] = l.driven_work;
-  ledger["drag_work_J"] = l.drag_work;
-  ledger["work_magnitude_J"] = l.work_magnitude;
-  ledger["fracture_J"] = l.fracture;
-  ledger["sleep_loss_J"] = l.sleep_loss;
-  ledger["initial_energy_J"] = l.initial_energy;
-  ledger["energy_residual_J"] = l.residual();
-  ledger["energy_residual_relative"] = std::abs(l.residual()) / std::max({std::abs(l.work_in()), l.initial_energy, 1e-300});
-  ledger["residual_note"] = "E + fracture - E0 - work in: integration error and the energy lost to contact damping and friction";
-  summary["ledger"] = ledger;
+  summary["ledger"] = {
+      {"ice_contact_impulse_N_s", l.ice_contact_impulse},
+      {"ship_contact_impulse_N_s", l.ship_contact_impulse},
+      {"contact_impulse_sum_N_s", vec_array(vec(l.ice_contact_impulse) + vec(l.ship_contact_impulse))},
+      {"initial_momentum_kg_m_per_s", l.initial_momentum},
+      {"momentum_kg_m_per_s", vec_array(vec(l.ice_momentum) + vec(l.ship_momentum))},
+      {"kinetic_J", l.ice_kinetic},
+      {"elastic_J", l.elastic},
+      {"contact_J", l.ice_contact + l.hull_contact},
+      {"water_potential_J", l.water_potential},
+      {"ship_kinetic_J", l.ship_kinetic},
+      {"propulsion_work_J", l.propulsion_work},
+      {"driven_hull_work_J", l.driven_work},
+      {"drag_work_J", l.drag_work},
+      {"work_magnitude_J", l.work_magnitude},
+      {"fracture_J", l.fracture},
+      {"sleep_loss_J", l.sleep_loss},
+      {"initial_energy_J", l.initial_energy},
+      {"energy_residual_J", l.residual()},
+      {"energy_residual_relative", std::abs(l.residual()) / std::max({std::abs(l.work_in()), l.initial_energy, 1e-300})},
+      {"residual_note", "E + fracture - E0 - work in: integration error and the energy lost to contact damping and friction"}};
 }
 
 }  // namespace
@@ -391,10 +339,8 @@ void set_coupled_time_step(const scene::Scene& sc, Model& m) {
   check_run_length(sc, m.time_step);  // the contact springs make the step shorter
 }
 
-void run_coupled(const scene::Scene& sc, Model& m, io::ResultsFile& out, io::Json& summary, const RunOptions& o,
-                 Continuation& cont) {
-  CoupledRun run(sc, m, out);
-  run_steps(sc, m, out, summary, o, cont, run);
+std::unique_ptr<SteppedRun> coupled_run(const scene::Scene& sc, Model& m, io::ResultsFile& out) {
+  return std::make_unique<CoupledRun>(sc, m, out);
 }
 
 }  // namespace periship::run

@@ -1,8 +1,6 @@
 #include "run/run_guard.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <sstream>
 
 namespace periship::run {
 
@@ -34,12 +32,8 @@ void RunGuard::check(const peri::Solid& solid, std::optional<ShipAtSnapshot> shi
       m << "has a non-finite position or velocity";
     fail(m, solid, out);
   }
-  x_ = p.x;
-  y_ = p.y;
-  z_ = p.z;
-  vx_ = p.vx;
-  vy_ = p.vy;
-  vz_ = p.vz;
+  const std::vector<double>* now[] = {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz};
+  for (std::size_t k = 0; k < good_.size(); ++k) good_[k] = *now[k];  // into the arrays of the last check
   ship_ = std::move(ship);
   good_time_ = t;
   good_step_ = step;
@@ -47,7 +41,8 @@ void RunGuard::check(const peri::Solid& solid, std::optional<ShipAtSnapshot> shi
 
 void RunGuard::fail(std::ostringstream& m, const peri::Solid& solid, io::ResultsFile& out) const {
   if (good_step_ >= 0) {
-    write_snapshot(out, solid, PointMotion{x_, y_, z_, vx_, vy_, vz_}, ship_ ? &*ship_ : nullptr, good_time_, good_step_);
+    write_snapshot(out, solid, PointMotion{good_[0], good_[1], good_[2], good_[3], good_[4], good_[5]}, ship_ ? &*ship_ : nullptr,
+                   good_time_, good_step_);
     out.flush();
     m << "; the last good state (t = " << good_time_ << " s, step " << good_step_ << ") is the last snapshot in results.h5";
   }
