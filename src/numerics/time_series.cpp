@@ -69,14 +69,15 @@ MeanInterval batch_means(const std::vector<double>& x, std::size_t batches, std:
   return r;
 }
 
+std::size_t centred_width(std::size_t width, std::size_t n) { return n == 0 ? 0 : std::min(width | 1, n % 2 == 1 ? n : n - 1); }
+
 std::vector<double> moving_average(const std::vector<double>& x, std::size_t width) {
-  const std::size_t half = width / 2, n = x.size();
-  std::vector<double> prefix(n + 1, 0.0), out(n);
+  const std::size_t n = x.size();
+  if (n == 0) return {};
+  width = centred_width(width, n);
+  std::vector<double> prefix(n + 1, 0.0), out(n - width + 1);
   for (std::size_t k = 0; k < n; ++k) prefix[k + 1] = prefix[k] + x[k];
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t h = std::min({half, k, n - 1 - k});  // symmetric at the ends
-    out[k] = (prefix[k + h + 1] - prefix[k - h]) / static_cast<double>(2 * h + 1);
-  }
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = (prefix[k + width] - prefix[k]) / static_cast<double>(width);
   return out;
 }
 

@@ -32,10 +32,14 @@ double mean(const std::vector<double>& x);
 // Sample standard deviation (n - 1 in the denominator); 0 for fewer than two samples.
 double standard_deviation(const std::vector<double>& x);
 
-// Centred moving average over `width` samples (odd; an even width is made odd by one more),
-// with the window shortened symmetrically at the ends. Its response to a sine of period equal to
-// the window is zero: it removes what changes faster than the window.
+// Centred moving average over `width` samples (odd; an even width is made odd by one more), at
+// every sample whose whole window lies in the series: element k is centred on sample
+// k + width / 2. A window shortened at the ends would let an end's few raw samples pass as a
+// filtered value. A width longer than the series is cut to it (one value: the mean). Its
+// response to a sine of period equal to the window is zero: it removes what changes faster.
 std::vector<double> moving_average(const std::vector<double>& x, std::size_t width);
+// The window moving_average uses for `width` over n samples: odd, at most n.
+std::size_t centred_width(std::size_t width, std::size_t n);
 
 // Up-crossings of `level`: samples k with x[k-1] <= level < x[k].
 std::size_t upcrossings(const std::vector<double>& x, double level);

@@ -38,9 +38,10 @@ LoadStatistics load_statistics(const LoadSeries& s, double from, double to, doub
   r.std_x = numerics::standard_deviation(fx);
   r.std = numerics::standard_deviation(f);
   r.raw_peak = *std::max_element(f.begin(), f.end());
-  // The odd step count nearest the width (rounded up when even), so the window is centred.
-  r.filter_steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::round(filter_width / dt)));
-  r.filter_steps += r.filter_steps % 2 == 0;
+  // The odd step count nearest the width (rounded up when even), so the window is centred; at
+  // most the samples.
+  r.filter_steps = numerics::centred_width(std::max<std::size_t>(1, static_cast<std::size_t>(std::round(filter_width / dt))),
+                                           r.samples);
   r.filter_width = static_cast<double>(r.filter_steps) * dt;
   const std::vector<double> smooth = numerics::moving_average(f, r.filter_steps);
   r.filtered_peak = *std::max_element(smooth.begin(), smooth.end());

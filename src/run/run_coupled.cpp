@@ -254,8 +254,9 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   const double t_end = coupled_.time();
   const double speed = t_end > 0.0 ? std::abs(ship_x() - spec_.start_x) / t_end : 0.0;
   const double width = filter_width(sc_, speed);
-  const char* basis = sc_.output.load_filter > 0.0 ? "centred moving average of |F| over output.load_filter"
-                                                   : "centred moving average of |F| over horizon / ship speed";
+  const char* basis = sc_.output.load_filter > 0.0
+                          ? "centred moving average of |F| over output.load_filter, whole windows only"
+                          : "centred moving average of |F| over horizon / ship speed, whole windows only";
   summary["ice_load_statistics"] = {{"mean_ship_speed_m_per_s", speed},
                                     {"filter_speed_m_per_s", filter_speed(spec_, speed)},
                                     {"whole_run", to_json(load_statistics(series, 0.0, t_end, width), basis)},

@@ -2,9 +2,11 @@
 // white and correlated noise (coverage of the interval), a spike train (filter and crossings).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "numerics/time_series.hpp"
 
@@ -110,11 +112,27 @@ TEST(MovingAverage, KeepsConstantsAndRampsAndRemovesASineOfItsPeriod) {
     sine[k] = std::sin(2.0 * std::numbers::pi * k / w);
   }
   const auto fc = moving_average(c, w), fr = moving_average(ramp, w), fs = moving_average(sine, w);
-  for (std::size_t k = 0; k < n; ++k) {
+  ASSERT_EQ(fc.size(), n - w + 1) << "one value per whole window";
+  for (std::size_t k = 0; k < fc.size(); ++k) {
     EXPECT_NEAR(fc[k], 4.5, 1e-12);
-    EXPECT_NEAR(fr[k], ramp[k], 1e-9);  // symmetric windows keep a linear signal, ends included
+    EXPECT_NEAR(fr[k], ramp[k + w / 2], 1e-9);  // centred: a linear signal is kept
+    EXPECT_NEAR(fs[k], 0.0, 1e-12);             // a full period sums to zero
   }
-  for (std::size_t k = w; k + w < n; ++k) EXPECT_NEAR(fs[k], 0.0, 1e-12);  // a full period sums to zero
+}
+
+TEST(MovingAverage, AWindowIsNeverShorterThanItsWidth) {
+  // A spike in the last sample is averaged over a whole window like any other, not passed on
+  // raw by a window shortened at the end; a width beyond the series is cut to it (its mean).
+  const std::size_t n = 1000, w = 51;
+  std::vector<double> x(n, 1.0e3);
+  x.back() = 1.0e5;
+  const auto f = moving_average(x, w);
+  EXPECT_NEAR(*std::max_element(f.begin(), f.end()), 1.0e3 + (1.0e5 - 1.0e3) / w, 1e-9);
+  EXPECT_EQ(moving_average(x, 50).size(), n - w + 1) << "an even width is made odd by one more";
+  const auto whole = moving_average(x, 5000);
+  ASSERT_EQ(whole.size(), 2u) << "999 samples per window, the longest odd window in 1000";
+  EXPECT_NEAR(whole[1], mean(std::vector<double>(x.begin() + 1, x.end())), 1e-9);
+  EXPECT_TRUE(moving_average({}, w).empty());
 }
 
 TEST(MovingAverage, SpikeTrainPeakAndCrossingsAreKnown) {

@@ -104,21 +104,31 @@ TEST(LoadStatistics, ARunsSummaryCarriesThemFromItsOwnHistory) {
 }
 
 // output.load_filter fixes the width for both filters, whatever the spacing and speed: to within
-// 1.5 steps for the load (rounded to a step count, then made odd), within one block (an eighth)
-// for the panels.
+// 1.5 steps for the load (rounded to a step count, then made odd, at most the samples), within
+// one block (an eighth) for the panels.
 TEST(LoadStatistics, AGivenFilterWidthOverridesTheHorizonsTime) {
   using namespace periship::test;
   const auto out = fresh_dir("load_filter");
   const Outcome o = run_periship("run " + source_path("cases/coupling/rubble_transit.yaml") + " --out " + out.string() +
-                                 " --quiet --set solver.end_time=0.4 --set output.load_filter=0.2s");
+                                 " --quiet --set solver.end_time=0.6 --set output.load_filter=0.5s");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const double dt = summary_value(out, "time_step_s");
-  EXPECT_NEAR(summary_value(out, "ice_load_statistics.whole_run.filtered.width_s"), 0.2, 1.51 * dt);
-  EXPECT_NEAR(summary_value(out, "ice_load_statistics.after_ramp.filtered.width_s"), 0.2, 1.51 * dt);
-  EXPECT_NEAR(summary_value(out, "hull_pressure_area.filter_width_s"), 0.2, 0.2 / 8 + dt);
+  EXPECT_NEAR(summary_value(out, "ice_load_statistics.whole_run.filtered.width_s"), 0.5, 1.51 * dt);
+  // After the 0.3 s ramp 0.3 s are left, shorter than the width: the window is cut to the
+  // samples. The bow meets the ice at 0.43 s, so there is a load to average.
+  ASSERT_GT(summary_value(out, "ice_load_statistics.after_ramp.force.mean_N"), 0.0);
+  const std::string a = "ice_load_statistics.after_ramp.";
+  EXPECT_NEAR(summary_value(out, a + "filtered.width_s"), summary_value(out, a + "to_s") - summary_value(out, a + "from_s"),
+              1.51 * dt);
+  // One window (of all the samples, or all but one when their count is even): the mean, to
+  // within one sample's share of the largest load.
+  EXPECT_NEAR(summary_value(out, a + "filtered.peak_N"), summary_value(out, a + "force.mean_N"),
+              summary_value(out, a + "raw_peak_N") / summary_value(out, a + "samples"))
+      << "one window: the mean";
+  EXPECT_NEAR(summary_value(out, "hull_pressure_area.filter_width_s"), 0.5, 0.5 / 8 + dt);
   EXPECT_NE(summary_text(out).find("over output.load_filter"), std::string::npos);
   // The resolved case keeps it (the run's identity on --resume), in SI units to 17 digits.
   std::ifstream resolved(out / "case.resolved.yaml");
   const std::string text((std::istreambuf_iterator<char>(resolved)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("load_filter: 0.2000"), std::string::npos) << text;
+  EXPECT_NE(text.find("load_filter: 0.5"), std::string::npos) << text;
 }
