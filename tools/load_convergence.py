@@ -1,8 +1,8 @@
 """Tabulates how the ice load of a batch of runs moves with the spacing and the time step.
 
-    /usr/bin/python3 tools/load_convergence.py DIR [--seeds FIRST-LAST] [--csv FILE]
+    /usr/bin/python3 tools/load_convergence.py DIR [DIR ...] [--seeds FIRST-LAST] [--csv FILE]
 
-DIR holds run folders (any names, any depth) of one case that differ in `bodies[0].seed`
+The DIRs hold run folders (any names, any depth) of one case that differ in `bodies[0].seed`
 (the field), `bodies[0].spacing` and `solver.safety_factor`, as read from each run's
 case.resolved.yaml. Prints two markdown tables:
 
@@ -147,7 +147,7 @@ def paired_table(rows):
 
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("folder")
+    ap.add_argument("folders", nargs="+", metavar="DIR")
     ap.add_argument("--seeds", help="only the fields FIRST-LAST (bodies[0].seed)")
     ap.add_argument("--csv", help="write one row per run to this file")
     a = ap.parse_args(argv)
@@ -157,9 +157,9 @@ def main(argv):
             first, last = (int(v) for v in a.seeds.split("-"))
         except ValueError:
             fail(f"--seeds {a.seeds}: expected FIRST-LAST, e.g. 1-6")
-    folders = sorted(p.parent for p in Path(a.folder).rglob("summary.json"))
+    folders = sorted(p.parent for d in a.folders for p in Path(d).rglob("summary.json"))
     if not folders:
-        fail(f"no run folder (with summary.json) under {a.folder}")
+        fail(f"no run folder (with summary.json) under {' '.join(a.folders)}")
     rows = [r for r in map(read_run, folders) if first <= r["seed"] <= last]
     rows.sort(key=lambda r: (-r["spacing_m"], -r["safety_factor"], r["seed"]))
     print(settings_table(rows))

@@ -116,6 +116,12 @@ class Scripts(unittest.TestCase):
         self.assertIn("| 0.25 | 0.8 | 4 | 1410 ± ", out)  # 1160 + 100 (1 + 2 + 3 + 4) / 4
         self.assertEqual(len((batch / "runs.csv").read_text().splitlines()), 1 + 10)
         self.assertIn("| 0.25 | 0.8 | 2 | +10.1 ± 0.0 % |", self.writes("load_convergence.py", [batch, "--seeds", "1-2"]))
+        # Runs from two folders are one batch: field 3's runs moved to another give the same table.
+        other = tool_test.temp_dir() / "convergence_more"
+        other.mkdir()
+        for sf in (0.8, 0.4, 0.2):
+            shutil.move(batch / f"s3_sf{sf}", other / f"s3_sf{sf}")
+        self.assertIn("| 0.25 | 0.8 | 3 | +9.7 ± 0.0 % | +13.3 ± 0.0 % |", self.writes("load_convergence.py", [batch, other]))
         code, text = tool("load_convergence.py", batch, "--seeds", "one")
         self.assertEqual((code, text.strip()), (2, "load_convergence.py: --seeds one: expected FIRST-LAST, e.g. 1-6"))
 
