@@ -121,7 +121,7 @@ void BM_IceContactList(benchmark::State& state) {
   std::vector<std::int64_t> offset;
   std::vector<std::int32_t> other;
   forces::IceContact::PairSearch work;  // kept from build to build, as IceContact does
-  for (auto _ : state) forces::IceContact::candidate_pairs(s.m.solid.points, s.m.solid.bonds, 0.99, offset, other, work);
+  for (auto _ : state) forces::IceContact::candidate_pairs(s.m.solid.points, s.m.solid.bonds, 0.99, offset, other, &work);
   report(state);
 }
 void BM_Water(benchmark::State& state) {

@@ -47,7 +47,8 @@ std::vector<Variant> combinations(const SweepOptions& o) {
 }
 
 // Starts `periship run` for a variant, its output into DIR/vNNN.log. Returns the child's pid.
-pid_t start(const SweepOptions& o, const Variant& v, const fs::path& log) {
+pid_t start(const SweepOptions& o, const Variant& v) {
+  const std::string log = v.dir.string() + ".log";
   std::vector<std::string> args{
       fs::read_symlink("/proc/self/exe").string(), "run", o.case_file.string(), "--out", v.dir.string(), "--quiet"};
   if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
@@ -209,9 +210,7 @@ int run_sweep(const SweepOptions& o) {
   std::cerr << "\n";
   while (next < mine.size() || !running.empty()) {
     while (next < mine.size() && static_cast<int>(running.size()) < o.jobs) {
-      const Variant& v = variants[mine[next]];
-      const fs::path log = o.out_dir / v.dir.filename().string().append(".log");
-      running[start(o, v, log)] = mine[next];
+      running[start(o, variants[mine[next]])] = mine[next];
       ++next;
     }
     int status = 0;

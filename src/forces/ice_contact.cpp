@@ -39,13 +39,9 @@ IceContact::IceContact(const ContactOptions& o, double micromodulus, double max_
 }
 
 void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
-                                 std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other) {
-  PairSearch work;
-  candidate_pairs(p, b, reach_factor, offset, other, work);
-}
-
-void IceContact::candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
-                                 std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other, PairSearch& work) {
+                                 std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other, PairSearch* reuse) {
+  PairSearch own;
+  PairSearch& work = reuse ? *reuse : own;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   offset.assign(static_cast<std::size_t>(n) + 1, 0);
   other.clear();

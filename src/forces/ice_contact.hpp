@@ -101,11 +101,10 @@ class IceContact {
     std::vector<std::vector<std::int32_t>> part;  // per thread: its points' pairs
   };
   // All pairs i != j within `reach` that share no intact bond, per point in ascending j: the
-  // list's content (public so the tests can compare it with a brute-force search).
+  // list's content (public so the tests can compare it with a brute-force search). `reuse`:
+  // working arrays kept from an earlier build (null: new ones).
   static void candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
-                              std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other);
-  static void candidate_pairs(const peri::Particles& p, const peri::Bonds& b, double reach_factor,
-                              std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other, PairSearch& work);
+                              std::vector<std::int64_t>& offset, std::vector<std::int32_t>& other, PairSearch* reuse = nullptr);
 
  private:
   void rebuild(const peri::Particles& p, const peri::Bonds& b);

@@ -17,9 +17,6 @@ class Writer : public scene::KeyVisitor {
   Writer(YAML::Emitter& e, std::function<void(const std::string& path)> derived) : e_(e), derived_(std::move(derived)) {}
 
   bool given(const Key&, bool is_set) override { return is_set; }
-  void when(bool applies, const char*, const std::function<void()>& keys) override {
-    if (applies) keys();
-  }
   void quantity(const Key& k, double& v, scene::Dimension, std::optional<double>, scene::Range) override { key(k) << v; }
   void integer(const Key& k, std::int64_t& v, std::int64_t, std::int64_t, std::int64_t) override { key(k) << v; }
   void flag(const Key& k, bool& v, bool) override { key(k) << v; }

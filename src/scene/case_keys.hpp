@@ -46,7 +46,9 @@ class KeyVisitor {
   // Whether an optional key is there: in the file (reading), set (writing); listed always.
   virtual bool given(const Key& key, bool is_set) = 0;
   // Applies only when `applies` holds (the reference lists it under `condition`).
-  virtual void when(bool applies, const char* condition, const std::function<void()>& keys) = 0;
+  virtual void when(bool applies, const char* /*condition*/, const std::function<void()>& keys) {
+    if (applies) keys();
+  }
 
   virtual void quantity(const Key&, double& v, Dimension, std::optional<double> def, Range = {}) = 0;
   virtual void integer(const Key&, std::int64_t& v, std::int64_t def, std::int64_t min, std::int64_t max) = 0;

@@ -360,15 +360,11 @@ double Section::to_quantity(const YAML::Node& value, const std::string& full_key
   return v;
 }
 
-double Section::quantity(const std::string& key, Dimension dim, double default_value, Range range) {
+double Section::quantity(const std::string& key, Dimension dim, std::optional<double> default_value, Range range) {
   Entry e;
-  if (!lookup(key, e)) return default_value;
-  return to_quantity(e.value, key_path(key), e.line, dim, range);
-}
-
-double Section::required_quantity(const std::string& key, Dimension dim, Range range) {
-  if (!has(key)) throw error_at(key_path(key), line_, "required key is missing; expected " + expected_quantity(dim));
-  return quantity(key, dim, 0.0, range);
+  if (lookup(key, e)) return to_quantity(e.value, key_path(key), e.line, dim, range);
+  if (!default_value) throw error_at(key_path(key), line_, "required key is missing; expected " + expected_quantity(dim));
+  return *default_value;
 }
 
 std::vector<double> Section::to_list(const Entry& entry, const std::string& full_key, Dimension dim,
@@ -390,16 +386,15 @@ std::vector<double> Section::to_list(const Entry& entry, const std::string& full
   return out;
 }
 
-std::array<double, 3> Section::vector3(const std::string& key, Dimension dim, std::array<double, 3> default_value) {
+std::array<double, 3> Section::vector3(const std::string& key, Dimension dim,
+                                       std::optional<std::array<double, 3>> default_value) {
   Entry e;
-  if (!lookup(key, e)) return default_value;
+  if (!lookup(key, e)) {
+    if (!default_value) throw error_at(key_path(key), line_, "required key is missing; expected " + expected_sequence(dim, 3));
+    return *default_value;
+  }
   const auto v = to_list(e, key_path(key), dim, 3);
   return {v[0], v[1], v[2]};
-}
-
-std::array<double, 3> Section::required_vector3(const std::string& key, Dimension dim) {
-  if (!has(key)) throw error_at(key_path(key), line_, "required key is missing; expected " + expected_sequence(dim, 3));
-  return vector3(key, dim, {});
 }
 
 std::vector<double> Section::quantity_list(const std::string& key, Dimension dim) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,10 +61,10 @@ class Section {
   bool has(const std::string& key) const;
 
   // A number with an optional unit ("70 mm", or a YAML number taken as SI), in SI.
-  // Absent -> default_value (not range-checked). Out of range -> InputError; so is any
-  // length beyond kMaxCaseLength, here and in the vectors and lists below.
-  double quantity(const std::string& key, Dimension dim, double default_value, Range range = {});
-  double required_quantity(const std::string& key, Dimension dim, Range range = {});
+  // Absent -> default_value (not range-checked), or InputError without one (a required key).
+  // Out of range -> InputError; so is any length beyond kMaxCaseLength, here and in the
+  // vectors and lists below.
+  double quantity(const std::string& key, Dimension dim, std::optional<double> default_value, Range range = {});
 
   // A whole number in [min, max]; "2.5", "1e3" and "abc" are rejected.
   std::int64_t integer(const std::string& key, std::int64_t default_value, std::int64_t min, std::int64_t max);
@@ -74,9 +75,8 @@ class Section {
   // Any scalar, as written.
   std::string text(const std::string& key, const std::string& default_value);
 
-  // A sequence of exactly 3 quantities: [0, 0, 1.5] or ["1 m", "20 cm", 0].
-  std::array<double, 3> vector3(const std::string& key, Dimension dim, std::array<double, 3> default_value);
-  std::array<double, 3> required_vector3(const std::string& key, Dimension dim);
+  // A sequence of exactly 3 quantities: [0, 0, 1.5] or ["1 m", "20 cm", 0]; absent as quantity().
+  std::array<double, 3> vector3(const std::string& key, Dimension dim, std::optional<std::array<double, 3>> default_value);
   // A sequence of any length; absent -> empty.
   std::vector<double> quantity_list(const std::string& key, Dimension dim);
 

@@ -13,11 +13,8 @@ class Reader : public KeyVisitor {
  public:
   Section* reading() override { return &open_.back(); }
   bool given(const Key& k, bool) override { return at().has(k.name); }
-  void when(bool applies, const char*, const std::function<void()>& keys) override {
-    if (applies) keys();
-  }
   void quantity(const Key& k, double& v, Dimension dim, std::optional<double> def, Range range) override {
-    v = def ? at().quantity(k.name, dim, *def, range) : at().required_quantity(k.name, dim, range);
+    v = at().quantity(k.name, dim, def, range);
   }
   void integer(const Key& k, std::int64_t& v, std::int64_t def, std::int64_t min, std::int64_t max) override {
     v = at().integer(k.name, def, min, max);
@@ -27,9 +24,7 @@ class Reader : public KeyVisitor {
   void choice(const Key& k, std::string& v, const std::string& def, const std::vector<std::string>& names) override {
     v = at().choice(k.name, def, names);
   }
-  void vector3(const Key& k, Vec3& v, Dimension dim, std::optional<Vec3> def) override {
-    v = def ? at().vector3(k.name, dim, *def) : at().required_vector3(k.name, dim);
-  }
+  void vector3(const Key& k, Vec3& v, Dimension dim, std::optional<Vec3> def) override { v = at().vector3(k.name, dim, def); }
   void list(const Key& k, std::vector<double>& v, Dimension dim) override { v = at().quantity_list(k.name, dim); }
   void section(const Key& k, const std::function<void()>& keys) override { visit(at().child(k.name), keys); }
   void sections(const Key& k, std::size_t& count, const std::function<void(std::size_t)>& entry) override {

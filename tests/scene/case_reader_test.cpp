@@ -31,7 +31,7 @@ TEST(InputErrorFormat, FileLineKeyMessage) {
 TEST(CaseReader, QuantitiesFromNumbersAndUnitStrings) {
   Section s = load("spacing: 70 mm\nE: 2e9\nspeed: \"7 kn\"\n");
   EXPECT_EQ(s.quantity("spacing", Dimension::Length, 1.0), 0.07);
-  EXPECT_EQ(s.required_quantity("E", Dimension::Pressure, Range::positive()), 2e9);
+  EXPECT_EQ(s.quantity("E", Dimension::Pressure, std::nullopt, Range::positive()), 2e9);
   EXPECT_EQ(s.quantity("speed", Dimension::Velocity, 0.0), 7.0 * 1852.0 / 3600.0);
   EXPECT_EQ(s.quantity("absent", Dimension::Time, 0.25), 0.25);
   EXPECT_TRUE(s.has("E"));
@@ -52,7 +52,7 @@ TEST(CaseReader, UnitErrorsNameFileLineAndKey) {
 TEST(CaseReader, RequiredQuantityMissing) {
   Section root = load("solver:\n  dt: 1 ms\n");
   Section solver = root.child("solver");
-  EXPECT_EQ(error_of([&] { solver.required_quantity("end_time", Dimension::Time); }),
+  EXPECT_EQ(error_of([&] { solver.quantity("end_time", Dimension::Time, std::nullopt); }),
             "case.yaml:1: key 'solver.end_time': required key is missing; expected a time "
             "(accepted units: s, ms, us, min, h)");
 }
@@ -181,18 +181,18 @@ TEST(CaseReader, Vector3AndLists) {
       "  - 2 kg\n"
       "  - 3\n"
       "depths: [1 m, 2 m, 300 cm, 4]\n");
-  const auto p = s.vector3("position", Dimension::Length, {0, 0, 0});
+  const auto p = s.vector3("position", Dimension::Length, std::array<double, 3>{0, 0, 0});
   EXPECT_EQ(p[0], 1.0);
   EXPECT_EQ(p[1], 0.2);
   EXPECT_EQ(p[2], 0.0);
-  EXPECT_EQ(s.vector3("missing", Dimension::Length, {4, 5, 6})[2], 6.0);
+  EXPECT_EQ(s.vector3("missing", Dimension::Length, std::array<double, 3>{4, 5, 6})[2], 6.0);
   EXPECT_EQ(error_of([&] { s.vector3("short", Dimension::Length, {}); }), "case.yaml:2: key 'short': expected 3 values, got 2");
-  EXPECT_EQ(error_of([&] { s.required_vector3("bad", Dimension::Length); }),
+  EXPECT_EQ(error_of([&] { s.vector3("bad", Dimension::Length, std::nullopt); }),
             "case.yaml:5: key 'bad[1]': \"2 kg\" has unit \"kg\", which is a mass; expected a "
             "length (accepted units: m, mm, cm, km)");
   EXPECT_EQ(s.quantity_list("depths", Dimension::Length), (std::vector<double>{1.0, 2.0, 3.0, 4.0}));
   EXPECT_TRUE(s.quantity_list("missing_list", Dimension::Length).empty());
-  EXPECT_THROW(s.required_vector3("absent", Dimension::Length), InputError);
+  EXPECT_THROW(s.vector3("absent", Dimension::Length, std::nullopt), InputError);
 }
 
 TEST(CaseReader, MissingChildReadsDefaults) {
@@ -225,7 +225,7 @@ TEST(CaseReader, ChildrenHaveIndexedPaths) {
   bodies[1].text("name", "");
   EXPECT_EQ(error_of([&] { bodies[1].finish(); }),
             "case.yaml:6: key 'bodies[1].sise': unknown key 'sise' (did you mean 'size'?)");
-  EXPECT_EQ(error_of([&] { bodies[1].required_quantity("mass", Dimension::Mass); }),
+  EXPECT_EQ(error_of([&] { bodies[1].quantity("mass", Dimension::Mass, std::nullopt); }),
             "case.yaml:4: key 'bodies[1].mass': required key is missing; expected a mass "
             "(accepted units: kg, t)");
 }

@@ -27,7 +27,7 @@ TEST(Override, ReplacesExistingValues) {
   root.apply_override("material.E=2 GPa");
   root.apply_override("bodies[1].spacing=4 mm");
   EXPECT_EQ(root.child("solver").quantity("safety_factor", Dimension::Dimensionless, 0), 0.5);
-  EXPECT_EQ(root.child("material").required_quantity("E", Dimension::Pressure), 2e9);
+  EXPECT_EQ(root.child("material").quantity("E", Dimension::Pressure, std::nullopt), 2e9);
   auto bodies = root.children("bodies");
   EXPECT_EQ(bodies[0].quantity("spacing", Dimension::Length, 0), 0.005);
   EXPECT_EQ(bodies[1].quantity("spacing", Dimension::Length, 0), 0.004);
