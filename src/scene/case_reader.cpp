@@ -251,10 +251,7 @@ Section Section::load_string(const std::string& yaml, const std::string& pseudo_
     throw InputError(pseudo_file_name, line_of(root), "",
                      "the top level must be a mapping of 'key: value' lines, got " + describe(root));
 
-  auto doc = std::make_shared<Document>();
-  doc->file = pseudo_file_name;
-  doc->root = root;
-  return Section(doc, doc->root, "", 0);
+  return Section(std::make_shared<Document>(Document{pseudo_file_name, root, {}, {}}), root, "", 0);
 }
 
 Section Section::load_file(const std::filesystem::path& path) {
