@@ -254,13 +254,8 @@ int run_sweep(const SweepOptions& o) {
     if (v.exit_code != 0 || !fs::exists(v.dir / "summary.json")) return io::Json::object();
     return io::Json::parse(io::read_text_file(v.dir / "summary.json"));
   };
-  // Each group's reference figures (its first variant), for the relative deviations.
+  // Each group's reference figures (its first variant, met first below), for the relative deviations.
   std::map<std::string, std::pair<double, double>> reference_peak_mean;
-  for (const auto& v : variants) {
-    if (o.labelled.empty() || reference_peak_mean.count(v.group)) continue;
-    const io::Json r = load_summary(v);
-    reference_peak_mean[v.group] = {number(r, "ice_force_peak_N.total"), number(r, "ice_force_mean_N.total")};
-  }
   bool all_ok = true;
   for (const auto& v : variants) {
     csv += v.dir.filename().string();
@@ -274,7 +269,7 @@ int run_sweep(const SweepOptions& o) {
       const double peak = number(s, "ice_force_peak_N.total");
       const double mean = number(s, "ice_force_mean_N.total");
       char rel[64];
-      const auto [ref_peak, ref_mean] = reference_peak_mean.at(v.group);
+      const auto [ref_peak, ref_mean] = reference_peak_mean.try_emplace(v.group, peak, mean).first->second;
       std::snprintf(rel, sizeof rel, ",%.6g,%.6g", peak / ref_peak - 1.0, mean / ref_mean - 1.0);
       csv += rel;
     }

@@ -25,17 +25,12 @@ std::string xml_escaped(const std::string& s) {
   return out;
 }
 
-void append_data_item(std::string& out, const std::string& indent, const std::string& dims, const char* number_type,
-                      const std::string& ref) {
-  out += indent + "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + number_type + "\" Precision=\"8\" Format=\"HDF\">" +
-         ref + "</DataItem>\n";
-}
-
 // <tag attributes>, a data item, </tag>.
 void append_element(std::string& out, const std::string& indent, const std::string& tag, const std::string& attributes,
                     const std::string& dims, const char* number_type, const std::string& ref) {
   out += indent + "<" + tag + " " + attributes + ">\n";
-  append_data_item(out, indent + "  ", dims, number_type, ref);
+  out += indent + "  <DataItem Dimensions=\"" + dims + "\" NumberType=\"" + number_type + "\" Precision=\"8\" Format=\"HDF\">" +
+         ref + "</DataItem>\n";
   out += indent + "</" + tag + ">\n";
 }
 
