@@ -86,22 +86,8 @@ class Stages {
   }
   // Every stage's state under "<key>.<entry>", in stage order; restore in the same order (a
   // stage may read what an earlier one restored, e.g. the ship's kinematics its body).
-  void save(StateOut& out) const {
-    for (const Stage& s : list_)
-      if (s.save) {
-        out.prefix = s.key + ".";
-        s.save(out);
-      }
-    out.prefix.clear();
-  }
-  void restore(const StateIn& in) const {
-    for (const Stage& s : list_)
-      if (s.restore) {
-        in.prefix = s.key + ".";
-        s.restore(in);
-      }
-    in.prefix.clear();
-  }
+  void save(StateOut& out) const { each_keyed(&Stage::save, out); }
+  void restore(const StateIn& in) const { each_keyed(&Stage::restore, in); }
   // Every stage's history columns, in stage order, and their values now (appended to `row`).
   std::vector<std::string> column_names() const {
     std::vector<std::string> names;
@@ -118,6 +104,16 @@ class Stages {
   const std::vector<Stage>& list() const { return list_; }
 
  private:
+  // Calls each stage's save or restore that it has, under its key.
+  template <class Call, class Archive>
+  void each_keyed(Call Stage::*call, Archive& archive) const {
+    for (const Stage& s : list_)
+      if (s.*call) {
+        archive.prefix = s.key + ".";
+        (s.*call)(archive);
+      }
+    archive.prefix.clear();
+  }
   std::vector<Stage> list_;
 };
 
