@@ -114,13 +114,16 @@ class TopView:
         return [self.ice, *self.hull, self.title]
 
 
-def moving_average(values, width):
-    """Centred moving average over `width` samples (fewer at the ends; at most all of them)."""
-    width = min(width, len(values))
+def moving_average(times, values, width):
+    """Centred moving average over `width` samples (made odd, at most all of them) at the samples
+    whose whole window lies in the series, as the summary's filtered load takes it; returns the
+    window centres' times and the averages."""
+    n = len(values)
+    width = min(width | 1, n if n % 2 else n - 1)
     if width <= 1:
-        return values
-    kernel = np.ones(width)
-    return np.convolve(values, kernel, mode="same") / np.convolve(np.ones_like(values), kernel, mode="same")
+        return times, values
+    half = width // 2
+    return times[half:n - half], np.convolve(values, np.ones(width) / width, mode="valid")
 
 
 class LoadPanel:
@@ -136,7 +139,8 @@ class LoadPanel:
         width = int(round(width_s / step))
         ax.plot(t, force / 1e3, color="0.6", lw=0.5, label="every step")
         if width > 1:
-            ax.plot(t, moving_average(force, width) / 1e3, color="tab:blue", lw=1.8,
+            centres, smooth = moving_average(t, force, width)
+            ax.plot(centres, smooth / 1e3, color="tab:blue", lw=1.8,
                     label=f"moving average over {width_s:.2g} s (one horizon at the ship's speed)")
         mean = run.summary["ice_force_mean_N"]["total"]
         ax.axhline(mean / 1e3, color="tab:orange", ls="--", lw=1.0, label=f"mean {mean / 1e3:.3g} kN")
