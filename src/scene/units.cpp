@@ -62,7 +62,7 @@ constexpr std::array kUnits{
 
 const Unit* find_unit(std::string_view symbol) {
   for (const Unit& u : kUnits)
-    if (u.symbol == symbol || u.alias == symbol) return &u;
+    if (u.symbol == symbol || (!u.alias.empty() && u.alias == symbol)) return &u;  // most rows have no alias
   return nullptr;
 }
 
