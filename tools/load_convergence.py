@@ -1,10 +1,13 @@
 """Tabulates how the ice load of a batch of runs moves with the spacing and the time step.
 
-    /usr/bin/python3 tools/load_convergence.py DIR [DIR ...] [--seeds FIRST-LAST] [--csv FILE]
+    /usr/bin/python3 tools/load_convergence.py DIR|CSV [DIR|CSV ...] [--seeds FIRST-LAST]
+                                              [--factors F,F,...] [--csv FILE]
 
 The DIRs hold run folders (any names, any depth) of one case that differ in `bodies[0].seed`
 (the field), `bodies[0].spacing` and `solver.safety_factor`, as read from each run's
-case.resolved.yaml. Prints two markdown tables:
+case.resolved.yaml; a CSV (a file ending .csv) holds rows an earlier --csv wrote, so a table
+can be remade from the saved rows alone (docs/data/load_convergence.csv). Prints two markdown
+tables:
 
 - per spacing and safety factor: the fields, the ice resistance (minus the mean ice force
   along x) after the ramp (mean over fields with its 95 % Student t interval), the runs' own 95 % batch-means
@@ -17,7 +20,7 @@ case.resolved.yaml. Prints two markdown tables:
   more safety factors). Intervals are 95 % Student t over the fields' paired differences,
   relative to the limit's mean over fields; negative: less resistance than the limit.
 
---seeds keeps the fields in that range; --csv writes one row per run. Only fields run at every safety factor of a spacing enter the
+--seeds keeps the fields in that range; --factors only the runs at those safety factors; --csv writes one row per run. Only fields run at every safety factor of a spacing enter the
 paired table.
 """
 import argparse
@@ -66,6 +69,24 @@ def read_run(folder):
     }
 
 
+def read_rows(path):
+    """The rows of a CSV that --csv wrote; a column it lacks reads as nan."""
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in ("seed", "spacing_m", "safety_factor", "time_step_s", "mean_force_x_N") if c not in (reader.fieldnames or [])]
+        if missing:
+            fail(f"{path}: not a table of runs (no column {', '.join(missing)})")
+        rows = []
+        for line, raw in enumerate(reader, start=2):
+            try:
+                row = {c: float(raw[c]) if raw.get(c) not in (None, "") else math.nan for c in COLUMNS}
+            except ValueError as e:
+                fail(f"{path}:{line}: {e}")
+            row["seed"] = int(row["seed"])
+            rows.append(row)
+    return rows
+
+
 def student_t_975(dof):
     """The 97.5 % quantile of Student's t: exact to 4 digits for 1-4 degrees of freedom, above
     that the Cornish-Fisher expansion in 1/dof (Abramowitz and Stegun 26.7.5; within 1e-4)."""
@@ -100,7 +121,7 @@ def settings_table(rows):
     for (dx, sf), g in sorted(groups.items(), key=lambda kv: (-kv[0][0], -kv[0][1])):
         m, h = mean_ci([-r["mean_force_x_N"] for r in g])
         own = np.mean([r["mean_force_x_ci95_N"] / abs(r["mean_force_x_N"]) for r in g if r["mean_force_x_N"]])
-        peak = np.mean([r["filtered_peak_N"] for r in g]) / 1e3
+        peak = np.mean([r["filtered_peak_N"] for r in g]) / 1e3  # nan (shown "nan") where a saved table lacks it
         p1 = np.mean([r["panel_1m2_filtered_N"] for r in g]) / 1e3
         p10 = np.mean([r["panel_10m2_filtered_N"] for r in g]) / 1e3
         cpu = np.mean([r["cpu_time_s"] for r in g])
@@ -147,8 +168,9 @@ def paired_table(rows):
 
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("folders", nargs="+", metavar="DIR")
+    ap.add_argument("folders", nargs="+", metavar="DIR|CSV")
     ap.add_argument("--seeds", help="only the fields FIRST-LAST (bodies[0].seed)")
+    ap.add_argument("--factors", help="only the runs at these safety factors (comma-separated)")
     ap.add_argument("--csv", help="write one row per run to this file")
     a = ap.parse_args(argv)
     first, last = -math.inf, math.inf
@@ -157,10 +179,22 @@ def main(argv):
             first, last = (int(v) for v in a.seeds.split("-"))
         except ValueError:
             fail(f"--seeds {a.seeds}: expected FIRST-LAST, e.g. 1-6")
-    folders = sorted(p.parent for d in a.folders for p in Path(d).rglob("summary.json"))
-    if not folders:
+    factors = None
+    if a.factors:
+        try:
+            factors = [float(v) for v in a.factors.split(",")]
+        except ValueError:
+            fail(f"--factors {a.factors}: expected safety factors separated by commas, e.g. 0.8,0.4,0.2")
+    tables = [Path(d) for d in a.folders if d.endswith(".csv")]
+    for t in tables:
+        if not t.is_file():
+            fail(f"{t}: no such file")
+    folders = sorted(p.parent for d in a.folders if not d.endswith(".csv") for p in Path(d).rglob("summary.json"))
+    if not folders and not tables:
         fail(f"no run folder (with summary.json) under {' '.join(a.folders)}")
-    rows = [r for r in map(read_run, folders) if first <= r["seed"] <= last]
+    rows = [r for r in list(map(read_run, folders)) + [r for t in tables for r in read_rows(t)] if first <= r["seed"] <= last]
+    if factors:
+        rows = [r for r in rows if any(abs(r["safety_factor"] - f) < 1e-12 for f in factors)]
     rows.sort(key=lambda r: (-r["spacing_m"], -r["safety_factor"], r["seed"]))
     print(settings_table(rows))
     print()

@@ -116,6 +116,19 @@ class Scripts(unittest.TestCase):
         self.assertIn("| 0.25 | 0.8 | 4 | 1410 ± ", out)  # 1160 + 100 (1 + 2 + 3 + 4) / 4
         self.assertEqual(len((batch / "runs.csv").read_text().splitlines()), 1 + 10)
         self.assertIn("| 0.25 | 0.8 | 2 | +10.1 ± 0.0 % |", self.writes("load_convergence.py", [batch, "--seeds", "1-2"]))
+        # --factors drops the other steps: with two left there is no zero-step fit (0.8 against
+        # 0.4: 80 N over 1280 N).
+        self.assertIn("| 0.25 | 0.8 | 3 | +6.2 ± 0.0 % | — |", self.writes("load_convergence.py", [batch, "--factors", "0.8,0.4"]))
+        code, text = tool("load_convergence.py", batch, "--factors", "0.8;0.4")
+        self.assertEqual((code, text.strip()), (2, "load_convergence.py: --factors 0.8;0.4: expected safety factors "
+                                                   "separated by commas, e.g. 0.8,0.4,0.2"))
+        # The saved rows alone give the same tables.
+        code, again = tool("load_convergence.py", batch / "runs.csv")
+        self.assertEqual((code, again), (0, out))
+        (batch / "not_runs.csv").write_text("seed,spacing_m\n1,0.25\n")
+        code, text = tool("load_convergence.py", batch / "not_runs.csv")
+        self.assertEqual((code, text.strip()), (2, f"load_convergence.py: {batch / 'not_runs.csv'}: not a table of runs "
+                                                   "(no column safety_factor, time_step_s, mean_force_x_N)"))
         # Runs from two folders are one batch: field 3's runs moved to another give the same table.
         other = tool_test.temp_dir() / "convergence_more"
         other.mkdir()
