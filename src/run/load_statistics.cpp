@@ -47,11 +47,12 @@ LoadStatistics load_statistics(const LoadSeries& s, double from, double to, doub
   r.filtered_peak = *std::max_element(smooth.begin(), smooth.end());
   r.filtered_std = numerics::standard_deviation(smooth);
   const double mean = numerics::mean(smooth);
-  const double duration = r.to - r.from;
+  // The crossings are counted on the filtered series, which spans the window less the width.
+  const double span = static_cast<double>(smooth.size() - 1) * dt;
   for (int k = 1; k <= 3; ++k) {
     Exceedance e{k, mean + k * r.filtered_std, 0, 0.0};
     e.upcrossings = numerics::upcrossings(smooth, e.level);
-    e.per_second = duration > 0.0 ? static_cast<double>(e.upcrossings) / duration : 0.0;
+    e.per_second = span > 0.0 ? static_cast<double>(e.upcrossings) / span : 0.0;
     r.exceedances.push_back(e);
   }
   return r;

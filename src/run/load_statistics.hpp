@@ -23,7 +23,7 @@ struct Exceedance {
   int sds = 0;         // level = mean + sds * std of the filtered load
   double level = 0.0;  // N
   std::size_t upcrossings = 0;
-  double per_second = 0.0;
+  double per_second = 0.0;  // upcrossings over the span of the filtered series, 1/s
 };
 
 struct LoadStatistics {

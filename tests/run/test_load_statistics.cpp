@@ -60,7 +60,8 @@ TEST(LoadStatistics, WindowMeanIntervalPeaksAndExceedancesAreTheSignals) {
   ASSERT_EQ(s.exceedances.size(), 3u);
   for (const run::Exceedance& e : s.exceedances) {
     EXPECT_EQ(e.upcrossings, 4u) << e.sds;
-    EXPECT_NEAR(e.per_second, 1.0, 1e-12) << e.sds;  // four in 4 s
+    // Four in the 3.98 s the filtered series spans (4001 - 21 intervals of 1 ms), not the 4 s window.
+    EXPECT_NEAR(e.per_second, 4.0 / 3.98, 1e-9) << e.sds;
   }
   // Without the filter the raw spike is the filtered peak.
   EXPECT_DOUBLE_EQ(run::load_statistics(history(), 2.0, 6.0, 0.0).filtered_peak, 5.0e4);
