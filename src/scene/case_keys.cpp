@@ -310,7 +310,7 @@ void solver(KeyVisitor& io, Scene& sc) {
             sv.method, Method::Verlet, kMethods);
   io.quantity(
       {"safety_factor", "the time step is this times the stable step (which budgets the contact springs a point can hold)"},
-      sv.safety_factor, D::Dimensionless, 0.8, {0.0, 1.0, false, true});
+      sv.safety_factor, D::Dimensionless, 0.6, {0.0, 1.0, false, true});
   io.quantity({"energy_growth_limit", "the run guard's energy check (exit 3); 0 turns it off"}, sv.energy_growth_limit,
               D::Dimensionless, 0.5, Range::non_negative());
   io.quantity({"time_step", "a fixed time step instead; a ship alone steps at 10 ms unless it is given", "0: automatic"},

@@ -73,7 +73,7 @@ struct ContactSpec {
 
 struct SolverSpec {
   Method method = Method::Verlet;
-  double safety_factor = 0.8;        // times the Silling-Askari stable step
+  double safety_factor = 0.6;        // times the Silling-Askari stable step; 0.8 biases the ice load (docs/accuracy-cost.md)
   double energy_growth_limit = 0.5;  // the run guard's energy check (0: off)
   double time_step = 0.0;            // s; 0: automatic
   double end_time = 0.0;             // s (verlet)

@@ -150,7 +150,7 @@ TEST(Study, MovesOneSettingAtATimeAndComparesWithTheFinestRun) {
   EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 0), {"bodies", "0", "spacing"})), 0.125);
   EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 1), {"bodies", "0", "spacing"})), 0.25);
   EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 2), {"bodies", "0", "spacing"})), 0.5);
-  EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 3), {"solver", "safety_factor"})), 0.4);
+  EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 3), {"solver", "safety_factor"})), 0.3);
   EXPECT_DOUBLE_EQ(std::stod(resolved(variant(dir, 3), {"bodies", "0", "spacing"})), 0.25);
   EXPECT_EQ(rows[8][col("setting")], "approximation: no ice-ice contact");
   EXPECT_EQ(resolved(variant(dir, 7), {"contact", "ice_ice"}), "false");

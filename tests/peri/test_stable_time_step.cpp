@@ -103,7 +103,7 @@ TEST(StableTimeStep, IsTheSillingAskariBoundOverAllPairs) {
     of_body = std::min(of_body, dt_i);
   }
   const double dt = stable_time_step(s.points, s.bonds, s.material.density);
-  // The bound itself, no safety factor (that is the caller's, solver.safety_factor = 0.8).
+  // The bound itself, no safety factor (that is the caller's, solver.safety_factor, 0.6 by default).
   // measured 1.3e-8; 1e-7 allows the single-precision bond stiffness (6e-8)
   EXPECT_TRUE(near_rel(dt, bound, 1e-7));
   // The finer body sets it, and the bound scales with the spacing (sum ~ c dx^3 / dx ~ 1/dx^2):

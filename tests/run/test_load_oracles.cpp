@@ -83,7 +83,7 @@ TEST(LoadOracles, TheFloesMomentumIsTheImpulseOfTheRecordedIceLoad) {
 }
 
 TEST(LoadOracles, AnElasticStrikeSendsTheFloeOffAtTwiceTheBowSpeedAndTheErrorFallsWithTheStep) {
-  const Impact coarse = run_impact("floe_impact_08", "");
+  const Impact coarse = run_impact("floe_impact_08", " --set solver.safety_factor=0.8");
   const Impact fine = run_impact("floe_impact_04", " --set solver.safety_factor=0.4");
   for (const Impact* r : {&coarse, &fine}) {
     ASSERT_TRUE(r->separated) << "the floe must have left the bow";
@@ -176,7 +176,7 @@ TEST(LoadOracles, AFloeStruckIntoAnotherPassesItsMomentumOnAtEveryStep) {
   // Equal elastic bodies swap velocities; the second leaves with 0.974 of 2U (the rest stays in
   // the struck floe, and as vibration). A precondition: the strike happened.
   EXPECT_GT(second_08, 0.95 * 2.0 * kBowSpeed);
-  // The contact resolved in time: at the default step the momentum passed on is that of a
+  // The contact resolved in time: at safety factor 0.8 the momentum passed on is that of a
   // quarter of the step to 9.0e-4 (1.94702 against 1.94877 m/s); 3e-3.
   EXPECT_TRUE(near_rel(second_08, second_02, 3e-3)) << second_08 << " against " << second_02;
 }
