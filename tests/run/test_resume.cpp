@@ -25,11 +25,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A coupled run (ship in rubble, ice-ice contact, water) of 0.8 s, 10,127 steps, with the bow
-// at the field's edge from the start, so hull contact and fracture happen on both sides of
-// the kills. No wall-clock checkpoints: the killed runs add output.checkpoint_every.
+// A coupled run (ship in rubble, ice-ice contact, water) of 0.8 s, 10,127 steps at safety
+// factor 0.8 (the steps of the kills, checkpoints and snapshots below are laid out for it),
+// with the bow at the field's edge from the start, so hull contact, fracture and wakes happen
+// on both sides of the kills. No wall-clock checkpoints: the killed runs add output.checkpoint_every.
 const std::string kCoupled = source_path("cases/coupling/rubble_transit.yaml") +
-                             " --quiet --set solver.end_time=0.8s --set bodies[0].channel.x_min=5.0m"
+                             " --quiet --set solver.end_time=0.8s --set solver.safety_factor=0.8"
+                             " --set bodies[0].channel.x_min=5.0m"
                              " --set output.checkpoint_interval=0";
 // Its "coupled" history has a row at step 0, every 50 steps and at the last: step s (a
 // multiple of 50) is row s / 50.
