@@ -64,9 +64,10 @@ TEST(FreeRunning, IceResistanceMatchesThePrescribedSpeedRun) {
       << summary_text(free);
   const double v = summary_value(free, "window_mean_speed_m_per_s");
   const double r_ice = summary_value(free, "ice_resistance_N");
-  // Steady: |(m + a_x) dV/dt| / R_ice was 4.5, 12.9 and 17.4 % on rounding-level variants of the
-  // arithmetic (the chaotic contact reshuffled); 25 % still rejects the 26 % of a window shorter
-  // than the speed's relaxation length m V^2 / (b R_ice) ~ 10 m, where the ship still accelerates.
+  // Steady: |(m + a_x) dV/dt| / R_ice measured 0.9 % (4.5, 12.9 and 17.4 % at safety factor 0.8, on
+  // rounding-level variants of the arithmetic: the chaotic contact reshuffled); 25 % still rejects the
+  // 26 % (at 0.8) of a window shorter than the speed's relaxation length m V^2 / (b R_ice) ~ 10 m,
+  // where the ship still accelerates.
   EXPECT_LT(std::abs(summary_value(free, "inertia_fraction")), 0.25) << "the speed is not steady over the window";
   // Newton's law over the window with the load the contact measured (not R_ice, which is defined
   // from T): 1 % of T is the half-kick sampling of the load at history rows.
@@ -75,8 +76,9 @@ TEST(FreeRunning, IceResistanceMatchesThePrescribedSpeedRun) {
   o = run(partner, prescribed(v));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const double oracle = summary_value(partner, "ice_resistance_N");
-  // One realization on this window: five fields (seeds 1-5) gave -5.8, -22.8, -23.4 (this seed),
-  // +19.7 and +7.6 %, sd 18 %; 40 % is over two sd and still fails a ship blind to the ice (-100 %).
+  // One realization on this window: five fields (seeds 1-5) gave -3.4, +0.1, -5.8 (this seed),
+  // +28.9 and +10.2 %, sd 14 % (seeds 4 and 5 fail the steadiness check above, at 30 and 49 %);
+  // 40 % is over two sd and still fails a ship blind to the ice (-100 %).
   EXPECT_TRUE(near_rel(r_ice, oracle, 0.40)) << "free running at " << v << " m/s under " << thrust << " N";
   std::cout << "free running: T = " << thrust << " N, V = " << v << " m/s, inertia fraction "
             << summary_value(free, "inertia_fraction") << ", R_ice = " << r_ice << " N; prescribed at V: " << oracle << " N ("

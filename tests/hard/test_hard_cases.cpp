@@ -31,29 +31,29 @@ TEST_P(HardCase, StaysStableAndPhysical) {
   const double ship_speed = std::abs(summary_value(dir, "final_speed_m_per_s"));
   const double fastest = summary_value(dir, "max_point_speed_m_per_s");
   EXPECT_TRUE(std::isfinite(fastest));
-  // measured 0.72 U (stiff_contact) to 4.8 U (finest_spacing, fragments of dx = 0.125 m), at
-  // most 0.76 of the bound; an explosion reaches hundreds of m/s, far beyond it
+  // measured 0.44 U (thrust_step) to 4.7 U (finest_spacing, fragments of dx = 0.125 m), at
+  // most 0.75 of the bound; an explosion reaches hundreds of m/s, far beyond it
   EXPECT_LT(fastest, 5.0 * ship_speed + 2.0) << "ship at " << ship_speed << " m/s";
   const double residual = summary_value(dir, "energy_residual_J"), work = summary_value(dir, "work_magnitude_J");
   const double initial = summary_value(dir, "initial_energy_J");
   EXPECT_TRUE(std::isfinite(residual));
-  // |residual| / W measured 1.9 % (stiff_contact) to 5.6 % (thin_ice), the sleeping variants
-  // within 0.02 points of their full runs: the step's error plus what contact damping and friction
-  // take; 10 % (1.8x the worst) leaves room for a fracture path that differs with rounding
+  // |residual| / W measured 1.4 % (stiff_contact) to 4.3 % (thrust_step), the sleeping variants
+  // within 0.24 points of their full runs: the step's error plus what contact damping and friction
+  // take; 10 % (2.3x the worst) leaves room for a fracture path that differs with rounding
   EXPECT_LT(std::abs(residual), 0.10 * work + 1e-3 * std::abs(initial)) << "work put in " << work << " J";
   // The physical limit (a point at r_sh inside the contact radius touches the hull's surface);
   // measured worst 0.016 r_sh (finest_spacing), 0.0007 r_sh for stiff_contact
   EXPECT_LT(summary_value(dir, "max_penetration_m"), summary_value(dir, "hull_contact_radius_m"));
   const double damage = summary_value(dir, "damage_fraction");
   EXPECT_TRUE(std::isfinite(damage));
-  // A fraction, by definition in [0, 1]; measured 1.1 % (large_floes) to 4.9 % (pile_up):
+  // A fraction, by definition in [0, 1]; measured 1.1 % (large_floes) to 4.8 % (pile_up):
   // every case breaks ice, so above 0, and far below 1 (an exploding lattice breaks it all)
   EXPECT_GT(damage, 0.0);
   EXPECT_LE(damage, 1.0);
   // measured 6.6e4 N (thin_ice) to 5.7e5 N (fast_dense): hull and ice did meet
   EXPECT_GT(summary_value(dir, "ice_force_peak_N.total"), 0.0) << "the case must bring hull and ice into contact";
   if (sleeping) {
-    // measured 12 to 16 floes put to sleep
+    // measured 10 to 16 floes put to sleep
     EXPECT_GE(summary_value(dir, "sleeps"), 1.0) << "floes must sleep for the variant to test them";
   }
   if (name == "overlap_start") {

@@ -72,11 +72,11 @@ TEST(LoadOracles, TheFloesMomentumIsTheImpulseOfTheRecordedIceLoad) {
   const ImpulseBalance& b = r.balance;
   ASSERT_GT(b.rows, 100u) << "a history row at every step";
   // A precondition, not the oracle (the exit speed is tested to 3e-5 below): the strike
-  // happened and the floe left at about 2U (measured within 1e-5 of 2 M U); 1e-3 M.
+  // happened and the floe left at about 2U (measured within 6e-7 of 2 M U); 1e-3 M.
   EXPECT_NEAR(b.momentum_change[0], 2.0 * kBowSpeed * r.mass, 1e-3 * r.mass) << "the strike happened";
   for (int a = 0; a < 3; ++a) {
     EXPECT_EQ(b.water[a], 0.0) << "no water in this case";
-    // Measured 4.1e-12 (x), 2.8e-15, 8.6e-16 kg m/s against a gross 7,200 N s (6e-16 of it):
+    // Measured 4.1e-12 (x), 2.6e-15, 1.2e-15 kg m/s against a gross 7,200 N s (6e-16 of it):
     // round-off; 1e-12 leaves room for a longer run.
     EXPECT_LE(b.worst[a], 1e-12 * b.scale) << "axis " << a;
   }
@@ -122,7 +122,7 @@ TEST(LoadOracles, ADampedContactReturnsTheSpringDashpotRestitution) {
   ASSERT_TRUE(r.separated);
   const double z = zeta * std::sqrt(r.contact_points / r.points);
   const double e = std::exp(-M_PI * z / std::sqrt(1.0 - z * z));
-  // Measured +0.16 % (1.8032 against 1.8004 m/s): the floe's own compliance in series with the
+  // Measured +0.070 % (1.8016 against 1.8004 m/s): the floe's own compliance in series with the
   // contact springs (about 1 % of theirs) and the dashpot's half-step velocity; 0.5 %.
   EXPECT_TRUE(near_rel(r.exit_speed, (1.0 + e) * kBowSpeed, 5e-3));
   // Negative control: the undamped figure is 10 % away, far outside the tolerance above.

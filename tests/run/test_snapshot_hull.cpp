@@ -201,8 +201,8 @@ TEST(SnapshotHull, EachSnapshotHoldsTheHullMeshAtTheShipsPoseAndTheContactForceO
   EXPECT_GE(in_contact, 8u);
 
   // The velocities: the floe at rest at first, and after the impact leaving the wall at twice
-  // its speed (the case's closed form; measured 1.99998 m/s: 2.5e-5 of the energy stays as
-  // vibration). Every point carries the same volume, so the mean is the floe's.
+  // its speed (the case's closed form, but for the 2.5e-5 of the energy that stays as vibration;
+  // measured 1.999999 m/s). Every point carries the same volume, so the mean is the floe's.
   const auto mean_vx = [](const Snapshot& s) {
     double sum = 0.0;
     for (std::size_t i = 0; i < s.velocity.size() / 3; ++i) sum += s.velocity[3 * i];
@@ -237,7 +237,7 @@ TEST(SnapshotHull, APitchingAndRollingHullIsStoredAtItsRotation) {
   const Vec rc = rotate(last.rotation,
                         {r.at("hull/centre_of_mass")[0], r.at("hull/centre_of_mass")[1], r.at("hull/centre_of_mass")[2]});
   EXPECT_NEAR(last.translation[0] - rc[0], r.at("history/coupled/ship_x_m").back(), 1e-12);
-  // Measured at 0.5 s: pitch term R(0,2) = 1.9e-4, roll R(1,2) = 5.4e-3.
+  // Measured at 0.5 s: pitch term R(0,2) = 1.9e-4, roll R(1,2) = 5.25e-3.
   EXPECT_GT(std::abs(last.rotation[2]), 1e-5);
   EXPECT_GT(std::abs(last.rotation[5]), 1e-4);
 }
