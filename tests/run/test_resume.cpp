@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A coupled run (ship in rubble, ice-ice contact, water) of 0.8 s, 10,127 steps, with the bow
+// A coupled run (ship in rubble, ice-ice contact, water) of 0.8 s, 13,502 steps, with the bow
 // at the field's edge from the start, so hull contact and fracture happen on both sides of
 // the kills. No wall-clock checkpoints: the killed runs add output.checkpoint_every.
 const std::string kCoupled = source_path("cases/coupling/rubble_transit.yaml") +
@@ -38,7 +38,7 @@ std::vector<double> coupled_history(const fs::path& dir, const std::string& colu
   const H5Contents all = read_all_datasets((dir / "results.h5").string());
   const std::vector<double> v = all.count("history/coupled/" + column) ? all.at("history/coupled/" + column)
                                                                        : std::vector<double>{};
-  const auto steps = static_cast<std::size_t>(summary_value(dir, "steps"));  // 10,127 here
+  const auto steps = static_cast<std::size_t>(summary_value(dir, "steps"));  // 13,502 here
   EXPECT_EQ(v.size(), steps / kCoupledHistoryEvery + 2) << column;
   return v;
 }
@@ -164,18 +164,18 @@ const fs::path& uninterrupted(const std::string& name, const std::string& args) 
 
 TEST(Resume, ACoupledRunKilledTwiceResumesToBitwiseTheUninterruptedResult) {
   const fs::path& reference = uninterrupted("resume_coupled_ref", kCoupled);
-  const std::string args = kCoupled + every(2500);  // checkpoints at 2500, 5000, 7500, 10000
+  const std::string args = kCoupled + every(2500);  // checkpoints at 2500, 5000, 7500, 10000, 12500
   const auto dir = fresh_dir("resume_coupled");
   // Killed between the first two checkpoints on 2 threads; resumed on 3 and killed between
-  // the next two, after the snapshot at step 5064; resumed to the end on 1.
+  // the next two, after the snapshot at step 6751; resumed to the end on 1.
   ASSERT_TRUE(run_killed_after(2600, args, dir, 2)) << "the run did not kill itself";
   left_by_kill(dir);
-  ASSERT_TRUE(run_killed_after(5100, args + " --resume", dir, 3)) << "the resumed run did not kill itself";
+  ASSERT_TRUE(run_killed_after(6800, args + " --resume", dir, 3)) << "the resumed run did not kill itself";
   const H5Contents left = left_by_kill(dir);
   // The kill left rows and a snapshot past the checkpoint at 5000 (flushed with the snapshot):
   // the resumed run must cut them. The ice load has a row at step 0 and every step.
   EXPECT_GT(rows(left, "history/ice_load/time_s"), 5001u);
-  EXPECT_TRUE(left.count("snapshots/000001/damage")) << "the snapshot at step 5064";
+  EXPECT_TRUE(left.count("snapshots/000001/damage")) << "the snapshot at step 6751";
   resume_from(5000, args, dir, 1);
   expect_same_results(reference, dir);
   // The hull rides with the snapshots (cut back and written again with them, compared above),
@@ -202,17 +202,18 @@ TEST(Resume, AKilledRunWithSleepingFloesResumesToBitwiseTheUninterruptedResult) 
   // The rigid bodies, the decisions' counters and the reset bond lengths are in the checkpoint.
   const std::string sleeping = kCoupled + " --set sleeping.enabled=true --set sleeping.check_every=20";
   const fs::path& reference = uninterrupted("resume_sleep_ref", sleeping);
-  const std::string args = sleeping + every(3000);
+  const std::string args = sleeping + every(4000);
   const auto dir = fresh_dir("resume_sleep");
-  ASSERT_TRUE(run_killed_after(3100, args, dir, 2)) << "the run did not kill itself";
+  ASSERT_TRUE(run_killed_after(4100, args, dir, 2)) << "the run did not kill itself";
   left_by_kill(dir);
-  resume_from(3000, args, dir, 3);
+  resume_from(4000, args, dir, 3);
   expect_same_results(reference, dir);
   EXPECT_GE(summary_value(reference, "sleeps"), 1.0);
   // At the checkpoint some floes sleep, and floes woke both before it (their reset bond
-  // lengths are in it) and after it: the awake fraction rises on each side of step 3000.
+  // lengths are in it) and after it: the awake fraction rises on each side of step 4000
+  // (measured: in the rows of steps 3900 and 12400).
   const std::vector<double> awake = coupled_history(reference, "awake_fraction");
-  const std::size_t at = 3000 / kCoupledHistoryEvery;
+  const std::size_t at = 4000 / kCoupledHistoryEvery;
   ASSERT_GT(awake.size(), at);
   EXPECT_LT(awake[at], 1.0);
   auto rises = [&](std::size_t from, std::size_t to) {
