@@ -149,6 +149,17 @@ class Run:
             order += sorted(set(g.keys()) - set(order))
             return Table(name, {c: g[c][()] for c in order})
 
+    def filtered_load(self):
+        """The ice load's magnitude |F| over the whole run after the summary's filter
+        (`ice_load_statistics.whole_run.filtered`, a centred moving average over whole windows):
+        the window centres' times, the averages and the width in seconds (0, and the raw load,
+        for a run with no filter)."""
+        load = self.history("ice_load")  # a row every step, as the summary's filter reads it
+        t, force = load["time_s"], load["force_N"]
+        filtered = self.summary.get("ice_load_statistics", {}).get("whole_run", {}).get("filtered", {})
+        centres, smooth = moving_average(t, force, int(filtered.get("width_steps", 1)))
+        return centres, smooth, filtered.get("width_s", 0.0) if len(smooth) < len(force) else 0.0
+
     # Snapshots and points ------------------------------------------------------------------
 
     @cached_property
@@ -277,6 +288,18 @@ class Run:
         world x-y, m) where the calm water plane z = water_level cuts the stored hull at the
         snapshot's pose, whatever its heave, pitch, roll or yaw."""
         return cut(self.hull_position(snapshot), self.hull_mesh.triangles, self.water_level)
+
+
+def moving_average(times, values, width):
+    """Centred moving average over `width` samples (made odd, at most all of them) at the samples
+    whose whole window lies in the series, as the summary's filtered load takes it; returns the
+    window centres' times and the averages."""
+    n = len(values)
+    width = min(width | 1, n if n % 2 else n - 1)
+    if width <= 1:
+        return times, values
+    half = width // 2
+    return times[half:n - half], np.convolve(values, np.ones(width) / width, mode="valid")
 
 
 def cut(vertices, triangles, height):

@@ -2,11 +2,16 @@
 """Peak and mean ice load of the paper's section 5 cases against speed (5.2, Fig 20),
 concentration (5.3, Fig 23) and floe size (5.4, Fig 26), with the paper's figures where it
 gives them, from the runs under OUT (one folder per case, as tools/run_paper_cases.sh makes).
+Per run, from summary.json's whole-run statistics: the raw peak (the paper's measure), the
+filtered peak, the mean |F| and the resistance with their 95 % intervals, the load events
+above 1e5 N, and the filtered panel pressures on 1 and 10 m²; for 5.2 the ratio of the
+fastest run to the slowest.
 
 usage: /usr/bin/python3 tools/plot_paper_cases.py OUT   -> OUT/paper_cases.png, OUT/paper_cases.md
 """
 import re
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -34,40 +39,75 @@ SECTIONS = {  # case-name prefix: (what varies, its label, how to read it from t
 
 
 # The paper counts "peaks above 1e5 N" (5.3) without saying how its load was sampled; our load
-# changes every step as points touch and leave the hull. We count up-crossings of 1e5 N both on
-# every step and on the load averaged over a sliding FILTER_S window, a filter chosen before
-# looking at the counts (a tenth of a second: slower than the contact chatter, faster than a
-# floe's passage along the bow).
-FILTER_S = 0.1
+# changes every step as points touch and leave the hull. We count up-crossings of 1e5 N on
+# every step (the summary's ice_load_events) and on the summary's filtered load: a centred
+# moving average over one PD horizon at the ship's speed, the finest time scale on which the
+# lattice resolves the load (ice_load_statistics).
 THRESHOLD_N = 1e5
 
 
-def filtered_load(run: Run):
-    """Peak and up-crossings of THRESHOLD_N of the ice load's FILTER_S sliding mean."""
-    h = run.history("ice_load")
-    t, load = h["time_s"], h["force_N"]
-    if len(t) < 2:
-        return float("nan"), 0
-    width = max(1, int(round(FILTER_S / (t[1] - t[0]))))
-    mean = np.convolve(load, np.ones(width) / width, mode="valid")
-    above = mean > THRESHOLD_N
-    return float(mean.max()), int(np.count_nonzero(above[1:] & ~above[:-1]) + int(above[0]))
+def upcrossings(values, level):
+    """Up-crossings of `level`, a series starting above it counting one."""
+    above = np.asarray(values) > level
+    return int(np.count_nonzero(above[1:] & ~above[:-1]) + int(above[:1].sum()))
+
+
+def panel_filtered_pressure(summary, area):
+    """The largest filtered nominal pressure on a hull panel of `area`, Pa (nan without one)."""
+    for row in summary.get("hull_pressure_area", []):
+        if abs(row["area_m2"] - area) < 1e-9:
+            return row["filtered_nominal_pressure_Pa"]
+    return float("nan")
+
+
+@dataclass
+class CaseRun:
+    parameter: float
+    name: str
+    raw_peak: float          # N, the paper's measure
+    filtered_peak: float     # N
+    filter_width: float      # s
+    mean: float              # |F|, N, with its 95 % batch-means half-width
+    mean_ci: float
+    resistance: float        # -F_x, N
+    resistance_ci: float
+    events_every_step: int   # up-crossings of THRESHOLD_N
+    events_filtered: int
+    panel_1m2: float         # Pa, filtered
+    panel_10m2: float
+    awake: float
+    wall: float
+
+
+def read_case(name, folder):
+    run = Run(folder)
+    s = run.summary
+    w = s["ice_load_statistics"]["whole_run"]
+    _, smooth, _ = run.filtered_load()
+    return CaseRun(SECTIONS[name[:3]][2](name), name, w["raw_peak_N"], w["filtered"]["peak_N"], w["filtered"]["width_s"],
+                   w["force"]["mean_N"], w["force"]["ci95_half_width_N"], -w["force_x"]["mean_N"],
+                   w["force_x"]["ci95_half_width_N"], s.get("ice_load_events", 0), upcrossings(smooth, THRESHOLD_N),
+                   panel_filtered_pressure(s, 1.0), panel_filtered_pressure(s, 10.0),
+                   s.get("sleeping", {}).get("mean_awake_fraction", 1.0), s["wall_time_s"])
 
 
 def runs(out: Path):
     found = {key: [] for key in SECTIONS}
     for summary in sorted(out.glob("5_*/summary.json")):
         name = summary.parent.name
-        key = name[:3]
-        if key not in SECTIONS:
-            continue
-        run = Run(summary.parent)
-        s = run.summary
-        peak_filtered, events_filtered = filtered_load(run)
-        found[key].append((SECTIONS[key][2](name), s["ice_force_peak_N"]["total"], s["ice_force_mean_N"]["total"],
-                           s.get("ice_load_events", 0), s.get("sleeping", {}).get("mean_awake_fraction", 1.0),
-                           s["wall_time_s"], name, peak_filtered, events_filtered))
-    return {k: sorted(v) for k, v in found.items() if v}
+        if name[:3] in SECTIONS:
+            found[name[:3]].append(read_case(name, summary.parent))
+    return {k: sorted(v, key=lambda r: r.parameter) for k, v in found.items() if v}
+
+
+def ratio_line(rows):
+    """5.2's peak ratio, fastest over slowest, against the paper's 1.8."""
+    if len(rows) < 2:
+        return []
+    lo, hi = rows[0], rows[-1]
+    return [f"{hi.parameter:g} kn over {lo.parameter:g} kn: raw peak {hi.raw_peak / lo.raw_peak:.2f}, filtered peak "
+            f"{hi.filtered_peak / lo.filtered_peak:.2f}, mean {hi.mean / lo.mean:.2f}, resistance "
+            f"{hi.resistance / lo.resistance:.2f} (paper: peak 1.8)"]
 
 
 def main(out: Path) -> None:
@@ -75,14 +115,16 @@ def main(out: Path) -> None:
     if not found:
         raise SystemExit(f"no finished 5.2-5.4 runs under {out}")
     fig, axes = plt.subplots(1, len(found), figsize=(4.2 * len(found), 3.6), dpi=120, squeeze=False)
-    lines = [f"| case | parameter | peak (kN) | peak of {FILTER_S:g} s mean (kN) | mean (kN) | events > 1e5 N, every step | "
-             f"events > 1e5 N, {FILTER_S:g} s mean | mean awake | wall (s) |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| case | parameter | raw peak (kN) | filtered peak (kN), filter (s) | mean |F| (kN) | resistance −F_x (kN) | "
+             "events > 1e5 N, every step / filtered | filtered panel pressure 1 m² / 10 m² (kPa) | mean awake | wall (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for ax, (key, rows) in zip(axes[0], found.items()):
         what, label, _ = SECTIONS[key]
-        x = [r[0] for r in rows]
-        ax.plot(x, [r[1] / 1e3 for r in rows], "o-", label="periship peak")
-        ax.plot(x, [r[7] / 1e3 for r in rows], "d-", label=f"periship peak of {FILTER_S:g} s mean")
-        ax.plot(x, [r[2] / 1e3 for r in rows], "s--", label="periship mean")
+        x = [r.parameter for r in rows]
+        ax.plot(x, [r.raw_peak / 1e3 for r in rows], "o-", label="periship raw peak")
+        ax.plot(x, [r.filtered_peak / 1e3 for r in rows], "d-", label="periship filtered peak (one horizon)")
+        ax.errorbar(x, [r.mean / 1e3 for r in rows], yerr=[r.mean_ci / 1e3 for r in rows], fmt="s--", capsize=3,
+                    label="periship mean, 95 % interval")
         if key == "5_3":
             px = sorted(PAPER_5_3_PEAK_N)
             ax.plot(px, [PAPER_5_3_PEAK_N[c] / 1e3 for c in px], "k^:", label="paper peak (5.3)")
@@ -95,8 +137,14 @@ def main(out: Path) -> None:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
         for r in rows:
-            lines.append(f"| {r[6]} | {r[0]:g} | {r[1] / 1e3:.0f} | {r[7] / 1e3:.0f} | {r[2] / 1e3:.1f} | {r[3]} | {r[8]} | "
-                         f"{r[4]:.2f} | {r[5]:.0f} |")
+            lines.append(f"| {r.name} | {r.parameter:g} | {r.raw_peak / 1e3:.0f} | {r.filtered_peak / 1e3:.0f}, "
+                         f"{r.filter_width:.2f} | {r.mean / 1e3:.1f} ± {r.mean_ci / 1e3:.1f} | "
+                         f"{r.resistance / 1e3:.1f} ± {r.resistance_ci / 1e3:.1f} | {r.events_every_step} / "
+                         f"{r.events_filtered} | {r.panel_1m2 / 1e3:.0f} / {r.panel_10m2 / 1e3:.0f} | {r.awake:.2f} | "
+                         f"{r.wall:.0f} |")
+    for key, rows in found.items():
+        if key == "5_2":
+            lines += ["", *ratio_line(rows)]
     fig.tight_layout()
     fig.savefig(out / "paper_cases.png")
     (out / "paper_cases.md").write_text("\n".join(lines) + "\n")

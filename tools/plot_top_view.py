@@ -114,18 +114,6 @@ class TopView:
         return [self.ice, *self.hull, self.title]
 
 
-def moving_average(times, values, width):
-    """Centred moving average over `width` samples (made odd, at most all of them) at the samples
-    whose whole window lies in the series, as the summary's filtered load takes it; returns the
-    window centres' times and the averages."""
-    n = len(values)
-    width = min(width | 1, n if n % 2 else n - 1)
-    if width <= 1:
-        return times, values
-    half = width // 2
-    return times[half:n - half], np.convolve(values, np.ones(width) / width, mode="valid")
-
-
 class LoadPanel:
     """The ice load's magnitude against time (raw, every step, and its moving average over the
     summary's filter width, one PD horizon at the ship's speed) on a log axis, since single
@@ -134,12 +122,9 @@ class LoadPanel:
     def __init__(self, ax, run):
         load = run.history("ice_load")
         t, force = load["time_s"], load["force_N"]
-        width_s = run.summary.get("ice_load_statistics", {}).get("whole_run", {}).get("filtered", {}).get("width_s", 0.0)
-        step = float(np.median(np.diff(t))) if len(t) > 1 else 1.0
-        width = int(round(width_s / step))
+        centres, smooth, width_s = run.filtered_load()
         ax.plot(t, force / 1e3, color="0.6", lw=0.5, label="every step")
-        if width > 1:
-            centres, smooth = moving_average(t, force, width)
+        if len(smooth) < len(force):
             ax.plot(centres, smooth / 1e3, color="tab:blue", lw=1.8,
                     label=f"moving average over {width_s:.2g} s (one horizon at the ship's speed)")
         mean = run.summary["ice_force_mean_N"]["total"]

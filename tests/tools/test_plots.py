@@ -88,8 +88,26 @@ class Scripts(unittest.TestCase):
         # plot_paper_cases.py reads each case's parameter from its folder's name.
         paper = tool_test.temp_dir() / "paper"
         shutil.copytree(self.coupled, paper / "5_2_concentration60_10m2_3kn")
+        # A faster copy whose raw peak is doubled: the 5.2 ratio line reads 2.00 for it, and 1.00
+        # for the quantities left alone.
+        fast = paper / "5_2_concentration60_10m2_9kn"
+        shutil.copytree(self.coupled, fast)
+        summary = json.loads((fast / "summary.json").read_text())
+        summary["ice_load_statistics"]["whole_run"]["raw_peak_N"] *= 2
+        (fast / "summary.json").write_text(json.dumps(summary))
         out = self.writes("plot_paper_cases.py", [paper], paper / "paper_cases.png", paper / "paper_cases.md")
         self.assertIn("| 5_2_concentration60_10m2_3kn | 3 |", out)
+        self.assertIn("9 kn over 3 kn: raw peak 2.00, filtered peak 1.00, mean 1.00, resistance 1.00 (paper: peak 1.8)", out)
+
+    def test_filtered_load_is_the_summarys(self):
+        # Run.filtered_load() averages the every-step history over the summary's width: its peak
+        # is the summary's filtered peak (the same sums in another order; 1e-9 relative).
+        run = Run(self.coupled)
+        times, smooth, width = run.filtered_load()
+        filtered = run.summary["ice_load_statistics"]["whole_run"]["filtered"]
+        self.assertEqual(width, filtered["width_s"])
+        self.assertLess(len(smooth), len(run.history("ice_load")["force_N"]))
+        self.assertAlmostEqual(smooth.max() / filtered["peak_N"], 1.0, delta=1e-9)
 
     def test_load_convergence_table(self):
         # Copies of one run made into fields 1-3 at three safety factors, with a resistance
