@@ -11,6 +11,7 @@ The scripts in tools/ import it from beside them. From elsewhere, put tools/ on 
     run.summary["ice_force_peak_N"]["total"]       # summary.json as a dict
     load = run.history("ice_load")                 # a Table: column name -> numpy array
     t, fx = load["time_s"], load["force_x_N"]
+    centres, smooth, width_s = run.filtered_load()  # |F| after the summary's filter
     snap = run.snapshot(-1)                        # the last snapshot
     snap.time, snap.position[:, 0], snap.damage    # points x 3 and per-point arrays
     run.case["ship"]["hull"]["kind"]               # case.resolved.yaml as a dict
