@@ -44,13 +44,6 @@ def fail(message):
     sys.exit(2)
 
 
-def panel_force(summary, area):
-    for row in summary.get("hull_pressure_area", []):
-        if abs(row["area_m2"] - area) < 1e-9:
-            return row["filtered_peak_force_N"]
-    return math.nan
-
-
 def read_run(folder):
     run = Run(folder)
     s, body = run.summary, run.case["bodies"][0]
@@ -63,7 +56,8 @@ def read_run(folder):
         "mean_force_x_ci95_N": window["force_x"]["ci95_half_width_N"],
         "raw_peak_N": window["raw_peak_N"], "filtered_peak_N": window["filtered"]["peak_N"],
         "filter_width_s": window["filtered"]["width_s"],
-        "panel_1m2_filtered_N": panel_force(s, 1.0), "panel_10m2_filtered_N": panel_force(s, 10.0),
+        "panel_1m2_filtered_N": run.hull_panel(1.0, "filtered_peak_force_N"),
+        "panel_10m2_filtered_N": run.hull_panel(10.0, "filtered_peak_force_N"),
         "damage_fraction": s["damage_fraction"],
         "energy_residual_relative": s["ledger"]["energy_residual_relative"],
     }

@@ -161,6 +161,14 @@ class Run:
         centres, smooth = moving_average(t, force, int(filtered.get("width_steps", 1)))
         return centres, smooth, filtered.get("width_s", 0.0) if len(smooth) < len(force) else 0.0
 
+    def hull_panel(self, area, key):
+        """`key` of summary.json's hull_pressure_area entry for panels of `area` m² (nan when the
+        run has no such entry)."""
+        for row in self.summary.get("hull_pressure_area", []):
+            if abs(row["area_m2"] - area) < 1e-9:
+                return row[key]
+        return math.nan
+
     # Snapshots and points ------------------------------------------------------------------
 
     @cached_property

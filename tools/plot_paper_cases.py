@@ -52,14 +52,6 @@ def upcrossings(values, level):
     return int(np.count_nonzero(above[1:] & ~above[:-1]) + int(above[:1].sum()))
 
 
-def panel_filtered_pressure(summary, area):
-    """The largest filtered nominal pressure on a hull panel of `area`, Pa (nan without one)."""
-    for row in summary.get("hull_pressure_area", []):
-        if abs(row["area_m2"] - area) < 1e-9:
-            return row["filtered_nominal_pressure_Pa"]
-    return float("nan")
-
-
 @dataclass
 class CaseRun:
     parameter: float
@@ -87,7 +79,7 @@ def read_case(name, folder):
     return CaseRun(SECTIONS[name[:3]][2](name), name, w["raw_peak_N"], w["filtered"]["peak_N"], w["filtered"]["width_s"],
                    w["force"]["mean_N"], w["force"]["ci95_half_width_N"], -w["force_x"]["mean_N"],
                    w["force_x"]["ci95_half_width_N"], s.get("ice_load_events", 0), upcrossings(smooth, THRESHOLD_N),
-                   panel_filtered_pressure(s, 1.0), panel_filtered_pressure(s, 10.0),
+                   run.hull_panel(1.0, "filtered_nominal_pressure_Pa"), run.hull_panel(10.0, "filtered_nominal_pressure_Pa"),
                    s.get("sleeping", {}).get("mean_awake_fraction", 1.0), s["wall_time_s"])
 
 
