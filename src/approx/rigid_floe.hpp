@@ -26,6 +26,7 @@ struct RigidFloe {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();              // world from body
   std::vector<double> rx, ry, rz;                                      // each point's place in the body frame, m
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();  // at the last evaluation
+  bool touching = false;  // moved every step, its points in the force passes (a rigid floe), not on the sleeping clock
 
   Eigen::Vector3d angular_velocity() const { return angular_velocity_at(rotation); }
   // The angular velocity its momentum gives at orientation R (the inertia turns with the body).

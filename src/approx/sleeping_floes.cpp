@@ -17,30 +17,43 @@ SleepingFloes::SleepingFloes(const SleepOptions& options, const peri::Solid& ice
       water_(water),
       held_(ice.points.size(), 0),
       quiet_(ice.points.size(), 0),
+      calm_(ice.points.size(), 0),
       floe_of_(ice.points.size(), -1),
       pieces_(ice.bonds),
       density_(ice.material.density),
       total_(ice.points.size()),
       awake_count_(ice.points.size()),
-      awake_bonds_(static_cast<double>(ice.bonds.size())) {
+      deforming_count_(ice.points.size()),
+      deforming_bonds_(static_cast<double>(ice.bonds.size())) {
   for (const auto& c : conditions)
     for (const std::size_t i : c.points) held_[i] = 1;
 }
 
 void SleepingFloes::rebuild_active(peri::Solid& ice) {
   auto& a = ice.active;
+  touching_.clear();
+  for (std::size_t f = 0; f < floes_.size(); ++f)
+    if (floes_[f].touching) touching_.push_back(static_cast<std::int32_t>(f));
+  a.some_asleep = floes_.size() > touching_.size();
+  a.some_rigid = !touching_.empty();
   a.awake.clear();
-  for (std::size_t i = 0; i < floe_of_.size(); ++i)
-    if (floe_of_[i] < 0) a.awake.push_back(static_cast<std::int32_t>(i));
+  a.deforming.clear();
+  for (std::size_t i = 0; i < floe_of_.size(); ++i) {
+    const std::int32_t f = floe_of_[i];
+    if (f < 0 || floes_[f].touching) a.awake.push_back(static_cast<std::int32_t>(i));
+    if (f < 0 && a.some_rigid) a.deforming.push_back(static_cast<std::int32_t>(i));
+  }
   a.awake_ranges = peri::ranges_of(a.awake, a.kMaxRange);
-  a.some_asleep = !floes_.empty();
+  a.deforming_ranges = peri::ranges_of(a.deforming, a.kMaxRange);
   a.asleep_flag.assign(a.some_asleep ? floe_of_.size() : 0, 0);
   for (const auto& floe : floes_)
-    for (const std::int32_t i : floe.points) a.asleep_flag[i] = 1;
+    if (!floe.touching)
+      for (const std::int32_t i : floe.points) a.asleep_flag[i] = 1;
   awake_count_ = a.awake.size();
+  deforming_count_ = a.deforming_points().size();
   std::int64_t bonds = 0;
-  for (const std::int32_t i : a.awake) bonds += ice.bonds.count[i];
-  awake_bonds_ = static_cast<double>(bonds);
+  for (const std::int32_t i : a.deforming_points()) bonds += ice.bonds.count[i];
+  deforming_bonds_ = static_cast<double>(bonds);
 }
 
 void SleepingFloes::wake(std::size_t f, peri::Solid& ice) {
@@ -49,7 +62,7 @@ void SleepingFloes::wake(std::size_t f, peri::Solid& ice) {
   peri::Bonds& b = ice.bonds;
   for (const std::int32_t i : floe.points) {
     floe_of_[i] = -1;
-    quiet_[i] = 0;
+    quiet_[i] = calm_[i] = 0;
     for (const std::int64_t k : b.of(i)) {
       if (!b.intact(k)) continue;
       const std::int32_t j = b.neighbour[k];
@@ -69,7 +82,8 @@ void SleepingFloes::wake(std::size_t f, peri::Solid& ice) {
 double SleepingFloes::evaluate(peri::Solid& ice) {
   peri::Particles& p = ice.points;
   for (const auto& floe : floes_)
-    for (const std::int32_t i : floe.points) p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
+    if (!floe.touching)
+      for (const std::int32_t i : floe.points) p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
   double power = 0.0;
   if (water_ && ice.active.some_asleep) {
     const double awake_power = water_->last_drag_power();  // the step's trapezoid rule needs it
@@ -79,17 +93,19 @@ double SleepingFloes::evaluate(peri::Solid& ice) {
   }
   const auto n = static_cast<std::int64_t>(floes_.size());
 #pragma omp parallel for schedule(dynamic, 1)
-  for (std::int64_t f = 0; f < n; ++f) gather_wrench(p, floes_[f]);
+  for (std::int64_t f = 0; f < n; ++f)
+    if (!floes_[f].touching) gather_wrench(p, floes_[f]);
   return power;
 }
 
 double SleepingFloes::advance(peri::Solid& ice, double dt) {
-  if (floes_.empty()) return 0.0;
+  if (!ice.active.some_asleep) return 0.0;
   peri::Particles& p = ice.points;
   const auto n = static_cast<std::int64_t>(floes_.size());
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::int64_t f = 0; f < n; ++f) {
     RigidFloe& floe = floes_[f];
+    if (floe.touching) continue;
     half_kick(floe, dt);
     drift(floe, dt);
     write_positions(floe, p);
@@ -99,6 +115,7 @@ double SleepingFloes::advance(peri::Solid& ice, double dt) {
   const double power = evaluate(ice);
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::int64_t f = 0; f < n; ++f) {
+    if (floes_[f].touching) continue;
     half_kick(floes_[f], dt);
     write_velocities(floes_[f], p);
   }
@@ -107,21 +124,49 @@ double SleepingFloes::advance(peri::Solid& ice, double dt) {
   return work;
 }
 
+void SleepingFloes::rigid_first_half(peri::Solid& ice, double dt) {
+  peri::Particles& p = ice.points;
+  const auto n = static_cast<std::int64_t>(touching_.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::int64_t t = 0; t < n; ++t) {
+    RigidFloe& floe = floes_[touching_[t]];
+    half_kick(floe, dt);
+    drift(floe, dt);
+    write_positions(floe, p);
+    write_velocities(floe, p);  // at the half step, as the drag sees the deforming points'
+    for (const std::int32_t i : floe.points) p.fx[i] = p.fy[i] = p.fz[i] = 0.0;  // the bond loop does not write them
+  }
+}
+
+void SleepingFloes::rigid_second_half(peri::Solid& ice, double dt) {
+  peri::Particles& p = ice.points;
+  const auto n = static_cast<std::int64_t>(touching_.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::int64_t t = 0; t < n; ++t) {
+    RigidFloe& floe = floes_[touching_[t]];
+    gather_wrench(p, floe);
+    half_kick(floe, dt);
+    write_velocities(floe, p);
+  }
+}
+
 SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const forces::IceContact* contact, const ship::Pose& pose,
                                              double dt) {
   record_.steps += 1;
   const auto step = static_cast<std::int64_t>(record_.steps);
   record_.fraction_sum += awake_fraction();
   record_.least_fraction = std::min(record_.least_fraction, awake_fraction());
-  record_.bond_updates += awake_bonds_;
+  record_.bond_updates += deforming_bonds_;
+  record_.deforming_sum += deforming_fraction();
   Outcome out;
   if (!options_.enabled || step % options_.check_every != 0) return out;
   out.drag_work = advance(ice, static_cast<double>(options_.check_every) * dt);  // the floes to now
   peri::Particles& p = ice.points;
   const std::size_t n = p.size();
   const std::vector<std::int32_t>& piece = pieces_.update(ice.bonds);
-  // Per piece (indexed by its label): stays or becomes awake, and its size.
-  std::vector<std::uint8_t> near(n, 0), busy(n, 0);
+  // Per piece (indexed by its label): near the hull or held (stays or becomes awake), touched
+  // by another piece, loaded towards breaking (rigid_touching only), and its size.
+  std::vector<std::uint8_t> near(n, 0), busy(n, 0), touched(n, 0), loaded(n, 0), strained;
   const auto count = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < count; ++i) near[i] = footprint_.near(pose, p.x[i], p.y[i], p.z[i]);
@@ -132,29 +177,71 @@ SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const forces::Ice
   }
   if (contact)
     contact->for_each_pair_within_reach(p, [&](std::int32_t i, std::int32_t j) {
-      if (piece[i] != piece[j]) busy[piece[i]] = busy[piece[j]] = 1;
+      if (piece[i] != piece[j]) touched[piece[i]] = touched[piece[j]] = 1;
     });
+  const bool rigid = options_.rigid_touching;
+  if (!rigid)
+    for (std::size_t l = 0; l < n; ++l) busy[l] |= touched[l];
+  else {
+    // A deforming point by its bonds' stretches, a rigid floe's by its force density; the
+    // sleeping floes carry no load but the water's.
+    strained.assign(n, 0);
+    const peri::PmbLaw& law = ice.material.law;
+#pragma omp parallel for schedule(dynamic, 1024)
+    for (std::int64_t i = 0; i < count; ++i) {
+      const std::int32_t f = floe_of_[i];
+      if (near[i] || (f >= 0 && !floes_[f].touching)) continue;
+      const double fraction = f < 0 ? peri::peak_stretch_fraction(p, ice.bonds, law, i)
+                                    : peri::load_stretch_fraction(p, ice.bonds, law, i);
+      strained[i] = fraction >= options_.rigid_below;
+    }
+    for (std::size_t i = 0; i < n; ++i) loaded[piece[i]] |= strained[i];
+  }
 
   double& dropped = out.energy_dropped;
   bool changed = false;
   for (std::size_t f = floes_.size(); f-- > 0;) {
-    if (!busy[piece[floes_[f].points.front()]]) continue;
-    for (const std::int32_t i : floes_[f].points)  // before the lengths are reset
-      dropped += peri::elastic_energy_of_point(ice.points, ice.bonds, ice.material.law, i);
-    wake(f, ice);
-    changed = true;
+    RigidFloe& floe = floes_[f];
+    const std::int32_t l = piece[floe.points.front()];
+    if (busy[l] || loaded[l]) {
+      for (const std::int32_t i : floe.points)  // before the lengths are reset
+        dropped += peri::elastic_energy_of_point(ice.points, ice.bonds, ice.material.law, i);
+      wake(f, ice);
+      changed = true;
+      continue;
+    }
+    if (!rigid) continue;
+    const std::int64_t quiet = touched[l] ? 0 : quiet_[floe.points.front()] + 1;
+    for (const std::int32_t i : floe.points) quiet_[i] = quiet;
+    if (!floe.touching && touched[l]) {  // asleep, touched far from the hull: moves every step now
+      floe.touching = true;
+      ++rigid_turns_;
+      changed = true;
+    } else if (floe.touching && quiet >= options_.quiet_checks) {  // untouched long enough: to sleep
+      floe.touching = false;
+      ++sleeps_;
+      changed = true;
+    }
   }
-  // Awake pieces: count the quiet decisions; a piece sleeps once all its points have enough.
-  std::vector<std::int64_t> least_quiet(n, std::numeric_limits<std::int64_t>::max());
+  // Deforming pieces: count the calm and the quiet decisions; a piece leaves peridynamics once
+  // all its points have enough calm ones, to sleep if they also have enough quiet ones (without
+  // rigid_touching, calm is quiet: touched pieces are busy).
+  constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+  std::vector<std::int64_t> least_quiet(n, kNever), least_calm(n, kNever);
   for (std::size_t i = 0; i < n; ++i) {
     if (floe_of_[i] >= 0) continue;
-    quiet_[i] = busy[piece[i]] ? 0 : quiet_[i] + 1;
-    least_quiet[piece[i]] = std::min(least_quiet[piece[i]], quiet_[i]);
+    const std::int32_t l = piece[i];
+    const bool calm = !busy[l] && !loaded[l];
+    calm_[i] = calm ? calm_[i] + 1 : 0;
+    quiet_[i] = calm && !touched[l] ? quiet_[i] + 1 : 0;
+    least_quiet[l] = std::min(least_quiet[l], quiet_[i]);
+    least_calm[l] = std::min(least_calm[l], calm_[i]);
   }
   std::map<std::int32_t, std::vector<std::int32_t>> members;  // piece label (its least point) -> points
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t l = piece[i];
-    if (floe_of_[i] >= 0 || busy[l] || size[l] < options_.min_points || least_quiet[l] < options_.quiet_checks) continue;
+    if (floe_of_[i] >= 0 || busy[l] || loaded[l] || size[l] < options_.min_points || least_calm[l] < options_.quiet_checks)
+      continue;
     members[l].push_back(static_cast<std::int32_t>(i));
   }
   for (auto& [label, points] : members) {
@@ -162,9 +249,10 @@ SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const forces::Ice
     if (!make_rigid_floe(p, density_, std::move(points), floe)) continue;
     dropped += kinetic_energy_beyond_rigid(p, density_, floe);
     write_velocities(floe, p);
+    floe.touching = least_quiet[label] < options_.quiet_checks;
+    ++(floe.touching ? rigid_turns_ : sleeps_);
     for (const std::int32_t i : floe.points) floe_of_[i] = static_cast<std::int32_t>(floes_.size());
     floes_.push_back(std::move(floe));
-    ++sleeps_;
     changed = true;
   }
   if (changed) {
@@ -208,11 +296,16 @@ void SleepingFloes::save(peri::StateOut& out) const {
   for (const auto& [name, m] : kMatrices) put_stacked(name, m);
   for (const auto& [name, a] : kVectors) put_stacked(name, a);
   for (const auto& [name, r] : kPlaces) put_stacked(name, r);
+  std::vector<std::int64_t> touching;
+  for (const auto& f : floes_) touching.push_back(f.touching ? 1 : 0);
+  out.put("touching", std::span<const std::int64_t>(touching));
   out.put("quiet", std::span<const std::int64_t>(quiet_));
+  out.put("calm", std::span<const std::int64_t>(calm_));
+  out.put("rigid_turns", static_cast<double>(rigid_turns_));
   out.put("sleeps", static_cast<double>(sleeps_));
   out.put("wakes", static_cast<double>(wakes_));
-  out.put("record", std::span<const double>(
-                        std::vector<double>{record_.steps, record_.fraction_sum, record_.least_fraction, record_.bond_updates}));
+  out.put("record", std::span<const double>(std::vector<double>{record_.steps, record_.fraction_sum, record_.least_fraction,
+                                                                record_.bond_updates, record_.deforming_sum}));
   out.put("drag_power", drag_power_);
 }
 
@@ -241,11 +334,15 @@ void SleepingFloes::restore(const peri::StateIn& in, peri::Solid& ice) {
   for (const auto& [name, m] : kMatrices) get_stacked(name, m, 9 * n);
   for (const auto& [name, a] : kVectors) get_stacked(name, a, 3 * n);
   for (const auto& [name, r] : kPlaces) get_stacked(name, r, total);
+  const auto touching = in.int64s("touching", n);
+  for (std::size_t f = 0; f < floes_.size(); ++f) floes_[f].touching = touching[f] != 0;
   quiet_ = in.int64s("quiet", static_cast<std::int64_t>(ice.points.size()));
+  calm_ = in.int64s("calm", static_cast<std::int64_t>(ice.points.size()));
+  rigid_turns_ = static_cast<std::int64_t>(in.scalar("rigid_turns"));
   sleeps_ = static_cast<std::int64_t>(in.scalar("sleeps"));
   wakes_ = static_cast<std::int64_t>(in.scalar("wakes"));
-  const auto r = in.doubles("record", 4);
-  record_ = {r[0], r[1], r[2], r[3]};
+  const auto r = in.doubles("record", 5);
+  record_ = {r[0], r[1], r[2], r[3], r[4]};
   drag_power_ = in.scalar("drag_power");
   std::fill(floe_of_.begin(), floe_of_.end(), -1);
   for (std::size_t f = 0; f < floes_.size(); ++f)

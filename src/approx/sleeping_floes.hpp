@@ -18,6 +18,15 @@
 //    of stress and the bond forces, zero, match the forces the step carries. The elastic
 //    energy the bonds held when the piece fell asleep is dropped.
 // Both drops are booked in the ledger (`sleep_loss`), so the energy balance still closes.
+//
+// With `rigid_touching`, touching another piece no longer keeps a piece in peridynamics: far
+// from the hull, a piece whose bonds all stay below `rigid_below` of their critical stretch
+// (peri::peak_stretch_fraction) becomes a rigid floe that moves every step, with its points in
+// the contact and water passes and their forces driving the body; only its bonds are not
+// computed. It turns back into peridynamics (as a sleeping floe wakes) when the hull comes
+// near or a point's force density would take its bonds to `rigid_below` of the tensile
+// critical stretch (peri::load_stretch_fraction), and goes to sleep once untouched for
+// quiet_checks decisions; a sleeping floe touched far from the hull turns rigid.
 #include <cstdint>
 #include <vector>
 
@@ -38,6 +47,8 @@ struct SleepOptions {
   std::int64_t check_every = 50;     // steps between decisions
   std::int64_t quiet_checks = 3;     // untouched and far for this many decisions before sleeping
   std::int64_t min_points = 8;       // smaller pieces stay awake (they have few bonds anyway)
+  bool rigid_touching = false;       // touching pieces far from the hull may move as rigid floes
+  double rigid_below = 0.25;         // of the critical stretch: the bound a rigid floe's loads stay under
 };
 
 class SleepingFloes {
@@ -56,16 +67,29 @@ class SleepingFloes {
   // contact may be null (no ice-ice contact). Moving the sleeping floes bumps
   // ice.active.sleeper_moves.
   Outcome update(peri::Solid& ice, const forces::IceContact* contact, const ship::Pose& hull_pose, double dt);
+  // The rigid (touching) floes' share of a velocity-Verlet step, beside the integrator's: the
+  // first half (kick with the last wrench, drift, the points where the bodies are, their forces
+  // cleared for the force stages) and the second (the new wrench, kick, the points' velocities).
+  void rigid_first_half(peri::Solid& ice, double dt);
+  void rigid_second_half(peri::Solid& ice, double dt);
 
+  const SleepOptions& options() const { return options_; }
   std::size_t awake_points() const { return awake_count_; }
   double awake_fraction() const { return total_ > 0 ? static_cast<double>(awake_count_) / static_cast<double>(total_) : 1.0; }
-  std::size_t sleeping_pieces() const { return floes_.size(); }
+  std::size_t sleeping_pieces() const { return floes_.size() - touching_.size(); }
+  std::size_t rigid_pieces() const { return touching_.size(); }
+  // Points whose bonds are computed (neither asleep nor rigid), as a fraction of all.
+  double deforming_fraction() const {
+    return total_ > 0 ? static_cast<double>(deforming_count_) / static_cast<double>(total_) : 1.0;
+  }
   std::int64_t sleeps() const { return sleeps_; }
   std::int64_t wakes() const { return wakes_; }
+  std::int64_t rigid_turns() const { return rigid_turns_; }  // pieces that turned rigid (from peridynamics or asleep)
   // Over the steps so far: the mean and least awake fraction, and the directed bond updates
-  // made (the bonds of the awake points, every step).
+  // made (the bonds of the deforming points, every step).
   double mean_awake_fraction() const { return record_.steps > 0 ? record_.fraction_sum / record_.steps : 1.0; }
   double least_awake_fraction() const { return record_.least_fraction; }
+  double mean_deforming_fraction() const { return record_.steps > 0 ? record_.deforming_sum / record_.steps : 1.0; }
   double bond_updates() const { return record_.bond_updates; }
 
   // Checkpoints: everything above, and the rigid bodies. restore() goes after the bonds (it
@@ -76,27 +100,29 @@ class SleepingFloes {
  private:
   void wake(std::size_t floe, peri::Solid& ice);
   void rebuild_active(peri::Solid& ice);
-  // The water's forces on the sleeping points now, their floes' wrenches; returns the drag power.
+  // The water's forces on the sleeping (not rigid) points now, their floes' wrenches; returns the drag power.
   double evaluate(peri::Solid& ice);
-  // One velocity-Verlet step of dt for every sleeping floe; returns the drag work over it.
+  // One velocity-Verlet step of dt for every sleeping (not rigid) floe; returns the drag work over it.
   double advance(peri::Solid& ice, double dt);
 
   SleepOptions options_;
   ship::HullFootprint footprint_;
   const forces::WaterForces* water_;
-  double drag_power_ = 0.0;            // on the sleeping floes at their last evaluation, W
-  std::vector<std::uint8_t> held_;     // under a boundary condition: never sleeps
-  std::vector<std::int64_t> quiet_;    // per point: decisions in a row its piece was quiet
-  std::vector<std::int32_t> floe_of_;  // per point: its sleeping floe, or -1
+  double drag_power_ = 0.0;          // on the sleeping floes at their last evaluation, W
+  std::vector<std::uint8_t> held_;   // under a boundary condition: never sleeps
+  std::vector<std::int64_t> quiet_;  // per point: decisions in a row its piece was quiet (far, calm, untouched)
+  std::vector<std::int64_t> calm_;   // per point: decisions in a row far and below rigid_below (= quiet_ without rigid_touching)
+  std::vector<std::int32_t> touching_;  // the rigid floes (moved every step), ascending
+  std::vector<std::int32_t> floe_of_;   // per point: its sleeping floe, or -1
   std::vector<RigidFloe> floes_;
   PieceLabels pieces_;  // the pieces of ice, updated where bonds broke
   double density_;
-  std::size_t total_ = 0, awake_count_ = 0;
-  double awake_bonds_ = 0;  // directed bonds of the awake points
+  std::size_t total_ = 0, awake_count_ = 0, deforming_count_ = 0;
+  double deforming_bonds_ = 0;  // directed bonds of the deforming points
   struct Record {
-    double steps = 0, fraction_sum = 0, least_fraction = 1, bond_updates = 0;
+    double steps = 0, fraction_sum = 0, least_fraction = 1, bond_updates = 0, deforming_sum = 0;
   } record_;
-  std::int64_t sleeps_ = 0, wakes_ = 0;
+  std::int64_t sleeps_ = 0, wakes_ = 0, rigid_turns_ = 0;
 };
 
 }  // namespace periship::approx

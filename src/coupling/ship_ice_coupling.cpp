@@ -25,6 +25,12 @@ ship::Pose get_pose(const peri::StateIn& in, const std::string& name) {
   p.rotation = Eigen::Map<const Eigen::Matrix3d>(in.doubles(name + "_rotation", 9).data());
   return p;
 }
+// The awake fraction, and with rigid floes the fraction whose bonds are computed.
+std::vector<peri::HistoryColumn> sleeping_columns(const approx::SleepingFloes& s) {
+  std::vector<peri::HistoryColumn> columns{{"awake_fraction", [&s] { return s.awake_fraction(); }}};
+  if (s.options().rigid_touching) columns.push_back({"deforming_fraction", [&s] { return s.deforming_fraction(); }});
+  return columns;
+}
 }  // namespace
 
 ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::BoundaryCondition>& conditions, ship::Ship& ship,
@@ -67,6 +73,10 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
 
   const std::vector<std::string> impulses{"ice_contact_impulse", "ship_contact_impulse"};
   stages_.add(verlet_.first_half_stage());
+  // Rigid floes that touch other ice move every step beside the deforming points: the same
+  // kicks and drift, as bodies (approx/sleeping_floes.hpp).
+  const bool rigid = sleeping && sleeping->options().rigid_touching;
+  if (rigid) stages_.add({"rigid floes", [this, sleeping](double dt) { sleeping->rigid_first_half(ice_, dt); }});
   stages_.add({"ship half kick",
                [this](double dt) {
                  // The step's start, for the trapezoid rules of the ledger stage.
@@ -100,6 +110,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                }});
   stages_.append(verlet_.force_stages());
   stages_.add(verlet_.second_half_stage());
+  if (rigid) stages_.add({"rigid floes", [this, sleeping](double dt) { sleeping->rigid_second_half(ice_, dt); }});
   stages_.add({"ship half kick",
                [this](double dt) {
                  ship_half_kick(dt);
@@ -123,7 +134,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  "sleeping",
                  [sleeping](peri::StateOut& out) { sleeping->save(out); },
                  [this, sleeping](const peri::StateIn& in) { sleeping->restore(in, ice_); },
-                 {{"awake_fraction", [sleeping] { return sleeping->awake_fraction(); }}}});
+                 sleeping_columns(*sleeping)});
 }
 
 void ShipIceCoupling::read_ship_kinematics() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace periship::peri {
@@ -39,6 +40,23 @@ double elastic_energy_of_point(const Particles& p, const Bonds& b, const PmbLaw&
     w += law.energy(s, b.stiffness[k], b.length[k]);
   }
   return 0.5 * w * p.volume[i];
+}
+
+double peak_stretch_fraction(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i) {
+  double peak = 0.0;
+  for (const std::int64_t k : b.of(i)) {
+    if (!b.intact(k)) continue;
+    const double s = current_stretch(p, i, b.neighbour[k], b.length[k]);
+    peak = std::max(peak, s >= 0.0 ? s / law.s0_tension : -s / law.s0_compression);
+  }
+  return peak;
+}
+
+double load_stretch_fraction(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i) {
+  double stiffness = 0.0;
+  for (const std::int64_t k : b.of(i)) stiffness += b.stiffness[k];  // broken and padding slots: 0
+  const double force = std::sqrt(p.fx[i] * p.fx[i] + p.fy[i] * p.fy[i] + p.fz[i] * p.fz[i]);
+  return stiffness > 0.0 ? force / (law.s0_tension * stiffness) : std::numeric_limits<double>::infinity();
 }
 
 double elastic_energy(const Particles& p, const Bonds& b, const PmbLaw& law) {

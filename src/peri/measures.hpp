@@ -18,6 +18,14 @@ std::vector<double> damage(const Particles& p, const Bonds& b, const FamilyOptio
 double elastic_energy(const Particles& p, const Bonds& b, const PmbLaw& law);
 // Point i's share of it, V_i * 1/2 * sum_j w_ij, J.
 double elastic_energy_of_point(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i);
+// How near point i's intact bonds are to breaking: the largest of s / s0t and -s / s0c over
+// them (1: one is at its critical stretch; 0 with no intact bond).
+double peak_stretch_fraction(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i);
+// How near point i's force density f_i would bring its bonds to breaking if they carried it
+// in line, all at one stretch: |f_i| / (s0t sum_j k_ij), the stretch that takes as a fraction
+// of the tensile critical stretch (infinite with no intact bond). For a point whose bonds are
+// not computed, so that f_i holds only the external forces.
+double load_stretch_fraction(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i);
 // Elastic energy the broken bonds held when they broke, J (sum of Bonds::released_energy).
 double released_energy(const Bonds& b);
 // Kinetic energy, J.

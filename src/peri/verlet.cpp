@@ -67,12 +67,13 @@ Stage VerletIntegrator::second_half_stage() {
 }
 
 namespace {
-// Calls pass(first, last) on every range of awake points: all of them at once, or, while
-// floes sleep, the awake ranges (a sleeping point is moved by its rigid floe instead), so the
-// sleeping points' data is not streamed through the cache to test their flags.
+// Calls pass(first, last) on every range of deforming points: all of them at once, or, while
+// floes sleep or move rigidly, the deforming ranges (such a point is moved by its rigid floe
+// instead), so the other points' data is not streamed through the cache to test their flags.
 template <class Pass>
-void over_awake(const Particles& p, const Solid::ActivePoints& active, Pass pass) {
-  for_each_range(static_cast<std::int64_t>(p.size()), active.some_asleep ? &active.awake_ranges : nullptr, pass);
+void over_deforming(const Particles& p, const Solid::ActivePoints& active, Pass pass) {
+  for_each_range(static_cast<std::int64_t>(p.size()), active.some_rigid_or_asleep() ? &active.deforming_point_ranges() : nullptr,
+                 pass);
 }
 // u += c w, component by component, over the points [first, last).
 void add_scaled(double* __restrict ux, double* __restrict uy, double* __restrict uz, const double* __restrict wx,
@@ -86,12 +87,12 @@ void add_scaled(double* __restrict ux, double* __restrict uy, double* __restrict
 }
 void half_kick(Particles& p, double dt, double density, const Solid::ActivePoints& active) {
   const double h = 0.5 * dt / density;
-  over_awake(p, active, [&p, h](std::int64_t first, std::int64_t last) {
+  over_deforming(p, active, [&p, h](std::int64_t first, std::int64_t last) {
     add_scaled(p.vx.data(), p.vy.data(), p.vz.data(), p.fx.data(), p.fy.data(), p.fz.data(), h, first, last);
   });
 }
 void drift(Particles& p, double dt, const Solid::ActivePoints& active) {
-  over_awake(p, active, [&p, dt](std::int64_t first, std::int64_t last) {
+  over_deforming(p, active, [&p, dt](std::int64_t first, std::int64_t last) {
     add_scaled(p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(), dt, first, last);
   });
 }

@@ -35,7 +35,7 @@ void CheckpointClock::abort_run() {
 // The layout of a checkpoint's entries and of the history tables they count rows of. Raised
 // whenever a build files its state or its history otherwise (2: the hull's floe contacts), so
 // that --resume refuses an older checkpoint by name instead of failing on a missing entry.
-constexpr double kStateLayout = 2;
+constexpr double kStateLayout = 3;
 
 void save_position(io::StateWriter& w, const std::string& resolved_case, io::ResultsFile& out, std::int64_t step,
                    const std::vector<std::string>& tables) {

@@ -72,6 +72,14 @@ io::Json sleeping_summary(const approx::SleepOptions& o, const approx::SleepingF
   j["sleeping_pieces_at_end"] = s->sleeping_pieces();
   j["sleeps"] = s->sleeps();
   j["wakes"] = s->wakes();
+  j["rigid_touching"] = o.rigid_touching;
+  if (o.rigid_touching) {
+    j["rigid_below"] = o.rigid_below;
+    j["mean_deforming_fraction"] = s->mean_deforming_fraction();
+    j["final_deforming_fraction"] = s->deforming_fraction();
+    j["rigid_pieces_at_end"] = s->rigid_pieces();
+    j["rigid_turns"] = s->rigid_turns();
+  }
   j["energy_dropped_J"] = energy_dropped;
   return j;
 }

@@ -348,6 +348,15 @@ void sleeping(KeyVisitor& io, approx::SleepOptions& o) {
              o.check_every, 50, 1, 1000000);
   io.integer({"quiet_checks", "decisions in a row untouched and far before a piece sleeps"}, o.quiet_checks, 3, 1, 1000000);
   io.integer({"min_points", "smaller pieces stay awake"}, o.min_points, 8, 4, kMaxSteps);
+  io.flag({"rigid_touching",
+           "`true`: a piece far from the hull that touches other ice moves as a rigid floe while its loads stay below "
+           "`rigid_below`, instead of staying in peridynamics"},
+          o.rigid_touching, false);
+  io.quantity(
+      {"rigid_below",
+       "fraction of the critical stretch: a piece turns rigid while its bonds stay below it, and back to peridynamics once "
+       "a point's force density would stretch its bonds to it"},
+      o.rigid_below, D::Dimensionless, 0.25, {0.0, 1.0, false, true});
 }
 
 void output(KeyVisitor& io, Scene& sc) {

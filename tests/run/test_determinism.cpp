@@ -57,3 +57,13 @@ TEST(Determinism, ARunWithSleepingFloesIsBitwiseTheSameOnOneTwoAndThreeThreads) 
                                               "det_sleep", {1, 2, 3});
   EXPECT_GE(summary_value(one, "sleeps"), 1.0);
 }
+
+TEST(Determinism, ARunWithRigidTouchingFloesIsBitwiseTheSameOnOneTwoAndThreeThreads) {
+  // To 0.6 s: the first floe turns rigid at 0.43 s (measured).
+  const fs::path one = expect_bitwise_same_on(kCoupled +
+                                                  " --set solver.end_time=0.6s --set bodies[0].concentration=0.9"
+                                                  " --set sleeping.enabled=true --set sleeping.check_every=20"
+                                                  " --set sleeping.rigid_touching=true",
+                                              "det_rigid", {1, 2, 3});
+  EXPECT_GE(summary_value(one, "rigid_turns"), 1.0);
+}

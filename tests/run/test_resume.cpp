@@ -224,6 +224,28 @@ TEST(Resume, AKilledRunWithSleepingFloesResumesToBitwiseTheUninterruptedResult) 
   EXPECT_TRUE(rises(at, awake.size() - 1)) << "a wake after the checkpoint";
 }
 
+TEST(Resume, AKilledRunWithRigidTouchingFloesResumesToBitwiseTheUninterruptedResult) {
+  // Which floes move every step, and the calm counters, are in the checkpoint too.
+  const std::string rigid = kCoupled +
+                            " --set bodies[0].concentration=0.9 --set sleeping.enabled=true --set sleeping.check_every=20"
+                            " --set sleeping.rigid_touching=true";
+  const fs::path& reference = uninterrupted("resume_rigid_ref", rigid);
+  const std::string args = rigid + every(8000);
+  const auto dir = fresh_dir("resume_rigid");
+  ASSERT_TRUE(run_killed_after(8100, args, dir, 2)) << "the run did not kill itself";
+  left_by_kill(dir);
+  resume_from(8000, args, dir, 3);
+  expect_same_results(reference, dir);
+  // The first floe turns rigid at step 7250 (measured), so rigid floes move on both sides of
+  // the checkpoint: fewer points deform than are awake.
+  const std::vector<double> awake = coupled_history(reference, "awake_fraction");
+  const std::vector<double> deforming = coupled_history(reference, "deforming_fraction");
+  const std::size_t at = 8000 / kCoupledHistoryEvery;
+  ASSERT_GT(deforming.size(), at + 1);
+  EXPECT_LT(deforming[at], awake[at]);
+  EXPECT_LT(deforming.back(), awake.back());
+}
+
 TEST(Resume, AKilledIceRunWithFractureResumesToBitwiseTheUninterruptedResult) {
   const fs::path& reference = uninterrupted("resume_verlet_ref", kVerlet);
   const auto dir = fresh_dir("resume_verlet");

@@ -139,3 +139,47 @@ TEST(SleepingRun, IsRefusedWithoutAShipNamingTheKey) {
   EXPECT_NE(o.output.find("sleeping.enabled"), std::string::npos) << o.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "results.h5"));
 }
+
+namespace {
+// Rubble packed to C = 0.9, so floes touch far from the bow from the start.
+const std::string kPacked = "run " + source_path("cases/coupling/rubble_transit.yaml") +
+                            " --quiet --set solver.end_time=0.8s --set bodies[0].channel.x_min=5.0m"
+                            " --set bodies[0].concentration=0.9 --set sleeping.enabled=true --set sleeping.check_every=20 --out ";
+}  // namespace
+
+TEST(SleepingRun, TouchingFloesMovedRigidlyComputeFewerBondsAndTheHullFeelsTheSameIce) {
+  const auto full = fresh_dir("packed_full"), asleep = fresh_dir("packed_sleep"), rigid = fresh_dir("packed_rigid");
+  ASSERT_EQ(run_periship(kPacked + full.string() + " --set sleeping.enabled=false").exit_code, 0);
+  ASSERT_EQ(run_periship(kPacked + asleep.string()).exit_code, 0);
+  const Outcome o = run_periship(kPacked + rigid.string() + " --set sleeping.rigid_touching=true");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  // Touching floes far from the bow turn rigid and stay in the passes: the awake fraction rises
+  // above sleeping alone's, the deforming fraction (whose bonds are computed) falls below it.
+  EXPECT_GE(summary_value(rigid, "rigid_turns"), 5.0);  // measured 9
+  const double deforming = summary_value(rigid, "mean_deforming_fraction");
+  EXPECT_LT(deforming, summary_value(asleep, "mean_awake_fraction"));
+  EXPECT_GT(summary_value(rigid, "mean_awake_fraction"), deforming);
+  const double updates = summary_value(rigid, "bond_updates"), all = summary_value(full, "bond_updates");
+  // The deforming points' bonds, every step (surface points have fewer: measured 0.330 of all
+  // bonds for 0.315 of the points).
+  EXPECT_LT(updates, (deforming + 0.1) * all);
+  EXPECT_GT(updates, (deforming - 0.1) * all);
+  EXPECT_LT(updates, summary_value(asleep, "bond_updates"));
+  // The bow meets only ice within 2 m, in peridynamics in all three runs; the floes beyond push
+  // back through the contacts nearly alike, rigid or elastic. Measured: the mean load 0.05 %
+  // from sleeping alone's, the peak 1e-6; 1 % (20x). (With an activation distance of 0.5 m
+  // the peak rises 17 %: the bow then crushes floes against a pack that cannot give.)
+  for (const char* figure : {"ice_force_mean_N.total", "ice_force_peak_N.total"})
+    EXPECT_TRUE(near_rel(summary_value(rigid, figure), summary_value(asleep, figure), 0.01)) << figure;
+  // The energy balance, with what the transitions dropped booked: as close as full peridynamics'.
+  const double work = summary_value(rigid, "work_magnitude_J");
+  EXPECT_LT(std::abs(summary_value(rigid, "energy_residual_J")),
+            std::abs(summary_value(full, "energy_residual_J")) + 0.01 * work);
+  const H5Contents h = read_all_datasets((rigid / "results.h5").string());
+  ASSERT_TRUE(h.count("history/coupled/deforming_fraction"));
+  const auto& f = h.at("history/coupled/deforming_fraction");
+  const auto& a = h.at("history/coupled/awake_fraction");
+  for (std::size_t k = 0; k < f.size(); ++k) EXPECT_LE(f[k], a[k]) << "row " << k;
+  EXPECT_FALSE(read_all_datasets((asleep / "results.h5").string()).count("history/coupled/deforming_fraction"))
+      << "no rigid floes, no deforming fraction";
+}
