@@ -14,7 +14,7 @@ HullContact::HullContact(const ship::HullMesh& body_mesh, const HullContactOptio
       density_(density) {}
 
 HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& pose, const Vec3& velocity,
-                                          const Vec3& angular_velocity, peri::PointFilter which) {
+                                          const Vec3& angular_velocity, const peri::PointRanges* ranges) {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const Eigen::Matrix3d to_body = pose.rotation.transpose();
   const double radius = contact_radius();
@@ -27,9 +27,10 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
   };
   // The points in chunks handed out as threads come free: the ice near the hull is a few
   // floes, whose points a static half each would leave mostly to one thread. Contacts are kept
-  // per chunk and summed in chunk order, so the result is the same for any thread count.
+  // per chunk and summed in chunk order, so the result is the same for any thread count. The
+  // chunks are the given ranges (ascending), or all points cut every kChunk.
   constexpr std::int64_t kChunk = 1024;
-  const std::int64_t chunks = (n + kChunk - 1) / kChunk;
+  const std::int64_t chunks = ranges ? static_cast<std::int64_t>(ranges->size()) : (n + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(static_cast<std::size_t>(chunks));
   const bool first_call = start(p.size());
 #pragma omp parallel
@@ -39,12 +40,12 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
     for (std::int64_t chunk = 0; chunk < chunks; ++chunk) {
       // The broad phase drops, in one vectorised pass, the points the exact search would drop
       // at once (hull_broad_phase.hpp).
-      const std::int64_t first = chunk * kChunk, last = std::min(n, first + kChunk);
+      const std::int64_t first = ranges ? (*ranges)[chunk].first : chunk * kChunk;
+      const std::int64_t last = ranges ? (*ranges)[chunk].second : std::min(n, first + kChunk);
       auto& mine = found[static_cast<std::size_t>(chunk)];
       kept.clear();
       broad_phase().keep(p, first, last, pose, kept);
       for (const std::int32_t i : kept) {
-        if (!which.visits(static_cast<std::size_t>(i))) continue;
         const Vec3 world(p.x[i], p.y[i], p.z[i]);
         Hit hit;
         if (!touches(static_cast<std::size_t>(i), to_body * (world - pose.translation), first_call, hit)) continue;

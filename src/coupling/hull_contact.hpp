@@ -8,6 +8,7 @@
 #include "coupling/hull_search.hpp"
 #include "forces/contact_law.hpp"
 #include "peri/particles.hpp"
+#include "peri/point_ranges.hpp"
 #include "ship/hydrostatics.hpp"
 
 namespace periship::coupling {
@@ -49,9 +50,10 @@ class HullContact : public HullSearch {
   // Adds the contact force densities to p.fx/fy/fz for the hull at body pose `pose` moving at
   // `velocity` (centre of mass) and `angular_velocity` (world). Returns the reaction on the ship.
   // The sum runs over the contacts in point order, so it is the same for any thread count.
-  // Only the points `which` visits (all by default; sleeping floes are far from the hull).
+  // Only the points of `ranges`, ascending (null: all; sleeping and rigid floes are far from the
+  // hull, so the coupling passes the deforming points').
   HullContactResult add_forces(peri::Particles& p, const ship::Pose& pose, const ship::Vec3& velocity,
-                               const ship::Vec3& angular_velocity, peri::PointFilter which = {});
+                               const ship::Vec3& angular_velocity, const peri::PointRanges* ranges = nullptr);
 
   // Off by default. When on, each add_forces also lists its contacts, in the order it sums
   // them, for contacts(); the forces and the wrench it returns are the same either way.

@@ -114,7 +114,9 @@ TEST(RigidTouching, TwoFloesCollidingFarFromTheHullStayRigidAndExchangeTheirMome
     peak = std::max(peak, rigid.peak_load_fraction());
     rigid_steps += sleeping.rigid_pieces() == 2;
     touching_steps += rigid.contact->pairs_in_contact(rigid.box.ice.points) > 0;
-    if (k > 0) ASSERT_EQ(sleeping.deforming_fraction(), 0.0) << "a bond computed at step " << k;
+    if (k > 0) {
+      ASSERT_EQ(sleeping.deforming_fraction(), 0.0) << "a bond computed at step " << k;
+    }
   }
   EXPECT_GE(touching_steps, 10) << "the floes must have collided";  // measured 25 steps in contact
   EXPECT_GE(rigid_steps, touching_steps) << "rigid all through the contact";
