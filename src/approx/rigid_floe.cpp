@@ -92,6 +92,21 @@ void write_positions(const RigidFloe& f, peri::Particles& p) {
   }
 }
 
+void write_motion(const RigidFloe& f, peri::Particles& p) {
+  const V3 w = f.angular_velocity();
+  for (std::size_t a = 0; a < f.points.size(); ++a) {
+    const std::int32_t i = f.points[a];
+    const V3 q = f.rotation * V3(f.rx[a], f.ry[a], f.rz[a]);
+    const V3 x = f.centre + q, v = f.velocity + w.cross(q);
+    p.x[i] = x.x();
+    p.y[i] = x.y();
+    p.z[i] = x.z();
+    p.vx[i] = v.x();
+    p.vy[i] = v.y();
+    p.vz[i] = v.z();
+  }
+}
+
 void write_velocities(const RigidFloe& f, peri::Particles& p) {
   const V3 w = f.angular_velocity();
   for (std::size_t a = 0; a < f.points.size(); ++a) {

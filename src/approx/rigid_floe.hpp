@@ -55,5 +55,7 @@ void drift(RigidFloe& floe, double dt);
 // The points where the body is, and moving with it.
 void write_positions(const RigidFloe& floe, peri::Particles& p);
 void write_velocities(const RigidFloe& floe, peri::Particles& p);
+// Both at once, with the same arithmetic (each point's turned place computed once).
+void write_motion(const RigidFloe& floe, peri::Particles& p);
 
 }  // namespace periship::approx

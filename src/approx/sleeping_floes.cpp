@@ -108,8 +108,7 @@ double SleepingFloes::advance(peri::Solid& ice, double dt) {
     if (floe.touching) continue;
     half_kick(floe, dt);
     drift(floe, dt);
-    write_positions(floe, p);
-    write_velocities(floe, p);  // at the half step, as the drag sees them in a Verlet step
+    write_motion(floe, p);  // velocities at the half step, as the drag sees them in a Verlet step
   }
   ++ice.active.sleeper_moves;  // their points moved outside the step
   const double power = evaluate(ice);
@@ -132,8 +131,7 @@ void SleepingFloes::rigid_first_half(peri::Solid& ice, double dt) {
     RigidFloe& floe = floes_[touching_[t]];
     half_kick(floe, dt);
     drift(floe, dt);
-    write_positions(floe, p);
-    write_velocities(floe, p);  // at the half step, as the drag sees the deforming points'
+    write_motion(floe, p);  // velocities at the half step, as the drag sees the deforming points'
     for (const std::int32_t i : floe.points) p.fx[i] = p.fy[i] = p.fz[i] = 0.0;  // the bond loop does not write them
   }
 }
@@ -171,10 +169,14 @@ SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const forces::Ice
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < count; ++i) near[i] = footprint_.near(pose, p.x[i], p.y[i], p.z[i]);
   std::vector<std::int32_t> size(n, 0);
+  std::size_t near_count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     busy[piece[i]] |= near[i] | held_[i];
     ++size[piece[i]];
+    near_count += near[i];
   }
+  ++decisions_;
+  near_sum_ += static_cast<double>(near_count) / static_cast<double>(n);
   if (contact)
     contact->for_each_pair_within_reach(p, [&](std::int32_t i, std::int32_t j) {
       if (piece[i] != piece[j]) touched[piece[i]] = touched[piece[j]] = 1;
@@ -302,6 +304,7 @@ void SleepingFloes::save(peri::StateOut& out) const {
   out.put("quiet", std::span<const std::int64_t>(quiet_));
   out.put("calm", std::span<const std::int64_t>(calm_));
   out.put("rigid_turns", static_cast<double>(rigid_turns_));
+  out.put("near_record", std::span<const double>(std::vector<double>{static_cast<double>(decisions_), near_sum_}));
   out.put("sleeps", static_cast<double>(sleeps_));
   out.put("wakes", static_cast<double>(wakes_));
   out.put("record", std::span<const double>(std::vector<double>{record_.steps, record_.fraction_sum, record_.least_fraction,
@@ -339,6 +342,9 @@ void SleepingFloes::restore(const peri::StateIn& in, peri::Solid& ice) {
   quiet_ = in.int64s("quiet", static_cast<std::int64_t>(ice.points.size()));
   calm_ = in.int64s("calm", static_cast<std::int64_t>(ice.points.size()));
   rigid_turns_ = static_cast<std::int64_t>(in.scalar("rigid_turns"));
+  const auto near = in.doubles("near_record", 2);
+  decisions_ = static_cast<std::int64_t>(near[0]);
+  near_sum_ = near[1];
   sleeps_ = static_cast<std::int64_t>(in.scalar("sleeps"));
   wakes_ = static_cast<std::int64_t>(in.scalar("wakes"));
   const auto r = in.doubles("record", 5);

@@ -48,7 +48,7 @@ struct SleepOptions {
   std::int64_t quiet_checks = 3;     // untouched and far for this many decisions before sleeping
   std::int64_t min_points = 8;       // smaller pieces stay awake (they have few bonds anyway)
   bool rigid_touching = false;       // touching pieces far from the hull may move as rigid floes
-  double rigid_below = 0.25;         // of the critical stretch: the bound a rigid floe's loads stay under
+  double rigid_below = 0.5;          // of the critical stretch: the bound a rigid floe's loads stay under
 };
 
 class SleepingFloes {
@@ -90,6 +90,9 @@ class SleepingFloes {
   double mean_awake_fraction() const { return record_.steps > 0 ? record_.fraction_sum / record_.steps : 1.0; }
   double least_awake_fraction() const { return record_.least_fraction; }
   double mean_deforming_fraction() const { return record_.steps > 0 ? record_.deforming_sum / record_.steps : 1.0; }
+  // Over the decisions so far: the mean fraction of the points within the activation distance
+  // of the hull (held in peridynamics by nearness alone, whatever their loads).
+  double mean_near_hull_fraction() const { return decisions_ > 0 ? near_sum_ / static_cast<double>(decisions_) : 0.0; }
   double bond_updates() const { return record_.bond_updates; }
 
   // Checkpoints: everything above, and the rigid bodies. restore() goes after the bonds (it
@@ -123,6 +126,8 @@ class SleepingFloes {
     double steps = 0, fraction_sum = 0, least_fraction = 1, bond_updates = 0, deforming_sum = 0;
   } record_;
   std::int64_t sleeps_ = 0, wakes_ = 0, rigid_turns_ = 0;
+  std::int64_t decisions_ = 0;
+  double near_sum_ = 0.0;
 };
 
 }  // namespace periship::approx

@@ -72,6 +72,7 @@ io::Json sleeping_summary(const approx::SleepOptions& o, const approx::SleepingF
   j["sleeping_pieces_at_end"] = s->sleeping_pieces();
   j["sleeps"] = s->sleeps();
   j["wakes"] = s->wakes();
+  j["mean_near_hull_fraction"] = s->mean_near_hull_fraction();
   j["rigid_touching"] = o.rigid_touching;
   if (o.rigid_touching) {
     j["rigid_below"] = o.rigid_below;

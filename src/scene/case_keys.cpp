@@ -356,7 +356,7 @@ void sleeping(KeyVisitor& io, approx::SleepOptions& o) {
       {"rigid_below",
        "fraction of the critical stretch: a piece turns rigid while its bonds stay below it, and back to peridynamics once "
        "a point's force density would stretch its bonds to it"},
-      o.rigid_below, D::Dimensionless, 0.25, {0.0, 1.0, false, true});
+      o.rigid_below, D::Dimensionless, 0.5, {0.0, 1.0, false, true});
 }
 
 void output(KeyVisitor& io, Scene& sc) {

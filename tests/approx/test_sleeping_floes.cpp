@@ -191,10 +191,20 @@ TEST(SleepingFloes, AFloeDriftingAtTheHullSleepsWhileFarWakesBeforeItTouchesAndB
   bool slept = false;
   double gap_at_wake = -1.0, loss_at_wake = -1.0;
   const auto steps = static_cast<int>(2.0 / sleepy.dt);
+  const ship::HullFootprint footprint(body, -0.5, 0.5, 0.5, 0.05);  // the one the floes were given
+  double near_sum = 0.0;                                            // the near-hull fraction at each decision, by hand
+  int decisions = 0;
   for (int k = 0; k < steps; ++k) {
     const bool was_asleep = sleeping.awake_points() == 0;
     sleepy.coupling->substep(sleepy.dt);
     full.coupling->substep(full.dt);
+    if ((k + 1) % o.check_every == 0) {
+      const peri::Particles& p = sleepy.ice.points;
+      int near = 0;
+      for (std::size_t i = 0; i < p.size(); ++i) near += footprint.near(sleepy.ship->body().pose(), p.x[i], p.y[i], p.z[i]);
+      near_sum += static_cast<double>(near) / static_cast<double>(p.size());
+      ++decisions;
+    }
     slept |= sleeping.awake_points() == 0;
     if (was_asleep && sleeping.awake_points() > 0 && gap_at_wake < 0.0) {
       gap_at_wake = *std::min_element(sleepy.ice.points.x.begin(), sleepy.ice.points.x.end()) - 3.0;
@@ -206,6 +216,8 @@ TEST(SleepingFloes, AFloeDriftingAtTheHullSleepsWhileFarWakesBeforeItTouchesAndB
   }
   EXPECT_TRUE(slept);
   EXPECT_GE(sleeping.wakes(), 1);
+  EXPECT_GT(near_sum, 0.0);
+  EXPECT_DOUBLE_EQ(sleeping.mean_near_hull_fraction(), near_sum / decisions);
   // Decided every check_every steps at 2 m/s, it may close at most that far past the distance
   // before it wakes; and the footprint errs by at most a cell's diagonal outward. Measured 0.548 m.
   EXPECT_GT(gap_at_wake, 0.5 - o.check_every * sleepy.dt * 2.0);
