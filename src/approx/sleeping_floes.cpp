@@ -193,9 +193,8 @@ SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const forces::Ice
     for (std::int64_t i = 0; i < count; ++i) {
       const std::int32_t f = floe_of_[i];
       if (near[i] || (f >= 0 && !floes_[f].touching)) continue;
-      const double fraction = f < 0 ? peri::peak_stretch_fraction(p, ice.bonds, law, i)
-                                    : peri::load_stretch_fraction(p, ice.bonds, law, i);
-      strained[i] = fraction >= options_.rigid_below;
+      strained[i] = f < 0 ? peri::any_bond_beyond(p, ice.bonds, law, i, options_.rigid_below)
+                          : peri::load_stretch_fraction(p, ice.bonds, law, i) >= options_.rigid_below;
     }
     for (std::size_t i = 0; i < n; ++i) loaded[piece[i]] |= strained[i];
   }

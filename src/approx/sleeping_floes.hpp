@@ -21,7 +21,7 @@
 //
 // With `rigid_touching`, touching another piece no longer keeps a piece in peridynamics: far
 // from the hull, a piece whose bonds all stay below `rigid_below` of their critical stretch
-// (peri::peak_stretch_fraction) becomes a rigid floe that moves every step, with its points in
+// (peri::any_bond_beyond) becomes a rigid floe that moves every step, with its points in
 // the contact and water passes and their forces driving the body; only its bonds are not
 // computed. It turns back into peridynamics (as a sleeping floe wakes) when the hull comes
 // near or a point's force density would take its bonds to `rigid_below` of the tensile

@@ -42,14 +42,16 @@ double elastic_energy_of_point(const Particles& p, const Bonds& b, const PmbLaw&
   return 0.5 * w * p.volume[i];
 }
 
-double peak_stretch_fraction(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i) {
-  double peak = 0.0;
+bool any_bond_beyond(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i, double fraction) {
+  const double longest = 1.0 + fraction * law.s0_tension, shortest = std::max(0.0, 1.0 - fraction * law.s0_compression);
+  bool beyond = false;
   for (const std::int64_t k : b.of(i)) {
-    if (!b.intact(k)) continue;
-    const double s = current_stretch(p, i, b.neighbour[k], b.length[k]);
-    peak = std::max(peak, s >= 0.0 ? s / law.s0_tension : -s / law.s0_compression);
+    const std::int32_t j = b.neighbour[k];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz, L = b.length[k];
+    beyond |= b.intact(k) && (r2 > longest * longest * L * L || r2 < shortest * shortest * L * L);
   }
-  return peak;
+  return beyond;
 }
 
 double load_stretch_fraction(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i) {

@@ -18,9 +18,9 @@ std::vector<double> damage(const Particles& p, const Bonds& b, const FamilyOptio
 double elastic_energy(const Particles& p, const Bonds& b, const PmbLaw& law);
 // Point i's share of it, V_i * 1/2 * sum_j w_ij, J.
 double elastic_energy_of_point(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i);
-// How near point i's intact bonds are to breaking: the largest of s / s0t and -s / s0c over
-// them (1: one is at its critical stretch; 0 with no intact bond).
-double peak_stretch_fraction(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i);
+// Whether an intact bond of point i is stretched beyond `fraction` of its critical stretch, s >
+// fraction s0t or s < -fraction s0c; tested on squared lengths, with no square root.
+bool any_bond_beyond(const Particles& p, const Bonds& b, const PmbLaw& law, std::size_t i, double fraction);
 // How near point i's force density f_i would bring its bonds to breaking if they carried it
 // in line, all at one stretch: |f_i| / (s0t sum_j k_ij), the stretch that takes as a fraction
 // of the tensile critical stretch (infinite with no intact bond). For a point whose bonds are

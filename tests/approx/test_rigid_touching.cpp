@@ -79,7 +79,7 @@ constexpr int kSteps = 5000;  // 4.8 s at dt = 0.96 ms: closes the gap, collides
 
 }  // namespace
 
-TEST(RigidTouching, TheStretchAndLoadFractionsAreThoseOfAUniformStrainAndOfAForceCarriedInLine) {
+TEST(RigidTouching, TheStretchTestIsThatOfAUniformStrainAndTheLoadFractionThatOfAForceCarriedInLine) {
   periship::test::CoupledBox box(false, 1e4, V3(0, 0, 0), V3::Zero());
   peri::Solid& s = box.ice;
   const peri::PmbLaw& law = s.material.law;
@@ -87,11 +87,20 @@ TEST(RigidTouching, TheStretchAndLoadFractionsAreThoseOfAUniformStrainAndOfAForc
   peri::Particles stretched = s.points;
   for (std::size_t k = 0; k < stretched.size(); ++k) stretched.x[k] *= 1.0 + 0.5 * law.s0_tension;  // uniaxial in x
   // The bonds along x stretch by the full 0.5 s0t; oblique ones less.
-  EXPECT_TRUE(near_rel(peri::peak_stretch_fraction(stretched, s.bonds, law, i), 0.5, 1e-9));
+  EXPECT_TRUE(peri::any_bond_beyond(stretched, s.bonds, law, i, 0.499));
+  EXPECT_FALSE(peri::any_bond_beyond(stretched, s.bonds, law, i, 0.501));
   peri::Particles squeezed = s.points;
   for (std::size_t k = 0; k < squeezed.size(); ++k) squeezed.x[k] *= 1.0 - 0.5 * law.s0_compression;
-  EXPECT_TRUE(near_rel(peri::peak_stretch_fraction(squeezed, s.bonds, law, i), 0.5, 1e-9));
-  EXPECT_EQ(peri::peak_stretch_fraction(s.points, s.bonds, law, i), 0.0) << "undeformed";
+  EXPECT_TRUE(peri::any_bond_beyond(squeezed, s.bonds, law, i, 0.499));
+  EXPECT_FALSE(peri::any_bond_beyond(squeezed, s.bonds, law, i, 0.501));
+  EXPECT_FALSE(peri::any_bond_beyond(s.points, s.bonds, law, i, 1e-6)) << "undeformed";
+  // Broken bonds do not count: the stretched point with its x bonds cut.
+  for (const std::int64_t k : s.bonds.of(i)) {
+    const std::int32_t j = s.bonds.neighbour[k];
+    if (std::abs(s.points.y[j] - s.points.y[i]) < 1e-9 && std::abs(s.points.z[j] - s.points.z[i]) < 1e-9)
+      s.bonds.stiffness[k] = 0;
+  }
+  EXPECT_FALSE(peri::any_bond_beyond(stretched, s.bonds, law, i, 0.499)) << "only oblique bonds left, stretched less";
   // A force density f on the point: |f| / (s0t sum_j k_ij), by hand.
   double stiffness = 0.0;
   for (const std::int64_t k : s.bonds.of(i)) stiffness += s.bonds.stiffness[k];
@@ -174,4 +183,27 @@ TEST(RigidTouching, ARigidFloeTurnsBackIntoPeridynamicsAtTheFirstDecisionItsLoad
   EXPECT_GE(first_wake, 0) << "the load reached " << peak << ", twice the bound";
   EXPECT_EQ(first_wake, first_over);
   EXPECT_GT(sleeping.deforming_fraction(), 0.0);
+}
+
+TEST(RigidTouching, APieceStrainedBeyondTheBoundStaysInPeridynamicsWhileTheOneItTouchesTurnsRigid) {
+  // Two floes 3 cm closer than the lattice (so they touch), the first stretched along x by a
+  // fraction e of s0t about its own centre; decided after one step, with the bound at 0.5.
+  for (const double e : {0.6, 0.4}) {
+    TwoFloes two(0.0, -0.03);
+    peri::Particles& p = two.box.ice.points;
+    for (std::size_t i = 0; i < two.first_count; ++i)
+      p.x[i] = 20.5 + (p.x[i] - 20.5) * (1.0 + e * two.box.ice.material.law.s0_tension);
+    approx::SleepingFloes sleeping = two.sleeping(0.5);
+    two.start(&sleeping);
+    two.box.coupling->substep(two.box.dt);
+    ASSERT_GT(two.contact->pairs_in_contact(p), 0u) << "the floes must touch";
+    const double first_share = static_cast<double>(two.first_count) / static_cast<double>(p.size());
+    if (e > 0.5) {
+      EXPECT_EQ(sleeping.rigid_pieces(), 1u) << "the unstrained one";
+      EXPECT_DOUBLE_EQ(sleeping.deforming_fraction(), first_share) << "the strained one deforms";
+    } else {
+      EXPECT_EQ(sleeping.rigid_pieces(), 2u) << "both below the bound";
+      EXPECT_EQ(sleeping.deforming_fraction(), 0.0);
+    }
+  }
 }
