@@ -123,29 +123,28 @@ double SleepingFloes::advance(peri::Solid& ice, double dt) {
   return work;
 }
 
-void SleepingFloes::rigid_first_half(peri::Solid& ice, double dt) {
-  peri::Particles& p = ice.points;
+template <class Move>
+void SleepingFloes::each_rigid(Move move) {
   const auto n = static_cast<std::int64_t>(touching_.size());
 #pragma omp parallel for schedule(dynamic, 1)
-  for (std::int64_t t = 0; t < n; ++t) {
-    RigidFloe& floe = floes_[touching_[t]];
+  for (std::int64_t t = 0; t < n; ++t) move(floes_[touching_[t]]);
+}
+
+void SleepingFloes::rigid_first_half(peri::Solid& ice, double dt) {
+  each_rigid([&p = ice.points, dt](RigidFloe& floe) {
     half_kick(floe, dt);
     drift(floe, dt);
     write_motion(floe, p);  // velocities at the half step, as the drag sees the deforming points'
     for (const std::int32_t i : floe.points) p.fx[i] = p.fy[i] = p.fz[i] = 0.0;  // the bond loop does not write them
-  }
+  });
 }
 
 void SleepingFloes::rigid_second_half(peri::Solid& ice, double dt) {
-  peri::Particles& p = ice.points;
-  const auto n = static_cast<std::int64_t>(touching_.size());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::int64_t t = 0; t < n; ++t) {
-    RigidFloe& floe = floes_[touching_[t]];
+  each_rigid([&p = ice.points, dt](RigidFloe& floe) {
     gather_wrench(p, floe);
     half_kick(floe, dt);
     write_velocities(floe, p);
-  }
+  });
 }
 
 SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const forces::IceContact* contact, const ship::Pose& pose,

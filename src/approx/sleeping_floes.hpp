@@ -105,6 +105,9 @@ class SleepingFloes {
   void rebuild_active(peri::Solid& ice);
   // The water's forces on the sleeping (not rigid) points now, their floes' wrenches; returns the drag power.
   double evaluate(peri::Solid& ice);
+  // move(floe) on every rigid (touching) floe, in parallel.
+  template <class Move>
+  void each_rigid(Move move);
   // One velocity-Verlet step of dt for every sleeping (not rigid) floe; returns the drag work over it.
   double advance(peri::Solid& ice, double dt);
 

@@ -149,7 +149,8 @@ TEST(RigidTouching, TwoFloesCollidingFarFromTheHullStayRigidAndExchangeTheirMome
   const peri::Ledger& l = rigid.box.coupling->ledger();
   // The contact's integration error again, booked nowhere: measured 4.7e-4 of the energy.
   EXPECT_LT(std::abs(l.residual()), 1e-3 * l.initial_energy);
-  EXPECT_EQ(l.sleep_loss, 0.0) << "they turned rigid asleep and at rest, undeformed: nothing to drop";
+  // measured 0: they turned rigid asleep, moving rigidly and undeformed; 1e-12 of the energy for round-off
+  EXPECT_NEAR(l.sleep_loss, 0.0, 1e-12 * l.initial_energy) << "nothing to drop";
 }
 
 TEST(RigidTouching, ARigidFloeTurnsBackIntoPeridynamicsAtTheFirstDecisionItsLoadReachesTheBound) {

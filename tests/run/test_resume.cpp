@@ -244,6 +244,9 @@ TEST(Resume, AKilledRunWithRigidTouchingFloesResumesToBitwiseTheUninterruptedRes
   ASSERT_GT(deforming.size(), at + 1);
   EXPECT_LT(deforming[at], awake[at]);
   EXPECT_LT(deforming.back(), awake.back());
+  // and pieces change state after it (measured: the deforming fraction rises at step 9750), so
+  // the restored states and counters decide something.
+  EXPECT_NE(deforming.back(), deforming[at]) << "a transition after the checkpoint";
 }
 
 TEST(Resume, AKilledIceRunWithFractureResumesToBitwiseTheUninterruptedResult) {

@@ -167,11 +167,12 @@ TEST(SleepingRun, TouchingFloesMovedRigidlyComputeFewerBondsAndTheHullFeelsTheSa
   EXPECT_LT(updates, summary_value(asleep, "bond_updates"));
   // The bow meets only ice within 2 m, in peridynamics in all three runs; the floes beyond push
   // back through the contacts nearly alike, rigid or elastic. Measured: the mean load 0.05 %
-  // from sleeping alone's, the peak 1e-6; 1 % (20x). (With an activation distance of 0.5 m
+  // from sleeping alone's, the peak 1e-6; 1 % (20x the mean's). (With an activation distance of 0.5 m
   // the peak rises 17 %: the bow then crushes floes against a pack that cannot give.)
   for (const char* figure : {"ice_force_mean_N.total", "ice_force_peak_N.total"})
     EXPECT_TRUE(near_rel(summary_value(rigid, figure), summary_value(asleep, figure), 0.01)) << figure;
-  // The energy balance, with what the transitions dropped booked: as close as full peridynamics'.
+  // The energy balance, with what the transitions dropped booked: as close as full
+  // peridynamics', within 1 % of the work.
   const double work = summary_value(rigid, "work_magnitude_J");
   EXPECT_LT(std::abs(summary_value(rigid, "energy_residual_J")),
             std::abs(summary_value(full, "energy_residual_J")) + 0.01 * work);
