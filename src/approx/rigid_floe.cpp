@@ -82,16 +82,6 @@ void drift(RigidFloe& f, double dt) {
   f.rotation = turn(f.angular_velocity_at(half), dt) * f.rotation;
 }
 
-void write_positions(const RigidFloe& f, peri::Particles& p) {
-  for (std::size_t a = 0; a < f.points.size(); ++a) {
-    const std::int32_t i = f.points[a];
-    const V3 x = f.centre + f.rotation * V3(f.rx[a], f.ry[a], f.rz[a]);
-    p.x[i] = x.x();
-    p.y[i] = x.y();
-    p.z[i] = x.z();
-  }
-}
-
 void write_motion(const RigidFloe& f, peri::Particles& p) {
   const V3 w = f.angular_velocity();
   for (std::size_t a = 0; a < f.points.size(); ++a) {

@@ -52,10 +52,9 @@ void gather_wrench(const peri::Particles& p, RigidFloe& floe);
 void half_kick(RigidFloe& floe, double dt);
 // Drift over dt: centre by the velocity, rotation by exp(dt w) with w from the momentum.
 void drift(RigidFloe& floe, double dt);
-// The points where the body is, and moving with it.
-void write_positions(const RigidFloe& floe, peri::Particles& p);
+// The points moving with the body (velocities), and also where it is (motion: positions and
+// velocities, each point's turned place computed once).
 void write_velocities(const RigidFloe& floe, peri::Particles& p);
-// Both at once, with the same arithmetic (each point's turned place computed once).
 void write_motion(const RigidFloe& floe, peri::Particles& p);
 
 }  // namespace periship::approx

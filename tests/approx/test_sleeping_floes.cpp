@@ -106,7 +106,7 @@ TEST(RigidFloe, ATorqueFreeSpinningFloeKeepsItsEnergyAndItsShape) {
     approx::drift(f, 1e-3);
     approx::half_kick(f, 1e-3);
   }
-  approx::write_positions(f, s.points);
+  approx::write_motion(f, s.points);
   // measured 1.4e-9 after 20000 steps; 1e-8: the integrator's error, repeatable, with 7x
   EXPECT_TRUE(near_rel(energy(), e0, 1e-8)) << "rotational energy of a free body";
   // measured 1.2e-14 and 3.5e-14: round-off of 20000 rotations; 1e-12 for another machine's
