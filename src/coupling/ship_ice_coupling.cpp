@@ -41,9 +41,8 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
   if (ice_contact_) verlet_.add_force_stage(ice_contact_stage(ice_, *ice_contact_, ledger_));
   verlet_.add_force_stage({"ship-ice contact",
                            [this](double) {
-                             const auto& a = ice_.active;
                              contact_ = hull_.add_forces(ice_.points, pose_, velocity_, angular_velocity_,
-                                                         a.some_rigid_or_asleep() ? &a.deforming_point_ranges() : nullptr);
+                                                         ice_.active.deforming_subset());
                            },
                            {},
                            "hull_contact",

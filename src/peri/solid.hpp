@@ -39,10 +39,11 @@ struct Solid {
     std::uint64_t sleeper_moves = 0;
     std::vector<std::int32_t> deforming;  // while some_rigid: the awake points not in a rigid floe, ascending
     PointRanges deforming_ranges;         // ranges_of(deforming, kMaxRange)
-    // Whether the bond loop and the integrator visit a subset, and which (the points that deform).
+    // Whether the bond loop, the integrator and the hull contact visit a subset, and which (the
+    // points that deform); deforming_subset() is null when every point deforms.
     bool some_rigid_or_asleep() const { return some_asleep || some_rigid; }
     const std::vector<std::int32_t>& deforming_points() const { return some_rigid ? deforming : awake; }
-    const PointRanges& deforming_point_ranges() const { return some_rigid ? deforming_ranges : awake_ranges; }
+    const PointRanges* deforming_subset() const { return some_rigid ? &deforming_ranges : some_asleep ? &awake_ranges : nullptr; }
     PointFilter awake_points() const { return {some_asleep ? asleep_flag.data() : nullptr, false}; }
     PointFilter asleep_points() const { return {some_asleep ? asleep_flag.data() : nullptr, true}; }
   } active;

@@ -72,8 +72,7 @@ namespace {
 // instead), so the other points' data is not streamed through the cache to test their flags.
 template <class Pass>
 void over_deforming(const Particles& p, const Solid::ActivePoints& active, Pass pass) {
-  for_each_range(static_cast<std::int64_t>(p.size()), active.some_rigid_or_asleep() ? &active.deforming_point_ranges() : nullptr,
-                 pass);
+  for_each_range(static_cast<std::int64_t>(p.size()), active.deforming_subset(), pass);
 }
 // u += c w, component by component, over the points [first, last).
 void add_scaled(double* __restrict ux, double* __restrict uy, double* __restrict uz, const double* __restrict wx,
