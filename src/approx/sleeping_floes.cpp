@@ -174,7 +174,6 @@ SleepingFloes::Outcome SleepingFloes::update(peri::Solid& ice, const forces::Ice
     ++size[piece[i]];
     near_count += near[i];
   }
-  ++decisions_;
   near_sum_ += static_cast<double>(near_count) / static_cast<double>(n);
   if (contact)
     contact->for_each_pair_within_reach(p, [&](std::int32_t i, std::int32_t j) {
@@ -302,7 +301,7 @@ void SleepingFloes::save(peri::StateOut& out) const {
   out.put("quiet", std::span<const std::int64_t>(quiet_));
   out.put("calm", std::span<const std::int64_t>(calm_));
   out.put("rigid_turns", static_cast<double>(rigid_turns_));
-  out.put("near_record", std::span<const double>(std::vector<double>{static_cast<double>(decisions_), near_sum_}));
+  out.put("near_sum", near_sum_);
   out.put("sleeps", static_cast<double>(sleeps_));
   out.put("wakes", static_cast<double>(wakes_));
   out.put("record", std::span<const double>(std::vector<double>{record_.steps, record_.fraction_sum, record_.least_fraction,
@@ -340,9 +339,7 @@ void SleepingFloes::restore(const peri::StateIn& in, peri::Solid& ice) {
   quiet_ = in.int64s("quiet", static_cast<std::int64_t>(ice.points.size()));
   calm_ = in.int64s("calm", static_cast<std::int64_t>(ice.points.size()));
   rigid_turns_ = static_cast<std::int64_t>(in.scalar("rigid_turns"));
-  const auto near = in.doubles("near_record", 2);
-  decisions_ = static_cast<std::int64_t>(near[0]);
-  near_sum_ = near[1];
+  near_sum_ = in.scalar("near_sum");
   sleeps_ = static_cast<std::int64_t>(in.scalar("sleeps"));
   wakes_ = static_cast<std::int64_t>(in.scalar("wakes"));
   const auto r = in.doubles("record", 5);

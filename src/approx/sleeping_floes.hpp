@@ -92,7 +92,10 @@ class SleepingFloes {
   double mean_deforming_fraction() const { return record_.steps > 0 ? record_.deforming_sum / record_.steps : 1.0; }
   // Over the decisions so far: the mean fraction of the points within the activation distance
   // of the hull (held in peridynamics by nearness alone, whatever their loads).
-  double mean_near_hull_fraction() const { return decisions_ > 0 ? near_sum_ / static_cast<double>(decisions_) : 0.0; }
+  double mean_near_hull_fraction() const {
+    const std::int64_t decisions = options_.enabled ? static_cast<std::int64_t>(record_.steps) / options_.check_every : 0;
+    return decisions > 0 ? near_sum_ / static_cast<double>(decisions) : 0.0;
+  }
   double bond_updates() const { return record_.bond_updates; }
 
   // Checkpoints: everything above, and the rigid bodies. restore() goes after the bonds (it
@@ -129,8 +132,7 @@ class SleepingFloes {
     double steps = 0, fraction_sum = 0, least_fraction = 1, bond_updates = 0, deforming_sum = 0;
   } record_;
   std::int64_t sleeps_ = 0, wakes_ = 0, rigid_turns_ = 0;
-  std::int64_t decisions_ = 0;
-  double near_sum_ = 0.0;
+  double near_sum_ = 0.0;  // the near-hull fractions of the decisions so far
 };
 
 }  // namespace periship::approx
