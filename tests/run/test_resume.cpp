@@ -159,6 +159,18 @@ const fs::path& uninterrupted(const std::string& name, const std::string& args) 
   return done.at(name);
 }
 
+// ARGS with a checkpoint every `at` steps, killed 100 steps past the first on 2 threads into
+// NAME and resumed from it on 3; every result must be the uninterrupted run's (NAME_ref).
+void expect_resumed_as_uninterrupted(const std::string& name, const std::string& args, std::int64_t at) {
+  const fs::path& reference = uninterrupted(name + "_ref", args);
+  const std::string checkpointed = args + every(at);
+  const auto dir = fresh_dir(name);
+  ASSERT_TRUE(run_killed_after(at + 100, checkpointed, dir, 2)) << "the run did not kill itself";
+  left_by_kill(dir);
+  resume_from(at, checkpointed, dir, 3);
+  expect_same_results(reference, dir);
+}
+
 }  // namespace
 
 TEST(Resume, ACoupledRunKilledTwiceResumesToBitwiseTheUninterruptedResult) {
@@ -200,13 +212,8 @@ TEST(Resume, ACoupledRunKilledTwiceResumesToBitwiseTheUninterruptedResult) {
 TEST(Resume, AKilledRunWithSleepingFloesResumesToBitwiseTheUninterruptedResult) {
   // The rigid bodies, the decisions' counters and the reset bond lengths are in the checkpoint.
   const std::string sleeping = kCoupled + " --set sleeping.enabled=true --set sleeping.check_every=20";
+  ASSERT_NO_FATAL_FAILURE(expect_resumed_as_uninterrupted("resume_sleep", sleeping, 4000));
   const fs::path& reference = uninterrupted("resume_sleep_ref", sleeping);
-  const std::string args = sleeping + every(4000);
-  const auto dir = fresh_dir("resume_sleep");
-  ASSERT_TRUE(run_killed_after(4100, args, dir, 2)) << "the run did not kill itself";
-  left_by_kill(dir);
-  resume_from(4000, args, dir, 3);
-  expect_same_results(reference, dir);
   EXPECT_GE(summary_value(reference, "sleeps"), 1.0);
   // At the checkpoint some floes sleep, and floes woke both before it (their reset bond
   // lengths are in it) and after it: the awake fraction rises on each side of step 4000
@@ -229,13 +236,8 @@ TEST(Resume, AKilledRunWithRigidTouchingFloesResumesToBitwiseTheUninterruptedRes
   const std::string rigid = kCoupled +
                             " --set bodies[0].concentration=0.9 --set sleeping.enabled=true --set sleeping.check_every=20"
                             " --set sleeping.rigid_touching=true";
+  ASSERT_NO_FATAL_FAILURE(expect_resumed_as_uninterrupted("resume_rigid", rigid, 8000));
   const fs::path& reference = uninterrupted("resume_rigid_ref", rigid);
-  const std::string args = rigid + every(8000);
-  const auto dir = fresh_dir("resume_rigid");
-  ASSERT_TRUE(run_killed_after(8100, args, dir, 2)) << "the run did not kill itself";
-  left_by_kill(dir);
-  resume_from(8000, args, dir, 3);
-  expect_same_results(reference, dir);
   // The first floe turns rigid at step 7250 (measured), so rigid floes move on both sides of
   // the checkpoint: fewer points deform than are awake.
   const std::vector<double> awake = coupled_history(reference, "awake_fraction");
