@@ -23,7 +23,8 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
     std::int64_t i;
     Vec3 force;  // on the ice point, N
     double energy, penetration;
-    Vec3 on_hull;  // the closest point on the hull, body frame
+    double dissipation_power;  // W, <= 0
+    Vec3 on_hull;              // the closest point on the hull, body frame
   };
   // The points in chunks handed out as threads come free: the ice near the hull is a few
   // floes, whose points a static half each would leave mostly to one thread. Contacts are kept
@@ -52,7 +53,8 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
         const Vec3 normal = pose.rotation * hit.normal;
         const double volume = p.volume[i];
         const double overlap = forces::ContactLaw::overlap(hit.distance, radius);
-        Vec3 f = law_.normal(overlap, volume) * normal;  // force density, N/m^3
+        const Vec3 spring = law_.normal(overlap, volume) * normal;  // force density, N/m^3
+        Vec3 f = spring;
         const Vec3 u = Vec3(p.vx[i], p.vy[i], p.vz[i]) - (velocity + angular_velocity.cross(world - pose.translation));
         const double un = u.dot(normal);
         if (law_.damping_ratio > 0.0) f -= law_.damping(density_, volume, radius) * un * normal;
@@ -63,7 +65,10 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
         p.fx[i] += f.x();
         p.fy[i] += f.y();
         p.fz[i] += f.z();
-        mine.push_back({i, volume * f, law_.energy(volume, volume, radius, overlap), radius - hit.distance, hit.point});
+        // What the spring does not return: the dashpot and friction against the velocity
+        // relative to the hull, the power the ice and ship lose together.
+        const double lost = volume * (f - spring).dot(u);
+        mine.push_back({i, volume * f, law_.energy(volume, volume, radius, overlap), radius - hit.distance, lost, hit.point});
       }
     }
   }
@@ -76,6 +81,7 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
       r.on_ship.force -= c.force;
       r.on_ship.torque -= (at - pose.translation).cross(c.force);
       r.potential_energy += c.energy;
+      r.dissipation_power += c.dissipation_power;
       r.max_penetration = std::max(r.max_penetration, c.penetration);
       ++r.points_in_contact;
     }

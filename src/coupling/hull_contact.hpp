@@ -25,6 +25,8 @@ struct HullContactResult {
   std::size_t points_in_contact = 0;
   double potential_energy = 0.0;  // J, sum of 1/2 c_sh V_i^2 r_sh (1 - s/r_sh)^2 (linear beyond kMaxOverlap)
   double max_penetration = 0.0;   // largest r_sh - s over the contacts, m
+  // Power of the damping and friction, W (<= 0): sum of V_i (f - f_spring) . (v_i - v_hull).
+  double dissipation_power = 0.0;
 };
 
 // One contact: as the hull feels it, for loads resolved over the hull's surface

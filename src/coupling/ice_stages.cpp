@@ -18,6 +18,7 @@ peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact, con
             out.put("y", std::span<const double>(s.y));
             out.put("z", std::span<const double>(s.z));
             out.put("rebuilds", static_cast<double>(s.rebuilds));
+            out.put("dissipation_power", contact.dissipation_power());
           },
           [&contact](const peri::StateIn& in) {
             forces::IceContact::ListState s;
@@ -29,6 +30,7 @@ peri::Stage ice_contact_stage(peri::Solid& ice, forces::IceContact& contact, con
             s.z = in.doubles("z");
             s.rebuilds = static_cast<std::int64_t>(in.scalar("rebuilds"));
             contact.restore_list(std::move(s));
+            contact.restore_dissipation_power(in.scalar("dissipation_power"));
           },
           {{"contact_J", [&ledger] { return ledger.ice_contact; }}}};
 }

@@ -54,6 +54,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                              out.put("points_in_contact", static_cast<double>(contact_.points_in_contact));
                              out.put("potential_energy", contact_.potential_energy);
                              out.put("max_penetration", contact_.max_penetration);
+                             out.put("dissipation_power", contact_.dissipation_power);
                              const auto& t = hull_.touched();
                              const std::vector<std::int64_t> touched(t.begin(), t.end());
                              if (!touched.empty()) out.put("touched", std::span<const std::int64_t>(touched));
@@ -64,6 +65,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                              contact_.points_in_contact = static_cast<std::size_t>(in.scalar("points_in_contact"));
                              contact_.potential_energy = in.scalar("potential_energy");
                              contact_.max_penetration = in.scalar("max_penetration");
+                             contact_.dissipation_power = in.scalar("dissipation_power");
                              if (!in.has("touched")) return;
                              const auto t = in.int64s("touched");
                              hull_.restore_touched(std::vector<std::uint8_t>(t.begin(), t.end()));
@@ -83,6 +85,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  force_before_ = contact_.on_ship.force;
                  velocity_before_ = velocity_;
                  drag_before_ = water_ ? water_->last_drag_power() : 0.0;
+                 dissipation_before_ = dissipation_power();
                  ship_half_kick(dt);
                },
                impulses});
@@ -119,7 +122,7 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                impulses});
   stages_.add({"ledger",
                [this](double dt) { book_step_work(dt); },
-               {"driven_work", "drag_work"},
+               {"driven_work", "drag_work", "contact_dissipation"},
                "ledger",
                [this](peri::StateOut& out) { ledger_.save(out); },
                [this](const peri::StateIn& in) { ledger_.restore(in); }});
@@ -164,10 +167,15 @@ void ShipIceCoupling::bullet_step(double dt) {
 
 void ShipIceCoupling::book_step_work(double dt) {
   // Work over the step by the trapezoid rule: a driven hull on the ice (the ice feels minus
-  // the force on the hull), and the water drag.
+  // the force on the hull), the water drag, and the contacts' friction and damping.
   if (ship_.body().config().kinematic)
     ledger_.book(ledger_.driven_work, -0.5 * dt * (force_before_.dot(velocity_before_) + contact_.on_ship.force.dot(velocity_)));
   if (water_) ledger_.book(ledger_.drag_work, 0.5 * dt * (drag_before_ + water_->last_drag_power()));
+  ledger_.book(ledger_.contact_dissipation, 0.5 * dt * (dissipation_before_ + dissipation_power()));
+}
+
+double ShipIceCoupling::dissipation_power() const {
+  return contact_.dissipation_power + (ice_contact_ ? ice_contact_->dissipation_power() : 0.0);
 }
 
 void ShipIceCoupling::update_momenta() {

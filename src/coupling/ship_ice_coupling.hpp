@@ -48,6 +48,7 @@ class ShipIceCoupling {
   void ship_half_kick(double dt);
   void bullet_step(double dt);
   void book_step_work(double dt);
+  double dissipation_power() const;  // of the hull's and the ice's contacts now, W
 
   peri::Solid& ice_;
   ship::Ship& ship_;
@@ -60,7 +61,7 @@ class ShipIceCoupling {
   ship::Vec3 velocity_ = ship::Vec3::Zero(), angular_velocity_ = ship::Vec3::Zero();
   // At the start of the step, for the ledger's trapezoid rules.
   ship::Vec3 force_before_ = ship::Vec3::Zero(), velocity_before_ = ship::Vec3::Zero();
-  double drag_before_ = 0.0;
+  double drag_before_ = 0.0, dissipation_before_ = 0.0;
   HullContactResult contact_;
   forces::Vec3 water_force_{0, 0, 0};  // the water's net force on the awake points, N (its stage's history)
   peri::Ledger ledger_;

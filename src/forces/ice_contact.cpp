@@ -182,17 +182,21 @@ void IceContact::add_forces(peri::Particles& p, const peri::Bonds& b, peri::Poin
   add_listed_forces(p, which);
 }
 
-void IceContact::add_listed_forces(peri::Particles& p, peri::PointFilter which) const {
+void IceContact::add_listed_forces(peri::Particles& p, peri::PointFilter which) {
   // Only the points with candidates: adding a zero sum to the others would change nothing
   // (their force, a bond sum started from +0, is never -0).
   const std::int64_t listed = static_cast<std::int64_t>(listed_.size());
   const double factor = options_.distance_factor;
   const ContactLaw law = law_;
+  // Friction's power per listed point, summed below in point order (the same for any thread count).
+  if (law.friction > 0.0) loss_.assign(static_cast<std::size_t>(listed), 0.0);
+  double* const loss = loss_.data();
 #pragma omp parallel for schedule(static)
   for (std::int64_t l = 0; l < listed; ++l) {
     const std::int64_t i = listed_[static_cast<std::size_t>(l)];
     if (!which.visits(static_cast<std::size_t>(i))) continue;
     double sx = 0.0, sy = 0.0, sz = 0.0;
+    double lost = 0.0;  // sum over j of -g |u_t|^2, W/m^3
     for (std::int64_t k = list_.offset[i]; k < list_.offset[i + 1]; ++k) {
       const std::int32_t j = list_.other[k];
       if (!which.visits(static_cast<std::size_t>(j))) continue;
@@ -212,16 +216,24 @@ void IceContact::add_listed_forces(peri::Particles& p, peri::PointFilter which) 
         const double ux = p.vx[i] - p.vx[j], uy = p.vy[i] - p.vy[j], uz = p.vz[i] - p.vz[j];
         const double un = ux * ex + uy * ey + uz * ez;
         const double tx = ux - un * ex, ty = uy - un * ey, tz = uz - un * ez;
-        const double g = law.slip_factor(fn, std::sqrt(tx * tx + ty * ty + tz * tz));
+        const double t2 = tx * tx + ty * ty + tz * tz;
+        const double g = law.slip_factor(fn, std::sqrt(t2));
         sx -= g * tx;
         sy -= g * ty;
         sz -= g * tz;
+        lost -= g * t2;
       }
     }
     p.fx[i] += sx;
     p.fy[i] += sy;
     p.fz[i] += sz;
+    if (law.friction > 0.0) loss[l] = p.volume[i] * lost;
   }
+  // Each pair is listed from both ends, and f_ji = -f_ij: the pair's power f_ij . (v_i - v_j)
+  // is half its two entries.
+  double power = 0.0;
+  for (const double w : loss_) power += w;
+  dissipation_power_ = law.friction > 0.0 ? 0.5 * power : 0.0;
 }
 
 double IceContact::potential_energy(const peri::Particles& p) const {

@@ -44,6 +44,10 @@ class IceContact {
   // be rebuilt reads only the awake points' positions, unless active.sleeper_moves changed
   // since the last call (a sleeping point moves only when the sleeping floes catch up).
   void add_forces(peri::Particles& p, const peri::Bonds& b, const peri::Solid::ActivePoints& active);
+  // Power of the friction at the last add_forces, W (<= 0): over the pairs in contact,
+  // V_i f_t,ij . (v_i - v_j), the tangential force against the sliding (contact_law.hpp).
+  double dissipation_power() const { return dissipation_power_; }
+  void restore_dissipation_power(double power) { dissipation_power_ = power; }
   // Contact potential energy, J, of the current list.
   double potential_energy(const peri::Particles& p) const;
   // Pairs (i < j) within the contact distance now, from the current list.
@@ -74,7 +78,7 @@ class IceContact {
   // Memory the list holds, bytes (summary.json memory), without copying it.
   std::size_t list_bytes() const {
     return list_.offset.capacity() * sizeof(std::int64_t) + (list_.other.capacity() + listed_.capacity()) * sizeof(std::int32_t) +
-           (list_.x.capacity() + list_.y.capacity() + list_.z.capacity()) * sizeof(double);
+           (list_.x.capacity() + list_.y.capacity() + list_.z.capacity() + loss_.capacity()) * sizeof(double);
   }
   const ListState& list_state() const { return list_; }
   void restore_list(ListState s) {
@@ -119,12 +123,14 @@ class IceContact {
         if (static_cast<std::size_t>(list_.other[k]) > i) f(i, static_cast<std::size_t>(list_.other[k]));
   }
   // The forces of the listed pairs of two points `which` visits.
-  void add_listed_forces(peri::Particles& p, peri::PointFilter which) const;
+  void add_listed_forces(peri::Particles& p, peri::PointFilter which);
 
   ContactOptions options_;
   ContactLaw law_;
   ListState list_;                    // CSR, each pair stored from both ends (a gather); its build positions
   std::vector<std::int32_t> listed_;  // the points with at least one candidate, ascending
+  std::vector<double> loss_;          // friction's power per listed point at the last call, W
+  double dissipation_power_ = 0.0;
   // ActivePoints::sleeper_moves at the last call; when the count differs, the rebuild test
   // reads every point. kMovesUnknown (after a restore) differs from any count.
   static constexpr std::uint64_t kMovesUnknown = ~std::uint64_t{0};

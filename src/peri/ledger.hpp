@@ -3,7 +3,7 @@
 // own terms (the stage list names them, peri/stage.hpp); the energies and momenta now are
 // measured only when a history row asks (they cost passes over every bond and point).
 //   residual = E + fracture + sleep loss - E0 - work in,
-// what no term explains: integration error, and energy lost to contact damping and friction.
+// what no term explains: the integration error.
 #include <array>
 #include <cmath>
 
@@ -23,6 +23,9 @@ struct Ledger {
   double propulsion_work = 0;  // work of thrust minus resistance on the ship so far, J
   double driven_work = 0;      // work of a prescribed-speed hull on the ice so far, J
   double drag_work = 0;        // work of the water drag on the ice so far, J (<= 0)
+  // Work of contact friction and damping so far, J (<= 0): the trapezoid rule on their power,
+  // the force's dissipative part against the sliding velocity (forces/contact_law.hpp).
+  double contact_dissipation = 0;
   // Work of the boundary conditions (and, in a run without a ship, the water drag) so far, J:
   // the trapezoid rule on their power plus the change of the constrained kinetic energy.
   double boundary_work = 0;
@@ -33,7 +36,7 @@ struct Ledger {
   double initial_energy = 0;
 
   double total_energy() const { return ice_kinetic + elastic + ice_contact + hull_contact + water_potential + ship_kinetic; }
-  double work_in() const { return propulsion_work + driven_work + drag_work + boundary_work; }
+  double work_in() const { return propulsion_work + driven_work + drag_work + contact_dissipation + boundary_work; }
   double residual() const { return total_energy() + fracture + sleep_loss - initial_energy - work_in(); }
 
   // A work term's step: booked, and its magnitude counted for the run guard.
@@ -67,6 +70,7 @@ struct Ledger {
                            {"propulsion_work", &l.propulsion_work},
                            {"driven_work", &l.driven_work},
                            {"drag_work", &l.drag_work},
+                           {"contact_dissipation", &l.contact_dissipation},
                            {"boundary_work", &l.boundary_work},
                            {"last_power", &l.last_power},
                            {"last_constrained_kinetic", &l.last_constrained_kinetic},

@@ -36,7 +36,7 @@ void CheckpointClock::abort_run() {
 // whenever a build files its state or its history otherwise (2: the hull's floe contacts; 3: the
 // rigid floes that touch; 4: the bonds' inverse lengths), so that --resume refuses an older
 // checkpoint by name instead of failing on a missing entry.
-constexpr double kStateLayout = 4;
+constexpr double kStateLayout = 5;
 
 void save_position(io::StateWriter& w, const std::string& resolved_case, io::ResultsFile& out, std::int64_t step,
                    const std::vector<std::string>& tables) {

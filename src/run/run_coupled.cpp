@@ -335,13 +335,15 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
       {"propulsion_work_J", l.propulsion_work},
       {"driven_hull_work_J", l.driven_work},
       {"drag_work_J", l.drag_work},
+      {"contact_dissipation_J", l.contact_dissipation},
       {"work_magnitude_J", l.work_magnitude},
       {"fracture_J", l.fracture},
       {"sleep_loss_J", l.sleep_loss},
       {"initial_energy_J", l.initial_energy},
       {"energy_residual_J", l.residual()},
       {"energy_residual_relative", std::abs(l.residual()) / std::max({std::abs(l.work_in()), l.initial_energy, 1e-300})},
-      {"residual_note", "E + fracture - E0 - work in: integration error and the energy lost to contact damping and friction"}};
+      {"residual_note",
+       "E + fracture + sleep loss - E0 - work in (contact friction and damping booked in it): the integration error"}};
 }
 
 }  // namespace

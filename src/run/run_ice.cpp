@@ -55,10 +55,16 @@ class IceRun final : public SteppedRun {
     if (m_.ice_contact) verlet_.add_force_stage(coupling::ice_contact_stage(m_.solid, *m_.ice_contact, ledger_));
     if (m_.water && m_.water->any()) verlet_.add_force_stage(coupling::water_stage(m_.solid, *m_.water, ledger_, nullptr));
     stages_ = verlet_.stages();
-    // The work of the boundary conditions and the water drag, over every step.
+    // The work of the boundary conditions and the water drag, and the contacts' friction, over
+    // every step (the trapezoid rule).
     stages_.add({"ledger",
-                 [this](double dt) { ledger_.add_boundary_step(dt, power_now(), constrained_kinetic()); },
-                 {"boundary_work"},
+                 [this](double dt) {
+                   ledger_.add_boundary_step(dt, power_now(), constrained_kinetic());
+                   const double dissipation = dissipation_power();
+                   ledger_.book(ledger_.contact_dissipation, 0.5 * dt * (dissipation_before_ + dissipation));
+                   dissipation_before_ = dissipation;
+                 },
+                 {"boundary_work", "contact_dissipation"},
                  "ledger",
                  [this](peri::StateOut& o) { ledger_.save(o); },
                  [this](const peri::StateIn& in) { ledger_.restore(in); }});
@@ -81,6 +87,7 @@ class IceRun final : public SteppedRun {
     ledger_.initial_energy = ledger_.total_energy();
     ledger_.initial_momentum = ledger_.ice_momentum;
     ledger_.start_boundary_work(power_now(), constrained_kinetic());
+    dissipation_before_ = dissipation_power();
     record();
   }
 
@@ -92,6 +99,7 @@ class IceRun final : public SteppedRun {
 
   void restore(const peri::StateIn& in) override {
     stages_.restore(in);
+    dissipation_before_ = dissipation_power();  // the restored contact's, at the checkpoint's step
     last_growth_ = in.scalar("ice_run.energy_growth");
     analysis_.restore(in.doubles("ice_run.load_analysis"));
   }
@@ -126,6 +134,7 @@ class IceRun final : public SteppedRun {
   void summarise(io::Json& summary, std::int64_t, double) override {
     ice_ledger_summary(summary, m_);
     summary["ledger"]["boundary_work_J"] = ledger_.boundary_work;
+    if (m_.ice_contact) summary["ledger"]["contact_dissipation_J"] = ledger_.contact_dissipation;
     summary["ledger"]["energy_growth_J"] = last_growth_;
     analysis_.summarise(summary);
     write_rubble_summary(summary, sc_, m_);
@@ -142,6 +151,7 @@ class IceRun final : public SteppedRun {
     return peri::boundary_power(m_.solid.points, m_.conditions, verlet_.reactions(), verlet_.time()) +
            (m_.water ? m_.water->last_drag_power() : 0.0);
   }
+  double dissipation_power() const { return m_.ice_contact ? m_.ice_contact->dissipation_power() : 0.0; }
 
   const scene::Scene& sc_;
   Model& m_;
@@ -149,8 +159,9 @@ class IceRun final : public SteppedRun {
   LoadAnalysis analysis_;
   peri::VerletIntegrator verlet_;
   peri::Stages stages_;
-  peri::Ledger ledger_;       // growth: E + fracture - E0 - the work put in (the run guard's balance)
-  double last_growth_ = 0.0;  // at the last history row
+  peri::Ledger ledger_;              // growth: E + fracture - E0 - the work put in (the run guard's balance)
+  double last_growth_ = 0.0;         // at the last history row
+  double dissipation_before_ = 0.0;  // the contacts' friction power at the end of the last step, W
   peri::StageProfile* profile_ = nullptr;
 };
 

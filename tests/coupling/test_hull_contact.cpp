@@ -181,11 +181,14 @@ TEST(HullContact, FrictionAndDampingAct) {
   peri::Particles p = one_point(Vec3(1.3, 0.7, 1.05));
   p.vx[0] = 0.7;
   p.vz[0] = -0.1;  // approaching the face
-  contact.add_forces(p, ship::Pose{}, Vec3(0.2, 0, 0), Vec3::Zero());
+  const auto result = contact.add_forces(p, ship::Pose{}, Vec3(0.2, 0, 0), Vec3::Zero());
   const double v = kDx * kDx * kDx, r = 0.125;
   const double spring = 5 * kC * (1 - 0.05 / r) * v;
   const double damping = 2 * 0.5 * std::sqrt(kRho * 5 * kC * v / r) * 0.1;
   // measured 6.5e-16 and 6.1e-16; 1e-12 for the rounding of sqrt and the sums on another machine
   EXPECT_TRUE(near_rel(p.fz[0], spring + damping, 1e-12));
   EXPECT_TRUE(near_rel(p.fx[0], -0.2 * (spring + damping), 1e-12));  // sliding at 0.5 m/s, above 1 mm/s
+  // The power lost, V (f - f_spring) . u with u = (0.5, 0, -0.1): the friction's
+  // -0.2 |f_n| 0.5 and the dashpot's -damping 0.1. The spring's own power is not in it.
+  EXPECT_TRUE(near_rel(result.dissipation_power, -v * (0.2 * (spring + damping) * 0.5 + damping * 0.1), 1e-12));
 }

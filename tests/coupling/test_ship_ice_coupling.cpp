@@ -195,7 +195,7 @@ TEST(ShipIceCoupling, TheSubstepIsTheOrderedListOfTheStagesTheSceneCallsFor) {
             "ship-ice contact {hull_contact} (hull_contact_J)\n"
             "integration\n"
             "ship half kick [ice_contact_impulse, ship_contact_impulse]\n"
-            "ledger [driven_work, drag_work] {ledger}\n");
+            "ledger [driven_work, drag_work, contact_dissipation] {ledger}\n");
 }
 
 // Each stage saves its own state under its key; restored into a second coupling of the same

@@ -268,7 +268,8 @@ TEST(IceContact, TwoFloesCollidingHeadOnConserveMomentumAndEnergyAndSeparate) {
 }
 
 // Friction: a point sliding past another at 0.2 m/s while pressed feels mu times the normal
-// force against its sliding, and the pair's forces stay equal and opposite.
+// force against its sliding, the pair's forces stay equal and opposite, and the power they
+// take is mu |f_n| times the sliding speed.
 TEST(IceContact, FrictionOpposesSlidingWithMuTimesTheNormalForce) {
   peri::Solid s;
   s.points.add(0.0, 0.0, 0.0, 0.25, 0);
@@ -284,4 +285,10 @@ TEST(IceContact, FrictionOpposesSlidingWithMuTimesTheNormalForce) {
   EXPECT_TRUE(near_rel(s.points.fx[0], -normal, 1e-12));
   EXPECT_TRUE(near_rel(s.points.fy[0], -0.3 * normal, 1e-12));
   EXPECT_EQ(s.points.fy[1], -s.points.fy[0]);
+  // The pair's power, f_t . (v_0 - v_1) = -mu |f_n| V |u_t|, counted once though listed from
+  // both ends; frictionless, none.
+  EXPECT_TRUE(near_rel(contact.dissipation_power(), -0.3 * normal * 0.25 * 0.25 * 0.25 * 0.2, 1e-12));
+  forces::IceContact frictionless(forces::ContactOptions{}, 1e12, 0.003);
+  frictionless.add_forces(s.points, s.bonds);
+  EXPECT_EQ(frictionless.dissipation_power(), 0.0);
 }

@@ -251,6 +251,16 @@ TEST(Resume, AKilledRunWithRigidTouchingFloesResumesToBitwiseTheUninterruptedRes
   EXPECT_NE(deforming.back(), deforming[at]) << "a transition after the checkpoint";
 }
 
+TEST(Resume, AKilledRunWithFrictionResumesToBitwiseTheUninterruptedResult) {
+  // The contacts' dissipated power at the checkpoint starts the next step's trapezoid rule:
+  // it is in the checkpoint, and the summary's ledger (compared) would differ without it. At
+  // step 11900 the bow touches floes (measured: steps 11867-11967) that slide on other floes.
+  const std::string friction =
+      kCoupled + " --set bodies[0].concentration=0.9 --set contact.hull_friction=0.05 --set contact.ice_friction=0.1";
+  ASSERT_NO_FATAL_FAILURE(expect_resumed_as_uninterrupted("resume_friction", friction, 11900));
+  EXPECT_LT(summary_value(uninterrupted("resume_friction_ref", friction), "ledger.contact_dissipation_J"), 0.0);
+}
+
 TEST(Resume, AKilledIceRunWithFractureResumesToBitwiseTheUninterruptedResult) {
   const fs::path& reference = uninterrupted("resume_verlet_ref", kVerlet);
   const auto dir = fresh_dir("resume_verlet");
