@@ -79,6 +79,31 @@ void SleepingFloes::wake(std::size_t f, peri::Solid& ice) {
   ++wakes_;
 }
 
+void SleepingFloes::release(const std::vector<std::int32_t>& points, peri::Solid& ice) {
+  std::vector<std::uint8_t> dissolve(floes_.size(), 0);
+  for (const std::int32_t i : points) {
+    if (floe_of_[i] >= 0) dissolve[floe_of_[i]] = 1;
+    quiet_[i] = calm_[i] = 0;
+  }
+  std::vector<RigidFloe> kept;
+  for (std::size_t f = 0; f < floes_.size(); ++f) {
+    if (!dissolve[f]) {
+      kept.push_back(std::move(floes_[f]));
+      continue;
+    }
+    for (const std::int32_t i : floes_[f].points) {
+      floe_of_[i] = -1;
+      quiet_[i] = calm_[i] = 0;
+    }
+  }
+  floes_ = std::move(kept);
+  for (std::size_t f = 0; f < floes_.size(); ++f)
+    for (const std::int32_t i : floes_[f].points) floe_of_[i] = static_cast<std::int32_t>(f);
+  pieces_.reset(ice.bonds);
+  rebuild_active(ice);
+  drag_power_ = evaluate(ice);  // the remaining sleeping floes' forces and drag power now
+}
+
 double SleepingFloes::evaluate(peri::Solid& ice) {
   peri::Particles& p = ice.points;
   for (const auto& floe : floes_)

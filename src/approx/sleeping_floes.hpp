@@ -98,6 +98,12 @@ class SleepingFloes {
   }
   double bond_updates() const { return record_.bond_updates; }
 
+  // Points the field has put back whole elsewhere (field/floe_recycler.hpp), their bonds
+  // reset: the sleeping or rigid floes holding any of them are dissolved without a wake (their
+  // points deform, their counts start again), and the pieces are found anew (broken bonds
+  // were restored). Call after the reset.
+  void release(const std::vector<std::int32_t>& points, peri::Solid& ice);
+
   // Checkpoints: everything above, and the rigid bodies. restore() goes after the bonds (it
   // finds the pieces again) and rebuilds the solid's awake list and asleep flags.
   void save(peri::StateOut& out) const;

@@ -22,6 +22,10 @@ class HullFloeContacts {
   // One step's contacts; body: the body of each point (peri::Particles::body).
   void add_step(const std::vector<HullContactPoint>& contacts, const std::vector<std::int32_t>& body);
 
+  // A floe put back ahead as new (field/floe_recycler.hpp): its next contact counts as a floe
+  // struck for the first time. Idempotent until that contact.
+  void recycled(std::int32_t body) { last_.at(static_cast<std::size_t>(body)) = -1; }
+
   std::size_t in_contact() const { return now_; }       // floes touching the hull at the last step
   std::size_t floes_struck() const { return struck_; }  // distinct floes that have touched it
   // Contact onsets after at least gap_steps (>= 1) steps without contact, each floe's first included.

@@ -35,8 +35,15 @@ std::vector<peri::HistoryColumn> sleeping_columns(const approx::SleepingFloes& s
 
 ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::BoundaryCondition>& conditions, ship::Ship& ship,
                                  HullContact& hull, forces::IceContact* ice_contact, const forces::WaterForces* water,
-                                 approx::SleepingFloes* sleeping)
-    : ice_(ice), ship_(ship), hull_(hull), ice_contact_(ice_contact), water_(water), verlet_(ice, conditions) {
+                                 approx::SleepingFloes* sleeping, const EndlessField& endless)
+    : ice_(ice),
+      ship_(ship),
+      hull_(hull),
+      ice_contact_(ice_contact),
+      water_(water),
+      verlet_(ice, conditions),
+      sleeping_(sleeping),
+      endless_(endless) {
   // The force stages after the bonds, each only when the scene calls for it.
   if (ice_contact_) verlet_.add_force_stage(ice_contact_stage(ice_, *ice_contact_, ledger_));
   verlet_.add_force_stage({"ship-ice contact",
@@ -138,6 +145,48 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  [sleeping](peri::StateOut& out) { sleeping->save(out); },
                  [this, sleeping](const peri::StateIn& in) { sleeping->restore(in, ice_); },
                  sleeping_columns(*sleeping)});
+  if (endless_.recycler)  // after the sleeping floes' decision, with every point up to date
+    stages_.add({"recycle floes",
+                 [this](double) { recycle_floes(); },
+                 {"recycled", "recycled_momentum"},
+                 "recycling",
+                 [this](peri::StateOut& out) {
+                   endless_.recycler->save(out);
+                   out.put("steps", static_cast<double>(endless_steps_));
+                 },
+                 [this](const peri::StateIn& in) {
+                   endless_.recycler->restore(in, ice_);
+                   endless_steps_ = static_cast<std::int64_t>(in.scalar("steps"));
+                 },
+                 {{"floes_recycled", [this] { return static_cast<double>(endless_.recycler->recycled()); }},
+                  {"recycled_momentum_x_kg_m_per_s", [this] { return ledger_.recycled_momentum[0]; }},
+                  {"recycled_momentum_y_kg_m_per_s", [this] { return ledger_.recycled_momentum[1]; }},
+                  {"recycled_momentum_z_kg_m_per_s", [this] { return ledger_.recycled_momentum[2]; }}}});
+}
+
+void ShipIceCoupling::recycle_floes() {
+  if (++endless_steps_ % endless_.check_every != 0) return;
+  field::FloeRecycler& r = *endless_.recycler;
+  const double x = pose_.translation.x();
+  const std::vector<std::size_t> floes = r.ready(ice_, x + endless_.hull_aft - endless_.behind,
+                                                 x + endless_.hull_bow + endless_.ahead);
+  if (floes.empty()) return;
+  // What the floes carry away, booked: their energies (with the fracture energy of their
+  // broken bonds, restored) and momentum, measured before and after the move.
+  update_energies();
+  const double before = ledger_.total_energy() + ledger_.fracture;
+  const V3 momentum_before = vec(ledger_.ice_momentum);
+  r.recycle(ice_, floes);
+  recycled_bodies_.clear();
+  std::vector<std::int32_t> points;
+  for (const std::size_t f : floes) {
+    recycled_bodies_.push_back(r.body(f));
+    for (std::size_t i = r.first_point(f); i < r.last_point(f); ++i) points.push_back(static_cast<std::int32_t>(i));
+  }
+  if (sleeping_) sleeping_->release(points, ice_);
+  update_energies();
+  ledger_.recycled += before - (ledger_.total_energy() + ledger_.fracture);
+  ledger_.recycled_momentum = vec(vec(ledger_.recycled_momentum) + momentum_before - vec(ledger_.ice_momentum));
 }
 
 void ShipIceCoupling::read_ship_kinematics() {

@@ -7,6 +7,7 @@
 // takes no kicks: the ice cannot slow it, and W is the ice load it feels (eq 24).
 #include "approx/sleeping_floes.hpp"
 #include "coupling/hull_contact.hpp"
+#include "field/floe_recycler.hpp"
 #include "forces/ice_contact.hpp"
 #include "forces/water.hpp"
 #include "peri/ledger.hpp"
@@ -15,13 +16,25 @@
 
 namespace periship::coupling {
 
+// A field that never ends (field/floe_recycler.hpp): floes wholly `behind` aft of the hull's
+// aft end come back in wholly `ahead` of its bow, checked every check_every steps (with
+// sleeping floes, at their decisions, when every point is up to date). The hull's ends are x
+// in its body frame, taken along the world's x (the ship keeps its heading).
+struct EndlessField {
+  field::FloeRecycler* recycler = nullptr;
+  double hull_aft = 0.0, hull_bow = 0.0;  // m, body frame
+  double behind = 0.0, ahead = 0.0;       // m
+  std::int64_t check_every = 50;
+};
+
 class ShipIceCoupling {
  public:
   // ice_contact, water and sleeping may be null (not in the scene); the others are required.
   // All are borrowed and must outlive the coupling. With sleeping floes, the steps' passes
   // skip the sleeping points, which move rigidly on their own clock.
   ShipIceCoupling(peri::Solid& ice, const std::vector<peri::BoundaryCondition>& conditions, ship::Ship& ship, HullContact& hull,
-                  forces::IceContact* ice_contact, const forces::WaterForces* water, approx::SleepingFloes* sleeping = nullptr);
+                  forces::IceContact* ice_contact, const forces::WaterForces* water, approx::SleepingFloes* sleeping = nullptr,
+                  const EndlessField& endless = {});
   ShipIceCoupling(const ShipIceCoupling&) = delete;
   ShipIceCoupling& operator=(const ShipIceCoupling&) = delete;
 
@@ -49,6 +62,7 @@ class ShipIceCoupling {
   void bullet_step(double dt);
   void book_step_work(double dt);
   double dissipation_power() const;  // of the hull's and the ice's contacts now, W
+  void recycle_floes();              // every check_every-th call: the floes behind, put back ahead
 
   peri::Solid& ice_;
   ship::Ship& ship_;
@@ -66,6 +80,14 @@ class ShipIceCoupling {
   forces::Vec3 water_force_{0, 0, 0};  // the water's net force on the awake points, N (its stage's history)
   peri::Ledger ledger_;
   peri::StageProfile* profile_ = nullptr;
+  approx::SleepingFloes* sleeping_;
+  EndlessField endless_;
+  std::int64_t endless_steps_ = 0;             // steps since the start, for the checks
+  std::vector<std::int32_t> recycled_bodies_;  // the bodies put back at the last check that moved any
+
+ public:
+  // The bodies (floes) put back ahead at the last check that moved any (empty: none yet).
+  const std::vector<std::int32_t>& recycled_bodies() const { return recycled_bodies_; }
 };
 
 }  // namespace periship::coupling

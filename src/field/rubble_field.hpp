@@ -29,6 +29,9 @@ struct RubbleSpec {
   std::uint64_t seed = 1;         // random seed: the same seed gives the same field
   double bottom = -0.45;          // z of the floes' lower face, m (waterline - equilibrium draft)
   double contact_radius = 0.225;  // points of different floes start farther apart, m (the ice-ice contact distance)
+  // A field that never ends (field/floe_recycler.hpp): floes wholly this far aft of the hull
+  // come back in ahead, one channel length on; 0: off. Not used by the generator.
+  double recycle_behind = 0.0;
 };
 
 // A field that cannot be built as asked (e.g. a concentration the gaps cannot reach).

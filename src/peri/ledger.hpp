@@ -2,7 +2,7 @@
 // The one energy and momentum ledger of a run, ice alone or ice and ship. Each stage books its
 // own terms (the stage list names them, peri/stage.hpp); the energies and momenta now are
 // measured only when a history row asks (they cost passes over every bond and point).
-//   residual = E + fracture + sleep loss - E0 - work in,
+//   residual = E + fracture + sleep loss + recycled - E0 - work in,
 // what no term explains: the integration error.
 #include <array>
 #include <cmath>
@@ -18,6 +18,7 @@ struct Ledger {
   Vec ice_momentum{0, 0, 0};          // now, kg m/s
   Vec ship_momentum{0, 0, 0};         // m V of the body now, kg m/s
   Vec initial_momentum{0, 0, 0};      // ice + ship at the start
+  Vec recycled_momentum{0, 0, 0};     // the ice's, taken out by floes put back at rest (field/floe_recycler.hpp)
   // Energies now, J.
   double ice_kinetic = 0, elastic = 0, ice_contact = 0, hull_contact = 0, water_potential = 0, ship_kinetic = 0;
   double propulsion_work = 0;  // work of thrust minus resistance on the ship so far, J
@@ -33,11 +34,12 @@ struct Ledger {
   double fracture = 0;                                  // elastic energy broken bonds held when they broke, J
   double work_magnitude = 0;                            // sum of |each step's work| of the terms above, J (run guard)
   double sleep_loss = 0;  // energy sleeping floes dropped: vibration on sleeping, strain on waking, J
+  double recycled = 0;    // energy (with their fracture energy) floes put back at rest took out, J
   double initial_energy = 0;
 
   double total_energy() const { return ice_kinetic + elastic + ice_contact + hull_contact + water_potential + ship_kinetic; }
   double work_in() const { return propulsion_work + driven_work + drag_work + contact_dissipation + boundary_work; }
-  double residual() const { return total_energy() + fracture + sleep_loss - initial_energy - work_in(); }
+  double residual() const { return total_energy() + fracture + sleep_loss + recycled - initial_energy - work_in(); }
 
   // A work term's step: booked, and its magnitude counted for the run guard.
   void book(double& term, double w) {
@@ -61,6 +63,7 @@ struct Ledger {
     f("ice_momentum", l.ice_momentum.data(), 3);
     f("ship_momentum", l.ship_momentum.data(), 3);
     f("initial_momentum", l.initial_momentum.data(), 3);
+    f("recycled_momentum", l.recycled_momentum.data(), 3);
     for (auto [name, x] : {std::pair{"ice_kinetic", &l.ice_kinetic},
                            {"elastic", &l.elastic},
                            {"ice_contact", &l.ice_contact},
@@ -77,6 +80,7 @@ struct Ledger {
                            {"fracture", &l.fracture},
                            {"work_magnitude", &l.work_magnitude},
                            {"sleep_loss", &l.sleep_loss},
+                           {"recycled", &l.recycled},
                            {"initial_energy", &l.initial_energy}})
       f(name, x, 1);
   }

@@ -15,6 +15,7 @@
 #include "peri/material.hpp"
 #include "peri/measures.hpp"
 #include "peri/stable_time_step.hpp"
+#include "scene/check_scene.hpp"
 #include "ship/build_ship.hpp"
 
 namespace periship::run {
@@ -101,6 +102,36 @@ std::optional<approx::SleepingFloes> sleeping_floes(const scene::Scene& sc, Mode
   return s;
 }
 
+// The recycler of the rubble field that never ends, if the case has one (check_scene.cpp
+// allows one): its floes, one channel length a move, kept clear by the field's own gap.
+std::optional<field::FloeRecycler> floe_recycler(const Model& m) {
+  std::optional<field::FloeRecycler> r;
+  for (const RubbleRecord& rec : m.rubble)
+    if (rec.spec.recycle_behind > 0.0)
+      r.emplace(m.solid, rec.first_body, rec.field.sites.size(), rec.spec.channel.x_max - rec.spec.channel.x_min,
+                rec.spec.contact_radius);
+  return r;
+}
+
+// Where the recycler's lines are: the hull's ends in its body frame, the case's distance
+// behind, and kRecycleAheadFloes mean floe sizes ahead of the bow.
+coupling::EndlessField endless_field(const scene::Scene& sc, const Model& m, const ship::HullMesh& body_mesh,
+                                     std::optional<field::FloeRecycler>& recycler) {
+  coupling::EndlessField e;
+  if (!recycler) return e;
+  e.recycler = &*recycler;
+  const auto box = ship::bounds(body_mesh);
+  e.hull_aft = box[0].x();
+  e.hull_bow = box[1].x();
+  for (const RubbleRecord& rec : m.rubble)
+    if (rec.spec.recycle_behind > 0.0) {
+      e.behind = rec.spec.recycle_behind;
+      e.ahead = scene::kRecycleAheadFloes * std::sqrt(rec.spec.mean_floe_area);
+    }
+  if (sc.sleeping.enabled) e.check_every = sc.sleeping.check_every;
+  return e;
+}
+
 // The ship and the ice, one coupled substep per step (coupling/ship_ice_coupling.hpp).
 class CoupledRun final : public SteppedRun {
  public:
@@ -115,8 +146,9 @@ class CoupledRun final : public SteppedRun {
         panels_(vessel_.body().body_mesh(), panel_options(sc, m)),
         floes_(static_cast<std::size_t>(m.bodies)),
         sleeping_(sleeping_floes(sc, m, vessel_)),
+        recycler_(floe_recycler(m)),
         coupled_(m.solid, m.conditions, vessel_, hull_, m.ice_contact ? &*m.ice_contact : nullptr, m.water ? &*m.water : nullptr,
-                 sleeping_ ? &*sleeping_ : nullptr),
+                 sleeping_ ? &*sleeping_ : nullptr, endless_field(sc, m, vessel_.body().body_mesh(), recycler_)),
         measure_resistance_(sc.analysis.kind == scene::AnalysisKind::Resistance),
         window_(sc.analysis.from_x, sc.analysis.to_x) {
     hull_.keep_contacts(true);  // for the panels; the force pass is the same either way
@@ -174,7 +206,10 @@ class CoupledRun final : public SteppedRun {
 
   double time() const override { return coupled_.time(); }
   void step(double dt) override { coupled_.substep(dt); }
-  void after_step(double) override { record_load(); }
+  void after_step(double) override {
+    for (const std::int32_t b : coupled_.recycled_bodies()) floes_.recycled(b);  // new floes for the counts
+    record_load();
+  }
   bool records_last_step() const override { return true; }
 
   EnergyCheck record() override {
@@ -222,7 +257,8 @@ class CoupledRun final : public SteppedRun {
     const auto& r = coupled_.contact();
     const peri::Solid& ice = m_.solid;
     const V3 ice_momentum = vec(l.ice_momentum), ice_impulse = vec(l.ice_contact_impulse);
-    const V3 drift = ice_momentum + vec(l.ship_momentum) - vec(l.initial_momentum) - ice_impulse - vec(l.ship_contact_impulse);
+    const V3 drift = ice_momentum + vec(l.recycled_momentum) + vec(l.ship_momentum) - vec(l.initial_momentum) - ice_impulse -
+                     vec(l.ship_contact_impulse);
     const V3 torque = r.on_ship.torque;
     std::vector<double> row{coupled_.time(), ship_x(), vessel_.surge_speed(), vessel_.last_thrust(), vessel_.last_resistance()};
     row.insert(row.end(), {torque.x(), torque.y(), torque.z(), r.max_penetration, l.ice_kinetic, l.elastic, l.ship_kinetic,
@@ -243,6 +279,7 @@ class CoupledRun final : public SteppedRun {
   coupling::HullPanels panels_;       // the load on hull panels of 0.5-10 m^2 (pressure-area)
   coupling::HullFloeContacts floes_;  // the floes that touch the hull, and their impacts
   std::optional<approx::SleepingFloes> sleeping_;
+  std::optional<field::FloeRecycler> recycler_;
   coupling::ShipIceCoupling coupled_;
   LoadRecord load_;
   bool measure_resistance_;
@@ -313,6 +350,10 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
   summary["final_max_penetration_m"] = coupled_.contact().max_penetration;
   if (m_.ice_contact) summary["ice_contact_list_builds"] = m_.ice_contact->rebuilds();
   summary["sleeping"] = sleeping_summary(sc_.sleeping, sleeping_ ? &*sleeping_ : nullptr, l.sleep_loss);
+  if (recycler_)
+    summary["recycling"] = {
+        {"period_m", recycler_->period()}, {"floes", recycler_->floes()},  {"floes_recycled", recycler_->recycled()},
+        {"waits", recycler_->waits()},     {"energy_taken_J", l.recycled}, {"momentum_taken_kg_m_per_s", l.recycled_momentum}};
   memory_summary(summary, m_);
   summary["ship"] = {{"mode", std::string(scene::to_string(spec_.mode))},
                      {"mass_kg", derived_.mass},
@@ -327,6 +368,7 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
       {"contact_impulse_sum_N_s", vec_array(vec(l.ice_contact_impulse) + vec(l.ship_contact_impulse))},
       {"initial_momentum_kg_m_per_s", l.initial_momentum},
       {"momentum_kg_m_per_s", vec_array(vec(l.ice_momentum) + vec(l.ship_momentum))},
+      {"recycled_momentum_kg_m_per_s", l.recycled_momentum},
       {"kinetic_J", l.ice_kinetic},
       {"elastic_J", l.elastic},
       {"contact_J", l.ice_contact + l.hull_contact},
@@ -339,11 +381,12 @@ void CoupledRun::summarise(io::Json& summary, std::int64_t steps, double wall) {
       {"work_magnitude_J", l.work_magnitude},
       {"fracture_J", l.fracture},
       {"sleep_loss_J", l.sleep_loss},
+      {"recycled_J", l.recycled},
       {"initial_energy_J", l.initial_energy},
       {"energy_residual_J", l.residual()},
       {"energy_residual_relative", std::abs(l.residual()) / std::max({std::abs(l.work_in()), l.initial_energy, 1e-300})},
       {"residual_note",
-       "E + fracture + sleep loss - E0 - work in (contact friction and damping booked in it): the integration error"}};
+       "E + fracture + sleep loss + recycled - E0 - work in (contact friction and damping booked in it): the integration error"}};
 }
 
 }  // namespace

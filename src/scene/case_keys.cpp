@@ -130,6 +130,10 @@ void rubble(KeyVisitor& io, field::RubbleSpec& r, double spacing) {
   io.quantity({"contact_radius", "lattice columns of two floes closer than this are left empty, so floes start apart",
                "`contact.ice_distance_factor` x Δx"},
               r.contact_radius, D::Length, 0.0, Range::positive());
+  io.quantity({"recycle_behind",
+               "a field that never ends: a floe wholly this far aft of the hull comes back in ahead of it, whole and at "
+               "rest, one channel length farther on (it waits while its place is not clear); needs a ship; 0: off"},
+              r.recycle_behind, D::Length, 0.0, Range::non_negative());
 }
 
 void body(KeyVisitor& io, BodySpec& b) {
@@ -187,8 +191,8 @@ void body(KeyVisitor& io, BodySpec& b) {
   });
   io.when(b.shape == Shape::Rubble, "shape: rubble", [&] { rubble(io, b.rubble, b.spacing); });
   if (s)
-    for (const char* key :
-         {"spacing", "shape", "channel", "thickness", "concentration", "mean_floe_area", "min_floe_area", "contact_radius"})
+    for (const char* key : {"spacing", "shape", "channel", "thickness", "concentration", "mean_floe_area", "min_floe_area",
+                            "contact_radius", "recycle_behind"})
       b.key_origins[key] = origin_of(*s, key);
   io.derived();
 }

@@ -143,6 +143,49 @@ void check_ship_and_ice(Section& root, const Scene& sc) {
                                length_text(sp.hull.depth) + ")");
 }
 
+// A field that never ends (field/floe_recycler.hpp) follows a ship along +x, and its channel
+// must hold the hull, the distance behind it and a landing place ahead: a floe that leaves
+// from behind the line lands one channel length on, and waits while that is not at least
+// recycle_ahead_floes mean floe sizes beyond the bow.
+void check_recycling(Section& root, const Scene& sc) {
+  auto bodies = root.children("bodies");
+  bool one = false;
+  for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
+    const BodySpec& body = sc.bodies[b];
+    if (body.shape != Shape::Rubble || body.rubble.recycle_behind <= 0.0) continue;
+    if (!sc.ship)
+      throw bodies[b].error("recycle_behind",
+                            "a field that never ends brings floes back ahead of a ship: the case needs a "
+                            "ship: section, or leave recycle_behind out");
+    if (one)
+      throw bodies[b].error("recycle_behind",
+                            "only one rubble field of a case can recycle its floes; leave "
+                            "recycle_behind out of all but one");
+    one = true;
+    const ship::ShipSpec& sp = *sc.ship;
+    double aft = -0.5 * sp.hull.length, bow = 0.5 * sp.hull.length;
+    if (sp.hull.kind == ship::HullKind::ContainerBow) aft = bow - sp.hull.bow_length;
+    if (sp.hull.kind == ship::HullKind::File && sp.hull.file_mesh) {
+      const auto box = ship::bounds(*sp.hull.file_mesh);
+      aft = box[0].x();
+      bow = box[1].x();
+    }
+    const auto& r = body.rubble;
+    const double length = r.channel.x_max - r.channel.x_min;
+    const double floe = std::sqrt(r.mean_floe_area);
+    const double least = (bow - aft) + r.recycle_behind + (kRecycleAheadFloes + 2.0) * floe;
+    if (length < least)
+      throw bodies[b].error("recycle_behind",
+                            "the channel (" + length_text(length) + " long) cannot hold the hull (" + length_text(bow - aft) +
+                                "), the " + length_text(r.recycle_behind) + " behind it and a landing place " +
+                                std::to_string(static_cast<int>(kRecycleAheadFloes)) + " floe sizes ahead of the bow (" +
+                                length_text(kRecycleAheadFloes * floe) +
+                                ") with room for the floe itself; floes would wait and the ice ahead would run out; "
+                                "accepted: a channel of at least " +
+                                length_text(least) + ", or a shorter recycle_behind");
+  }
+}
+
 // Keys of one section that need another section read first.
 void check_sections(Section& root, const Scene& sc) {
   if (sc.bodies.empty() && !sc.ship) throw root.error("bodies", "a case needs at least one body (or a ship)");
@@ -204,6 +247,7 @@ void check_consistency(Section& root, const Scene& sc) {
   check_model_size(root, sc);
   check_ice_floats(root, sc);
   check_ship_and_ice(root, sc);
+  check_recycling(root, sc);
 }
 
 }  // namespace periship::scene

@@ -17,6 +17,10 @@ class Section;
 // it is usually a spacing in the wrong unit ("0.25 mm" for "0.25 m").
 inline constexpr double kMaxPoints = 1e7;
 
+// A recycled floe (field/floe_recycler.hpp) lands only this many mean floe sizes (sqrt of the
+// mean floe area) or more ahead of the bow, on ice the bow has not pushed yet.
+inline constexpr double kRecycleAheadFloes = 2.0;
+
 // Where `key` of section s was written (its line, or the --set that gave it).
 KeyOrigin origin_of(const Section& s, const std::string& key);
 

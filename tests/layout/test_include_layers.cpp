@@ -27,7 +27,7 @@ const std::map<std::string, std::set<std::string>>& allowed() {
     m["field"] = {"numerics", "peri"};
     m["forces"] = {"numerics", "peri"};
     m["approx"] = {"numerics", "peri", "forces", "ship"};
-    m["coupling"] = {"numerics", "peri", "forces", "ship", "approx"};
+    m["coupling"] = {"numerics", "peri", "field", "forces", "ship", "approx"};
     m["scene"] = {"numerics", "peri", "field", "forces", "ship", "approx", "coupling"};
     m["run"] = {"numerics", "io", "peri", "field", "forces", "ship", "approx", "coupling", "scene"};
     m["cli"] = {"numerics", "io", "peri", "field", "forces", "ship", "approx", "coupling", "scene", "run"};

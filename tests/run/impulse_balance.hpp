@@ -44,13 +44,17 @@ inline ImpulseBalance impulse_balance(const H5Contents& h5, double dt) {
   b.rows = rows;
   const char* axis[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
-    const auto p = history_column(h5, "coupled", std::string("ice_momentum_") + axis[a] + "_kg_m_per_s");
+    auto p = history_column(h5, "coupled", std::string("ice_momentum_") + axis[a] + "_kg_m_per_s");
     // A run without water has no water stage, hence no water-force columns: the force is zero.
     auto w = history_column(h5, "coupled", std::string("water_force_") + axis[a] + "_N");
     if (w.empty()) w.assign(rows, 0.0);
+    // A field that never ends takes out the momentum of the floes it puts back at rest.
+    auto r = history_column(h5, "coupled", std::string("recycled_momentum_") + axis[a] + "_kg_m_per_s");
+    if (r.empty()) r.assign(rows, 0.0);
+    for (std::size_t k = 0; k < rows && k < r.size(); ++k) p[k] += r[k];
     const auto f = history_column(h5, "ice_load", std::string("force_") + axis[a] + "_N");
     const auto j = history_column(h5, "coupled", std::string("ice_contact_impulse_") + axis[a] + "_N_s");
-    if (p.size() != rows || w.size() != rows || f.size() != rows || j.size() != rows) return ImpulseBalance{};
+    if (p.size() != rows || w.size() != rows || f.size() != rows || j.size() != rows || r.size() != rows) return ImpulseBalance{};
     double contact = 0.0, water = 0.0, gross = std::abs(p[0]);
     for (std::size_t k = 1; k < rows; ++k) {
       const double jc = -0.5 * dt * (f[k - 1] + f[k]), jw = 0.5 * dt * (w[k - 1] + w[k]);

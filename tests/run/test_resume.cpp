@@ -71,13 +71,16 @@ void resume_from(std::int64_t from, const std::string& args, const fs::path& dir
   EXPECT_EQ(summary_value(dir, "resumed_at_step"), static_cast<double>(from));
 }
 
-// `j` without the single values that depend on the wall and CPU clocks and the thread count, at
-// any depth: the times, the memory peak, the thread count and the two rates per wall second.
+// `j` without the single values that depend on the wall and CPU clocks, the thread count and
+// the process's allocations, at any depth: the times, the memory peak, the thread count, the
+// two rates per wall second, and the memory the ice-ice list holds (a restored list holds its
+// saved size, an uninterrupted one its largest build's).
 void drop_clock_figures(periship::io::Json& j) {
   auto clock_dependent = [](const std::string& k) {
     const auto has = [&](const char* part) { return k.find(part) != std::string::npos; };
     return has("wall_time_s") || has("cpu_time_s") || has("peak_process_bytes") || has("resumed_at_step") || k == "threads" ||
-           k == "bond_updates_per_s" || k == "points_steps_per_s";
+           k == "bond_updates_per_s" || k == "points_steps_per_s" || k == "contact_list_bytes_per_point" ||
+           k == "state_bytes_per_point";
   };
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end();)
@@ -259,6 +262,17 @@ TEST(Resume, AKilledRunWithFrictionResumesToBitwiseTheUninterruptedResult) {
       kCoupled + " --set bodies[0].concentration=0.9 --set contact.hull_friction=0.05 --set contact.ice_friction=0.1";
   ASSERT_NO_FATAL_FAILURE(expect_resumed_as_uninterrupted("resume_friction", friction, 11900));
   EXPECT_LT(summary_value(uninterrupted("resume_friction_ref", friction), "ledger.contact_dissipation_J"), 0.0);
+}
+
+TEST(Resume, AKilledRunInAFieldThatNeverEndsResumesToBitwiseTheUninterruptedResult) {
+  // How often each floe was put back (its reference positions follow) and the step count of
+  // the checks are in the checkpoint. Floes come back at steps 53,100, 57,460 and 59,800
+  // (measured), on both sides of the checkpoint at 55,000; sleeping floes are released.
+  const std::string endless = source_path("cases/coupling/endless_transit.yaml") +
+                              " --quiet --set solver.end_time=4s --set sleeping.enabled=true --set sleeping.check_every=20"
+                              " --set output.checkpoint_interval=0";
+  ASSERT_NO_FATAL_FAILURE(expect_resumed_as_uninterrupted("resume_endless", endless, 55000));
+  EXPECT_GE(summary_value(uninterrupted("resume_endless_ref", endless), "recycling.floes_recycled"), 3.0);
 }
 
 TEST(Resume, AKilledIceRunWithFractureResumesToBitwiseTheUninterruptedResult) {
