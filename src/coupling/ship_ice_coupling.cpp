@@ -1,5 +1,6 @@
 #include "coupling/ship_ice_coupling.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "coupling/ice_stages.hpp"
@@ -147,16 +148,19 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                  sleeping_columns(*sleeping)});
   if (endless_.recycler)  // after the sleeping floes' decision, with every point up to date
     stages_.add({"recycle floes",
-                 [this](double) { recycle_floes(); },
+                 [this](double dt) { recycle_floes(dt); },
                  {"recycled", "recycled_momentum"},
                  "recycling",
                  [this](peri::StateOut& out) {
                    endless_.recycler->save(out);
                    out.put("steps", static_cast<double>(endless_steps_));
+                   out.put("missed_kick", std::span<const double>(missed_kick_.data(), 3));
                  },
                  [this](const peri::StateIn& in) {
                    endless_.recycler->restore(in, ice_);
                    endless_steps_ = static_cast<std::int64_t>(in.scalar("steps"));
+                   const auto kick = in.doubles("missed_kick", 3);
+                   std::copy(kick.begin(), kick.end(), missed_kick_.begin());
                  },
                  {{"floes_recycled", [this] { return static_cast<double>(endless_.recycler->recycled()); }},
                   {"recycled_momentum_x_kg_m_per_s", [this] { return ledger_.recycled_momentum[0]; }},
@@ -164,7 +168,11 @@ ShipIceCoupling::ShipIceCoupling(peri::Solid& ice, const std::vector<peri::Bound
                   {"recycled_momentum_z_kg_m_per_s", [this] { return ledger_.recycled_momentum[2]; }}}});
 }
 
-void ShipIceCoupling::recycle_floes() {
+void ShipIceCoupling::recycle_floes(double dt) {
+  recycled_bodies_.clear();  // the run reads them after the step that put them back only
+  // The half kick the floes put back at the last step missed, now that it has been given.
+  ledger_.recycled_momentum = vec(vec(ledger_.recycled_momentum) + vec(missed_kick_));
+  missed_kick_ = {0, 0, 0};
   if (++endless_steps_ % endless_.check_every != 0) return;
   field::FloeRecycler& r = *endless_.recycler;
   const double x = pose_.translation.x();
@@ -176,8 +184,10 @@ void ShipIceCoupling::recycle_floes() {
   update_energies();
   const double before = ledger_.total_energy() + ledger_.fracture;
   const V3 momentum_before = vec(ledger_.ice_momentum);
-  r.recycle(ice_, floes);
-  recycled_bodies_.clear();
+  // Their forces, dropped, are the impulse dt/2 V f the next step's first half kick would
+  // have given them: booked once that kick is past, so every history row balances.
+  const peri::Vec3 dropped = r.recycle(ice_, floes);
+  for (int a = 0; a < 3; ++a) missed_kick_[a] = 0.5 * dt * dropped[a];
   std::vector<std::int32_t> points;
   for (const std::size_t f : floes) {
     recycled_bodies_.push_back(r.body(f));

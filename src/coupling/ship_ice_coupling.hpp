@@ -62,7 +62,7 @@ class ShipIceCoupling {
   void bullet_step(double dt);
   void book_step_work(double dt);
   double dissipation_power() const;  // of the hull's and the ice's contacts now, W
-  void recycle_floes();              // every check_every-th call: the floes behind, put back ahead
+  void recycle_floes(double dt);     // every check_every-th call: the floes behind, put back ahead
 
   peri::Solid& ice_;
   ship::Ship& ship_;
@@ -83,10 +83,11 @@ class ShipIceCoupling {
   approx::SleepingFloes* sleeping_;
   EndlessField endless_;
   std::int64_t endless_steps_ = 0;             // steps since the start, for the checks
-  std::vector<std::int32_t> recycled_bodies_;  // the bodies put back at the last check that moved any
+  peri::Ledger::Vec missed_kick_{0, 0, 0};     // dt/2 V f of the floes put back at the last step, N s
+  std::vector<std::int32_t> recycled_bodies_;  // the bodies the last substep put back
 
  public:
-  // The bodies (floes) put back ahead at the last check that moved any (empty: none yet).
+  // The bodies (floes) the last substep put back ahead (empty at most steps).
   const std::vector<std::int32_t>& recycled_bodies() const { return recycled_bodies_; }
 };
 

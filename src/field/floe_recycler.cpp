@@ -63,6 +63,7 @@ std::vector<std::size_t> FloeRecycler::ready(const peri::Solid& ice, double behi
       }
     }
   std::vector<std::size_t> out;
+  std::fill(target_.begin(), target_.end(), 0);
   bool waited = false;
   std::vector<double> x, y, z;
   for (std::size_t f = 0; f < n; ++f) {
@@ -100,20 +101,27 @@ std::vector<std::size_t> FloeRecycler::ready(const peri::Solid& ice, double behi
       };
       // Any point of the solid near the place: the other floes of this field by their boxes,
       // every other point one by one (few: the field is usually the whole solid).
-      const auto near = [&](std::size_t j) {
+      const auto near = [&](double qx, double qy, double qz) {
         bool hit = false;
-        cells.for_each_candidate(p.x[j], p.y[j], p.z[j], [&](std::int32_t s) {
-          const double dx = x[s] - p.x[j], dy = y[s] - p.y[j], dz = z[s] - p.z[j];
+        cells.for_each_candidate(qx, qy, qz, [&](std::int32_t s) {
+          const double dx = x[s] - qx, dy = y[s] - qy, dz = z[s] - qz;
           hit |= dx * dx + dy * dy + dz * dz < c2;
         });
         return hit;
       };
+      const auto near_point = [&](std::size_t j) { return near(p.x[j], p.y[j], p.z[j]); };
       for (std::size_t g = 0; g < n && clear; ++g) {
         if (g == f || !overlaps(now[g])) continue;
-        for (std::size_t j = first_point(g); j < last_point(g) && clear; ++j) clear = !near(j);
+        if (target_[g] > moves_[g]) {  // accepted at this check: its new place, not where it is
+          const double to = static_cast<double>(target_[g]) * period_;
+          for (std::size_t j = first_point(g); j < last_point(g) && clear; ++j)
+            clear = !near(built_x0_[j - first_point_.front()] + to, p.y0[j], p.z0[j]);
+          continue;
+        }
+        for (std::size_t j = first_point(g); j < last_point(g) && clear; ++j) clear = !near_point(j);
       }
-      for (std::size_t j = 0; j < first_point_.front() && clear; ++j) clear = !near(j);
-      for (std::size_t j = first_point_.back(); j < p.size() && clear; ++j) clear = !near(j);
+      for (std::size_t j = 0; j < first_point_.front() && clear; ++j) clear = !near_point(j);
+      for (std::size_t j = first_point_.back(); j < p.size() && clear; ++j) clear = !near_point(j);
     }
     if (!clear) {
       waited = true;
@@ -133,9 +141,10 @@ void FloeRecycler::place(peri::Solid& ice, std::size_t f) const {
   for (std::size_t i = first_point(f); i < last_point(f); ++i) ice.points.x0[i] = built_x0_[i - first_point_.front()] + shift;
 }
 
-void FloeRecycler::recycle(peri::Solid& ice, const std::vector<std::size_t>& floes) {
+peri::Vec3 FloeRecycler::recycle(peri::Solid& ice, const std::vector<std::size_t>& floes) {
   peri::Particles& p = ice.points;
   peri::Bonds& b = ice.bonds;
+  peri::Vec3 dropped{0, 0, 0};
   for (const std::size_t f : floes) {
     moves_[f] = std::max(moves_[f] + 1, target_[f]);
     place(ice, f);
@@ -144,6 +153,10 @@ void FloeRecycler::recycle(peri::Solid& ice, const std::vector<std::size_t>& flo
       p.y[i] = p.y0[i];
       p.z[i] = p.z0[i];
       p.vx[i] = p.vy[i] = p.vz[i] = 0.0;
+      dropped[0] += p.volume[i] * p.fx[i];
+      dropped[1] += p.volume[i] * p.fy[i];
+      dropped[2] += p.volume[i] * p.fz[i];
+      p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
       std::size_t built = bond_start_[i - first_point_.front()];
       for (const std::int64_t k : b.of(i)) {
         b.stiffness[k] = built_stiffness_[built];
@@ -156,6 +169,7 @@ void FloeRecycler::recycle(peri::Solid& ice, const std::vector<std::size_t>& flo
     ++recycled_;
   }
   if (!floes.empty()) ++ice.active.sleeper_moves;
+  return dropped;
 }
 
 void FloeRecycler::save(peri::StateOut& out) const {

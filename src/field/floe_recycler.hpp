@@ -7,13 +7,16 @@
 // and checkpoints keep their sizes, and a transit of any length costs the live points of one
 // channel.
 //
-// A floe waits, and is tried again at the next check, while its new place is not clear: not
-// wholly ahead of a line forward of the bow, or a point of another floe within `clearance` of
-// one of its points (the front of the field may have been pushed on).
+// Its new place is one period on from where it last started, or as many periods as put it
+// wholly ahead of a line forward of the bow (a floe the bow carried forward). It waits, and is
+// tried again at the next check, while a point of another floe (or of a floe placed at the
+// same check) lies within `clearance` of that place: the front of the field may have been
+// pushed on.
 #include <cstdint>
 #include <vector>
 
 #include "peri/bonds.hpp"
+#include "peri/lattice.hpp"
 #include "peri/solid.hpp"
 #include "peri/stage.hpp"
 
@@ -30,13 +33,13 @@ class FloeRecycler {
   // clear of the other floes' points now. The new place is one period on from the last, or as
   // many periods as put it ahead (a floe carried forward by the bow).
   std::vector<std::size_t> ready(const peri::Solid& ice, double behind, double ahead);
-  // Puts each given floe in its new place: x0 and x there, at rest, its bonds as built
-  // (stiffness and 1/L, nothing released), and bumps the solid's break counts and sleeper
-  // moves so that caches of the bonds and the contact list look again. Its forces are kept for
-  // the half kick they were computed for: the reactions of its last contacts are in the
-  // other floes' forces, so the ice's impulse stays balanced.
-
-  void recycle(peri::Solid& ice, const std::vector<std::size_t>& floes);
+  // Puts each floe ready() returned in its new place: x0 and x there, at rest and free of
+  // force, its bonds as built (stiffness and 1/L, nothing released), and bumps the solid's
+  // break counts and sleeper moves so that caches of the bonds and the contact list look
+  // again. Returns the sum of V f over the points, N: the force the next half kick would have
+  // given them (the reactions of their last contacts stay in the other floes' forces), which
+  // the caller books with the momentum the floes take out.
+  peri::Vec3 recycle(peri::Solid& ice, const std::vector<std::size_t>& floes);
 
   std::size_t floes() const { return first_point_.size() - 1; }
   std::int32_t body(std::size_t floe) const { return first_body_ + static_cast<std::int32_t>(floe); }
@@ -62,7 +65,7 @@ class FloeRecycler {
   std::vector<std::int64_t> moves_;       // per floe: times put back
   std::vector<double> built_x0_;          // per point of the field: x0 as built
   std::vector<double> built_lo_;          // per floe: its least x0 as built
-  std::vector<std::int64_t> target_;      // per floe: the moves ready() found for it
+  std::vector<std::int64_t> target_;      // per floe: the moves the last ready() gave it (0: not ready)
   // Per point of the field, its bonds as built, in b.of(i) order from bond_start_[i - first].
   std::vector<std::size_t> bond_start_;
   std::vector<peri::BondStiffness> built_stiffness_;

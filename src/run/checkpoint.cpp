@@ -34,9 +34,10 @@ void CheckpointClock::abort_run() {
 
 // The layout of a checkpoint's entries and of the history tables they count rows of. Raised
 // whenever a build files its state or its history otherwise (2: the hull's floe contacts; 3: the
-// rigid floes that touch; 4: the bonds' inverse lengths), so that --resume refuses an older
-// checkpoint by name instead of failing on a missing entry.
-constexpr double kStateLayout = 5;
+// rigid floes that touch; 4: the bonds' inverse lengths; 5: the contacts' dissipated power; 6: the
+// recycled floes), so that --resume refuses an older checkpoint by name instead of failing on a
+// missing entry.
+constexpr double kStateLayout = 6;
 
 void save_position(io::StateWriter& w, const std::string& resolved_case, io::ResultsFile& out, std::int64_t step,
                    const std::vector<std::string>& tables) {

@@ -143,10 +143,10 @@ void check_ship_and_ice(Section& root, const Scene& sc) {
                                length_text(sp.hull.depth) + ")");
 }
 
-// A field that never ends (field/floe_recycler.hpp) follows a ship along +x, and its channel
-// must hold the hull, the distance behind it and a landing place ahead: a floe that leaves
-// from behind the line lands one channel length on, and waits while that is not at least
-// recycle_ahead_floes mean floe sizes beyond the bow.
+// A field that never ends (field/floe_recycler.hpp) follows a ship along +x that starts
+// before it, and its channel must hold the hull, the distance behind it and a landing place
+// ahead: a floe that leaves from behind the line lands a whole number of channel lengths on,
+// wholly at least kRecycleAheadFloes mean floe sizes beyond the bow.
 void check_recycling(Section& root, const Scene& sc) {
   auto bodies = root.children("bodies");
   bool one = false;
@@ -171,6 +171,16 @@ void check_recycling(Section& root, const Scene& sc) {
       bow = box[1].x();
     }
     const auto& r = body.rubble;
+    // Ice the hull starts in is cut away as built (run/model.cpp), and its hole would come back
+    // with the floes every period.
+    if (sp.start_x + bow > r.channel.x_min)
+      throw bodies[b].error("recycle_behind",
+                            "a field that never ends needs the ship to start with its bow before the "
+                            "channel (bow at x = " +
+                                length_text(sp.start_x + bow) + ", channel from " + length_text(r.channel.x_min) +
+                                "): the ice it would start in is cut away and the hole would come back "
+                                "with every period; accepted: ship.start_x <= " +
+                                length_text(r.channel.x_min - bow));
     const double length = r.channel.x_max - r.channel.x_min;
     const double floe = std::sqrt(r.mean_floe_area);
     const double least = (bow - aft) + r.recycle_behind + (kRecycleAheadFloes + 2.0) * floe;

@@ -314,3 +314,24 @@ TEST(SleepingFloes, WakingTakesTheCurrentShapeAsUndeformedAndBooksTheStrainEnerg
   EXPECT_EQ(sleeping.awake_points(), p.size());
   EXPECT_NEAR(peri::elastic_energy(p, box.ice.bonds, box.ice.material.law), 0.0, 1e-12 * strain);  // measured 5e-26 J
 }
+
+// A floe the field puts back elsewhere (field/floe_recycler.hpp) is released while asleep:
+// its points are awake at once, with no wake counted and its strain not booked (the bonds were
+// reset), and far from the hull it falls asleep again at the next decision.
+TEST(SleepingFloes, AReleasedFloeIsAwakeWithoutAWakeAndSleepsAgainWhenQuiet) {
+  periship::test::CoupledBox box(false, 1e4, V3(20.0, 0.0, 0.0), V3::Zero());
+  approx::SleepingFloes sleeping(eager(0.5), box.ice, box.conditions,
+                                 ship::HullFootprint(box.ship->body().body_mesh(), -1, 1, 0.5, 0.05), nullptr);
+  const ship::Pose far;
+  sleeping.update(box.ice, nullptr, far, 1e-4);
+  ASSERT_EQ(sleeping.awake_points(), 0u);
+  ASSERT_EQ(sleeping.sleeping_pieces(), 1u);
+  sleeping.release({0}, box.ice);  // one point of it releases the whole floe
+  EXPECT_EQ(sleeping.awake_points(), box.ice.points.size());
+  EXPECT_EQ(sleeping.sleeping_pieces(), 0u);
+  EXPECT_FALSE(box.ice.active.some_asleep);
+  EXPECT_EQ(sleeping.wakes(), 0);
+  sleeping.update(box.ice, nullptr, far, 1e-4);
+  EXPECT_EQ(sleeping.awake_points(), 0u) << "quiet for one decision (eager), it sleeps again";
+  EXPECT_EQ(sleeping.sleeps(), 2);
+}

@@ -52,13 +52,16 @@ TEST(FloeRecycler, AFloeWhollyBehindComesBackOnePeriodOnAsBuiltAndAtRest) {
   const std::vector<std::size_t> ready = r.ready(s, 2.5, 5.5);
   ASSERT_EQ(ready, std::vector<std::size_t>{0});
   const std::uint64_t moves = s.active.sleeper_moves;
-  r.recycle(s, ready);
+  const peri::Vec3 dropped = r.recycle(s, ready);
+  // The force the next half kick would have given its 32 points: V f_y = 0.25^3 m^3 x 7 N/m^3 each.
+  EXPECT_DOUBLE_EQ(dropped[1], 32 * 0.25 * 0.25 * 0.25 * 7.0);
+  EXPECT_EQ(dropped[0], 0.0);
   for (std::size_t i = r.first_point(0); i < r.last_point(0); ++i) {
     EXPECT_EQ(s.points.x0[i], built.points.x0[i] + 6.0);  // exact: one addition
     EXPECT_EQ(s.points.x[i], s.points.x0[i]);
     EXPECT_EQ(s.points.z[i], built.points.z0[i]);
     EXPECT_EQ(s.points.vx[i], 0.0);
-    EXPECT_EQ(s.points.fy[i], 7.0);  // kept for the half kick it was computed for
+    EXPECT_EQ(s.points.fy[i], 0.0);
     EXPECT_EQ(s.bonds.released_energy[i], 0.0);
     EXPECT_GT(s.bonds.break_count[i], built.bonds.break_count[i]);
     for (const std::int64_t k : s.bonds.of(i)) {
@@ -96,6 +99,19 @@ TEST(FloeRecycler, AFloeWaitsWhileItsPlaceIsTakenOrNotAheadAndSkipsPlacesTheBowH
   const double built = s.points.x0[r.first_point(0)];
   r.recycle(s, ready);
   EXPECT_EQ(s.points.x0[r.first_point(0)], built + 12.0);
+}
+
+// Two floes behind the line whose new places lie 0.25 m apart, within a clearance of 0.3 m:
+// the second waits for the first, placed at the same check, not for where the first was.
+TEST(FloeRecycler, AFloePlacedAtACheckKeepsTheNextOneFromItsNewPlace) {
+  peri::Solid s;
+  s.material.youngs_modulus = 1.8e7;
+  peri::fill_box(s.points, peri::Box{{0, 0, 0}, {1, 1, 0.5}}, 0.25, 0);
+  peri::fill_box(s.points, peri::Box{{0, 1, 0}, {1, 2, 0.5}}, 0.25, 1);
+  s.build_bonds();
+  field::FloeRecycler r(s, 0, 2, 6.0, 0.3);
+  EXPECT_EQ(r.ready(s, 1.5, 5.5), std::vector<std::size_t>{0});
+  EXPECT_EQ(r.waits(), 1);
 }
 
 TEST(FloeRecycler, ACheckpointPutsTheMovedFloesReferencePositionsBack) {

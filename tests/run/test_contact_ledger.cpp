@@ -30,7 +30,7 @@ output: {history_every: 50}
 
 }  // namespace
 
-// An ice run: the body force's work (boundary work) less the friction's goes into the ice.
+// An ice run: the body force's work (boundary work) goes into the ice, less what friction takes.
 TEST(ContactLedger, ABlockSlidingOnABaseLosesToFrictionWhatTheLedgerBooks) {
   const auto out = fresh_dir("sliding_block");
   const Outcome o = run_periship("run " + write_case("sliding_block", kSlidingBlock).string() + " --out " + out.string() +
@@ -41,7 +41,8 @@ TEST(ContactLedger, ABlockSlidingOnABaseLosesToFrictionWhatTheLedgerBooks) {
   // Measured -1.34 J of 122 J (1.1 %; -0.025 J of 131 J frictionless, and -1.07 J, -0.50 J at
   // safety factors 0.3, 0.15: the step's error on the regularised friction); 3 %.
   EXPECT_LT(std::abs(summary_value(out, "ledger.energy_growth_J")), 0.03 * gross);
-  // Negative control: friction took 35 J, 29 % of the work; unbooked, it would be the residual.
+  // Negative control: friction took 35 J of the 87 J put in, 29 % of the gross 122 J; unbooked,
+  // it would be the residual, 10x the tolerance.
   EXPECT_LT(lost, -0.2 * gross);
 }
 

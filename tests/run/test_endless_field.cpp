@@ -36,6 +36,9 @@ TEST(EndlessField, AheadOfTheBowTheFieldIsTheChannelsAgainAndTheIcesBalancesHold
                                  " --quiet --set solver.end_time=8s --set output.history_every=1");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const H5Contents h5 = read_all_datasets((out / "results.h5").string());
+  // A floe counts as struck once each time it comes back (measured 16 + 1 of 29 + 16).
+  EXPECT_LE(summary_value(out, "hull_floe_contacts.floes_struck"),
+            summary_value(out, "recycling.floes") + summary_value(out, "recycling.floes_recycled"));
   // The floes of the channel's first half or so are back ahead (measured 16 of 29).
   EXPECT_GE(summary_value(out, "recycling.floes_recycled"), 0.4 * summary_value(out, "recycling.floes"));
   // Ahead of the bow, from the landing line (2 m: two mean floe sizes) to 8 m, the field holds
@@ -86,7 +89,7 @@ TEST(EndlessField, ARunIsBitwiseTheSameOnOneAndTwoThreadsWithSleepingFloes) {
   EXPECT_GE(summary_value(one, "sleeping.sleeps"), 1.0);
 }
 
-TEST(EndlessField, CheckRefusesAChannelTooShortToRecycleAndAFieldWithoutAShip) {
+TEST(EndlessField, CheckRefusesAChannelTooShortAFieldWithoutAShipAndABowStartingInIt) {
   // 16 m hold the 4 m hull, 0.5 m behind it and four floe sizes (1 m each); 8 m do not.
   const auto dir = fresh_dir("endless_short");
   Outcome o = run_periship("run " + kEndless + " --out " + dir.string() + " --set bodies[0].channel.length=8m");
@@ -97,5 +100,10 @@ TEST(EndlessField, CheckRefusesAChannelTooShortToRecycleAndAFieldWithoutAShip) {
   o = run_periship("check " + source_path("cases/rubble/small_field.yaml") + " --set bodies[0].recycle_behind=1m");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.output.find("the case needs a ship"), std::string::npos) << o.output;
+  // A bow that starts in the channel (at 3 m, the channel from 2.1 m) would cut a hole that
+  // comes back every period.
+  o = run_periship("check " + kEndless + " --set ship.start_x=1m");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("accepted: ship.start_x <= 0.1 m"), std::string::npos) << o.output;
   EXPECT_EQ(run_periship("check " + kEndless).exit_code, 0);
 }
