@@ -38,8 +38,8 @@ TEST_P(HardCase, StaysStableAndPhysical) {
   const double initial = summary_value(dir, "initial_energy_J");
   EXPECT_TRUE(std::isfinite(residual));
   // |residual| / W measured 1.4 % (stiff_contact) to 4.3 % (thrust_step), the sleeping variants
-  // within 0.24 points of their full runs: the step's error plus what contact damping and friction
-  // take; 10 % (2.3x the worst) leaves room for a fracture path that differs with rounding
+  // within 0.24 points of their full runs: the step's error (the cases have no contact damping or
+  // friction); 10 % (2.3x the worst) leaves room for a fracture path that differs with rounding
   EXPECT_LT(std::abs(residual), 0.10 * work + 1e-3 * std::abs(initial)) << "work put in " << work << " J";
   // The physical limit (a point at r_sh inside the contact radius touches the hull's surface);
   // measured worst 0.016 r_sh (finest_spacing), 0.0007 r_sh for stiff_contact
