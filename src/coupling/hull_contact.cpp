@@ -67,7 +67,7 @@ HullContactResult HullContact::add_forces(peri::Particles& p, const ship::Pose& 
         p.fz[i] += f.z();
         // What the spring does not return: the dashpot and friction against the velocity
         // relative to the hull, the power the ice and ship lose together.
-        const double lost = volume * (f - spring).dot(u);
+        const double lost = law_.damping_ratio > 0.0 || law_.friction > 0.0 ? volume * (f - spring).dot(u) : 0.0;
         mine.push_back({i, volume * f, law_.energy(volume, volume, radius, overlap), radius - hit.distance, lost, hit.point});
       }
     }

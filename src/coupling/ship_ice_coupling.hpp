@@ -48,6 +48,8 @@ class ShipIceCoupling {
   // The ice load of eq 24 at the last evaluation: the force on the hull and its torque.
   const HullContactResult& contact() const { return contact_; }
   const peri::Ledger& ledger() const { return ledger_; }
+  // The bodies (floes) the last substep put back ahead (empty at most steps).
+  const std::vector<std::int32_t>& recycled_bodies() const { return recycled_bodies_; }
   // Recomputes the energies and momenta of the ledger (not done every substep: they cost
   // passes over the bonds and points; the impulses and work terms are kept every substep).
   void update_energies();
@@ -85,10 +87,6 @@ class ShipIceCoupling {
   std::int64_t endless_steps_ = 0;             // steps since the start, for the checks
   peri::Ledger::Vec missed_kick_{0, 0, 0};     // dt/2 V f of the floes put back at the last step, N s
   std::vector<std::int32_t> recycled_bodies_;  // the bodies the last substep put back
-
- public:
-  // The bodies (floes) the last substep put back ahead (empty at most steps).
-  const std::vector<std::int32_t>& recycled_bodies() const { return recycled_bodies_; }
 };
 
 }  // namespace periship::coupling

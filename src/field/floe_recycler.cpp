@@ -81,7 +81,7 @@ std::vector<std::size_t> FloeRecycler::ready(const peri::Solid& ice, double behi
     z.clear();
     Box place;
     for (std::size_t i = first_point(f); i < last_point(f); ++i) {
-      x.push_back(built_x0_[i - first_point_.front()] + shift);
+      x.push_back(built_x0(i) + shift);
       y.push_back(p.y0[i]);
       z.push_back(p.z0[i]);
       const double q[3] = {x.back(), y.back(), z.back()};
@@ -114,8 +114,7 @@ std::vector<std::size_t> FloeRecycler::ready(const peri::Solid& ice, double behi
         if (g == f || !overlaps(now[g])) continue;
         if (target_[g] > moves_[g]) {  // accepted at this check: its new place, not where it is
           const double to = static_cast<double>(target_[g]) * period_;
-          for (std::size_t j = first_point(g); j < last_point(g) && clear; ++j)
-            clear = !near(built_x0_[j - first_point_.front()] + to, p.y0[j], p.z0[j]);
+          for (std::size_t j = first_point(g); j < last_point(g) && clear; ++j) clear = !near(built_x0(j) + to, p.y0[j], p.z0[j]);
           continue;
         }
         for (std::size_t j = first_point(g); j < last_point(g) && clear; ++j) clear = !near_point(j);
@@ -138,7 +137,7 @@ std::vector<std::size_t> FloeRecycler::ready(const peri::Solid& ice, double behi
 
 void FloeRecycler::place(peri::Solid& ice, std::size_t f) const {
   const double shift = static_cast<double>(moves_[f]) * period_;
-  for (std::size_t i = first_point(f); i < last_point(f); ++i) ice.points.x0[i] = built_x0_[i - first_point_.front()] + shift;
+  for (std::size_t i = first_point(f); i < last_point(f); ++i) ice.points.x0[i] = built_x0(i) + shift;
 }
 
 peri::Vec3 FloeRecycler::recycle(peri::Solid& ice, const std::vector<std::size_t>& floes) {

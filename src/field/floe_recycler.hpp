@@ -58,6 +58,7 @@ class FloeRecycler {
 
  private:
   void place(peri::Solid& ice, std::size_t floe) const;  // x0 of the floe's points from its moves
+  double built_x0(std::size_t point) const { return built_x0_[point - first_point_.front()]; }
 
   std::int32_t first_body_;
   double period_, clearance_;

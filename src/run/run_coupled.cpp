@@ -102,14 +102,19 @@ std::optional<approx::SleepingFloes> sleeping_floes(const scene::Scene& sc, Mode
   return s;
 }
 
-// The recycler of the rubble field that never ends, if the case has one (check_scene.cpp
-// allows one): its floes, one channel length a move, kept clear by the field's own gap.
+// The rubble field that never ends, if the case has one (check_scene.cpp allows one).
+const RubbleRecord* recycling_field(const Model& m) {
+  for (const RubbleRecord& rec : m.rubble)
+    if (rec.spec.recycle_behind > 0.0) return &rec;
+  return nullptr;
+}
+
+// Its recycler: its floes, one channel length a move, kept clear by the field's own gap.
 std::optional<field::FloeRecycler> floe_recycler(const Model& m) {
   std::optional<field::FloeRecycler> r;
-  for (const RubbleRecord& rec : m.rubble)
-    if (rec.spec.recycle_behind > 0.0)
-      r.emplace(m.solid, rec.first_body, rec.field.sites.size(), rec.spec.channel.x_max - rec.spec.channel.x_min,
-                rec.spec.contact_radius);
+  if (const RubbleRecord* rec = recycling_field(m))
+    r.emplace(m.solid, rec->first_body, rec->field.sites.size(), rec->spec.channel.x_max - rec->spec.channel.x_min,
+              rec->spec.contact_radius);
   return r;
 }
 
@@ -118,16 +123,14 @@ std::optional<field::FloeRecycler> floe_recycler(const Model& m) {
 coupling::EndlessField endless_field(const scene::Scene& sc, const Model& m, const ship::HullMesh& body_mesh,
                                      std::optional<field::FloeRecycler>& recycler) {
   coupling::EndlessField e;
-  if (!recycler) return e;
+  const RubbleRecord* rec = recycling_field(m);
+  if (!recycler || !rec) return e;
   e.recycler = &*recycler;
   const auto box = ship::bounds(body_mesh);
   e.hull_aft = box[0].x();
   e.hull_bow = box[1].x();
-  for (const RubbleRecord& rec : m.rubble)
-    if (rec.spec.recycle_behind > 0.0) {
-      e.behind = rec.spec.recycle_behind;
-      e.ahead = scene::kRecycleAheadFloes * std::sqrt(rec.spec.mean_floe_area);
-    }
+  e.behind = rec->spec.recycle_behind;
+  e.ahead = scene::kRecycleAheadFloes * std::sqrt(rec->spec.mean_floe_area);
   if (sc.sleeping.enabled) e.check_every = sc.sleeping.check_every;
   return e;
 }

@@ -47,6 +47,20 @@ Extent extent_of(const BodySpec& b, const Scene& sc) {
   return {};
 }
 
+// Hull frame: x from the aft end to the bow. Parametric hulls run from -L/2 to L/2 (the
+// container bow from L/2 - bow_length); a file hull's own bounds.
+struct HullEnds {
+  double aft, bow;
+};
+HullEnds hull_ends(const ship::ShipSpec& sp) {
+  if (sp.hull.kind == ship::HullKind::File && sp.hull.file_mesh) {
+    const auto box = ship::bounds(*sp.hull.file_mesh);
+    return {box[0].x(), box[1].x()};
+  }
+  const double bow = 0.5 * sp.hull.length;
+  return {sp.hull.kind == ship::HullKind::ContainerBow ? bow - sp.hull.bow_length : -bow, bow};
+}
+
 void check_ice_floats(Section& root, const Scene& sc) {
   if (!sc.water || sc.bodies.empty() || !sc.water->gravity || !sc.water->buoyancy) return;
   if (sc.material.density >= sc.water->density)
@@ -90,11 +104,7 @@ void check_ship_and_ice(Section& root, const Scene& sc) {
                                           " but the ice in water.density " +
                                           format_quantity(sc.water->density, Dimension::Density) +
                                           ": there is one water; leave ship.water_density out (it then takes water.density)");
-  // Hull frame: x from the aft end to the bow. Parametric hulls run from -L/2 to L/2 (the
-  // container bow from L/2 - bow_length); a file hull's own bounds.
-  double aft = -0.5 * sp.hull.length;
-  if (sp.hull.kind == ship::HullKind::ContainerBow) aft = 0.5 * sp.hull.length - sp.hull.bow_length;
-  if (sp.hull.kind == ship::HullKind::File && sp.hull.file_mesh) aft = ship::bounds(*sp.hull.file_mesh)[0].x();
+  const double aft = hull_ends(sp).aft;
   const double half_beam = 0.5 * sp.hull.breadth;
   const double ship_y0 = sp.start_y - half_beam, ship_y1 = sp.start_y + half_beam;
   bool meets_some = false;
@@ -163,13 +173,7 @@ void check_recycling(Section& root, const Scene& sc) {
                             "recycle_behind out of all but one");
     one = true;
     const ship::ShipSpec& sp = *sc.ship;
-    double aft = -0.5 * sp.hull.length, bow = 0.5 * sp.hull.length;
-    if (sp.hull.kind == ship::HullKind::ContainerBow) aft = bow - sp.hull.bow_length;
-    if (sp.hull.kind == ship::HullKind::File && sp.hull.file_mesh) {
-      const auto box = ship::bounds(*sp.hull.file_mesh);
-      aft = box[0].x();
-      bow = box[1].x();
-    }
+    const auto [aft, bow] = hull_ends(sp);
     const auto& r = body.rubble;
     // Ice the hull starts in is cut away as built (run/model.cpp), and its hole would come back
     // with the floes every period.
